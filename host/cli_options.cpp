@@ -1,0 +1,44 @@
+#include "cli_options.h"
+
+#include <filesystem>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+namespace eclair {
+
+std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLine& out) {
+    CLI::App app{"Eclair: a Whitted ray tracer on Vulkan compute, with a CPU reference", "eclair"};
+    app.require_subcommand(1);
+
+    RenderOptions& r = out.render;
+    CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (sRGB, 8-bit) or PFM (linear float)");
+    render->add_option("scene", r.scenePath, "Scene file (.json)")->required();
+    render->add_option("-o,--output", r.outputPath, "Output image, .png or .pfm (default: <scene>.png)");
+    std::map<std::string, Backend> backends{{"vulkan", Backend::Vulkan}, {"cpu", Backend::Cpu}};
+    render->add_option("--backend", r.backend, "vulkan (default) or cpu (the double-precision reference)")
+        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case));
+    render->add_option("--device", r.device, "Vulkan device: index from `eclair devices` or a name substring");
+    render->add_option("--width", r.width, "Image width in pixels (overrides the scene)")->check(CLI::Range(1, 16384));
+    render->add_option("--height", r.height, "Image height in pixels (overrides the scene)")->check(CLI::Range(1, 16384));
+    render->add_option("--max-depth", r.maxDepth, "Maximum ray-tree depth (overrides render.max_depth)")->check(CLI::Range(0, 64));
+    render->add_option("--threads", r.threads, "CPU backend threads (default: all)")->check(CLI::Range(0u, 1024u));
+    render->add_option("--tile", r.tileSize, "Vulkan tile side in pixels, one submit per tile (default 256)")->check(CLI::Range(8u, 4096u));
+    render->add_flag("--validation", r.validation, "Enable the Vulkan validation layer; any message fails the render");
+    render->add_flag("-q,--quiet", r.quiet, "Print nothing but errors");
+
+    CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices and the automatic choice");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    out.command = devices->parsed() ? Command::Devices : Command::Render;
+    if (out.command == Command::Render && r.outputPath.empty()) {
+        r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";
+    }
+    return std::nullopt;
+}
+
+}  // namespace eclair

@@ -1,0 +1,36 @@
+// cli_options.h — the command line: `eclair render SCENE [options]` and `eclair devices`.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace eclair {
+
+enum class Backend { Vulkan, Cpu };
+
+struct RenderOptions {
+    std::string scenePath;
+    std::string outputPath;            // default: <scene stem>.png in the current folder
+    Backend backend = Backend::Vulkan;
+    std::string device;                // "" = automatic choice
+    std::optional<int> width;
+    std::optional<int> height;
+    std::optional<int> maxDepth;
+    unsigned threads = 0;              // CPU backend; 0 = all hardware threads
+    unsigned tileSize = 256;           // Vulkan backend: pixels per tile side, one submit each
+    bool validation = false;           // Vulkan validation layer; any message is an error
+    bool quiet = false;
+};
+
+enum class Command { Render, Devices };
+
+struct CommandLine {
+    Command command = Command::Render;
+    RenderOptions render;
+};
+
+// Parses argv. Returns the exit code to end with when parsing already finished the work
+// (--help) or failed (usage error, printed to stderr); otherwise fills `out`.
+std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLine& out);
+
+}  // namespace eclair

@@ -1,0 +1,41 @@
+// cpu_renderer.h — the reference renderer: the lecture's recursive ray tree in double precision,
+// multithreaded over rows. Shares the Scene with the Vulkan backend, nothing else.
+#pragma once
+
+#include "cpu_geometry.h"
+#include "render_result.h"
+#include "scene.h"
+
+namespace eclair {
+
+class CpuRenderer {
+public:
+    // threads = 0: one per hardware thread.
+    explicit CpuRenderer(const Scene& scene, unsigned threads = 0);
+
+    RenderResult render() const;
+
+    // The radiance of one camera ray through pixel (x, y)'s centre (for tests).
+    Vec3 tracePixel(int x, int y, RayCounts& counts) const;
+
+private:
+    // Intensity returned along `ray`, a node of the ray tree at `depth` with path `weight`.
+    Vec3 trace(const cpu::Ray& ray, int depth, double weight, RayCounts& counts) const;
+    // A child ray: traced only while its weight is positive and >= min_weight.
+    Vec3 traceChild(const cpu::Ray& ray, int depth, double weight, RayCounts& counts,
+                    std::uint64_t RayCounts::*kind) const;
+    // ka Sd Ia + sum over light samples of f(d) Il (kd Sd N.L + W Ss (V.R)^n), shadowed.
+    Vec3 localIllumination(const Vec3& p, const Vec3& n, const Vec3& v, const Material& m,
+                           RayCounts& counts) const;
+    Vec3 lightSample(const Vec3& p, const Vec3& n, const Vec3& v, const Material& m,
+                     const Vec3& position, const Vec3& intensity, const Vec3& attenuation,
+                     RayCounts& counts) const;
+    cpu::Ray cameraRay(int x, int y) const;
+
+    const Scene& scene_;
+    unsigned threads_;
+    Vec3 u_, v_, w_;   // camera basis
+    double tanHalfFov_;
+};
+
+}  // namespace eclair

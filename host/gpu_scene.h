@@ -1,0 +1,30 @@
+// gpu_scene.h — packs a Scene into the std430 records of shaders/gpu_types.h. Pure C++, no
+// Vulkan: the packing is testable on any machine.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "gpu_types.h"
+#include "scene.h"
+#include "scene_features.h"
+
+namespace eclair {
+
+struct GpuSceneData {
+    gpu::FrameUniforms frame{};
+    std::vector<gpu::Material> materials;
+    std::vector<gpu::Sphere> spheres;
+    std::vector<gpu::Plane> planes;
+    std::vector<gpu::PointLight> pointLights;
+    std::vector<gpu::AreaLight> areaLights;
+};
+
+GpuSceneData packScene(const Scene& scene);
+
+// Specialization-constant values, indexed by the kSpec* ids. Throws UnsupportedError when the
+// scene's max_depth needs a deeper pending-ray stack than the shader allows.
+std::array<std::uint32_t, gpu::kSpecCount> specializationFor(const SceneFeatures& features,
+                                                             int maxDepth);
+
+}  // namespace eclair

@@ -1,0 +1,105 @@
+// main.cpp — eclair's entry point: parse the command line, load the scene, render it on the
+// chosen backend, write the image atomically, print a summary. Errors map to exit codes:
+// 1 bad input (scene, command line), 2 Vulkan failure, 3 unsupported request, 4 internal error.
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli_options.h"
+#include "cpu_renderer.h"
+#include "errors.h"
+#include "gpu_renderer.h"
+#include "image_io.h"
+#include "scene_features.h"
+#include "scene_loader.h"
+#include "vulkan_check.h"
+#include "vulkan_context.h"
+
+namespace eclair {
+namespace {
+
+int listDevices() {
+    auto devices = VulkanContext::listDevices();
+    std::cout << "Vulkan devices (index for --device):\n";
+    for (const DeviceInfo& d : devices) {
+        std::cout << "  " << d.index << ": " << d.name << "\n"
+                  << "     type " << d.typeName() << ", Vulkan " << d.apiVersionString()
+                  << ", driver " << d.driver << "\n"
+                  << "     uuid " << d.uuidString() << (d.compute ? "" : ", no compute queue") << "\n";
+    }
+    std::size_t chosen = chooseDevice(devices, "");
+    std::cout << "Default device: " << chosen << " (" << devices[chosen].name << ")\n";
+    return 0;
+}
+
+double mrays(std::uint64_t rays, double seconds) {
+    return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0;
+}
+
+void printSummary(const RenderOptions& o, const Scene& scene, const RenderResult& r,
+                  double totalSeconds) {
+    const RayCounts& c = r.rays;
+    std::printf("eclair: %s -> %s\n", scene.sourcePath.c_str(), o.outputPath.c_str());
+    std::printf("  device      %s [%s]\n", r.device.c_str(), o.backend == Backend::Vulkan ? "vulkan" : "cpu");
+    std::printf("  resolution  %dx%d, max depth %d\n", scene.width, scene.height, scene.render.maxDepth);
+    std::printf("  features    %s\n", deriveFeatures(scene).describe().c_str());
+    std::printf("  time        setup %.3f s, render %.3f s, total %.3f s\n", r.setupSeconds,
+                r.renderSeconds, totalSeconds);
+    std::printf("  rays        camera %llu, shadow %llu, reflected %llu, refracted %llu\n",
+                static_cast<unsigned long long>(c.camera), static_cast<unsigned long long>(c.shadow),
+                static_cast<unsigned long long>(c.reflected), static_cast<unsigned long long>(c.refracted));
+    std::printf("  throughput  %.2f Mrays/s (%llu rays in the render time)\n",
+                mrays(c.total(), r.renderSeconds), static_cast<unsigned long long>(c.total()));
+}
+
+int render(const RenderOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    imageFormatFor(o.outputPath);  // reject an unsupported extension before any work
+    Scene scene = loadScene(o.scenePath);
+    if (o.width) scene.width = *o.width;
+    if (o.height) scene.height = *o.height;
+    if (o.maxDepth) scene.render.maxDepth = *o.maxDepth;
+
+    RenderResult result;
+    if (o.backend == Backend::Cpu) {
+        result = CpuRenderer(scene, o.threads).render();
+    } else {
+        VulkanContext context({.device = o.device, .validation = o.validation});
+        result = GpuRenderer(context).render(scene, {.tileSize = o.tileSize});
+        auto messages = context.takeValidationMessages();
+        if (!messages.empty()) {
+            for (const auto& m : messages) std::cerr << m << "\n";
+            throw UnsupportedError(std::to_string(messages.size()) +
+                                   " Vulkan validation message(s); no image written");
+        }
+    }
+    writeImage(o.outputPath, result.image);
+    double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.quiet) printSummary(o, scene, result, total);
+    return 0;
+}
+
+}  // namespace
+}  // namespace eclair
+
+int main(int argc, char** argv) {
+    using namespace eclair;
+    try {
+        CommandLine cli;
+        if (auto exitCode = parseCommandLine(argc, argv, cli)) return *exitCode;
+        return cli.command == Command::Devices ? listDevices() : render(cli.render);
+    } catch (const SceneError& e) {
+        std::cerr << "eclair: error: " << e.what() << "\n";
+        return 1;
+    } catch (const VulkanError& e) {
+        std::cerr << "eclair: Vulkan error: " << e.what() << "\n";
+        return 2;
+    } catch (const UnsupportedError& e) {
+        std::cerr << "eclair: unsupported: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "eclair: internal error: " << e.what() << "\n";
+        return 4;
+    }
+}

@@ -1,0 +1,35 @@
+// render_result.h — what a backend returns: the image and what it cost.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "image.h"
+
+namespace eclair {
+
+struct RayCounts {
+    std::uint64_t camera = 0;
+    std::uint64_t shadow = 0;
+    std::uint64_t reflected = 0;  // includes mirror rays replacing a totally reflected refraction
+    std::uint64_t refracted = 0;
+
+    std::uint64_t total() const { return camera + shadow + reflected + refracted; }
+    RayCounts& operator+=(const RayCounts& o) {
+        camera += o.camera;
+        shadow += o.shadow;
+        reflected += o.reflected;
+        refracted += o.refracted;
+        return *this;
+    }
+};
+
+struct RenderResult {
+    Image image;
+    RayCounts rays;
+    std::string device;         // "CPU reference (N threads)" or the Vulkan device name
+    double setupSeconds = 0.0;  // upload and pipeline creation (Vulkan)
+    double renderSeconds = 0.0; // tracing, including readback
+};
+
+}  // namespace eclair

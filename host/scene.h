@@ -1,0 +1,90 @@
+// scene.h — the host-side scene model, shared by both backends. Plain data in double precision;
+// the loader guarantees every value here is valid (finite, in range, references resolved).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace eclair {
+
+using Vec3 = glm::dvec3;
+
+// Pinhole camera; fov is the vertical field of view in degrees, edge to edge.
+struct Camera {
+    Vec3 from{0.0, 0.0, -5.0};
+    Vec3 at{0.0, 0.0, 0.0};
+    Vec3 up{0.0, 1.0, 0.0};
+    double fov = 40.0;
+};
+
+struct RenderSettings {
+    int maxDepth = 5;                      // primary rays have depth 0
+    double minWeight = 0.0;                // cut-off on the product of kr/kt factors
+    Vec3 rayAttenuation{1.0, 0.0, 0.0};    // f(d) applied to child rays (a0, a1, a2)
+    bool shadows = true;                   // trace shadow rays
+};
+
+struct Material {
+    std::string name;
+    double ka = 0.1;
+    double kd = 0.7;
+    double ks = 0.2;
+    double shininess = 32.0;               // Phong exponent n
+    Vec3 diffuse{1.0, 1.0, 1.0};           // Sd
+    Vec3 specular{1.0, 1.0, 1.0};          // Ss
+    double kr = 0.0;
+    double kt = 0.0;
+    double ior = 1.0;
+    bool fresnel = false;                  // W(theta) by Schlick instead of constant ks
+};
+
+struct PointLight {
+    Vec3 position{0.0};
+    Vec3 intensity{1.0};
+    Vec3 attenuation{1.0, 0.0, 0.0};
+};
+
+// A parallelogram corner + s*edgeU + t*edgeV, sampled as samplesU x samplesV point lights at the
+// cell centres, each with intensity / (samplesU * samplesV).
+struct AreaLight {
+    Vec3 corner{0.0};
+    Vec3 edgeU{1.0, 0.0, 0.0};
+    Vec3 edgeV{0.0, 0.0, 1.0};
+    int samplesU = 4;
+    int samplesV = 4;
+    Vec3 intensity{1.0};
+    Vec3 attenuation{1.0, 0.0, 0.0};
+};
+
+struct Sphere {
+    Vec3 center{0.0};
+    double radius = 1.0;
+    std::uint32_t material = 0;
+};
+
+// Infinite plane; the unit normal points to the outside (for refraction).
+struct Plane {
+    Vec3 point{0.0};
+    Vec3 normal{0.0, 1.0, 0.0};
+    std::uint32_t material = 0;
+};
+
+struct Scene {
+    std::string sourcePath;                // file it was loaded from (for messages)
+    Camera camera;
+    int width = 320;
+    int height = 240;
+    Vec3 background{0.0};
+    Vec3 ambient{0.0};
+    RenderSettings render;
+    std::vector<Material> materials;
+    std::vector<PointLight> pointLights;
+    std::vector<AreaLight> areaLights;
+    std::vector<Sphere> spheres;
+    std::vector<Plane> planes;
+};
+
+}  // namespace eclair

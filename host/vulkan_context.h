@@ -1,0 +1,83 @@
+// vulkan_context.h — a headless compute-only Vulkan instance and device.
+//
+// Device choice: "" or "auto" takes the first discrete GPU, else integrated, else virtual, else
+// any other, the CPU (lavapipe) last; a number is an index into listDevices() (0-based); anything
+// else is a case-insensitive substring of the device name. An impossible request throws
+// UnsupportedError listing the devices; there is no silent fallback.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace eclair {
+
+struct DeviceInfo {
+    std::uint32_t index = 0;  // position in our enumeration order
+    std::string name;
+    VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    std::uint32_t apiVersion = 0;
+    std::string driver;       // driver name and info (Vulkan 1.2 driver properties)
+    std::array<std::uint8_t, VK_UUID_SIZE> uuid{};
+    bool compute = false;     // has a queue family with compute
+
+    std::string typeName() const;
+    std::string uuidString() const;
+    std::string apiVersionString() const;
+};
+
+struct ContextOptions {
+    std::string device;       // "", "auto", an index or a name substring
+    bool validation = false;  // enable VK_LAYER_KHRONOS_validation and record its messages
+};
+
+// Index into `devices` per the rules above; throws UnsupportedError with one reason per device.
+std::size_t chooseDevice(const std::vector<DeviceInfo>& devices, const std::string& request);
+
+class VulkanContext {
+public:
+    explicit VulkanContext(const ContextOptions& options = {});
+    ~VulkanContext();
+    VulkanContext(const VulkanContext&) = delete;
+    VulkanContext& operator=(const VulkanContext&) = delete;
+
+    // Every physical device the loader reports, without creating a logical device.
+    static std::vector<DeviceInfo> listDevices();
+
+    VkDevice device() const { return device_; }
+    VkPhysicalDevice physicalDevice() const { return physical_; }
+    VkQueue queue() const { return queue_; }
+    std::uint32_t queueFamily() const { return queueFamily_; }
+    const DeviceInfo& info() const { return info_; }
+    const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+    const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
+
+    // Validation-layer warnings and errors since the last call (empty without validation).
+    std::vector<std::string> takeValidationMessages();
+    bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+
+private:
+    void release() noexcept;
+    static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
+        VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
+        const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    std::uint32_t queueFamily_ = 0;
+    DeviceInfo info_;
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+    std::mutex messagesMutex_;
+    std::vector<std::string> messages_;
+};
+
+}  // namespace eclair

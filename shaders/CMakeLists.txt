@@ -1,0 +1,5 @@
+# The compute shaders, compiled to SPIR-V at build time and embedded in eclair_shaders.
+add_library(eclair_shaders STATIC shader_sources.cpp)
+eclair_compile_shader(TARGET eclair_shaders SOURCE whitted.comp NAME whitted_spv)
+target_include_directories(eclair_shaders PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(eclair_shaders PRIVATE eclair_warnings)

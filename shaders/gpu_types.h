@@ -1,0 +1,207 @@
+// gpu_types.h — THE definition of every buffer layout shared by the host and the shaders.
+//
+// Read by both g++ (namespace gpu, GLM types) and glslangValidator (plain GLSL). Rules, after
+// std430 and Blender's GPU_shader_shared_utils:
+//   * only vec4, or a vec3 followed by one 4-byte scalar; no mat3, no bool (use uint);
+//   * explicit padN fields keep every struct a multiple of 16 bytes;
+//   * float literals carry an f suffix;
+//   * binding numbers, specialization-constant ids and the workgroup size come only from here.
+// The ECLAIR_CHECK_* macros expand to static_asserts in C++ and to nothing in GLSL.
+
+#ifndef ECLAIR_GPU_TYPES_H
+#define ECLAIR_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace gpu {
+using uint = std::uint32_t;
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using uvec2 = glm::uvec2;
+#define ECLAIR_CONST inline constexpr
+#define ECLAIR_STRUCT(name) struct alignas(16) name
+#define ECLAIR_CHECK_SIZE(type, bytes) \
+    static_assert(sizeof(type) == (bytes), #type " must be " #bytes " bytes"); \
+    static_assert(sizeof(type) % 16 == 0, #type " must be a multiple of 16 bytes");
+#define ECLAIR_CHECK_OFFSET(type, field, bytes) \
+    static_assert(offsetof(type, field) == (bytes), #type "." #field " must be at byte " #bytes);
+#else
+#define ECLAIR_CONST const
+#define ECLAIR_STRUCT(name) struct name
+#define ECLAIR_CHECK_SIZE(type, bytes)
+#define ECLAIR_CHECK_OFFSET(type, field, bytes)
+#endif
+
+// ---- Workgroup and binding numbers ---------------------------------------------------------
+
+ECLAIR_CONST uint kWorkgroupSize = 8u;  // 8x8 invocations: one lavapipe task, two NVIDIA warps
+
+ECLAIR_CONST uint kBindingFrame = 0u;       // FrameUniforms (one record)
+ECLAIR_CONST uint kBindingMaterials = 1u;   // Material[]
+ECLAIR_CONST uint kBindingSpheres = 2u;     // Sphere[]
+ECLAIR_CONST uint kBindingPlanes = 3u;      // Plane[]
+ECLAIR_CONST uint kBindingPointLights = 4u; // PointLight[]
+ECLAIR_CONST uint kBindingAreaLights = 5u;  // AreaLight[]
+ECLAIR_CONST uint kBindingImage = 6u;       // vec4[] linear RGB radiance of one tile, row-major
+ECLAIR_CONST uint kBindingCounters = 7u;    // RayCounters (atomic)
+ECLAIR_CONST uint kBindingCount = 8u;
+
+// ---- Specialization constants: the scene's feature set --------------------------------------
+// A feature the scene does not use is compiled out of the pipeline (the branch folds away).
+
+ECLAIR_CONST uint kSpecShadows = 0u;             // bool: trace shadow rays
+ECLAIR_CONST uint kSpecTransparentShadows = 1u;  // bool: shadow rays cross kt > 0 occluders
+ECLAIR_CONST uint kSpecReflection = 2u;          // bool: some material has kr > 0
+ECLAIR_CONST uint kSpecRefraction = 3u;          // bool: some material has kt > 0
+ECLAIR_CONST uint kSpecPointLights = 4u;         // bool: the scene has point lights
+ECLAIR_CONST uint kSpecAreaLights = 5u;          // bool: the scene has area lights
+ECLAIR_CONST uint kSpecLightAttenuation = 6u;    // bool: some light has f(d) != 1
+ECLAIR_CONST uint kSpecRayAttenuation = 7u;      // bool: render.ray_attenuation != [1,0,0]
+ECLAIR_CONST uint kSpecFresnel = 8u;             // bool: some material uses W(theta)
+ECLAIR_CONST uint kSpecSpecular = 9u;            // bool: some material has a highlight
+ECLAIR_CONST uint kSpecStackSize = 10u;          // uint: entries of the pending-ray stack
+ECLAIR_CONST uint kSpecCount = 11u;
+
+// The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
+// the two children of the deepest node); the host refuses deeper trees.
+ECLAIR_CONST uint kMaxStackSize = 32u;
+
+// ---- Ray spawning -----------------------------------------------------------------------------
+// A spawned ray starts at P + side * N * kRayEpsilon * (1 + max|P_i|): an offset that scales with
+// the magnitude of the hit point (Mitsuba 3's RayEpsilon). Both backends use this exact rule.
+ECLAIR_CONST float kRayEpsilon = 1.0e-4f;
+
+// ---- Buffer records ----------------------------------------------------------------------------
+
+// Per-frame constants. The camera is stored pre-scaled: a pixel's direction is
+// normalize(axisW + sx * axisU + sy * axisV) with sx, sy in [-1, 1].
+ECLAIR_STRUCT(FrameUniforms) {
+    vec4 eye;             //  0: camera position (xyz)
+    vec4 axisU;           // 16: u * tan(fov/2) * (W/H)
+    vec4 axisV;           // 32: v * tan(fov/2)
+    vec4 axisW;           // 48: viewing direction w
+    vec4 background;      // 64: colour of rays that hit nothing (rgb)
+    vec4 ambient;         // 80: Ia (rgb)
+    vec3 rayAttenuation;  // 96: a0, a1, a2 of the child-ray f(d)
+    float minWeight;      // 108: a child ray is traced only while its weight >= minWeight
+    uint width;           // 112
+    uint height;          // 116
+    uint maxDepth;        // 120: primary rays have depth 0
+    uint sphereCount;     // 124
+    uint planeCount;      // 128
+    uint pointLightCount; // 132
+    uint areaLightCount;  // 136
+    uint pad0;            // 140
+};
+ECLAIR_CHECK_SIZE(FrameUniforms, 144)
+ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
+ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)
+ECLAIR_CHECK_OFFSET(FrameUniforms, width, 112)
+ECLAIR_CHECK_OFFSET(FrameUniforms, areaLightCount, 136)
+
+// Phong material with the ray-tree coefficients, 64 bytes.
+ECLAIR_STRUCT(Material) {
+    vec3 diffuse;     //  0: Sd (rgb)
+    float kd;         // 12
+    vec3 specular;    // 16: Ss (rgb)
+    float ks;         // 28
+    float ka;         // 32
+    float shininess;  // 36: Phong exponent n
+    float kr;         // 40: mirror coefficient
+    float kt;         // 44: transmission coefficient
+    float ior;        // 48: index of refraction inside the object (outside is 1)
+    float fresnelF0;  // 52: ((ior - 1) / (ior + 1))^2, used when fresnel != 0
+    uint fresnel;     // 56: 1 = W(theta) by Schlick instead of constant ks
+    uint pad0;        // 60
+};
+ECLAIR_CHECK_SIZE(Material, 64)
+ECLAIR_CHECK_OFFSET(Material, specular, 16)
+ECLAIR_CHECK_OFFSET(Material, ka, 32)
+ECLAIR_CHECK_OFFSET(Material, ior, 48)
+ECLAIR_CHECK_OFFSET(Material, fresnel, 56)
+
+// Sphere, 32 bytes.
+ECLAIR_STRUCT(Sphere) {
+    vec3 center;    //  0
+    float radius;   // 12
+    uint material;  // 16: index into Material[]
+    uint pad0;      // 20
+    uint pad1;      // 24
+    uint pad2;      // 28
+};
+ECLAIR_CHECK_SIZE(Sphere, 32)
+ECLAIR_CHECK_OFFSET(Sphere, radius, 12)
+ECLAIR_CHECK_OFFSET(Sphere, material, 16)
+
+// Infinite plane through `point`; `normal` is unit length and points to the outside.
+ECLAIR_STRUCT(Plane) {
+    vec3 point;     //  0
+    uint material;  // 12
+    vec3 normal;    // 16
+    float pad0;     // 28
+};
+ECLAIR_CHECK_SIZE(Plane, 32)
+ECLAIR_CHECK_OFFSET(Plane, material, 12)
+ECLAIR_CHECK_OFFSET(Plane, normal, 16)
+
+// Point light with distance attenuation f(d) = min(1, 1 / (a0 + a1 d + a2 d^2)), 48 bytes.
+ECLAIR_STRUCT(PointLight) {
+    vec3 position;     //  0
+    float pad0;        // 12
+    vec3 intensity;    // 16: Il (rgb)
+    float pad1;        // 28
+    vec3 attenuation;  // 32: a0, a1, a2
+    float pad2;        // 44
+};
+ECLAIR_CHECK_SIZE(PointLight, 48)
+ECLAIR_CHECK_OFFSET(PointLight, intensity, 16)
+ECLAIR_CHECK_OFFSET(PointLight, attenuation, 32)
+
+// Parallelogram light sampled as samplesU x samplesV point lights at the cell centres, each of
+// intensity sampleIntensity (the light's intensity divided by the sample count), 80 bytes.
+ECLAIR_STRUCT(AreaLight) {
+    vec3 corner;           //  0
+    uint samplesU;         // 12
+    vec3 edgeU;            // 16
+    uint samplesV;         // 28
+    vec3 edgeV;            // 32
+    float pad0;            // 44
+    vec3 sampleIntensity;  // 48
+    float pad1;            // 60
+    vec3 attenuation;      // 64
+    float pad2;            // 76
+};
+ECLAIR_CHECK_SIZE(AreaLight, 80)
+ECLAIR_CHECK_OFFSET(AreaLight, samplesU, 12)
+ECLAIR_CHECK_OFFSET(AreaLight, samplesV, 28)
+ECLAIR_CHECK_OFFSET(AreaLight, sampleIntensity, 48)
+ECLAIR_CHECK_OFFSET(AreaLight, attenuation, 64)
+
+// Rays traced, by kind; the shader adds each invocation's counts once at its end.
+ECLAIR_STRUCT(RayCounters) {
+    uint camera;     //  0
+    uint shadow;     //  4
+    uint reflected;  //  8: includes mirror rays that replace a totally reflected refraction
+    uint refracted;  // 12
+};
+ECLAIR_CHECK_SIZE(RayCounters, 16)
+
+// Push constants: the tile of pixels one dispatch covers.
+ECLAIR_STRUCT(TilePush) {
+    uvec2 origin;  // 0: first pixel (x, y) of the tile
+    uvec2 extent;  // 8: tile size in pixels
+};
+ECLAIR_CHECK_SIZE(TilePush, 16)
+
+#ifdef __cplusplus
+}  // namespace gpu
+#endif
+
+#undef ECLAIR_CONST
+#undef ECLAIR_STRUCT
+#undef ECLAIR_CHECK_SIZE
+#undef ECLAIR_CHECK_OFFSET
+
+#endif  // ECLAIR_GPU_TYPES_H

@@ -1,0 +1,87 @@
+// phong_shading.glsl — the local illumination model: ambient, Lambert, Phong (or W(theta)),
+// distance attenuation and hard shadows, summed over point lights and area-light samples.
+#ifndef ECLAIR_PHONG_SHADING_GLSL
+#define ECLAIR_PHONG_SHADING_GLSL
+
+#include "ray_hit.glsl"
+
+// Offset of a spawned ray's origin: scales with the magnitude of the point (see gpu_types.h).
+float spawnOffset(vec3 p) {
+    vec3 a = abs(p);
+    return kRayEpsilon * (1.0f + max(a.x, max(a.y, a.z)));
+}
+
+// f(d) = min(1, 1 / (a0 + a1 d + a2 d^2)).
+float distanceAttenuation(vec3 a, float d) {
+    float denominator = a.x + d * (a.y + d * a.z);
+    return denominator <= 1.0f ? 1.0f : 1.0f / denominator;
+}
+
+uint gShadowRays = 0u;
+
+// Light arriving at P from one point light, times the Lambert and Phong terms.
+// N faces the viewer (V), so a light behind the surface (N.L <= 0) contributes nothing.
+vec3 lightContribution(vec3 P, vec3 N, vec3 V, Material m, vec3 lightPos, vec3 intensity,
+                       vec3 attenuation) {
+    vec3 toLight = lightPos - P;
+    float distance = length(toLight);
+    if (!(distance > 0.0f)) return vec3(0.0f);
+    vec3 L = toLight / distance;
+    float NdotL = dot(N, L);
+    if (NdotL <= 0.0f) return vec3(0.0f);
+
+    // Hard shadow: a shadow ray from just above P to the light.
+    vec3 visibility = vec3(1.0f);
+    if (kShadows) {
+        vec3 origin = P + N * spawnOffset(P);
+        ++gShadowRays;
+        visibility = shadowTransmittance(origin, L, length(lightPos - origin));
+        if (visibility == vec3(0.0f)) return vec3(0.0f);
+    }
+
+    vec3 diffuse = m.kd * m.diffuse * NdotL;
+    vec3 specular = vec3(0.0f);
+    if (kSpecular) {
+        vec3 R = 2.0f * NdotL * N - L;
+        float VdotR = dot(V, R);
+        if (VdotR > 0.0f) {
+            float W = m.ks;
+            if (kFresnel && m.fresnel != 0u) {
+                W = m.fresnelF0 + (1.0f - m.fresnelF0) * pow(1.0f - NdotL, 5.0f);
+            }
+            float highlight = m.shininess == 0.0f ? 1.0f : pow(min(VdotR, 1.0f), m.shininess);
+            specular = W * m.specular * highlight;
+        }
+    }
+    float f = kLightAttenuation ? distanceAttenuation(attenuation, distance) : 1.0f;
+    return f * intensity * visibility * (diffuse + specular);
+}
+
+// ka Sd Ia + the sum over every light sample.
+vec3 localColour(vec3 P, vec3 N, vec3 V, Material m) {
+    vec3 colour = m.ka * m.diffuse * frame.ambient.rgb;
+    if (kPointLights) {
+        for (uint i = 0u; i < frame.pointLightCount; ++i) {
+            PointLight light = pointLights[i];
+            colour += lightContribution(P, N, V, m, light.position, light.intensity,
+                                        light.attenuation);
+        }
+    }
+    if (kAreaLights) {
+        for (uint i = 0u; i < frame.areaLightCount; ++i) {
+            AreaLight light = areaLights[i];
+            for (uint v = 0u; v < light.samplesV; ++v) {
+                for (uint u = 0u; u < light.samplesU; ++u) {
+                    vec3 position = light.corner
+                                  + ((float(u) + 0.5f) / float(light.samplesU)) * light.edgeU
+                                  + ((float(v) + 0.5f) / float(light.samplesV)) * light.edgeV;
+                    colour += lightContribution(P, N, V, m, position, light.sampleIntensity,
+                                                light.attenuation);
+                }
+            }
+        }
+    }
+    return colour;
+}
+
+#endif

@@ -1,0 +1,31 @@
+// scene_buffers.glsl — the shader's view of the scene: buffers, push constants and the
+// specialization constants that carry the scene's feature set (see gpu_types.h).
+#ifndef ECLAIR_SCENE_BUFFERS_GLSL
+#define ECLAIR_SCENE_BUFFERS_GLSL
+
+#include "gpu_types.h"
+
+layout(constant_id = kSpecShadows) const bool kShadows = true;
+layout(constant_id = kSpecTransparentShadows) const bool kTransparentShadows = true;
+layout(constant_id = kSpecReflection) const bool kReflection = true;
+layout(constant_id = kSpecRefraction) const bool kRefraction = true;
+layout(constant_id = kSpecPointLights) const bool kPointLights = true;
+layout(constant_id = kSpecAreaLights) const bool kAreaLights = true;
+layout(constant_id = kSpecLightAttenuation) const bool kLightAttenuation = true;
+layout(constant_id = kSpecRayAttenuation) const bool kRayAttenuation = true;
+layout(constant_id = kSpecFresnel) const bool kFresnel = true;
+layout(constant_id = kSpecSpecular) const bool kSpecular = true;
+layout(constant_id = kSpecStackSize) const uint kStackSize = 8u;
+
+layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
+layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
+layout(std430, binding = kBindingSpheres) readonly buffer SphereBlock { Sphere spheres[]; };
+layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
+layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };
+layout(std430, binding = kBindingAreaLights) readonly buffer AreaLightBlock { AreaLight areaLights[]; };
+layout(std430, binding = kBindingImage) writeonly buffer ImageBlock { vec4 radiance[]; };
+layout(std430, binding = kBindingCounters) buffer CounterBlock { RayCounters counters; };
+
+layout(push_constant) uniform TileBlock { TilePush tile; };
+
+#endif

@@ -1,0 +1,113 @@
+#version 450
+// whitted.comp — one invocation per pixel traces the whole Whitted ray tree of its camera ray.
+//
+// GLSL has no recursion, so the tree is walked depth first from an explicit stack of pending rays.
+// Each pending ray carries the factor `coefficient` by which its intensity enters the pixel (the
+// product of the (1 - kt) kr and kt factors and of the child-ray attenuations above it) and the
+// `weight` used for the min_weight cut-off (the same product without the attenuations). A node adds
+// coefficient * (1 - kt) * local and pushes its mirror and refracted children.
+#extension GL_GOOGLE_include_directive : require
+
+#include "phong_shading.glsl"
+
+layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
+
+const uint kKindCamera = 0u;
+const uint kKindReflected = 1u;
+const uint kKindRefracted = 2u;
+
+struct PendingRay {
+    vec3 origin;
+    float coefficient;
+    vec3 direction;
+    float weight;
+    uint depth;
+    uint kind;
+};
+
+PendingRay gStack[kStackSize];
+
+// Snell's law for a unit direction d and a unit normal N facing d's origin side (dot(N, d) < 0),
+// eta = n_from / n_to. Returns false on total internal reflection.
+bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
+    float cosIncident = -dot(N, d);
+    float sin2Transmitted = eta * eta * max(0.0f, 1.0f - cosIncident * cosIncident);
+    if (sin2Transmitted >= 1.0f) return false;
+    float cosTransmitted = sqrt(1.0f - sin2Transmitted);
+    refracted = normalize(eta * d + (eta * cosIncident - cosTransmitted) * N);
+    return true;
+}
+
+void main() {
+    uvec2 local = gl_GlobalInvocationID.xy;
+    if (local.x >= tile.extent.x || local.y >= tile.extent.y) return;
+    uvec2 pixel = tile.origin + local;
+
+    // Camera ray through the pixel centre; row 0 is the top of the image.
+    float sx = 2.0f * (float(pixel.x) + 0.5f) / float(frame.width) - 1.0f;
+    float sy = 1.0f - 2.0f * (float(pixel.y) + 0.5f) / float(frame.height);
+    vec3 direction = normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
+
+    uint stackSize = 1u;
+    gStack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera);
+    uvec3 rayCounts = uvec3(0u);  // camera, reflected, refracted
+    vec3 colour = vec3(0.0f);
+
+    while (stackSize > 0u) {
+        PendingRay ray = gStack[--stackSize];
+        ++rayCounts[ray.kind];
+
+        HitRecord hit;
+        if (!closestHit(ray.origin, ray.direction, hit)) {
+            colour += ray.coefficient * frame.background.rgb;
+            continue;
+        }
+        float coefficient = ray.coefficient;
+        if (kRayAttenuation && ray.depth > 0u) {
+            coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
+        }
+
+        // Orient the geometric normal towards the incoming ray (both sides are surfaces).
+        Material m = materials[hit.material];
+        vec3 P = ray.origin + hit.t * ray.direction;
+        bool entering = dot(ray.direction, hit.normal) < 0.0f;
+        vec3 N = entering ? hit.normal : -hit.normal;
+        vec3 V = -ray.direction;
+
+        float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
+        colour += coefficient * (1.0f - kt) * localColour(P, N, V, m);
+        if (ray.depth >= frame.maxDepth) continue;
+
+        // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
+        // reflection the refracted ray is replaced by the mirror ray, which then carries both.
+        float offset = spawnOffset(P);
+        float mirrorFactor = kReflection ? (1.0f - kt) * m.kr : 0.0f;
+        float refractFactor = 0.0f;
+        vec3 refracted = vec3(0.0f);
+        if (kRefraction && kt > 0.0f) {
+            float eta = entering ? 1.0f / m.ior : m.ior;
+            if (refractDirection(ray.direction, N, eta, refracted)) {
+                refractFactor = kt;
+            } else {
+                mirrorFactor += kt;
+            }
+        }
+        float refractWeight = ray.weight * refractFactor;
+        if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
+            gStack[stackSize++] = PendingRay(P - N * offset, coefficient * refractFactor, refracted,
+                                             refractWeight, ray.depth + 1u, kKindRefracted);
+        }
+        float mirrorWeight = ray.weight * mirrorFactor;
+        if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
+            vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
+            gStack[stackSize++] = PendingRay(P + N * offset, coefficient * mirrorFactor, mirror,
+                                             mirrorWeight, ray.depth + 1u, kKindReflected);
+        }
+    }
+
+    radiance[local.y * tile.extent.x + local.x] = vec4(colour, 1.0f);  // tile-local
+    atomicAdd(counters.camera, rayCounts[kKindCamera]);
+    atomicAdd(counters.shadow, gShadowRays);
+    atomicAdd(counters.reflected, rayCounts[kKindReflected]);
+    atomicAdd(counters.refracted, rayCounts[kKindRefracted]);
+}
