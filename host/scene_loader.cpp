@@ -195,6 +195,11 @@ Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
         }
         throw SceneError(sourceName + ":" + lineColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
                          ": malformed JSON: " + what);
+    } catch (const json::exception& e) {
+        // e.g. out_of_range 406 for a number like 1e999 that overflows a double
+        std::string what = e.what();
+        if (auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+        throw SceneError(sourceName + ": malformed JSON: " + what);
     }
 
     Scene scene;

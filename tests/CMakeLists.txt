@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(eclair_tests
+    cli_test.cpp
+    gpu_layout_test.cpp
+    illumination_test.cpp
+    image_compare_test.cpp
+    image_io_test.cpp
+    render_parity_test.cpp
+    scene_features_test.cpp
+    scene_loader_test.cpp
+    test_support.cpp
+    vulkan_context_test.cpp)
+target_link_libraries(eclair_tests PRIVATE eclair_core GTest::gtest_main eclair_warnings)
+target_compile_definitions(eclair_tests PRIVATE
+    ECLAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ECLAIR_BINARY="$<TARGET_FILE:eclair>")
+add_dependencies(eclair_tests eclair)
+
+# Each TEST is its own CTest entry. GPU tests run on lavapipe unless ECLAIR_TEST_DEVICE says
+# otherwise; ECLAIR_REQUIRE_VULKAN=1 (set by .ci/run) turns "no Vulkan device" from a skip
+# into a failure.
+gtest_discover_tests(eclair_tests
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
+    DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,144 @@
+// cli_test.cpp — the eclair binary end to end: exit codes, messages, and no partial output.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "image_io.h"
+#include "test_support.h"
+
+namespace eclair {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr
+};
+
+RunResult run(const std::string& arguments) {
+    std::string command = std::string(ECLAIR_BINARY) + " " + arguments + " 2>&1";
+    RunResult r;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
+    int status = pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("eclair_cli_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path(name)) << text;
+        return path(name);
+    }
+    bool folderHoldsOnly(std::size_t count) const {
+        return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()) == long(count);
+    }
+    fs::path dir_;
+};
+
+const char* kSmallScene = R"({"image": {"width": 16, "height": 12}, "materials": {"m": {}},
+  "lights": [{"type": "point", "position": [0, 4, -4]}],
+  "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "m"}]})";
+
+TEST_F(Cli, MalformedSceneExitsOneAndWritesNothing) {
+    std::string scene = write("bad.json", "{\"image\": {\"width\": 16,,}}");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find(scene + ":1:"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+    EXPECT_TRUE(folderHoldsOnly(1));
+}
+
+TEST_F(Cli, InvalidValueNamesTheKey) {
+    std::string scene = write("neg.json", R"({"materials": {"m": {}},
+      "objects": [{"type": "sphere", "center": [0,0,0], "radius": -2, "material": "m"}]})");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("objects[0].radius: must be > 0 (got -2)"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(Cli, MissingSceneFileExitsOne) {
+    RunResult r = run("render " + path("absent.json") + " -o " + path("out.png"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("absent.json: cannot open scene file: No such file or directory"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, UnsupportedOutputFormatIsRefusedBeforeRendering) {
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.jpg") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("unsupported output format \".jpg\""), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, BadFlagsAreUsageErrors) {
+    std::string scene = write("ok.json", kSmallScene);
+    EXPECT_NE(run("render " + scene + " --backend metal").exitCode, 0);
+    EXPECT_NE(run("render " + scene + " --width 0").exitCode, 0);
+    EXPECT_NE(run("paint " + scene).exitCode, 0);
+}
+
+TEST_F(Cli, CpuRenderWritesPfmAndPrintsTheSummary) {
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --width 8 --height 6");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    Image image = readPfm(path("out.pfm"));
+    EXPECT_EQ(image.width, 8);
+    EXPECT_EQ(image.height, 6);
+    EXPECT_NE(r.output.find("resolution  8x6"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("rays        camera 48"), std::string::npos) << r.output;
+    EXPECT_TRUE(folderHoldsOnly(2));
+}
+
+TEST_F(Cli, VulkanRenderWithValidationWritesPng) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --device llvmpipe --validation");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(path("out.png")));
+    EXPECT_NE(r.output.find("[vulkan]"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, UnknownDeviceExitsThreeWithoutFallback) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --device no-such-gpu");
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("no Vulkan device matches \"no-such-gpu\""), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(Cli, TooDeepATreeForTheShaderStackIsRefused) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --device llvmpipe --max-depth 40");
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("max_depth 40 needs a ray stack of 41 entries"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, DevicesListsLavapipe) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    RunResult r = run("devices");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.output.find("llvmpipe"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Default device:"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace eclair

@@ -1,0 +1,65 @@
+// gpu_layout_test.cpp — the std430 records are pinned by static_asserts in gpu_types.h; here we
+// check that packing fills them as the shaders expect and that the stack limit is enforced.
+#include <gtest/gtest.h>
+
+#include "cpu_geometry.h"
+#include "errors.h"
+#include "gpu_scene.h"
+#include "test_support.h"
+
+namespace eclair {
+namespace {
+
+TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
+    EXPECT_EQ(sizeof(gpu::FrameUniforms), 144u);
+    EXPECT_EQ(sizeof(gpu::Material), 64u);
+    EXPECT_EQ(sizeof(gpu::Sphere), 32u);
+    EXPECT_EQ(sizeof(gpu::Plane), 32u);
+    EXPECT_EQ(sizeof(gpu::PointLight), 48u);
+    EXPECT_EQ(sizeof(gpu::AreaLight), 80u);
+    EXPECT_EQ(alignof(gpu::Material), 16u);
+}
+
+TEST(GpuLayout, SpawnOffsetPolicyIsTheSameOnBothBackends) {
+    EXPECT_EQ(static_cast<float>(cpu::kSpawnEpsilon), gpu::kRayEpsilon);
+}
+
+TEST(GpuLayout, PackSceneFillsEveryRecord) {
+    Scene s = test::sceneFromJson(R"({
+      "camera": {"from": [0,0,-4], "at": [0,0,0], "fov": 90},
+      "image": {"width": 200, "height": 100},
+      "render": {"max_depth": 3, "min_weight": 0.25, "ray_attenuation": [1, 0.5, 0.25]},
+      "materials": {"glass": {"kd": 0.25, "ks": 0.5, "n": 7, "kr": 0.125, "kt": 0.75, "ior": 1.5,
+                              "diffuse": [1, 0.5, 0.25], "fresnel": true}},
+      "lights": [{"type": "area", "corner": [0,4,0], "edge_u": [1,0,0], "edge_v": [0,0,1],
+                  "samples": [4, 2], "intensity": [8, 8, 8]}],
+      "objects": [{"type": "sphere", "center": [1,2,3], "radius": 0.5, "material": "glass"}]})");
+    GpuSceneData d = packScene(s);
+    EXPECT_EQ(d.frame.width, 200u);
+    EXPECT_EQ(d.frame.maxDepth, 3u);
+    EXPECT_FLOAT_EQ(d.frame.minWeight, 0.25f);
+    EXPECT_EQ(d.frame.rayAttenuation, gpu::vec3(1, 0.5, 0.25));
+    EXPECT_FLOAT_EQ(d.frame.axisV.y, 1.0f);   // tan(45 degrees)
+    EXPECT_FLOAT_EQ(d.frame.axisU.x, -2.0f);  // aspect 2, u = w x up = -x
+    EXPECT_EQ(d.frame.sphereCount, 1u);
+    EXPECT_EQ(d.frame.areaLightCount, 1u);
+    ASSERT_EQ(d.materials.size(), 1u);
+    EXPECT_FLOAT_EQ(d.materials[0].fresnelF0, 0.04f);
+    EXPECT_EQ(d.materials[0].fresnel, 1u);
+    EXPECT_FLOAT_EQ(d.materials[0].kt, 0.75f);
+    EXPECT_FLOAT_EQ(d.materials[0].shininess, 7.0f);
+    EXPECT_EQ(d.spheres[0].center, gpu::vec3(1, 2, 3));
+    EXPECT_EQ(d.areaLights[0].samplesU, 4u);
+    EXPECT_EQ(d.areaLights[0].sampleIntensity, gpu::vec3(1.0f));  // 8 / (4 x 2)
+}
+
+TEST(GpuLayout, StackSizeFollowsMaxDepthAndIsChecked) {
+    SceneFeatures f;
+    EXPECT_EQ(specializationFor(f, 0)[gpu::kSpecStackSize], 1u);
+    EXPECT_EQ(specializationFor(f, 5)[gpu::kSpecStackSize], 6u);
+    EXPECT_EQ(specializationFor(f, 31)[gpu::kSpecStackSize], gpu::kMaxStackSize);
+    EXPECT_THROW(specializationFor(f, 32), UnsupportedError);
+}
+
+}  // namespace
+}  // namespace eclair

@@ -1,0 +1,88 @@
+// image_io_test.cpp — PFM and PNG encoding, and atomic writes.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "errors.h"
+#include "image_io.h"
+
+namespace eclair {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratchFolder(const std::string& name) {
+    fs::path p = fs::temp_directory_path() / ("eclair_test_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+TEST(ImageIo, PfmRoundTripsLinearUnclampedFloats) {
+    Image image(3, 2);
+    image.at(0, 0) = {1.5f, -0.25f, 1e-6f};  // top-left, unclamped
+    image.at(2, 1) = {0.1f, 0.2f, 0.3f};     // bottom-right
+    Image back = decodePfm(encodePfm(image), "test");
+    ASSERT_EQ(back.width, 3);
+    ASSERT_EQ(back.height, 2);
+    EXPECT_EQ(back.pixels, image.pixels);
+}
+
+TEST(ImageIo, PfmStoresTheBottomRowFirst) {
+    Image image(1, 2);
+    image.at(0, 0) = {1, 1, 1};  // top
+    image.at(0, 1) = {2, 2, 2};  // bottom
+    std::vector<std::uint8_t> bytes = encodePfm(image);
+    std::string header = "PF\n1 2\n-1.0\n";
+    ASSERT_EQ(std::string(bytes.begin(), bytes.begin() + static_cast<long>(header.size())), header);
+    float first;
+    std::memcpy(&first, bytes.data() + header.size(), 4);
+    EXPECT_EQ(first, 2.0f);
+}
+
+TEST(ImageIo, SrgbEncodingClampsAndUsesThePiecewiseCurve) {
+    EXPECT_EQ(encodeSrgb8(0.0f), 0);
+    EXPECT_EQ(encodeSrgb8(-1.0f), 0);
+    EXPECT_EQ(encodeSrgb8(std::nanf("")), 0);
+    EXPECT_EQ(encodeSrgb8(1.0f), 255);
+    EXPECT_EQ(encodeSrgb8(7.0f), 255);
+    EXPECT_EQ(encodeSrgb8(0.5f), 188);            // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
+    EXPECT_NEAR(linearToSrgb(0.002f), 0.02584f, 1e-6f);  // linear segment
+}
+
+TEST(ImageIo, FormatFollowsTheExtension) {
+    EXPECT_EQ(imageFormatFor("a.PNG"), ImageFormat::Png);
+    EXPECT_EQ(imageFormatFor("dir/b.pfm"), ImageFormat::Pfm);
+    EXPECT_THROW(imageFormatFor("c.jpg"), SceneError);
+    EXPECT_THROW(imageFormatFor("noextension"), SceneError);
+}
+
+TEST(ImageIo, WritesAtomicallyAndLeavesNoTemporaryFiles) {
+    fs::path dir = scratchFolder("atomic");
+    Image image(4, 4);
+    writeImage((dir / "out.png").string(), image);
+    writeImage((dir / "out.pfm").string(), image);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"out.pfm", "out.png"}));
+    EXPECT_EQ(readPfm((dir / "out.pfm").string()).width, 4);
+    fs::remove_all(dir);
+}
+
+TEST(ImageIo, UnwritableFolderIsAClearError) {
+    try {
+        writeImage("/no/such/folder/out.png", Image(1, 1));
+        FAIL() << "expected SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("/no/such/folder/out.png: cannot create output file"),
+                  std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace eclair

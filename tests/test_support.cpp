@@ -1,0 +1,60 @@
+#include "test_support.h"
+
+#include <cstdlib>
+#include <memory>
+
+#include "cpu_renderer.h"
+#include "gpu_renderer.h"
+#include "scene_loader.h"
+
+namespace eclair::test {
+namespace {
+
+struct SharedContext {
+    std::unique_ptr<VulkanContext> context;
+    std::string reason;
+};
+
+SharedContext& shared() {
+    static SharedContext s = [] {
+        SharedContext out;
+        const char* device = std::getenv("ECLAIR_TEST_DEVICE");
+        try {
+            out.context = std::make_unique<VulkanContext>(
+                ContextOptions{.device = device ? device : "llvmpipe", .validation = true});
+        } catch (const std::exception& e) {
+            out.reason = e.what();
+        }
+        return out;
+    }();
+    return s;
+}
+
+}  // namespace
+
+VulkanContext* vulkanContext() { return shared().context.get(); }
+std::string vulkanUnavailableReason() { return shared().reason; }
+
+bool vulkanRequired() {
+    const char* v = std::getenv("ECLAIR_REQUIRE_VULKAN");
+    return v && std::string(v) == "1";
+}
+
+RenderResult renderWith(Backend backend, const Scene& scene) {
+    if (backend == Backend::Cpu) return CpuRenderer(scene).render();
+    VulkanContext* context = vulkanContext();
+    if (!context) throw std::runtime_error("no Vulkan device: " + vulkanUnavailableReason());
+    RenderResult r = GpuRenderer(*context).render(scene);
+    for (const std::string& m : context->takeValidationMessages()) ADD_FAILURE() << m;
+    return r;
+}
+
+Scene sceneFromJson(const std::string& json) { return parseSceneJson(json, "<inline scene>"); }
+
+std::string sourcePath(const std::string& relative) {
+    return std::string(ECLAIR_SOURCE_DIR) + "/" + relative;
+}
+
+const char* backendName(Backend backend) { return backend == Backend::Cpu ? "Cpu" : "Vulkan"; }
+
+}  // namespace eclair::test

@@ -1,0 +1,41 @@
+// test_support.h — shared helpers: one validated Vulkan context per test process, rendering a
+// scene on either backend, scenes from inline JSON, paths into the source tree.
+#pragma once
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli_options.h"
+#include "render_result.h"
+#include "scene.h"
+#include "vulkan_context.h"
+
+namespace eclair::test {
+
+// The shared context (validation on), or nullptr when this machine has no Vulkan device.
+// Device: $ECLAIR_TEST_DEVICE, default "llvmpipe".
+VulkanContext* vulkanContext();
+// Why vulkanContext() is null.
+std::string vulkanUnavailableReason();
+// True when $ECLAIR_REQUIRE_VULKAN=1: a missing device fails instead of skipping.
+bool vulkanRequired();
+
+// Renders on the backend; for Vulkan also fails the test on any validation message.
+RenderResult renderWith(Backend backend, const Scene& scene);
+
+Scene sceneFromJson(const std::string& json);
+std::string sourcePath(const std::string& relative);
+const char* backendName(Backend backend);
+
+}  // namespace eclair::test
+
+// Skips (or fails, under ECLAIR_REQUIRE_VULKAN=1) a test that needs Vulkan when none exists.
+#define ECLAIR_REQUIRE_VULKAN_OR_SKIP()                                                  \
+    do {                                                                                 \
+        if (!::eclair::test::vulkanContext()) {                                          \
+            if (::eclair::test::vulkanRequired())                                        \
+                FAIL() << "Vulkan required: " << ::eclair::test::vulkanUnavailableReason(); \
+            GTEST_SKIP() << "no Vulkan device: " << ::eclair::test::vulkanUnavailableReason(); \
+        }                                                                                \
+    } while (0)
