@@ -29,12 +29,23 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
 
     CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices and the automatic choice");
 
+    BenchOptions& b = out.bench;
+    CLI::App* bench = app.add_subcommand("bench", "Time scenes on Vulkan (specialised and not) and on the CPU reference, with the GPU-vs-CPU error");
+    bench->add_option("scenes", b.scenes, "Scene files")->required();
+    bench->add_option("--width", b.width, "Image width (overrides the scenes)")->check(CLI::Range(1, 16384));
+    bench->add_option("--height", b.height, "Image height (overrides the scenes)")->check(CLI::Range(1, 16384));
+    bench->add_option("--repeat", b.repeat, "Best of N runs for each timing (default 3)")->check(CLI::Range(1, 100));
+    bench->add_option("--device", b.device, "Vulkan device: index or name substring");
+    bench->add_option("--threads", b.threads, "CPU reference threads (default: all)")->check(CLI::Range(0u, 1024u));
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
-    out.command = devices->parsed() ? Command::Devices : Command::Render;
+    out.command = devices->parsed() ? Command::Devices
+                  : bench->parsed() ? Command::Bench
+                                    : Command::Render;
     if (out.command == Command::Render && r.outputPath.empty()) {
         r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";
     }

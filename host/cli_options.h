@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "bench.h"
+
 namespace eclair {
 
 enum class Backend { Vulkan, Cpu };
@@ -22,11 +24,12 @@ struct RenderOptions {
     bool quiet = false;
 };
 
-enum class Command { Render, Devices };
+enum class Command { Render, Devices, Bench };
 
 struct CommandLine {
     Command command = Command::Render;
     RenderOptions render;
+    BenchOptions bench;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work

@@ -121,7 +121,7 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess
 RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& options) {
     ensure(options.tileSize >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
     const auto setupStart = Clock::now();
-    const SceneFeatures features = deriveFeatures(scene);
+    const SceneFeatures features = options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
     const auto specialization = specializationFor(features, scene.render.maxDepth);
     const GpuSceneData data = packScene(scene);
     const VulkanContext& context = context_;

@@ -13,6 +13,7 @@ namespace eclair {
 
 struct GpuRenderOptions {
     std::uint32_t tileSize = 256;  // pixels per tile side; one submit per tile
+    bool specialise = true;        // false: compile every feature in (to measure what that costs)
 };
 
 class GpuRenderer {

@@ -88,7 +88,12 @@ int main(int argc, char** argv) {
     try {
         CommandLine cli;
         if (auto exitCode = parseCommandLine(argc, argv, cli)) return *exitCode;
-        return cli.command == Command::Devices ? listDevices() : render(cli.render);
+        switch (cli.command) {
+            case Command::Devices: return listDevices();
+            case Command::Bench: return runBench(cli.bench);
+            case Command::Render: return render(cli.render);
+        }
+        return 4;
     } catch (const SceneError& e) {
         std::cerr << "eclair: error: " << e.what() << "\n";
         return 1;

@@ -30,10 +30,16 @@ SceneFeatures deriveFeatures(const Scene& scene) {
     return f;
 }
 
+SceneFeatures SceneFeatures::all() {
+    return {true, true, true, true, true, true, true, true, true, true};
+}
+
 std::string SceneFeatures::describe() const {
     std::string out;
     auto add = [&](bool on, const char* name) {
-        if (on) out += (out.empty() ? "" : " ") + std::string(name);
+        if (!on) return;
+        if (!out.empty()) out += ' ';
+        out += name;
     };
     add(pointLights, "point-lights");
     add(areaLights, "area-lights");

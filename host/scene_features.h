@@ -20,6 +20,9 @@ struct SceneFeatures {
     bool fresnel = false;             // some material uses W(theta)
     bool specular = false;            // some material has ks > 0 or W(theta)
 
+    // Every feature on: the unspecialised pipeline.
+    static SceneFeatures all();
+
     // "shadows reflection refraction ..." — the enabled features, for the render summary.
     std::string describe() const;
 };
