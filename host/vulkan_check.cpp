@@ -43,7 +43,7 @@ void checkVulkan(VkResult result, const char* call, std::source_location at) {
     std::string what = std::string(call) + " failed with " + toString(result) + " (" +
                        std::to_string(static_cast<int>(result)) + ") at " + where;
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
-        what += ": no Vulkan driver found (install mesa-vulkan-drivers for lavapipe)";
+        what += ": no Vulkan driver found (install mesa-vulkan-drivers for lavapipe, or render with --backend cpu)";
     }
     throw VulkanError(result, what);
 }

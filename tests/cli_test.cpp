@@ -19,8 +19,8 @@ struct RunResult {
     std::string output;  // stdout and stderr
 };
 
-RunResult run(const std::string& arguments) {
-    std::string command = std::string(ECLAIR_BINARY) + " " + arguments + " 2>&1";
+RunResult run(const std::string& arguments, const std::string& environment = "") {
+    std::string command = environment + " " + std::string(ECLAIR_BINARY) + " " + arguments + " 2>&1";
     RunResult r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -103,6 +103,17 @@ TEST_F(Cli, CpuRenderWritesPfmAndPrintsTheSummary) {
     EXPECT_NE(r.output.find("resolution  8x6"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("rays        camera 48"), std::string::npos) << r.output;
     EXPECT_TRUE(folderHoldsOnly(2));
+}
+
+TEST_F(Cli, NoVulkanDriverIsAClearErrorWithoutOutput) {
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.png"), "VK_DRIVER_FILES=/nonexistent.json");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("no Vulkan driver found"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+    // The CPU reference needs no driver.
+    r = run("render " + scene + " -o " + path("out.png") + " --backend cpu", "VK_DRIVER_FILES=/nonexistent.json");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
 }
 
 TEST_F(Cli, VulkanRenderWithValidationWritesPng) {
