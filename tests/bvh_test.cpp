@@ -1,0 +1,157 @@
+// bvh_test.cpp — builder invariants, and the BVH walk equals brute force on seeded random rays
+// (axis-aligned and box-grazing ones included).
+#include <iostream>
+#include <random>
+#include <set>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "bvh_builder.h"
+#include "cpu_bvh_traversal.h"
+
+namespace eclair {
+namespace {
+
+std::vector<Sphere> randomSpheres(std::mt19937& rng, int count) {
+    std::uniform_real_distribution<double> position(-10.0, 10.0), radius(0.05, 1.0);
+    std::vector<Sphere> spheres;
+    for (int i = 0; i < count; ++i) {
+        spheres.push_back({{position(rng), position(rng), position(rng)}, radius(rng), 0});
+    }
+    return spheres;
+}
+
+std::vector<Aabb> boundsOf(const std::vector<Sphere>& spheres) {
+    std::vector<Aabb> b;
+    for (const Sphere& s : spheres) b.push_back(eclair::boundsOf(s));
+    return b;
+}
+
+// Nearest t > 0 of one sphere (the reference's own quadratic, as a brute-force oracle).
+double sphereT(const Sphere& s, const cpu::Ray& ray) {
+    Vec3 oc = ray.origin - s.center;
+    double b = glm::dot(oc, ray.direction);
+    double c = glm::dot(oc, oc) - s.radius * s.radius;
+    double disc = b * b - c;
+    if (disc < 0.0) return std::numeric_limits<double>::infinity();
+    double root = std::sqrt(disc);
+    for (double t : {-b - root, -b + root}) {
+        if (t > 0.0) return t;
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+void checkInvariants(const Bvh& bvh, std::size_t primitives, const std::vector<Aabb>& boxes,
+                     std::uint32_t maxLeaf) {
+    std::multiset<std::uint32_t> seen(bvh.order.begin(), bvh.order.end());
+    ASSERT_EQ(seen.size(), primitives);
+    for (std::uint32_t i = 0; i < primitives; ++i) ASSERT_EQ(seen.count(i), 1u) << "primitive " << i;
+
+    // Every leaf range is covered exactly once and lies inside its box; children nest.
+    std::vector<int> covered(primitives, 0);
+    for (std::size_t n = 0; n < bvh.nodes.size(); ++n) {
+        const BvhNode& node = bvh.nodes[n];
+        for (int k = 0; k < 2; ++k) {
+            std::uint32_t ref = node.child[static_cast<std::size_t>(k)];
+            const Aabb& box = node.bounds[static_cast<std::size_t>(k)];
+            if (box.empty()) continue;
+            if (BvhRef::isLeaf(ref)) {
+                ASSERT_LE(BvhRef::count(ref), maxLeaf) << "node " << n;
+                for (std::uint32_t i = BvhRef::first(ref); i < BvhRef::first(ref) + BvhRef::count(ref); ++i) {
+                    ++covered[i];
+                    EXPECT_TRUE(box.contains(boxes[bvh.order[i]])) << "node " << n << " prim " << i;
+                }
+            } else {
+                ASSERT_GT(ref, n) << "depth-first order: children follow their parent";
+                const BvhNode& child = bvh.nodes[ref];
+                EXPECT_TRUE(box.contains(child.bounds[0]) && box.contains(child.bounds[1])) << "node " << n;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < primitives; ++i) EXPECT_EQ(covered[i], 1) << "leaf slot " << i;
+}
+
+TEST(BvhBuilder, EveryPrimitiveOnceChildrenInsideParentsLeavesBounded) {
+    const unsigned seed = 20261214;
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    for (int count : {1, 2, 7, 100, 2000}) {
+        SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(count) + " spheres");
+        auto spheres = randomSpheres(rng, count);
+        auto boxes = boundsOf(spheres);
+        Bvh bvh = buildBvh(boxes, {.maxLeafSize = 4});
+        checkInvariants(bvh, boxes.size(), boxes, 4);
+        EXPECT_EQ(bvh.stats.nodes, bvh.nodes.size());
+        EXPECT_GE(bvh.stats.sahCost, 1.0);
+    }
+}
+
+TEST(BvhBuilder, CoincidentCentroidsStillSplitToBoundedLeaves) {
+    std::vector<Aabb> boxes(100, Aabb{Vec3(-1.0), Vec3(1.0)});
+    Bvh bvh = buildBvh(boxes, {.maxLeafSize = 8});
+    checkInvariants(bvh, boxes.size(), boxes, 8);
+    EXPECT_LE(bvh.stats.depth, 5);
+}
+
+TEST(BvhBuilder, EmptyInputGivesAnEmptyTree) {
+    Bvh bvh = buildBvh({});
+    EXPECT_TRUE(bvh.nodes.empty());
+    EXPECT_TRUE(bvh.order.empty());
+}
+
+TEST(BvhTraversal, ClosestHitEqualsBruteForceOnRandomRays) {
+    const unsigned seed = 777;
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    auto spheres = randomSpheres(rng, 500);
+    Bvh bvh = buildBvh(boundsOf(spheres));
+    std::uniform_real_distribution<double> position(-12.0, 12.0), unit(-1.0, 1.0);
+    std::uniform_int_distribution<int> axis(0, 5);
+
+    int mismatches = 0;
+    const int rays = 100000;
+    for (int i = 0; i < rays; ++i) {
+        cpu::Ray ray;
+        ray.origin = {position(rng), position(rng), position(rng)};
+        if (i % 4 == 0) {
+            // Exactly along an axis: zero direction components.
+            Vec3 d(0.0);
+            int a = axis(rng);
+            d[a % 3] = a < 3 ? 1.0 : -1.0;
+            ray.direction = d;
+        } else if (i % 4 == 1) {
+            // Grazing a sphere's box: aimed at a box corner or edge point.
+            const Aabb box = eclair::boundsOf(spheres[static_cast<std::size_t>(i) % spheres.size()]);
+            Vec3 target{i % 3 == 0 ? box.min.x : box.max.x, box.max.y, unit(rng) > 0 ? box.min.z : box.max.z};
+            ray.direction = glm::normalize(target - ray.origin);
+        } else {
+            ray.direction = glm::normalize(Vec3(unit(rng), unit(rng), unit(rng)));
+        }
+
+        double bruteT = std::numeric_limits<double>::infinity();
+        std::uint32_t bruteId = UINT32_MAX;
+        for (std::uint32_t s = 0; s < spheres.size(); ++s) {
+            double t = sphereT(spheres[s], ray);
+            if (t < bruteT) bruteT = t, bruteId = s;
+        }
+        double tMax = std::numeric_limits<double>::infinity();
+        std::uint32_t bvhId = UINT32_MAX;
+        cpu::walkBvhNearestFirst(bvh, ray, tMax, [&](std::uint32_t first, std::uint32_t count, double& t) {
+            for (std::uint32_t k = first; k < first + count; ++k) {
+                double hit = sphereT(spheres[bvh.order[k]], ray);
+                if (hit < t) t = hit, bvhId = bvh.order[k];
+            }
+        });
+        if (bvhId != bruteId || tMax != bruteT) {
+            ++mismatches;
+            ADD_FAILURE() << "seed " << seed << ", ray " << i << ": BVH " << bvhId << " at " << tMax
+                          << ", brute force " << bruteId << " at " << bruteT;
+            if (mismatches > 5) return;
+        }
+    }
+    EXPECT_EQ(mismatches, 0) << "seed " << seed;
+}
+
+}  // namespace
+}  // namespace eclair
