@@ -37,7 +37,7 @@ public:
         auto [ref, bounds] = buildRange(0, primitives_.size(), 0);
         if (BvhRef::isLeaf(ref)) {
             // A one-leaf tree still needs a root node: the leaf and an empty slot.
-            bvh_.nodes.insert(bvh_.nodes.begin(), BvhNode{{bounds, Aabb{}}, {ref, BvhRef::leaf(0, 1)}});
+            bvh_.nodes.insert(bvh_.nodes.begin(), BvhNode{{bounds, Aabb{}}, {ref, BvhRef::kEmpty}});
             bvh_.stats.sahCost += settings_.traversalCost;
         }
         bvh_.stats.nodes = bvh_.nodes.size();

@@ -19,6 +19,7 @@ struct BvhRef {
     static constexpr std::uint32_t kLeafBit = 0x80000000u;
     static constexpr std::uint32_t kMaxLeafSize = 16;
     static constexpr std::uint32_t kMaxFirst = (1u << 27) - 1;
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;  // an unused child slot
 
     static std::uint32_t leaf(std::uint32_t first, std::uint32_t count) {
         return kLeafBit | ((count - 1) << 27) | first;
@@ -29,7 +30,7 @@ struct BvhRef {
     static std::uint32_t count(std::uint32_t ref) { return ((ref >> 27) & 0xFu) + 1; }
 };
 
-// Host form of one flattened node; an unused child slot has an empty box (it never hits).
+// Host form of one flattened node; an unused child slot has an empty box and BvhRef::kEmpty.
 struct BvhNode {
     std::array<Aabb, 2> bounds;
     std::array<std::uint32_t, 2> child{};

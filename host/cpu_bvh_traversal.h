@@ -53,13 +53,14 @@ void walkBvhNearestFirst(const Bvh& bvh, const Ray& ray, double& tMax, Visit&& v
         // near one is popped next.
         for (int k : order) {
             std::uint32_t ref = n.child[static_cast<std::size_t>(k)];
+            if (ref == BvhRef::kEmpty) continue;
             if (t[k] != kMiss && BvhRef::isLeaf(ref) && t[k] <= tMax) {
                 visit(BvhRef::first(ref), BvhRef::count(ref), tMax);
             }
         }
         for (int k : {order[1], order[0]}) {
             std::uint32_t ref = n.child[static_cast<std::size_t>(k)];
-            if (t[k] != kMiss && !BvhRef::isLeaf(ref)) stack[size++] = {ref, t[k]};
+            if (ref != BvhRef::kEmpty && t[k] != kMiss && !BvhRef::isLeaf(ref)) stack[size++] = {ref, t[k]};
         }
         // Pop the next subtree still in front of the closest hit.
         for (;;) {

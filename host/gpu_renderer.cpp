@@ -126,14 +126,20 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const GpuSceneData data = packScene(scene);
     const VulkanContext& context = context_;
 
-    // Scene buffers, in binding order.
+    // Scene buffers, by binding.
     std::vector<StagedBuffer> sceneBuffers;
-    sceneBuffers.push_back(stageRecords(context, std::vector<gpu::FrameUniforms>{data.frame}));
-    sceneBuffers.push_back(stageRecords(context, data.materials));
-    sceneBuffers.push_back(stageRecords(context, data.spheres));
-    sceneBuffers.push_back(stageRecords(context, data.planes));
-    sceneBuffers.push_back(stageRecords(context, data.pointLights));
-    sceneBuffers.push_back(stageRecords(context, data.areaLights));
+    std::vector<gpu::uint> sceneBindings;
+    auto stage = [&](gpu::uint binding, const auto& records) {
+        sceneBuffers.push_back(stageRecords(context, records));
+        sceneBindings.push_back(binding);
+    };
+    stage(gpu::kBindingFrame, std::vector<gpu::FrameUniforms>{data.frame});
+    stage(gpu::kBindingMaterials, data.materials);
+    stage(gpu::kBindingSpheres, data.spheres);
+    stage(gpu::kBindingPlanes, data.planes);
+    stage(gpu::kBindingPointLights, data.pointLights);
+    stage(gpu::kBindingAreaLights, data.areaLights);
+    stage(gpu::kBindingBvhNodes, data.bvhNodes);
 
     // Per-tile output: radiance of one tile and the ray counters, with their readback copies.
     const std::uint32_t tile = options.tileSize;
@@ -153,10 +159,14 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
                                        .storageBufferCount = gpu::kBindingCount,
                                        .pushConstantBytes = sizeof(gpu::TilePush),
                                        .specialization = specialization});
-    std::vector<VkBuffer> bindings;
-    for (const StagedBuffer& b : sceneBuffers) bindings.push_back(b.device.handle());
-    bindings.push_back(radiance.handle());
-    bindings.push_back(counters.handle());
+    std::vector<VkBuffer> bindings(gpu::kBindingCount, VK_NULL_HANDLE);
+    for (std::size_t i = 0; i < sceneBuffers.size(); ++i) {
+        bindings[sceneBindings[i]] = sceneBuffers[i].device.handle();
+    }
+    bindings[gpu::kBindingImage] = radiance.handle();
+    bindings[gpu::kBindingCounters] = counters.handle();
+    ensure(std::none_of(bindings.begin(), bindings.end(), [](VkBuffer b) { return b == VK_NULL_HANDLE; }),
+           "every binding has a buffer");
     pipeline.bindBuffers(bindings);
 
     // Upload: copy every staging buffer to its device buffer.

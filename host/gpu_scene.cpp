@@ -1,6 +1,7 @@
 #include "gpu_scene.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -12,6 +13,22 @@ namespace {
 
 gpu::vec3 toFloat(const Vec3& v) { return gpu::vec3(v); }
 gpu::vec4 toFloat4(const Vec3& v) { return gpu::vec4(gpu::vec3(v), 0.0f); }
+
+// Nearest float at or below / above each component.
+gpu::vec3 roundDown(const Vec3& v) {
+    gpu::vec3 f(v);
+    for (int i = 0; i < 3; ++i) {
+        if (double(f[i]) > v[i]) f[i] = std::nextafter(f[i], -std::numeric_limits<float>::infinity());
+    }
+    return f;
+}
+gpu::vec3 roundUp(const Vec3& v) {
+    gpu::vec3 f(v);
+    for (int i = 0; i < 3; ++i) {
+        if (double(f[i]) < v[i]) f[i] = std::nextafter(f[i], std::numeric_limits<float>::infinity());
+    }
+    return f;
+}
 
 }  // namespace
 
@@ -57,7 +74,20 @@ GpuSceneData packScene(const Scene& scene) {
         g.fresnel = m.fresnel ? 1u : 0u;
         data.materials.push_back(g);
     }
-    for (const Sphere& s : scene.spheres) {
+    // Spheres go into a BVH, in its leaf order; planes stay outside (they are unbounded).
+    std::vector<Aabb> sphereBounds;
+    for (const Sphere& s : scene.spheres) sphereBounds.push_back(boundsOf(s));
+    Bvh bvh = buildBvh(sphereBounds);
+    if (bvh.stats.depth >= int(gpu::kBvhStackSize)) {
+        throw UnsupportedError("sphere BVH depth " + std::to_string(bvh.stats.depth) +
+                               " exceeds the shader's traversal stack of " +
+                               std::to_string(gpu::kBvhStackSize));
+    }
+    for (const BvhNode& node : bvh.nodes) data.bvhNodes.push_back(toGpuNode(node));
+    data.bvhStats = bvh.stats;
+    f.bvhNodeCount = static_cast<gpu::uint>(data.bvhNodes.size());
+    for (std::uint32_t index : bvh.order) {
+        const Sphere& s = scene.spheres[index];
         gpu::Sphere g{};
         g.center = toFloat(s.center);
         g.radius = static_cast<float>(s.radius);
@@ -90,6 +120,24 @@ GpuSceneData packScene(const Scene& scene) {
         data.areaLights.push_back(g);
     }
     return data;
+}
+
+gpu::BvhNode toGpuNode(const BvhNode& node) {
+    gpu::BvhNode g{};
+    auto box = [](const Aabb& b, gpu::vec3& lo, gpu::vec3& hi) {
+        if (b.empty()) {
+            lo = gpu::vec3(std::numeric_limits<float>::max());
+            hi = gpu::vec3(-std::numeric_limits<float>::max());
+        } else {
+            lo = roundDown(b.min);
+            hi = roundUp(b.max);
+        }
+    };
+    box(node.bounds[0], g.leftMin, g.leftMax);
+    box(node.bounds[1], g.rightMin, g.rightMax);
+    g.leftRef = node.child[0];
+    g.rightRef = node.child[1];
+    return g;
 }
 
 std::array<std::uint32_t, gpu::kSpecCount> specializationFor(const SceneFeatures& f, int maxDepth) {

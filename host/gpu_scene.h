@@ -5,6 +5,7 @@
 #include <array>
 #include <vector>
 
+#include "bvh_builder.h"
 #include "gpu_types.h"
 #include "scene.h"
 #include "scene_features.h"
@@ -14,13 +15,19 @@ namespace eclair {
 struct GpuSceneData {
     gpu::FrameUniforms frame{};
     std::vector<gpu::Material> materials;
-    std::vector<gpu::Sphere> spheres;
+    std::vector<gpu::Sphere> spheres;       // in BVH leaf order
+    std::vector<gpu::BvhNode> bvhNodes;     // over the spheres
+    BvhStats bvhStats;
     std::vector<gpu::Plane> planes;
     std::vector<gpu::PointLight> pointLights;
     std::vector<gpu::AreaLight> areaLights;
 };
 
+// Throws UnsupportedError when the sphere BVH is deeper than the shader's traversal stack.
 GpuSceneData packScene(const Scene& scene);
+
+// The float32 node of a host node, its boxes rounded outwards so they stay conservative.
+gpu::BvhNode toGpuNode(const BvhNode& node);
 
 // Specialization-constant values, indexed by the kSpec* ids. Throws UnsupportedError when the
 // scene's max_depth needs a deeper pending-ray stack than the shader allows.

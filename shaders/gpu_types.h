@@ -46,7 +46,8 @@ ECLAIR_CONST uint kBindingPointLights = 4u; // PointLight[]
 ECLAIR_CONST uint kBindingAreaLights = 5u;  // AreaLight[]
 ECLAIR_CONST uint kBindingImage = 6u;       // vec4[] linear RGB radiance of one tile, row-major
 ECLAIR_CONST uint kBindingCounters = 7u;    // RayCounters (atomic)
-ECLAIR_CONST uint kBindingCount = 8u;
+ECLAIR_CONST uint kBindingBvhNodes = 8u;    // BvhNode[] over the spheres, depth first, root at 0
+ECLAIR_CONST uint kBindingCount = 9u;
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -67,6 +68,14 @@ ECLAIR_CONST uint kSpecCount = 11u;
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.
 ECLAIR_CONST uint kMaxStackSize = 32u;
+
+// BVH traversal pushes at most one far child per interior level; the host refuses deeper trees.
+ECLAIR_CONST uint kBvhStackSize = 64u;
+
+// Child references of a BvhNode: bit 31 = leaf, bits 27-30 = primitive count - 1, bits 0-26 =
+// first primitive; kBvhEmptyChild marks an unused slot.
+ECLAIR_CONST uint kBvhLeafBit = 0x80000000u;
+ECLAIR_CONST uint kBvhEmptyChild = 0xFFFFFFFFu;
 
 // ---- Ray spawning -----------------------------------------------------------------------------
 // A spawned ray starts at P + side * N * kRayEpsilon * (1 + max|P_i|): an offset that scales with
@@ -93,7 +102,7 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint planeCount;      // 128
     uint pointLightCount; // 132
     uint areaLightCount;  // 136
-    uint pad0;            // 140
+    uint bvhNodeCount;    // 140: 0 when the scene has no spheres
 };
 ECLAIR_CHECK_SIZE(FrameUniforms, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
@@ -178,6 +187,23 @@ ECLAIR_CHECK_OFFSET(AreaLight, samplesU, 12)
 ECLAIR_CHECK_OFFSET(AreaLight, samplesV, 28)
 ECLAIR_CHECK_OFFSET(AreaLight, sampleIntensity, 48)
 ECLAIR_CHECK_OFFSET(AreaLight, attenuation, 64)
+
+// Two-child-box BVH node (Aila and Laine), 64 bytes: the boxes of both children, with leaf
+// ranges packed into the child references so a leaf never costs a node fetch.
+ECLAIR_STRUCT(BvhNode) {
+    vec3 leftMin;   //  0
+    uint leftRef;   // 12
+    vec3 leftMax;   // 16
+    uint rightRef;  // 28
+    vec3 rightMin;  // 32
+    uint pad0;      // 44
+    vec3 rightMax;  // 48
+    uint pad1;      // 60
+};
+ECLAIR_CHECK_SIZE(BvhNode, 64)
+ECLAIR_CHECK_OFFSET(BvhNode, leftRef, 12)
+ECLAIR_CHECK_OFFSET(BvhNode, rightRef, 28)
+ECLAIR_CHECK_OFFSET(BvhNode, rightMax, 48)
 
 // Rays traced, by kind; the shader adds each invocation's counts once at its end.
 ECLAIR_STRUCT(RayCounters) {

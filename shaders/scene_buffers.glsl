@@ -25,6 +25,7 @@ layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { 
 layout(std430, binding = kBindingAreaLights) readonly buffer AreaLightBlock { AreaLight areaLights[]; };
 layout(std430, binding = kBindingImage) writeonly buffer ImageBlock { vec4 radiance[]; };
 layout(std430, binding = kBindingCounters) buffer CounterBlock { RayCounters counters; };
+layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 

@@ -3,6 +3,8 @@
 // robustness-catalogue §P2: no NaN/Inf, <= 0.1 % of pixels off by more than 1/255 and <= 0.02 %
 // by more than 32/255 (silhouette and TIR-contour path flips).
 #include <filesystem>
+#include <iostream>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -59,6 +61,37 @@ TEST(RenderParity, ShowcaseMatchesTheCpuReference) {
                                       test::renderWith(Backend::Cpu, scene).image);
     std::cout << "[ parity   ] showcase: " << c.summary() << "\n";
     EXPECT_TRUE(c.passes({})) << c.summary();
+}
+
+TEST(RenderParity, SphereBvhMatchesBruteForceOnAFieldOfRandomSpheres) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    // The GPU walks the sphere BVH; the CPU reference tests every sphere.
+    const unsigned seed = 4242;
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> x(-8.0, 8.0), z(0.0, 24.0), r(0.1, 0.6), unit(0.0, 1.0);
+    Scene scene = test::sceneFromJson(R"({
+      "camera": {"from": [0, 4, -9], "at": [0, 0, 8], "fov": 50},
+      "image": {"width": 160, "height": 120},
+      "ambient": [0.2, 0.2, 0.2], "background": [0.1, 0.1, 0.2],
+      "render": {"max_depth": 4},
+      "materials": {"matte": {"diffuse": [0.8, 0.5, 0.3]}, "mirror": {"kr": 0.8, "ks": 0.5, "n": 80},
+                    "glass": {"kt": 0.8, "kr": 0.1, "ior": 1.5, "kd": 0.1}, "floor": {"ks": 0}},
+      "lights": [{"type": "point", "position": [-6, 10, -4], "intensity": [0.8, 0.8, 0.8]},
+                 {"type": "point", "position": [6, 8, 4], "intensity": [0.4, 0.4, 0.4]}],
+      "objects": [{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "floor"}]})");
+    for (int i = 0; i < 400; ++i) {
+        double radius = r(rng);
+        double u = unit(rng);
+        scene.spheres.push_back({{x(rng), radius - 1.0 + 2.0 * unit(rng), z(rng)}, radius,
+                                 static_cast<std::uint32_t>(u < 0.6 ? 0 : u < 0.8 ? 1 : 2)});
+    }
+    RenderResult gpu = test::renderWith(Backend::Vulkan, scene);
+    RenderResult cpu = test::renderWith(Backend::Cpu, scene);
+    ImageComparison c = compareImages(gpu.image, cpu.image);
+    std::cout << "[ parity   ] 400 random spheres: " << c.summary() << "\n";
+    EXPECT_TRUE(c.passes({})) << c.summary();
+    EXPECT_EQ(gpu.rays.camera, cpu.rays.camera);
 }
 
 TEST(RenderParity, TilingDoesNotChangeTheImage) {
