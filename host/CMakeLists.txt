@@ -1,6 +1,7 @@
 # eclair_core: everything but main(), so the tests link the same code the binary runs.
 add_library(eclair_core STATIC
     bench.cpp
+    bounded_primitives.cpp
     bvh_builder.cpp
     compute_pipeline.cpp
     cpu_geometry.cpp

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <glm/common.hpp>
@@ -39,6 +40,26 @@ struct Aabb {
 
 inline Aabb boundsOf(const Sphere& s) {
     return {s.center - Vec3(s.radius), s.center + Vec3(s.radius)};
+}
+
+inline Aabb boundsOf(const Triangle& t) {
+    Aabb b;
+    for (const Vec3& v : t.vertex) b.grow(v);
+    return b;
+}
+
+// The union of the boxes of the two end discs: a disc of radius r around unit axis a reaches
+// r sqrt(1 - a_i^2) along axis i.
+inline Aabb boundsOf(const Cone& c) {
+    Vec3 axis = c.apex - c.base;
+    axis /= std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+    Vec3 reach{std::sqrt(std::max(0.0, 1.0 - axis.x * axis.x)),
+               std::sqrt(std::max(0.0, 1.0 - axis.y * axis.y)),
+               std::sqrt(std::max(0.0, 1.0 - axis.z * axis.z))};
+    Aabb b;
+    b.grow(Aabb{c.base - c.baseRadius * reach, c.base + c.baseRadius * reach});
+    b.grow(Aabb{c.apex - c.apexRadius * reach, c.apex + c.apexRadius * reach});
+    return b;
 }
 
 }  // namespace eclair

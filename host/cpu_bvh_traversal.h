@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "bvh_builder.h"
-#include "cpu_geometry.h"
+#include "cpu_ray.h"
 #include "errors.h"
 
 namespace eclair::cpu {
@@ -69,6 +69,31 @@ void walkBvhNearestFirst(const Bvh& bvh, const Ray& ray, double& tMax, Visit&& v
             if (entry <= tMax) {
                 node = next;
                 break;
+            }
+        }
+    }
+}
+
+// Visits every leaf whose box the ray enters within [0, tMax], in no particular order, while
+// `visit(first, count)` returns true (an occlusion query stops at the first opaque hit).
+template <typename Visit>
+void walkBvhAll(const Bvh& bvh, const Ray& ray, double tMax, Visit&& visit) {
+    if (bvh.nodes.empty()) return;
+    constexpr int kStackSize = 128;
+    ensure(bvh.stats.depth < kStackSize, "CPU BVH walk: tree deeper than its stack");
+    constexpr double kMiss = std::numeric_limits<double>::infinity();
+    std::uint32_t stack[kStackSize];
+    int size = 0;
+    stack[size++] = 0;
+    while (size > 0) {
+        const BvhNode& n = bvh.nodes[stack[--size]];
+        for (std::size_t k = 0; k < 2; ++k) {
+            std::uint32_t ref = n.child[k];
+            if (ref == BvhRef::kEmpty || slabEntry(n.bounds[k], ray, tMax) == kMiss) continue;
+            if (!BvhRef::isLeaf(ref)) {
+                stack[size++] = ref;
+            } else if (!visit(BvhRef::first(ref), BvhRef::count(ref))) {
+                return;
             }
         }
     }

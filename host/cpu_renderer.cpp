@@ -36,9 +36,10 @@ std::optional<Vec3> refraction(const Vec3& d, const Vec3& n, double eta) {
 
 }  // namespace
 
-CpuRenderer::CpuRenderer(const Scene& scene, unsigned threads)
+CpuRenderer::CpuRenderer(const Scene& scene, unsigned threads, cpu::PrimitiveSearch search)
     : scene_(scene),
-      threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {
+      threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
+      geometry_(scene, search) {
     const Camera& c = scene.camera;
     w_ = glm::normalize(c.at - c.from);
     u_ = glm::normalize(glm::cross(w_, c.up));
@@ -89,14 +90,20 @@ Vec3 CpuRenderer::traceChild(const Ray& ray, int depth, double weight, RayCounts
 }
 
 Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& counts) const {
-    std::optional<cpu::SurfaceHit> hit = cpu::nearestHit(scene_, ray);
+    std::optional<cpu::SurfaceHit> hit = geometry_.nearestHit(ray);
     if (!hit) return scene_.background;
 
-    // Surfaces are two-sided: shade with the normal that faces the incoming ray.
+    // Surfaces are two-sided: the normals are turned to face the incoming ray. The geometric
+    // normal decides inside/outside and the side spawned rays start on; the shading normal
+    // lights the point and bends the child rays, unless it faces away from the viewer.
     const Material& m = scene_.materials[hit->material];
-    bool entering = glm::dot(ray.direction, hit->outwardNormal) < 0.0;
-    Vec3 n = entering ? hit->outwardNormal : -hit->outwardNormal;
-    Vec3 local = localIllumination(hit->point, n, -ray.direction, m, counts);
+    const Vec3 v = -ray.direction;
+    const bool entering = glm::dot(ray.direction, hit->outwardNormal) < 0.0;
+    const Vec3 ng = entering ? hit->outwardNormal : -hit->outwardNormal;
+    Vec3 n = entering ? hit->shadingNormal : -hit->shadingNormal;
+    if (glm::dot(n, v) <= 0.0) n = ng;
+    Vec3 local = localIllumination(hit->point, cpu::spawnOrigin(hit->point, ng, +1.0), n, v, m,
+                                   counts);
 
     // I = (1 - kt) (local + kr I_mirror) + kt I_refracted; on total internal reflection the
     // refracted ray is the mirror ray, which then carries weight (1 - kt) kr + kt.
@@ -112,11 +119,11 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& cou
                 refractFactor = 0.0;
             }
         }
-        Ray mirrorRay{cpu::spawnOrigin(hit->point, n, +1.0), glm::normalize(mirror(ray.direction, n))};
+        Ray mirrorRay{cpu::spawnOrigin(hit->point, ng, +1.0), glm::normalize(mirror(ray.direction, n))};
         intensity += mirrorFactor * traceChild(mirrorRay, depth + 1, weight * mirrorFactor, counts,
                                                &RayCounts::reflected);
         if (refracted) {
-            Ray refractRay{cpu::spawnOrigin(hit->point, n, -1.0), *refracted};
+            Ray refractRay{cpu::spawnOrigin(hit->point, ng, -1.0), *refracted};
             intensity += refractFactor * traceChild(refractRay, depth + 1, weight * refractFactor,
                                                     counts, &RayCounts::refracted);
         }
@@ -126,11 +133,11 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& cou
     return intensity;
 }
 
-Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& n, const Vec3& v,
-                                    const Material& m, RayCounts& counts) const {
+Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n,
+                                    const Vec3& v, const Material& m, RayCounts& counts) const {
     Vec3 colour = m.ka * m.diffuse * scene_.ambient;
     for (const PointLight& light : scene_.pointLights) {
-        colour += lightSample(p, n, v, m, light.position, light.intensity, light.attenuation, counts);
+        colour += lightSample(p, shadowOrigin, n, v, m, light.position, light.intensity, light.attenuation, counts);
     }
     for (const AreaLight& light : scene_.areaLights) {
         Vec3 sampleIntensity = light.intensity / double(light.samplesU * light.samplesV);
@@ -138,14 +145,15 @@ Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& n, const Vec3& v,
             for (int i = 0; i < light.samplesU; ++i) {
                 Vec3 position = light.corner + ((i + 0.5) / light.samplesU) * light.edgeU +
                                 ((j + 0.5) / light.samplesV) * light.edgeV;
-                colour += lightSample(p, n, v, m, position, sampleIntensity, light.attenuation, counts);
+                colour += lightSample(p, shadowOrigin, n, v, m, position, sampleIntensity, light.attenuation, counts);
             }
         }
     }
     return colour;
 }
 
-Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& n, const Vec3& v, const Material& m,
+Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n,
+                              const Vec3& v, const Material& m,
                               const Vec3& position, const Vec3& intensity,
                               const Vec3& attenuation, RayCounts& counts) const {
     Vec3 toLight = position - p;
@@ -158,8 +166,8 @@ Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& n, const Vec3& v, const
     Vec3 visible(1.0);
     if (scene_.render.shadows) {
         ++counts.shadow;
-        Vec3 origin = cpu::spawnOrigin(p, n, +1.0);
-        visible = cpu::shadowTransmittance(scene_, {origin, l}, glm::length(position - origin));
+        visible = geometry_.shadowTransmittance({shadowOrigin, l},
+                                                glm::length(position - shadowOrigin));
         if (visible == Vec3(0.0)) return Vec3(0.0);
     }
 

@@ -135,11 +135,12 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     };
     stage(gpu::kBindingFrame, std::vector<gpu::FrameUniforms>{data.frame});
     stage(gpu::kBindingMaterials, data.materials);
-    stage(gpu::kBindingSpheres, data.spheres);
+    stage(gpu::kBindingPrimitives, data.primitives);
     stage(gpu::kBindingPlanes, data.planes);
     stage(gpu::kBindingPointLights, data.pointLights);
     stage(gpu::kBindingAreaLights, data.areaLights);
     stage(gpu::kBindingBvhNodes, data.bvhNodes);
+    stage(gpu::kBindingVertexNormals, data.vertexNormals);
 
     // Per-tile output: radiance of one tile and the ray counters, with their readback copies.
     const std::uint32_t tile = options.tileSize;

@@ -1,11 +1,13 @@
 #include "gpu_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
 
+#include "bounded_primitives.h"
 #include "errors.h"
 
 namespace eclair {
@@ -28,6 +30,77 @@ gpu::vec3 roundUp(const Vec3& v) {
         if (double(f[i]) < v[i]) f[i] = std::nextafter(f[i], std::numeric_limits<float>::infinity());
     }
     return f;
+}
+
+gpu::vec4 withW(const Vec3& v, double w) { return gpu::vec4(gpu::vec3(v), static_cast<float>(w)); }
+
+gpu::uint tagOf(PrimitiveKind kind, std::uint32_t material, bool smooth) {
+    if (material > gpu::kPrimitiveMaterialMask) {
+        throw UnsupportedError("material index " + std::to_string(material) +
+                               " does not fit the Vulkan backend's primitive tag");
+    }
+    return (static_cast<gpu::uint>(kind) << gpu::kPrimitiveKindShift) |
+           (smooth ? gpu::kPrimitiveSmoothBit : 0u) | material;
+}
+
+// The bounded primitives go into a BVH and are stored in its leaf order; planes stay outside.
+void packPrimitives(const Scene& scene, GpuSceneData& data) {
+    static_assert(static_cast<gpu::uint>(PrimitiveKind::Sphere) == gpu::kPrimitiveSphere);
+    static_assert(static_cast<gpu::uint>(PrimitiveKind::Triangle) == gpu::kPrimitiveTriangle);
+    static_assert(static_cast<gpu::uint>(PrimitiveKind::Cone) == gpu::kPrimitiveCone);
+    std::vector<PrimitiveRef> refs = boundedPrimitives(scene);
+    Bvh bvh = buildBvh(boundsOf(scene, refs));
+    if (bvh.stats.depth >= int(gpu::kBvhStackSize)) {
+        throw UnsupportedError("BVH depth " + std::to_string(bvh.stats.depth) +
+                               " exceeds the shader's traversal stack of " +
+                               std::to_string(gpu::kBvhStackSize));
+    }
+    for (const BvhNode& node : bvh.nodes) data.bvhNodes.push_back(toGpuNode(node));
+    data.bvhStats = bvh.stats;
+    data.frame.bvhNodeCount = static_cast<gpu::uint>(data.bvhNodes.size());
+    data.frame.primitiveCount = static_cast<gpu::uint>(refs.size());
+
+    const bool smoothScene = std::any_of(scene.triangles.begin(), scene.triangles.end(),
+                                         [](const Triangle& t) { return t.smooth; });
+    data.primitives.reserve(refs.size());
+    if (smoothScene) data.vertexNormals.resize(refs.size());
+    for (std::uint32_t slot = 0; slot < bvh.order.size(); ++slot) {
+        PrimitiveRef ref = refs[bvh.order[slot]];
+        gpu::Primitive g{};
+        switch (ref.kind) {
+        case PrimitiveKind::Sphere: {
+            const Sphere& s = scene.spheres[ref.index];
+            g.a = toFloat(s.center);
+            g.b = gpu::vec4(static_cast<float>(s.radius), 0.0f, 0.0f, 0.0f);
+            g.tag = tagOf(ref.kind, s.material, false);
+            break;
+        }
+        case PrimitiveKind::Triangle: {
+            const Triangle& t = scene.triangles[ref.index];
+            g.a = toFloat(t.vertex[0]);
+            g.b = toFloat4(t.vertex[1]);
+            g.c = toFloat4(t.vertex[2]);
+            g.tag = tagOf(ref.kind, t.material, t.smooth);
+            if (t.smooth) {
+                data.vertexNormals[slot] = {toFloat4(t.normal[0]), toFloat4(t.normal[1]),
+                                            toFloat4(t.normal[2])};
+            }
+            break;
+        }
+        case PrimitiveKind::Cone: {
+            const Cone& c = scene.cones[ref.index];
+            Vec3 axis = c.apex - c.base;
+            double length = glm::length(axis);
+            g.a = toFloat(c.base);
+            g.b = withW(axis / length, length);
+            g.c = gpu::vec4(static_cast<float>(c.baseRadius), static_cast<float>(c.apexRadius),
+                            0.0f, 0.0f);
+            g.tag = tagOf(ref.kind, c.material, false);
+            break;
+        }
+        }
+        data.primitives.push_back(g);
+    }
 }
 
 }  // namespace
@@ -53,7 +126,7 @@ GpuSceneData packScene(const Scene& scene) {
     f.width = static_cast<gpu::uint>(scene.width);
     f.height = static_cast<gpu::uint>(scene.height);
     f.maxDepth = static_cast<gpu::uint>(scene.render.maxDepth);
-    f.sphereCount = static_cast<gpu::uint>(scene.spheres.size());
+    f.primitiveCount = 0;  // set below with the BVH
     f.planeCount = static_cast<gpu::uint>(scene.planes.size());
     f.pointLightCount = static_cast<gpu::uint>(scene.pointLights.size());
     f.areaLightCount = static_cast<gpu::uint>(scene.areaLights.size());
@@ -74,26 +147,7 @@ GpuSceneData packScene(const Scene& scene) {
         g.fresnel = m.fresnel ? 1u : 0u;
         data.materials.push_back(g);
     }
-    // Spheres go into a BVH, in its leaf order; planes stay outside (they are unbounded).
-    std::vector<Aabb> sphereBounds;
-    for (const Sphere& s : scene.spheres) sphereBounds.push_back(boundsOf(s));
-    Bvh bvh = buildBvh(sphereBounds);
-    if (bvh.stats.depth >= int(gpu::kBvhStackSize)) {
-        throw UnsupportedError("sphere BVH depth " + std::to_string(bvh.stats.depth) +
-                               " exceeds the shader's traversal stack of " +
-                               std::to_string(gpu::kBvhStackSize));
-    }
-    for (const BvhNode& node : bvh.nodes) data.bvhNodes.push_back(toGpuNode(node));
-    data.bvhStats = bvh.stats;
-    f.bvhNodeCount = static_cast<gpu::uint>(data.bvhNodes.size());
-    for (std::uint32_t index : bvh.order) {
-        const Sphere& s = scene.spheres[index];
-        gpu::Sphere g{};
-        g.center = toFloat(s.center);
-        g.radius = static_cast<float>(s.radius);
-        g.material = s.material;
-        data.spheres.push_back(g);
-    }
+    packPrimitives(scene, data);
     for (const Plane& p : scene.planes) {
         gpu::Plane g{};
         g.point = toFloat(p.point);
@@ -162,6 +216,10 @@ std::array<std::uint32_t, gpu::kSpecCount> specializationFor(const SceneFeatures
     values[gpu::kSpecFresnel] = f.fresnel;
     values[gpu::kSpecSpecular] = f.specular;
     values[gpu::kSpecStackSize] = stack;
+    values[gpu::kSpecSpheres] = f.spheres;
+    values[gpu::kSpecTriangles] = f.triangles;
+    values[gpu::kSpecCones] = f.cones;
+    values[gpu::kSpecSmoothNormals] = f.smoothNormals;
     return values;
 }
 

@@ -15,15 +15,17 @@ namespace eclair {
 struct GpuSceneData {
     gpu::FrameUniforms frame{};
     std::vector<gpu::Material> materials;
-    std::vector<gpu::Sphere> spheres;       // in BVH leaf order
-    std::vector<gpu::BvhNode> bvhNodes;     // over the spheres
+    std::vector<gpu::Primitive> primitives;        // in BVH leaf order
+    std::vector<gpu::VertexNormals> vertexNormals;  // like primitives; empty without smooth triangles
+    std::vector<gpu::BvhNode> bvhNodes;            // over the primitives
     BvhStats bvhStats;
     std::vector<gpu::Plane> planes;
     std::vector<gpu::PointLight> pointLights;
     std::vector<gpu::AreaLight> areaLights;
 };
 
-// Throws UnsupportedError when the sphere BVH is deeper than the shader's traversal stack.
+// Throws UnsupportedError when the BVH is deeper than the shader's traversal stack or a material
+// index does not fit the primitive tag.
 GpuSceneData packScene(const Scene& scene);
 
 // The float32 node of a host node, its boxes rounded outwards so they stay conservative.

@@ -2,6 +2,7 @@
 // the loader guarantees every value here is valid (finite, in range, references resolved).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -65,6 +66,27 @@ struct Sphere {
     std::uint32_t material = 0;
 };
 
+// Triangle with vertices in counter-clockwise order seen from the front (the winding normal
+// (v1 - v0) x (v2 - v0) points to the outside, for refraction). With `smooth`, shading uses the
+// normals interpolated from `normal` (unit, on the outside); otherwise the geometric normal.
+struct Triangle {
+    std::array<Vec3, 3> vertex{};
+    std::array<Vec3, 3> normal{};
+    bool smooth = false;
+    std::uint32_t material = 0;
+};
+
+// Open truncated cone (no end caps) from the disc of radius baseRadius at `base` to the disc of
+// radius apexRadius at `apex`; a cylinder when the radii are equal. The outside is away from the
+// axis.
+struct Cone {
+    Vec3 base{0.0};
+    double baseRadius = 1.0;
+    Vec3 apex{0.0, 1.0, 0.0};
+    double apexRadius = 1.0;
+    std::uint32_t material = 0;
+};
+
 // Infinite plane; the unit normal points to the outside (for refraction).
 struct Plane {
     Vec3 point{0.0};
@@ -84,6 +106,8 @@ struct Scene {
     std::vector<PointLight> pointLights;
     std::vector<AreaLight> areaLights;
     std::vector<Sphere> spheres;
+    std::vector<Triangle> triangles;
+    std::vector<Cone> cones;
     std::vector<Plane> planes;
 };
 

@@ -14,8 +14,13 @@ SceneFeatures deriveFeatures(const Scene& scene) {
     SceneFeatures f;
     f.pointLights = !scene.pointLights.empty();
     f.areaLights = !scene.areaLights.empty();
+    f.spheres = !scene.spheres.empty();
+    f.triangles = !scene.triangles.empty();
+    f.cones = !scene.cones.empty();
+    f.smoothNormals = std::any_of(scene.triangles.begin(), scene.triangles.end(),
+                                  [](const Triangle& t) { return t.smooth; });
     f.shadows = scene.render.shadows && (f.pointLights || f.areaLights) &&
-                !(scene.spheres.empty() && scene.planes.empty());
+                (f.spheres || f.triangles || f.cones || !scene.planes.empty());
     f.transparentShadows = f.shadows && anyMaterial([](const Material& m) { return m.kt > 0.0; });
     f.reflection = secondary && anyMaterial([](const Material& m) { return m.kr > 0.0; });
     f.refraction = secondary && anyMaterial([](const Material& m) { return m.kt > 0.0; });
@@ -31,7 +36,7 @@ SceneFeatures deriveFeatures(const Scene& scene) {
 }
 
 SceneFeatures SceneFeatures::all() {
-    return {true, true, true, true, true, true, true, true, true, true};
+    return {true, true, true, true, true, true, true, true, true, true, true, true, true, true};
 }
 
 std::string SceneFeatures::describe() const {
@@ -51,6 +56,10 @@ std::string SceneFeatures::describe() const {
     add(reflection, "reflection");
     add(refraction, "refraction");
     add(rayAttenuation, "ray-attenuation");
+    add(spheres, "spheres");
+    add(triangles, "triangles");
+    add(smoothNormals, "smooth-normals");
+    add(cones, "cones");
     return out.empty() ? "ambient-only" : out;
 }
 

@@ -19,6 +19,10 @@ struct SceneFeatures {
     bool rayAttenuation = false;      // render.ray_attenuation != [1, 0, 0] and secondary rays
     bool fresnel = false;             // some material uses W(theta)
     bool specular = false;            // some material has ks > 0 or W(theta)
+    bool spheres = false;             // primitive kinds present in the BVH
+    bool triangles = false;
+    bool cones = false;
+    bool smoothNormals = false;       // some triangle interpolates vertex normals
 
     // Every feature on: the unspecialised pipeline.
     static SceneFeatures all();

@@ -40,14 +40,15 @@ ECLAIR_CONST uint kWorkgroupSize = 8u;  // 8x8 invocations: one lavapipe task, t
 
 ECLAIR_CONST uint kBindingFrame = 0u;       // FrameUniforms (one record)
 ECLAIR_CONST uint kBindingMaterials = 1u;   // Material[]
-ECLAIR_CONST uint kBindingSpheres = 2u;     // Sphere[]
+ECLAIR_CONST uint kBindingPrimitives = 2u;  // Primitive[] in BVH leaf order
 ECLAIR_CONST uint kBindingPlanes = 3u;      // Plane[]
 ECLAIR_CONST uint kBindingPointLights = 4u; // PointLight[]
 ECLAIR_CONST uint kBindingAreaLights = 5u;  // AreaLight[]
 ECLAIR_CONST uint kBindingImage = 6u;       // vec4[] linear RGB radiance of one tile, row-major
 ECLAIR_CONST uint kBindingCounters = 7u;    // RayCounters (atomic)
-ECLAIR_CONST uint kBindingBvhNodes = 8u;    // BvhNode[] over the spheres, depth first, root at 0
-ECLAIR_CONST uint kBindingCount = 9u;
+ECLAIR_CONST uint kBindingBvhNodes = 8u;    // BvhNode[] over the primitives, depth first, root at 0
+ECLAIR_CONST uint kBindingVertexNormals = 9u;  // VertexNormals[], indexed like Primitive[]
+ECLAIR_CONST uint kBindingCount = 10u;
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -63,7 +64,11 @@ ECLAIR_CONST uint kSpecRayAttenuation = 7u;      // bool: render.ray_attenuation
 ECLAIR_CONST uint kSpecFresnel = 8u;             // bool: some material uses W(theta)
 ECLAIR_CONST uint kSpecSpecular = 9u;            // bool: some material has a highlight
 ECLAIR_CONST uint kSpecStackSize = 10u;          // uint: entries of the pending-ray stack
-ECLAIR_CONST uint kSpecCount = 11u;
+ECLAIR_CONST uint kSpecSpheres = 11u;            // bool: the BVH holds spheres
+ECLAIR_CONST uint kSpecTriangles = 12u;          // bool: the BVH holds triangles
+ECLAIR_CONST uint kSpecCones = 13u;              // bool: the BVH holds open cones/cylinders
+ECLAIR_CONST uint kSpecSmoothNormals = 14u;      // bool: some triangle has vertex normals
+ECLAIR_CONST uint kSpecCount = 15u;
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.
@@ -76,6 +81,15 @@ ECLAIR_CONST uint kBvhStackSize = 64u;
 // first primitive; kBvhEmptyChild marks an unused slot.
 ECLAIR_CONST uint kBvhLeafBit = 0x80000000u;
 ECLAIR_CONST uint kBvhEmptyChild = 0xFFFFFFFFu;
+
+// Primitive::tag packs the primitive kind (bits 30-31), the smooth-normal flag of a triangle
+// (bit 29) and the material index (bits 0-28).
+ECLAIR_CONST uint kPrimitiveSphere = 0u;
+ECLAIR_CONST uint kPrimitiveTriangle = 1u;
+ECLAIR_CONST uint kPrimitiveCone = 2u;
+ECLAIR_CONST uint kPrimitiveKindShift = 30u;
+ECLAIR_CONST uint kPrimitiveSmoothBit = 0x20000000u;
+ECLAIR_CONST uint kPrimitiveMaterialMask = 0x1FFFFFFFu;
 
 // ---- Ray spawning -----------------------------------------------------------------------------
 // A spawned ray starts at P + side * N * kRayEpsilon * (1 + max|P_i|): an offset that scales with
@@ -98,11 +112,11 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint width;           // 112
     uint height;          // 116
     uint maxDepth;        // 120: primary rays have depth 0
-    uint sphereCount;     // 124
+    uint primitiveCount;  // 124: bounded primitives, in the BVH
     uint planeCount;      // 128
     uint pointLightCount; // 132
     uint areaLightCount;  // 136
-    uint bvhNodeCount;    // 140: 0 when the scene has no spheres
+    uint bvhNodeCount;    // 140: 0 when the scene has no bounded primitives
 };
 ECLAIR_CHECK_SIZE(FrameUniforms, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
@@ -131,18 +145,30 @@ ECLAIR_CHECK_OFFSET(Material, ka, 32)
 ECLAIR_CHECK_OFFSET(Material, ior, 48)
 ECLAIR_CHECK_OFFSET(Material, fresnel, 56)
 
-// Sphere, 32 bytes.
-ECLAIR_STRUCT(Sphere) {
-    vec3 center;    //  0
-    float radius;   // 12
-    uint material;  // 16: index into Material[]
-    uint pad0;      // 20
-    uint pad1;      // 24
-    uint pad2;      // 28
+// A bounded primitive, 48 bytes, in BVH leaf order so a leaf is a contiguous range. By kind:
+//   sphere:   a = centre,       b = (radius, 0, 0, 0),  c = 0
+//   triangle: a = vertex 0,     b = (vertex 1, 0),      c = (vertex 2, 0)   (exact vertices, so
+//             triangles sharing an edge evaluate it identically: watertight)
+//   cone:     a = base centre,  b = (unit axis, length), c = (base radius, apex radius, 0, 0)
+ECLAIR_STRUCT(Primitive) {
+    vec3 a;    //  0
+    uint tag;  // 12: kind << 30 | smooth bit | material
+    vec4 b;    // 16
+    vec4 c;    // 32
 };
-ECLAIR_CHECK_SIZE(Sphere, 32)
-ECLAIR_CHECK_OFFSET(Sphere, radius, 12)
-ECLAIR_CHECK_OFFSET(Sphere, material, 16)
+ECLAIR_CHECK_SIZE(Primitive, 48)
+ECLAIR_CHECK_OFFSET(Primitive, tag, 12)
+ECLAIR_CHECK_OFFSET(Primitive, b, 16)
+ECLAIR_CHECK_OFFSET(Primitive, c, 32)
+
+// Unit vertex normals of a smooth triangle (w unused), 48 bytes; bound only when the scene has
+// smooth triangles, then one record per primitive.
+ECLAIR_STRUCT(VertexNormals) {
+    vec4 n0;  //  0
+    vec4 n1;  // 16
+    vec4 n2;  // 32
+};
+ECLAIR_CHECK_SIZE(VertexNormals, 48)
 
 // Infinite plane through `point`; `normal` is unit length and points to the outside.
 ECLAIR_STRUCT(Plane) {

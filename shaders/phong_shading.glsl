@@ -21,8 +21,9 @@ uint gShadowRays = 0u;
 
 // Light arriving at P from one point light, times the Lambert and Phong terms.
 // N faces the viewer (V), so a light behind the surface (N.L <= 0) contributes nothing.
-vec3 lightContribution(vec3 P, vec3 N, vec3 V, Material m, vec3 lightPos, vec3 intensity,
-                       vec3 attenuation) {
+// Shadow rays start at `shadowOrigin`, P moved off the surface along its geometric normal.
+vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, vec3 lightPos,
+                       vec3 intensity, vec3 attenuation) {
     vec3 toLight = lightPos - P;
     float distance = length(toLight);
     if (!(distance > 0.0f)) return vec3(0.0f);
@@ -33,9 +34,8 @@ vec3 lightContribution(vec3 P, vec3 N, vec3 V, Material m, vec3 lightPos, vec3 i
     // Hard shadow: a shadow ray from just above P to the light.
     vec3 visibility = vec3(1.0f);
     if (kShadows) {
-        vec3 origin = P + N * spawnOffset(P);
         ++gShadowRays;
-        visibility = shadowTransmittance(origin, L, length(lightPos - origin));
+        visibility = shadowTransmittance(shadowOrigin, L, length(lightPos - shadowOrigin));
         if (visibility == vec3(0.0f)) return vec3(0.0f);
     }
 
@@ -57,13 +57,13 @@ vec3 lightContribution(vec3 P, vec3 N, vec3 V, Material m, vec3 lightPos, vec3 i
     return f * intensity * visibility * (diffuse + specular);
 }
 
-// ka Sd Ia + the sum over every light sample.
-vec3 localColour(vec3 P, vec3 N, vec3 V, Material m) {
+// ka Sd Ia + the sum over every light sample. N is the shading normal facing V.
+vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m) {
     vec3 colour = m.ka * m.diffuse * frame.ambient.rgb;
     if (kPointLights) {
         for (uint i = 0u; i < frame.pointLightCount; ++i) {
             PointLight light = pointLights[i];
-            colour += lightContribution(P, N, V, m, light.position, light.intensity,
+            colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,
                                         light.attenuation);
         }
     }
@@ -75,7 +75,7 @@ vec3 localColour(vec3 P, vec3 N, vec3 V, Material m) {
                     vec3 position = light.corner
                                   + ((float(u) + 0.5f) / float(light.samplesU)) * light.edgeU
                                   + ((float(v) + 0.5f) / float(light.samplesV)) * light.edgeV;
-                    colour += lightContribution(P, N, V, m, position, light.sampleIntensity,
+                    colour += lightContribution(P, shadowOrigin, N, V, m, position, light.sampleIntensity,
                                                 light.attenuation);
                 }
             }

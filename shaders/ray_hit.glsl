@@ -1,47 +1,34 @@
-// ray_hit.glsl — ray/sphere and ray/plane intersection, closest hit and shadow transmittance.
-// Float32. Spheres are found through the BVH (leaf order = sphere buffer order); planes, being
-// unbounded, are tested one by one.
+// ray_hit.glsl — closest hit and shadow transmittance over the scene: the bounded primitives
+// through the BVH (leaf order = primitive buffer order), the unbounded planes one by one.
+// Primitive kinds the scene lacks are specialised away (kSpheres, kTriangles, kCones).
 #ifndef ECLAIR_RAY_HIT_GLSL
 #define ECLAIR_RAY_HIT_GLSL
 
-#include "scene_buffers.glsl"
+#include "primitive_tests.glsl"
 
-const float kInfinity = 3.402823466e38f;
+const uint kHitPlane = 3u;  // HitRecord.kind of a plane; other kinds are kPrimitive*
 
 struct HitRecord {
-    float t;           // distance along the unit direction
-    vec3 normal;       // geometric normal, unit, pointing to the outside of the surface
-    uint material;     // index into materials[]
+    float t;         // distance along the unit direction
+    uint kind;       // kPrimitiveSphere / Triangle / Cone, or kHitPlane
+    uint index;      // into primitives[] or planes[]
+    vec3 weights;    // barycentric weights of a triangle hit
 };
 
-// Both roots of |o + t d - c| = r for a unit direction d, in ascending order; false on a miss.
-// The discriminant is taken as r^2 - |f - (f.d) d|^2 (Hearn and Baker) so a small sphere far away
-// keeps its precision, and the near root comes from c / q (Press et al.) to avoid cancellation.
-bool sphereRoots(Sphere s, vec3 o, vec3 d, out float t0, out float t1) {
-    vec3 f = o - s.center;
-    float b = dot(f, d);
-    vec3 closest = f - b * d;
-    float r2 = s.radius * s.radius;
-    float discriminant = r2 - dot(closest, closest);
-    if (discriminant < 0.0f) return false;
-    float c = dot(f, f) - r2;
-    float q = -b - (b >= 0.0f ? 1.0f : -1.0f) * sqrt(discriminant);
-    if (q == 0.0f) return false;
-    float ta = c / q;
-    float tb = q;
-    t0 = min(ta, tb);
-    t1 = max(ta, tb);
-    return true;
-}
+// What the shading needs at a hit, evaluated once after the search.
+struct SurfaceHit {
+    vec3 normal;         // geometric unit normal, to the outside
+    vec3 shadingNormal;  // interpolated for smooth triangles, on the side of `normal`
+    uint material;
+};
 
-// Distance to the plane along d, or -1 when the ray runs parallel to it.
-float planeDistance(Plane p, vec3 o, vec3 d) {
-    float denominator = dot(p.normal, d);
-    if (denominator == 0.0f) return -1.0f;
-    return dot(p.point - o, p.normal) / denominator;
-}
-
-// ---- BVH over the spheres ----------------------------------------------------------------------
+// The ray as the traversal uses it, with its per-ray set-up done once.
+struct TraversalRay {
+    vec3 origin;
+    vec3 direction;
+    vec3 invDirection;
+    TriangleRay triangle;
+};
 
 // 1 / d with every component at least 2^-80 in magnitude (sign kept), so the slab test never
 // computes 0 * infinity (Aila and Laine).
@@ -52,10 +39,19 @@ vec3 safeInverse(vec3 d) {
                        abs(d.z) > tiny ? d.z : (d.z < 0.0f ? -tiny : tiny));
 }
 
+TraversalRay traversalRay(vec3 o, vec3 d) {
+    TraversalRay r;
+    r.origin = o;
+    r.direction = d;
+    r.invDirection = safeInverse(d);
+    if (kTriangles) r.triangle = triangleRay(d);
+    return r;
+}
+
 // Entry distance into [lo, hi] within [0, tMax], or kInfinity on a miss. `<=` keeps flat boxes.
-float slabEntry(vec3 lo, vec3 hi, vec3 o, vec3 invD, float tMax) {
-    vec3 t0 = (lo - o) * invD;
-    vec3 t1 = (hi - o) * invD;
+float slabEntry(vec3 lo, vec3 hi, TraversalRay r, float tMax) {
+    vec3 t0 = (lo - r.origin) * r.invDirection;
+    vec3 t1 = (hi - r.origin) * r.invDirection;
     vec3 tNear = min(t0, t1);
     vec3 tFar = max(t0, t1);
     float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0f));
@@ -63,46 +59,76 @@ float slabEntry(vec3 lo, vec3 hi, vec3 o, vec3 invD, float tMax) {
     return enter <= leave ? enter : kInfinity;
 }
 
-float childEntry(uint ref, vec3 lo, vec3 hi, vec3 o, vec3 invD, float tMax) {
-    return ref == kBvhEmptyChild ? kInfinity : slabEntry(lo, hi, o, invD, tMax);
+float childEntry(uint ref, vec3 lo, vec3 hi, TraversalRay r, float tMax) {
+    return ref == kBvhEmptyChild ? kInfinity : slabEntry(lo, hi, r, tMax);
 }
 
 bool isLeaf(uint ref) { return (ref & kBvhLeafBit) != 0u; }
 uint leafFirst(uint ref) { return ref & 0x07FFFFFFu; }
 uint leafCount(uint ref) { return ((ref >> 27) & 0xFu) + 1u; }
 
-void hitSphereLeaf(uint ref, vec3 o, vec3 d, inout HitRecord hit) {
+uint primitiveKind(Primitive p) { return p.tag >> kPrimitiveKindShift; }
+uint primitiveMaterial(uint tag) { return tag & kPrimitiveMaterialMask; }
+
+// Kind tests that fold to `true` when the scene has only that kind.
+bool isSphere(uint kind) { return kSpheres && (kind == kPrimitiveSphere || (!kTriangles && !kCones)); }
+bool isTriangle(uint kind) { return kTriangles && (kind == kPrimitiveTriangle || (!kSpheres && !kCones)); }
+bool isCone(uint kind) { return kCones && (kind == kPrimitiveCone || (!kSpheres && !kTriangles)); }
+
+void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
     uint end = leafFirst(ref) + leafCount(ref);
     for (uint i = leafFirst(ref); i < end; ++i) {
-        float t0, t1;
-        if (!sphereRoots(spheres[i], o, d, t0, t1)) continue;
-        float t = t0 > 0.0f ? t0 : t1;
-        if (t > 0.0f && t < hit.t) {
-            hit.t = t;
-            hit.normal = (o + t * d - spheres[i].center) / spheres[i].radius;
-            hit.material = spheres[i].material;
+        Primitive p = primitives[i];
+        uint kind = primitiveKind(p);
+        if (isSphere(kind)) {
+            float t0, t1;
+            if (!sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) continue;
+            float t = t0 > 0.0f ? t0 : t1;
+            if (t > 0.0f && t < hit.t) {
+                hit.t = t;
+                hit.kind = kPrimitiveSphere;
+                hit.index = i;
+            }
+        } else if (isTriangle(kind)) {
+            float t;
+            vec3 weights;
+            if (triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, hit.t, t, weights)) {
+                hit.t = t;
+                hit.kind = kPrimitiveTriangle;
+                hit.index = i;
+                hit.weights = weights;
+            }
+        } else if (isCone(kind)) {
+            float t0, t1;
+            bvec2 valid;
+            if (!coneRoots(p, r.origin, r.direction, t0, t1, valid)) continue;
+            float t = valid.x && t0 > 0.0f ? t0 : (valid.y ? t1 : -1.0f);
+            if (t > 0.0f && t < hit.t) {
+                hit.t = t;
+                hit.kind = kPrimitiveCone;
+                hit.index = i;
+            }
         }
     }
 }
 
-// Closest sphere hit: leaves are tested as soon as their box is entered; of two interior
+// Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
 // children the nearer is visited first and the farther is pushed.
-void closestSphereHit(vec3 o, vec3 d, inout HitRecord hit) {
+void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
-    vec3 invD = safeInverse(d);
     uint stack[kBvhStackSize];
     uint stackSize = 0u;
     uint node = 0u;
     while (true) {
         BvhNode n = bvhNodes[node];
-        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, o, invD, hit.t);
-        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, o, invD, hit.t);
+        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
+        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
         if (tLeft < kInfinity && isLeaf(n.leftRef)) {
-            hitSphereLeaf(n.leftRef, o, d, hit);
+            hitLeaf(n.leftRef, r, hit);
             tLeft = kInfinity;
         }
         if (tRight < kInfinity && isLeaf(n.rightRef)) {
-            hitSphereLeaf(n.rightRef, o, d, hit);
+            hitLeaf(n.rightRef, r, hit);
             tRight = kInfinity;
         }
         bool left = tLeft < kInfinity, right = tRight < kInfinity;
@@ -119,24 +145,58 @@ void closestSphereHit(vec3 o, vec3 d, inout HitRecord hit) {
     }
 }
 
-// Closest hit with t > 0.
+// Closest hit with t > 0 of the unit-direction ray o + t d.
 bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
     hit.t = kInfinity;
-    hit.normal = vec3(0.0f);
-    hit.material = 0u;
-    closestSphereHit(o, d, hit);
+    hit.kind = kHitPlane;
+    hit.index = 0u;
+    hit.weights = vec3(0.0f);
+    closestPrimitiveHit(traversalRay(o, d), hit);
     for (uint i = 0u; i < frame.planeCount; ++i) {
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < hit.t) {
             hit.t = t;
-            hit.normal = planes[i].normal;
-            hit.material = planes[i].material;
+            hit.kind = kHitPlane;
+            hit.index = i;
         }
     }
-    if (hit.t == kInfinity) return false;
-    hit.normal = normalize(hit.normal);
-    return true;
+    return hit.t < kInfinity;
 }
+
+// Normals and material at a hit found by closestHit for the ray o + t d.
+SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
+    SurfaceHit s;
+    if (hit.kind == kHitPlane) {
+        s.normal = normalize(planes[hit.index].normal);
+        s.shadingNormal = s.normal;
+        s.material = planes[hit.index].material;
+        return s;
+    }
+    Primitive p = primitives[hit.index];
+    vec3 P = o + hit.t * d;
+    s.material = primitiveMaterial(p.tag);
+    if (kSpheres && hit.kind == kPrimitiveSphere) {
+        s.normal = normalize((P - p.a) / p.b.x);
+    } else if (kCones && hit.kind == kPrimitiveCone) {
+        s.normal = coneNormal(p, P);
+    } else {
+        s.normal = normalize(cross(p.b.xyz - p.a, p.c.xyz - p.a));
+    }
+    s.shadingNormal = s.normal;
+    if (kSmoothNormals && hit.kind == kPrimitiveTriangle && (p.tag & kPrimitiveSmoothBit) != 0u) {
+        VertexNormals n = vertexNormals[hit.index];
+        vec3 interpolated = hit.weights.x * n.n0.xyz + hit.weights.y * n.n1.xyz +
+                            hit.weights.z * n.n2.xyz;
+        float length2 = dot(interpolated, interpolated);
+        if (length2 > 0.0f) {
+            interpolated *= inversesqrt(length2);
+            s.shadingNormal = dot(interpolated, s.normal) < 0.0f ? -interpolated : interpolated;
+        }
+    }
+    return s;
+}
+
+// ---- Shadow rays -------------------------------------------------------------------------------
 
 // Filter colour of one crossing of a surface: kt * Sd, or black for an opaque occluder.
 vec3 crossingFilter(uint material) {
@@ -144,15 +204,32 @@ vec3 crossingFilter(uint material) {
     return kTransparentShadows ? m.kt * m.diffuse : vec3(0.0f);
 }
 
-// Multiplies `transmittance` by the filter of every sphere surface crossed in (0, tMax) in one
-// leaf.
-void filterSphereLeaf(uint ref, vec3 o, vec3 d, float tMax, inout vec3 transmittance) {
+// Multiplies `transmittance` by the filter of every surface crossed in (0, tMax) in one leaf.
+void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) {
     uint end = leafFirst(ref) + leafCount(ref);
     for (uint i = leafFirst(ref); i < end; ++i) {
-        float t0, t1;
-        if (!sphereRoots(spheres[i], o, d, t0, t1)) continue;
-        uint crossings = uint(t0 > 0.0f && t0 < tMax) + uint(t1 > 0.0f && t1 < tMax);
-        for (uint k = 0u; k < crossings; ++k) transmittance *= crossingFilter(spheres[i].material);
+        Primitive p = primitives[i];
+        uint kind = primitiveKind(p);
+        uint crossings = 0u;
+        if (isSphere(kind)) {
+            float t0, t1;
+            if (sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) {
+                crossings = uint(t0 > 0.0f && t0 < tMax) + uint(t1 > 0.0f && t1 < tMax);
+            }
+        } else if (isTriangle(kind)) {
+            float t;
+            vec3 weights;
+            crossings = uint(triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, tMax, t, weights));
+        } else if (isCone(kind)) {
+            float t0, t1;
+            bvec2 valid;
+            if (coneRoots(p, r.origin, r.direction, t0, t1, valid)) {
+                crossings = uint(valid.x && t0 > 0.0f && t0 < tMax) +
+                            uint(valid.y && t1 > 0.0f && t1 < tMax);
+            }
+        }
+        for (uint k = 0u; k < crossings; ++k) transmittance *= crossingFilter(primitiveMaterial(p.tag));
+        if (!kTransparentShadows && crossings > 0u) return;
     }
 }
 
@@ -168,18 +245,22 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
         }
     }
     if (frame.bvhNodeCount == 0u) return transmittance;
-    vec3 invD = safeInverse(d);
+    TraversalRay r = traversalRay(o, d);
     uint stack[kBvhStackSize];
     uint stackSize = 1u;
     stack[0] = 0u;
     while (stackSize > 0u) {
         BvhNode n = bvhNodes[stack[--stackSize]];
-        if (childEntry(n.leftRef, n.leftMin, n.leftMax, o, invD, tMax) < kInfinity) {
-            if (isLeaf(n.leftRef)) filterSphereLeaf(n.leftRef, o, d, tMax, transmittance);
-            else stack[stackSize++] = n.leftRef;
+        if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
+            if (isLeaf(n.leftRef)) {
+                filterLeaf(n.leftRef, r, tMax, transmittance);
+                if (transmittance == vec3(0.0f)) return transmittance;
+            } else {
+                stack[stackSize++] = n.leftRef;
+            }
         }
-        if (childEntry(n.rightRef, n.rightMin, n.rightMax, o, invD, tMax) < kInfinity) {
-            if (isLeaf(n.rightRef)) filterSphereLeaf(n.rightRef, o, d, tMax, transmittance);
+        if (childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax) < kInfinity) {
+            if (isLeaf(n.rightRef)) filterLeaf(n.rightRef, r, tMax, transmittance);
             else stack[stackSize++] = n.rightRef;
         }
         if (transmittance == vec3(0.0f)) return transmittance;

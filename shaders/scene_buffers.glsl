@@ -16,16 +16,21 @@ layout(constant_id = kSpecRayAttenuation) const bool kRayAttenuation = true;
 layout(constant_id = kSpecFresnel) const bool kFresnel = true;
 layout(constant_id = kSpecSpecular) const bool kSpecular = true;
 layout(constant_id = kSpecStackSize) const uint kStackSize = 8u;
+layout(constant_id = kSpecSpheres) const bool kSpheres = true;
+layout(constant_id = kSpecTriangles) const bool kTriangles = true;
+layout(constant_id = kSpecCones) const bool kCones = true;
+layout(constant_id = kSpecSmoothNormals) const bool kSmoothNormals = true;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
-layout(std430, binding = kBindingSpheres) readonly buffer SphereBlock { Sphere spheres[]; };
+layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Primitive primitives[]; };
 layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
 layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };
 layout(std430, binding = kBindingAreaLights) readonly buffer AreaLightBlock { AreaLight areaLights[]; };
 layout(std430, binding = kBindingImage) writeonly buffer ImageBlock { vec4 radiance[]; };
 layout(std430, binding = kBindingCounters) buffer CounterBlock { RayCounters counters; };
 layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
+layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 

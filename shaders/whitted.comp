@@ -67,20 +67,26 @@ void main() {
             coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
         }
 
-        // Orient the geometric normal towards the incoming ray (both sides are surfaces).
-        Material m = materials[hit.material];
+        // Orient the normals towards the incoming ray (both sides are surfaces). The geometric
+        // normal decides inside/outside and the side spawned rays start on; the shading normal
+        // (interpolated on smooth triangles) lights the point and bends the child rays, unless it
+        // faces away from the viewer, where the geometric normal stands in.
+        SurfaceHit surface = surfaceAt(hit, ray.origin, ray.direction);
+        Material m = materials[surface.material];
         vec3 P = ray.origin + hit.t * ray.direction;
-        bool entering = dot(ray.direction, hit.normal) < 0.0f;
-        vec3 N = entering ? hit.normal : -hit.normal;
+        bool entering = dot(ray.direction, surface.normal) < 0.0f;
+        vec3 Ng = entering ? surface.normal : -surface.normal;
+        vec3 N = entering ? surface.shadingNormal : -surface.shadingNormal;
         vec3 V = -ray.direction;
+        if (kSmoothNormals && dot(N, V) <= 0.0f) N = Ng;
+        float offset = spawnOffset(P);
 
         float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
-        colour += coefficient * (1.0f - kt) * localColour(P, N, V, m);
+        colour += coefficient * (1.0f - kt) * localColour(P, P + Ng * offset, N, V, m);
         if (ray.depth >= frame.maxDepth) continue;
 
         // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
         // reflection the refracted ray is replaced by the mirror ray, which then carries both.
-        float offset = spawnOffset(P);
         float mirrorFactor = kReflection ? (1.0f - kt) * m.kr : 0.0f;
         float refractFactor = 0.0f;
         vec3 refracted = vec3(0.0f);
@@ -94,13 +100,13 @@ void main() {
         }
         float refractWeight = ray.weight * refractFactor;
         if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
-            gStack[stackSize++] = PendingRay(P - N * offset, coefficient * refractFactor, refracted,
+            gStack[stackSize++] = PendingRay(P - Ng * offset, coefficient * refractFactor, refracted,
                                              refractWeight, ray.depth + 1u, kKindRefracted);
         }
         float mirrorWeight = ray.weight * mirrorFactor;
         if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
             vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
-            gStack[stackSize++] = PendingRay(P + N * offset, coefficient * mirrorFactor, mirror,
+            gStack[stackSize++] = PendingRay(P + Ng * offset, coefficient * mirrorFactor, mirror,
                                              mirrorWeight, ray.depth + 1u, kKindReflected);
         }
     }

@@ -13,7 +13,9 @@ namespace {
 TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
     EXPECT_EQ(sizeof(gpu::FrameUniforms), 144u);
     EXPECT_EQ(sizeof(gpu::Material), 64u);
-    EXPECT_EQ(sizeof(gpu::Sphere), 32u);
+    EXPECT_EQ(sizeof(gpu::Primitive), 48u);
+    EXPECT_EQ(sizeof(gpu::VertexNormals), 48u);
+    EXPECT_EQ(sizeof(gpu::BvhNode), 64u);
     EXPECT_EQ(sizeof(gpu::Plane), 32u);
     EXPECT_EQ(sizeof(gpu::PointLight), 48u);
     EXPECT_EQ(sizeof(gpu::AreaLight), 80u);
@@ -41,16 +43,53 @@ TEST(GpuLayout, PackSceneFillsEveryRecord) {
     EXPECT_EQ(d.frame.rayAttenuation, gpu::vec3(1, 0.5, 0.25));
     EXPECT_FLOAT_EQ(d.frame.axisV.y, 1.0f);   // tan(45 degrees)
     EXPECT_FLOAT_EQ(d.frame.axisU.x, -2.0f);  // aspect 2, u = w x up = -x
-    EXPECT_EQ(d.frame.sphereCount, 1u);
+    EXPECT_EQ(d.frame.primitiveCount, 1u);
     EXPECT_EQ(d.frame.areaLightCount, 1u);
     ASSERT_EQ(d.materials.size(), 1u);
     EXPECT_FLOAT_EQ(d.materials[0].fresnelF0, 0.04f);
     EXPECT_EQ(d.materials[0].fresnel, 1u);
     EXPECT_FLOAT_EQ(d.materials[0].kt, 0.75f);
     EXPECT_FLOAT_EQ(d.materials[0].shininess, 7.0f);
-    EXPECT_EQ(d.spheres[0].center, gpu::vec3(1, 2, 3));
+    EXPECT_EQ(d.primitives[0].a, gpu::vec3(1, 2, 3));
+    EXPECT_FLOAT_EQ(d.primitives[0].b.x, 0.5f);
+    EXPECT_EQ(d.primitives[0].tag >> gpu::kPrimitiveKindShift, gpu::kPrimitiveSphere);
+    EXPECT_TRUE(d.vertexNormals.empty());
     EXPECT_EQ(d.areaLights[0].samplesU, 4u);
     EXPECT_EQ(d.areaLights[0].sampleIntensity, gpu::vec3(1.0f));  // 8 / (4 x 2)
+}
+
+TEST(GpuLayout, PackSceneTagsEveryPrimitiveKind) {
+    Scene s;
+    s.materials.resize(3);
+    Triangle t;
+    t.vertex = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    t.normal = {Vec3(0, 0, 1), Vec3(0, 0, 1), Vec3(0, 0, 1)};
+    t.smooth = true;
+    t.material = 2;
+    s.triangles.push_back(t);
+    s.cones.push_back({Vec3(0, 0, 5), 1.0, Vec3(0, 0, 7), 0.5, 1});
+    GpuSceneData d = packScene(s);
+    ASSERT_EQ(d.primitives.size(), 2u);
+    ASSERT_EQ(d.vertexNormals.size(), 2u);  // one record per primitive once any is smooth
+    int seen = 0;
+    for (std::size_t i = 0; i < d.primitives.size(); ++i) {
+        const gpu::Primitive& p = d.primitives[i];
+        gpu::uint kind = p.tag >> gpu::kPrimitiveKindShift;
+        if (kind == gpu::kPrimitiveTriangle) {
+            EXPECT_EQ(p.tag & gpu::kPrimitiveMaterialMask, 2u);
+            EXPECT_NE(p.tag & gpu::kPrimitiveSmoothBit, 0u);
+            EXPECT_EQ(gpu::vec3(p.c), gpu::vec3(0, 1, 0));
+            EXPECT_EQ(gpu::vec3(d.vertexNormals[i].n2), gpu::vec3(0, 0, 1));
+            seen |= 1;
+        } else {
+            ASSERT_EQ(kind, gpu::kPrimitiveCone);
+            EXPECT_EQ(p.tag & gpu::kPrimitiveMaterialMask, 1u);
+            EXPECT_EQ(p.b, gpu::vec4(0, 0, 1, 2));        // unit axis, length
+            EXPECT_EQ(p.c, gpu::vec4(1, 0.5f, 0, 0));     // radii
+            seen |= 2;
+        }
+    }
+    EXPECT_EQ(seen, 3);
 }
 
 TEST(GpuLayout, StackSizeFollowsMaxDepthAndIsChecked) {

@@ -13,7 +13,7 @@ TEST(SceneFeatures, MatteSceneNeedsOnlyLightsAndShadows) {
       "lights": [{"type": "point", "position": [0,5,0]}],
       "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "m"}]})");
     SceneFeatures f = deriveFeatures(s);
-    EXPECT_EQ(f.describe(), "point-lights shadows");
+    EXPECT_EQ(f.describe(), "point-lights shadows spheres");
 }
 
 TEST(SceneFeatures, EachMaterialPropertyTurnsOnItsFeature) {
@@ -25,7 +25,7 @@ TEST(SceneFeatures, EachMaterialPropertyTurnsOnItsFeature) {
       "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "glass"}]})");
     EXPECT_EQ(deriveFeatures(s).describe(),
               "area-lights shadows transparent-shadows specular fresnel light-attenuation "
-              "reflection refraction ray-attenuation");
+              "reflection refraction ray-attenuation spheres");
 }
 
 TEST(SceneFeatures, DepthZeroTurnsOffTheRayTree) {
@@ -38,7 +38,7 @@ TEST(SceneFeatures, DepthZeroTurnsOffTheRayTree) {
     EXPECT_FALSE(f.reflection);
     EXPECT_FALSE(f.refraction);
     EXPECT_FALSE(f.shadows);
-    EXPECT_EQ(f.describe(), "point-lights");
+    EXPECT_EQ(f.describe(), "point-lights spheres");
 }
 
 TEST(SceneFeatures, StackHoldsOneEntryPerLevelPlusOne) {

@@ -1,0 +1,127 @@
+// primitive_tests.glsl — ray/primitive intersection in float32: spheres, watertight triangles,
+// open cones and cylinders, planes. Each test takes a unit direction and reports distances t > 0.
+#ifndef ECLAIR_PRIMITIVE_TESTS_GLSL
+#define ECLAIR_PRIMITIVE_TESTS_GLSL
+
+#include "scene_buffers.glsl"
+
+const float kInfinity = 3.402823466e38f;
+
+// ---- Spheres -----------------------------------------------------------------------------------
+
+// Both roots of |o + t d - c| = r for a unit direction d, in ascending order; false on a miss.
+// The discriminant is taken as r^2 - |f - (f.d) d|^2 (Hearn and Baker) so a small sphere far away
+// keeps its precision, and the near root comes from c / q (Press et al.) to avoid cancellation.
+bool sphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0, out float t1) {
+    vec3 f = o - centre;
+    float b = dot(f, d);
+    vec3 closest = f - b * d;
+    float r2 = radius * radius;
+    float discriminant = r2 - dot(closest, closest);
+    if (discriminant < 0.0f) return false;
+    float c = dot(f, f) - r2;
+    float q = -b - (b >= 0.0f ? 1.0f : -1.0f) * sqrt(discriminant);
+    if (q == 0.0f) return false;
+    float ta = c / q;
+    float tb = q;
+    t0 = min(ta, tb);
+    t1 = max(ta, tb);
+    return true;
+}
+
+// ---- Triangles: Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection" (JCGT 2013) ----
+
+// Per-ray set-up: the axis permutation that makes z the dominant direction axis (x and y swapped
+// when d_z < 0, to keep the winding) and the shear that maps the ray onto +z.
+struct TriangleRay {
+    uint kx, ky, kz;
+    vec3 shear;  // (d_kx / d_kz, d_ky / d_kz, 1 / d_kz)
+};
+
+TriangleRay triangleRay(vec3 d) {
+    vec3 a = abs(d);
+    TriangleRay r;
+    r.kz = a.x > a.y ? (a.x > a.z ? 0u : 2u) : (a.y > a.z ? 1u : 2u);
+    r.kx = r.kz == 2u ? 0u : r.kz + 1u;
+    r.ky = r.kx == 2u ? 0u : r.kx + 1u;
+    if (d[r.kz] < 0.0f) {
+        uint swap = r.kx;
+        r.kx = r.ky;
+        r.ky = swap;
+    }
+    r.shear = vec3(d[r.kx] / d[r.kz], d[r.ky] / d[r.kz], 1.0f / d[r.kz]);
+    return r;
+}
+
+// Two-sided hit in (0, tMax); weights = barycentric weights of p0, p1, p2. The edge functions
+// are `precise` (no fused multiply-add) so two triangles sharing an edge compute exactly
+// opposite values for it: a ray cannot slip between them.
+bool triangleHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, TriangleRay r, float tMax, out float t,
+                 out vec3 weights) {
+    vec3 A = p0 - o, B = p1 - o, C = p2 - o;
+    float ax = A[r.kx] - r.shear.x * A[r.kz], ay = A[r.ky] - r.shear.y * A[r.kz];
+    float bx = B[r.kx] - r.shear.x * B[r.kz], by = B[r.ky] - r.shear.y * B[r.kz];
+    float cx = C[r.kx] - r.shear.x * C[r.kz], cy = C[r.ky] - r.shear.y * C[r.kz];
+    precise float u = cx * by - cy * bx;
+    precise float v = ax * cy - ay * cx;
+    precise float w = bx * ay - by * ax;
+    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
+    float det = u + v + w;
+    if (det == 0.0f) return false;
+    float T = u * (r.shear.z * A[r.kz]) + v * (r.shear.z * B[r.kz]) + w * (r.shear.z * C[r.kz]);
+    t = T / det;
+    if (!(t > 0.0f && t < tMax)) return false;  // also rejects NaN
+    weights = vec3(u, v, w) / det;
+    return true;
+}
+
+// ---- Open cones and cylinders --------------------------------------------------------------
+
+// Radius r(h) = rb + k h along the unit axis from the base (k = (ra - rb) / length). Points of the
+// infinite surface solve |radial(o + t d)|^2 = r(h(t))^2, a quadratic in t; only roots with
+// 0 <= h <= length belong to the open cone. Returns the roots in ascending order with their
+// validity.
+bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec2 valid) {
+    vec3 axis = p.b.xyz;
+    float len = p.b.w, rb = p.c.x;
+    float k = (p.c.y - rb) / len;
+    vec3 f = o - p.a;
+    float fA = dot(f, axis), dA = dot(d, axis);
+    vec3 fR = f - fA * axis, dR = d - dA * axis;
+    float r0 = rb + k * fA;
+    float a = dot(dR, dR) - k * k * dA * dA;
+    float halfB = dot(fR, dR) - k * dA * r0;
+    float c = dot(fR, fR) - r0 * r0;
+    float discriminant = halfB * halfB - a * c;
+    if (discriminant < 0.0f) return false;
+    float q = -halfB - (halfB >= 0.0f ? 1.0f : -1.0f) * sqrt(discriminant);
+    if (q == 0.0f) return false;
+    float ta = c / q;
+    float tb = a != 0.0f ? q / a : ta;  // a = 0: the ray is parallel to a generator, one root
+    t0 = min(ta, tb);
+    t1 = max(ta, tb);
+    float h0 = fA + t0 * dA, h1 = fA + t1 * dA;
+    valid = bvec2(h0 >= 0.0f && h0 <= len, h1 >= 0.0f && h1 <= len);
+    return true;
+}
+
+// Outward unit normal of the cone surface at P: the gradient of |radial| - r(h).
+vec3 coneNormal(Primitive p, vec3 P) {
+    vec3 axis = p.b.xyz;
+    float k = (p.c.y - p.c.x) / p.b.w;
+    vec3 f = P - p.a;
+    vec3 radial = f - dot(f, axis) * axis;
+    if (dot(radial, radial) == 0.0f) return k < 0.0f ? axis : -axis;  // the tip of a pointed cone
+    return normalize(normalize(radial) - k * axis);
+}
+
+// ---- Planes ------------------------------------------------------------------------------------
+
+// Distance to the plane along d, or -1 when the ray runs parallel to it.
+float planeDistance(Plane p, vec3 o, vec3 d) {
+    float denominator = dot(p.normal, d);
+    if (denominator == 0.0f) return -1.0f;
+    return dot(p.point - o, p.normal) / denominator;
+}
+
+#endif
