@@ -21,6 +21,7 @@ find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(tinyobjloader REQUIRED)
 
 add_subdirectory(shaders)
 add_subdirectory(host)

@@ -11,6 +11,11 @@ add_library(eclair_core STATIC
     image_compare.cpp
     image_io.cpp
     json_reader.cpp
+    nff_reader.cpp
+    obj_reader.cpp
+    polygon_triangulation.cpp
+    scene_merge.cpp
+    transform.cpp
     scene_features.cpp
     scene_loader.cpp
     vulkan_buffer.cpp
@@ -21,7 +26,7 @@ target_include_directories(eclair_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${P
                                        PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(eclair_core
     PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json Threads::Threads
-    PRIVATE CLI11::CLI11 PkgConfig::STB eclair_warnings)
+    PRIVATE CLI11::CLI11 PkgConfig::STB tinyobjloader::tinyobjloader_double eclair_warnings)
 target_link_libraries(eclair_core PUBLIC eclair_shaders)
 
 add_executable(eclair main.cpp)

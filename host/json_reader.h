@@ -35,6 +35,7 @@ public:
     // "file: path.key: message" as a SceneError.
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
     std::string keyPath(const std::string& key) const;
+    const std::string& file() const { return file_; }
 
 private:
     const nlohmann::json& value_;

@@ -109,6 +109,7 @@ struct Scene {
     std::vector<Triangle> triangles;
     std::vector<Cone> cones;
     std::vector<Plane> planes;
+    std::vector<std::string> notes;        // loader remarks worth printing (e.g. dropped faces)
 };
 
 }  // namespace eclair

@@ -3,19 +3,36 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <glm/geometric.hpp>
 
 #include "errors.h"
 #include "json_reader.h"
+#include "nff_reader.h"
+#include "obj_reader.h"
+#include "scene_merge.h"
 
 namespace eclair {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr int kMaxIncludeDepth = 8;
+
+// Where a scene is being loaded from: the folder relative paths start in, and the chain of files
+// being included (to refuse cycles).
+struct LoadContext {
+    fs::path directory;
+    std::vector<std::string> chain;  // canonical paths, outermost first
+};
+
+Scene loadSceneFile(const std::string& path, LoadContext context);
 
 constexpr int kMaxImageSide = 16384;
 constexpr int kMaxDepthLimit = 64;
@@ -154,7 +171,41 @@ std::uint32_t materialIndex(ObjectReader& r, const std::map<std::string, std::ui
     return it->second;
 }
 
-void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::uint32_t>& names) {
+Vec3 requireFiniteDirection(ObjectReader& r, const std::string& key) {
+    Vec3 v = r.requiredVec3(key);
+    if (glm::length(v) == 0.0) r.fail(key, "must not be the zero vector");
+    return v;
+}
+
+// {"scale": s or [sx, sy, sz], "rotate": {"axis": [x, y, z], "degrees": a}, "translate": [..]}:
+// scale first, then rotate, then translate.
+Transform readTransform(ObjectReader r) {
+    Vec3 scale(1.0);
+    if (r.has("scale")) {
+        const json& v = r.child("scale");
+        if (v.is_number()) {
+            scale = Vec3(v.get<double>());
+        } else {
+            scale = r.vec3("scale", scale);
+        }
+        if (scale.x == 0.0 || scale.y == 0.0 || scale.z == 0.0) r.fail("scale", "must not be zero");
+    }
+    Vec3 axis(0.0, 1.0, 0.0);
+    double degrees = 0.0;
+    if (r.has("rotate")) {
+        ObjectReader rotate(r.child("rotate"), r.keyPath("rotate"), r.file());
+        axis = rotate.requiredVec3("axis");
+        degrees = rotate.requiredNumber("degrees");
+        if (glm::length(axis) == 0.0) rotate.fail("axis", "must not be the zero vector");
+        rotate.finish();
+    }
+    Vec3 translate = r.vec3("translate", Vec3(0.0));
+    r.finish();
+    return Transform::placement(scale, axis, degrees, translate);
+}
+
+void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::uint32_t>& names,
+                const LoadContext& context) {
     std::string type = r.requiredString("type");
     if (type == "sphere") {
         Sphere s;
@@ -165,13 +216,69 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
     } else if (type == "plane") {
         Plane p;
         p.point = r.requiredVec3("point");
-        glm::dvec3 normal = r.requiredVec3("normal");
-        if (glm::length(normal) == 0.0) r.fail("normal", "must not be the zero vector");
-        p.normal = glm::normalize(normal);
+        p.normal = glm::normalize(requireFiniteDirection(r, "normal"));
         p.material = materialIndex(r, names);
         scene.planes.push_back(p);
+    } else if (type == "triangle") {
+        Triangle t;
+        const json& vertices = r.child("vertices");
+        if (!vertices.is_array() || vertices.size() != 3) r.fail("vertices", "expected an array of 3 points");
+        ObjectReader v(json::object({{"0", vertices[0]}, {"1", vertices[1]}, {"2", vertices[2]}}),
+                       r.keyPath("vertices"), r.file());
+        for (std::size_t k = 0; k < 3; ++k) t.vertex[k] = v.requiredVec3(std::to_string(k));
+        if (glm::length(glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0])) == 0.0) {
+            r.fail("vertices", "degenerate triangle (zero area)");
+        }
+        if (r.has("normals")) {
+            const json& normals = r.child("normals");
+            if (!normals.is_array() || normals.size() != 3) r.fail("normals", "expected an array of 3 vectors");
+            ObjectReader n(json::object({{"0", normals[0]}, {"1", normals[1]}, {"2", normals[2]}}),
+                           r.keyPath("normals"), r.file());
+            for (std::size_t k = 0; k < 3; ++k) {
+                t.normal[k] = glm::normalize(requireFiniteDirection(n, std::to_string(k)));
+            }
+            t.smooth = true;
+        }
+        t.material = materialIndex(r, names);
+        scene.triangles.push_back(t);
+    } else if (type == "cone" || type == "cylinder") {
+        Cone c;
+        c.base = r.requiredVec3("base");
+        c.apex = r.requiredVec3("apex");
+        if (type == "cylinder") {
+            c.baseRadius = c.apexRadius = requirePositive(r, "radius", r.requiredNumber("radius"));
+        } else {
+            c.baseRadius = requireNonNegative(r, "base_radius", r.requiredNumber("base_radius"));
+            c.apexRadius = requireNonNegative(r, "apex_radius", r.requiredNumber("apex_radius"));
+            if (c.baseRadius == 0.0 && c.apexRadius == 0.0) r.fail("apex_radius", "both radii are zero");
+        }
+        if (glm::length(c.apex - c.base) == 0.0) r.fail("apex", "must differ from base");
+        c.material = materialIndex(r, names);
+        scene.cones.push_back(c);
+    } else if (type == "mesh" || type == "include") {
+        const std::string file = r.requiredString("file");
+        const fs::path path = context.directory / file;
+        MergeOptions options;
+        if (r.has("transform")) options.transform = readTransform(ObjectReader(r.child("transform"), r.keyPath("transform"), r.file()));
+        if (r.has("material")) options.material = materialIndex(r, names);
+        Scene part;
+        try {
+            if (type == "mesh") {
+                std::string ext = path.extension().string();
+                if (ext != ".obj" && ext != ".OBJ") r.fail("file", "a mesh must be an .obj file (use \"include\" for scenes)");
+                part = readObj(path.string());
+            } else {
+                options.lights = r.boolean("lights", true);
+                part = loadSceneFile(path.string(), context);
+            }
+        } catch (const SceneError& e) {
+            throw SceneError(r.file() + ": " + r.keyPath("file") + ": in \"" + file + "\": " + e.what());
+        }
+        mergeScene(scene, part, options, r.file() + ": " + r.keyPath("file"));
+        scene.notes.insert(scene.notes.end(), part.notes.begin(), part.notes.end());
     } else {
-        r.fail("type", "unknown object type \"" + type + "\" (expected \"sphere\" or \"plane\")");
+        r.fail("type", "unknown object type \"" + type +
+                           "\" (expected sphere, plane, triangle, cone, cylinder, mesh or include)");
     }
     r.finish();
 }
@@ -182,9 +289,7 @@ const json& requireArray(ObjectReader& r, const std::string& key) {
     return v;
 }
 
-}  // namespace
-
-Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
+Scene parseJson(std::string_view text, const std::string& sourceName, const LoadContext& context) {
     json document;
     try {
         document = json::parse(text.begin(), text.end(), nullptr, true, /*ignore_comments=*/true);
@@ -231,14 +336,14 @@ Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
     if (top.has("objects")) {
         const json& objects = requireArray(top, "objects");
         for (std::size_t i = 0; i < objects.size(); ++i) {
-            readObject(ObjectReader(objects[i], indexPath("objects", i), sourceName), scene, names);
+            readObject(ObjectReader(objects[i], indexPath("objects", i), sourceName), scene, names, context);
         }
     }
     top.finish();
     return scene;
 }
 
-Scene loadScene(const std::string& path) {
+std::string readSceneText(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw SceneError(path + ": cannot open scene file: " + std::strerror(errno));
@@ -246,7 +351,48 @@ Scene loadScene(const std::string& path) {
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw SceneError(path + ": read error: " + std::strerror(errno));
-    return parseSceneJson(text.str(), path);
+    return text.str();
 }
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+Scene loadSceneFile(const std::string& path, LoadContext context) {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(path, ec);
+    std::string key = ec ? path : canonical.string();
+    for (const std::string& outer : context.chain) {
+        if (outer == key) throw SceneError(path + ": includes itself (an include cycle)");
+    }
+    if (int(context.chain.size()) >= kMaxIncludeDepth) {
+        throw SceneError(path + ": includes nested deeper than " + std::to_string(kMaxIncludeDepth));
+    }
+    context.chain.push_back(key);
+    context.directory = fs::path(path).parent_path();
+
+    const std::string ext = lowerExtension(path);
+    if (ext == ".obj") {
+        Scene scene = readObj(path);
+        frameMeshScene(scene);
+        return scene;
+    }
+    const std::string text = readSceneText(path);
+    if (ext == ".nff") return parseNff(text, path);
+    if (ext == ".json") return parseJson(text, path, context);
+    throw SceneError(path + ": unknown scene format \"" + ext + "\" (expected .json, .nff or .obj)");
+}
+
+}  // namespace
+
+Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
+    LoadContext context;
+    context.directory = fs::path(sourceName).parent_path();
+    return parseJson(text, sourceName, context);
+}
+
+Scene loadScene(const std::string& path) { return loadSceneFile(path, LoadContext{}); }
 
 }  // namespace eclair
