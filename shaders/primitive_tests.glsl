@@ -105,6 +105,20 @@ bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec
     return true;
 }
 
+// One Newton step along d towards the cone surface from a point P near it: -F / F' with
+// F(t) = |radial(P + t d)|^2 - r(h)^2; 0 where the ray grazes the surface.
+float coneNewtonStep(Primitive p, vec3 P, vec3 d) {
+    vec3 axis = p.b.xyz;
+    float rb = p.c.x;
+    float k = (p.c.y - rb) / p.b.w;
+    vec3 f = P - p.a;
+    float fA = dot(f, axis), dA = dot(d, axis);
+    vec3 fR = f - fA * axis, dR = d - dA * axis;
+    float r = rb + k * fA;
+    float halfSlope = dot(fR, dR) - k * dA * r;
+    return halfSlope != 0.0f ? -(dot(fR, fR) - r * r) / (2.0f * halfSlope) : 0.0f;
+}
+
 // Outward unit normal of the cone surface at P: the gradient of |radial| - r(h).
 vec3 coneNormal(Primitive p, vec3 P) {
     vec3 axis = p.b.xyz;

@@ -17,6 +17,7 @@ struct HitRecord {
 
 // What the shading needs at a hit, evaluated once after the search.
 struct SurfaceHit {
+    vec3 point;          // the hit point, refined for spheres and cones
     vec3 normal;         // geometric unit normal, to the outside
     vec3 shadingNormal;  // interpolated for smooth triangles, on the side of `normal`
     uint material;
@@ -167,6 +168,7 @@ bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
 SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     SurfaceHit s;
     if (hit.kind == kHitPlane) {
+        s.point = o + hit.t * d;
         s.normal = normalize(planes[hit.index].normal);
         s.shadingNormal = s.normal;
         s.material = planes[hit.index].material;
@@ -175,13 +177,21 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     Primitive p = primitives[hit.index];
     vec3 P = o + hit.t * d;
     s.material = primitiveMaterial(p.tag);
+    // For quadrics, one Newton step on the implicit function along d from P itself: the
+    // distance from o carries the cancellation error of the quadratic's constant term, the
+    // residual at P does not, and the normal of a thin cylinder or small sphere is sensitive to it.
     if (kSpheres && hit.kind == kPrimitiveSphere) {
+        vec3 f = P - p.a;
+        float slope = dot(f, d);
+        if (slope != 0.0f) P -= ((dot(f, f) - p.b.x * p.b.x) / (2.0f * slope)) * d;
         s.normal = normalize((P - p.a) / p.b.x);
     } else if (kCones && hit.kind == kPrimitiveCone) {
+        P += coneNewtonStep(p, P, d) * d;
         s.normal = coneNormal(p, P);
     } else {
         s.normal = normalize(cross(p.b.xyz - p.a, p.c.xyz - p.a));
     }
+    s.point = P;
     s.shadingNormal = s.normal;
     if (kSmoothNormals && hit.kind == kPrimitiveTriangle && (p.tag & kPrimitiveSmoothBit) != 0u) {
         VertexNormals n = vertexNormals[hit.index];

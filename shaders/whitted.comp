@@ -73,7 +73,7 @@ void main() {
         // faces away from the viewer, where the geometric normal stands in.
         SurfaceHit surface = surfaceAt(hit, ray.origin, ray.direction);
         Material m = materials[surface.material];
-        vec3 P = ray.origin + hit.t * ray.direction;
+        vec3 P = surface.point;
         bool entering = dot(ray.direction, surface.normal) < 0.0f;
         vec3 Ng = entering ? surface.normal : -surface.normal;
         vec3 N = entering ? surface.shadingNormal : -surface.shadingNormal;
