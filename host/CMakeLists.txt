@@ -14,6 +14,7 @@ add_library(eclair_core STATIC
     nff_reader.cpp
     obj_reader.cpp
     polygon_triangulation.cpp
+    scene_bench.cpp
     scene_merge.cpp
     transform.cpp
     scene_features.cpp

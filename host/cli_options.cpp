@@ -13,7 +13,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
 
     RenderOptions& r = out.render;
     CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (sRGB, 8-bit) or PFM (linear float)");
-    render->add_option("scene", r.scenePath, "Scene file (.json)")->required();
+    render->add_option("scene", r.scenePath, "Scene file: .json, .nff (SPD/NFF) or .obj (Wavefront, framed automatically)")->required();
     render->add_option("-o,--output", r.outputPath, "Output image, .png or .pfm (default: <scene>.png)");
     std::map<std::string, Backend> backends{{"vulkan", Backend::Vulkan}, {"cpu", Backend::Cpu}};
     render->add_option("--backend", r.backend, "vulkan (default) or cpu (the double-precision reference)")
@@ -24,6 +24,8 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--max-depth", r.maxDepth, "Maximum ray-tree depth (overrides render.max_depth)")->check(CLI::Range(0, 64));
     render->add_option("--threads", r.threads, "CPU backend threads (default: all)")->check(CLI::Range(0u, 1024u));
     render->add_option("--tile", r.tileSize, "Vulkan tile side in pixels, one submit per tile (default 256)")->check(CLI::Range(8u, 4096u));
+    render->add_flag("!--no-shadows", r.shadows, "Trace no shadow rays (overrides render.shadows)");
+    render->add_flag("--stats", r.stats, "Print BVH statistics (build time, nodes, depth, leaf sizes, SAH cost) and rays per second by kind");
     render->add_flag("--validation", r.validation, "Enable the Vulkan validation layer; any message fails the render");
     render->add_flag("-q,--quiet", r.quiet, "Print nothing but errors");
 
@@ -38,6 +40,17 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     bench->add_option("--device", b.device, "Vulkan device: index or name substring");
     bench->add_option("--threads", b.threads, "CPU reference threads (default: all)")->check(CLI::Range(0u, 1024u));
 
+    SceneBenchOptions& sb = out.sceneBench;
+    CLI::App* sceneBench = app.add_subcommand("bench-scenes", "Acceleration benchmark: BVH build, render time and Mrays/s by ray kind on Vulkan and the CPU reference");
+    sceneBench->add_option("scenes", sb.scenes, "Scene files (.json, .nff, .obj)")->required();
+    sceneBench->add_option("--width", sb.width, "Image width (overrides the scenes)")->check(CLI::Range(1, 16384));
+    sceneBench->add_option("--height", sb.height, "Image height (overrides the scenes)")->check(CLI::Range(1, 16384));
+    sceneBench->add_option("--repeat", sb.repeat, "Best of N renders for each timing (default 3)")->check(CLI::Range(1, 100));
+    sceneBench->add_flag("--camera-only", sb.cameraOnly, "Also time each scene with camera rays only (max depth 0, no shadows)");
+    sceneBench->add_flag("!--no-cpu", sb.cpu, "Skip the CPU reference");
+    sceneBench->add_option("--device", sb.device, "Vulkan device: index or name substring");
+    sceneBench->add_option("--threads", sb.threads, "CPU reference threads (default: all)")->check(CLI::Range(0u, 1024u));
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -45,6 +58,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     }
     out.command = devices->parsed() ? Command::Devices
                   : bench->parsed() ? Command::Bench
+                  : sceneBench->parsed() ? Command::SceneBench
                                     : Command::Render;
     if (out.command == Command::Render && r.outputPath.empty()) {
         r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bench.h"
+#include "scene_bench.h"
 
 namespace eclair {
 
@@ -20,16 +21,19 @@ struct RenderOptions {
     std::optional<int> maxDepth;
     unsigned threads = 0;              // CPU backend; 0 = all hardware threads
     unsigned tileSize = 256;           // Vulkan backend: pixels per tile side, one submit each
+    bool shadows = true;               // --no-shadows turns shadow rays off
+    bool stats = false;                // print BVH and ray statistics
     bool validation = false;           // Vulkan validation layer; any message is an error
     bool quiet = false;
 };
 
-enum class Command { Render, Devices, Bench };
+enum class Command { Render, Devices, Bench, SceneBench };
 
 struct CommandLine {
     Command command = Command::Render;
     RenderOptions render;
     BenchOptions bench;
+    SceneBenchOptions sceneBench;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work

@@ -77,6 +77,8 @@ RenderResult CpuRenderer::render() const {
     pool.clear();  // joins
     for (const RayCounts& c : perThread) result.rays += c;
     result.device = "CPU reference (" + std::to_string(threads_) + " threads, double)";
+    result.bvh = geometry_.bvhStats();
+    result.setupSeconds = result.bvh.buildMilliseconds * 1e-3;
     result.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

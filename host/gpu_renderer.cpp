@@ -122,7 +122,8 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     ensure(options.tileSize >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
     const auto setupStart = Clock::now();
     const SceneFeatures features = options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
-    const auto specialization = specializationFor(features, scene.render.maxDepth);
+    auto specialization = specializationFor(features, scene.render.maxDepth);
+    specialization[gpu::kSpecSubgroupCounters] = context_.info().subgroupAdd ? 1u : 0u;
     const GpuSceneData data = packScene(scene);
     const VulkanContext& context = context_;
 
@@ -182,8 +183,22 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     }
     runner.submitAndWait();
 
+    // One empty dispatch (a zero-sized tile: every invocation returns at once) so that a driver
+    // that compiles the pipeline lazily (lavapipe JITs at first dispatch) does it during setup.
+    cmd = runner.begin();
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
+    {
+        VkDescriptorSet set = pipeline.descriptorSet();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
+        gpu::TilePush empty{.origin = {0, 0}, .extent = {0, 0}};
+        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof empty, &empty);
+        vkCmdDispatch(cmd, 1, 1, 1);
+    }
+    runner.submitAndWait();
+
     RenderResult result;
     result.device = context.info().name;
+    result.bvh = data.bvhStats;
     result.image = Image(scene.width, scene.height);
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();

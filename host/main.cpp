@@ -37,29 +37,50 @@ double mrays(std::uint64_t rays, double seconds) {
     return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0;
 }
 
+void printStats(const RenderResult& r) {
+    const BvhStats& b = r.bvh;
+    std::printf("  bvh         built in %.1f ms: %zu nodes, %zu leaves, depth %d, leaf size mean %.2f max %u, "
+                "SAH cost %.2f\n",
+                b.buildMilliseconds, b.nodes, b.leaves, b.depth, b.meanLeafSize, b.maxLeafSize, b.sahCost);
+    const RayCounts& c = r.rays;
+    const double s = r.renderSeconds;
+    std::printf("  Mrays/s     camera %.2f, shadow %.2f, reflected %.2f, refracted %.2f (each kind's count "
+                "over the whole render time)\n",
+                mrays(c.camera, s), mrays(c.shadow, s), mrays(c.reflected, s), mrays(c.refracted, s));
+}
+
 void printSummary(const RenderOptions& o, const Scene& scene, const RenderResult& r,
-                  double totalSeconds) {
+                  double loadSeconds, double totalSeconds) {
     const RayCounts& c = r.rays;
     std::printf("eclair: %s -> %s\n", scene.sourcePath.c_str(), o.outputPath.c_str());
     std::printf("  device      %s [%s]\n", r.device.c_str(), o.backend == Backend::Vulkan ? "vulkan" : "cpu");
     std::printf("  resolution  %dx%d, max depth %d\n", scene.width, scene.height, scene.render.maxDepth);
     std::printf("  features    %s\n", deriveFeatures(scene).describe().c_str());
-    std::printf("  time        setup %.3f s, render %.3f s, total %.3f s\n", r.setupSeconds,
-                r.renderSeconds, totalSeconds);
+    std::printf("  geometry    %zu spheres, %zu triangles, %zu cones, %zu planes; %zu materials\n",
+                scene.spheres.size(), scene.triangles.size(), scene.cones.size(), scene.planes.size(),
+                scene.materials.size());
+    std::printf("  time        load %.3f s, setup %.3f s, render %.3f s, total %.3f s\n", loadSeconds,
+                r.setupSeconds, r.renderSeconds, totalSeconds);
     std::printf("  rays        camera %llu, shadow %llu, reflected %llu, refracted %llu\n",
                 static_cast<unsigned long long>(c.camera), static_cast<unsigned long long>(c.shadow),
                 static_cast<unsigned long long>(c.reflected), static_cast<unsigned long long>(c.refracted));
     std::printf("  throughput  %.2f Mrays/s (%llu rays in the render time)\n",
                 mrays(c.total(), r.renderSeconds), static_cast<unsigned long long>(c.total()));
+    if (o.stats) printStats(r);
 }
 
 int render(const RenderOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     imageFormatFor(o.outputPath);  // reject an unsupported extension before any work
     Scene scene = loadScene(o.scenePath);
+    const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.quiet) {
+        for (const std::string& note : scene.notes) std::cerr << "eclair: note: " << note << "\n";
+    }
     if (o.width) scene.width = *o.width;
     if (o.height) scene.height = *o.height;
     if (o.maxDepth) scene.render.maxDepth = *o.maxDepth;
+    if (!o.shadows) scene.render.shadows = false;
 
     RenderResult result;
     if (o.backend == Backend::Cpu) {
@@ -76,7 +97,7 @@ int render(const RenderOptions& o) {
     }
     writeImage(o.outputPath, result.image);
     double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!o.quiet) printSummary(o, scene, result, total);
+    if (!o.quiet) printSummary(o, scene, result, loadSeconds, total);
     return 0;
 }
 
@@ -91,6 +112,7 @@ int main(int argc, char** argv) {
         switch (cli.command) {
             case Command::Devices: return listDevices();
             case Command::Bench: return runBench(cli.bench);
+            case Command::SceneBench: return runSceneBench(cli.sceneBench);
             case Command::Render: return render(cli.render);
         }
         return 4;

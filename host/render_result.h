@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bvh_builder.h"
 #include "image.h"
 
 namespace eclair {
@@ -28,8 +29,9 @@ struct RenderResult {
     Image image;
     RayCounts rays;
     std::string device;         // "CPU reference (N threads)" or the Vulkan device name
-    double setupSeconds = 0.0;  // upload and pipeline creation (Vulkan)
+    double setupSeconds = 0.0;  // BVH build; Vulkan: also packing, upload, pipeline creation
     double renderSeconds = 0.0; // tracing, including readback
+    BvhStats bvh;               // the tree the backend traced (build time included)
 };
 
 }  // namespace eclair

@@ -63,7 +63,9 @@ std::optional<std::uint32_t> computeFamily(VkPhysicalDevice device) {
 }
 
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
-    VkPhysicalDeviceIDProperties id{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ID_PROPERTIES};
+    VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceIDProperties id{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ID_PROPERTIES,
+                                    .pNext = &subgroup};
     VkPhysicalDeviceDriverProperties driver{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, .pNext = &id};
     VkPhysicalDeviceProperties basic{};
@@ -79,6 +81,9 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         vkGetPhysicalDeviceProperties2(device, &props);
         info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
         std::copy(std::begin(id.deviceUUID), std::end(id.deviceUUID), info.uuid.begin());
+        const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+        info.subgroupAdd = (subgroup.supportedOperations & needed) == needed &&
+                           (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
     } else {
         info.driver = "driver version " + std::to_string(basic.driverVersion);
     }

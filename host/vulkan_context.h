@@ -25,6 +25,7 @@ struct DeviceInfo {
     std::string driver;       // driver name and info (Vulkan 1.2 driver properties)
     std::array<std::uint8_t, VK_UUID_SIZE> uuid{};
     bool compute = false;     // has a queue family with compute
+    bool subgroupAdd = false; // subgroupAdd and subgroupElect in compute shaders (Vulkan 1.1)
 
     std::string typeName() const;
     std::string uuidString() const;

@@ -68,7 +68,8 @@ ECLAIR_CONST uint kSpecSpheres = 11u;            // bool: the BVH holds spheres
 ECLAIR_CONST uint kSpecTriangles = 12u;          // bool: the BVH holds triangles
 ECLAIR_CONST uint kSpecCones = 13u;              // bool: the BVH holds open cones/cylinders
 ECLAIR_CONST uint kSpecSmoothNormals = 14u;      // bool: some triangle has vertex normals
-ECLAIR_CONST uint kSpecCount = 15u;
+ECLAIR_CONST uint kSpecSubgroupCounters = 15u;   // bool: sum ray counts per subgroup first
+ECLAIR_CONST uint kSpecCount = 16u;
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.

@@ -32,24 +32,35 @@ bool sphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0, out fl
 // ---- Triangles: Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection" (JCGT 2013) ----
 
 // Per-ray set-up: the axis permutation that makes z the dominant direction axis (x and y swapped
-// when d_z < 0, to keep the winding) and the shear that maps the ray onto +z.
+// when d_z < 0, to keep the winding) and the shear that maps the ray onto +z, folded into three
+// row vectors so that a vertex v - o maps to (dot(v - o, rowX), dot(.., rowY), dot(.., rowZ))
+// without dynamic component indexing. Rows hold only 1, -shear and 0 entries, so each mapped
+// coordinate is the WBW expression itself (a_kx - S_x a_kz, ...), the same for every triangle that
+// shares the vertex.
 struct TriangleRay {
-    uint kx, ky, kz;
-    vec3 shear;  // (d_kx / d_kz, d_ky / d_kz, 1 / d_kz)
+    vec3 rowX;  // e_kx - (d_kx / d_kz) e_kz
+    vec3 rowY;  // e_ky - (d_ky / d_kz) e_kz
+    vec3 rowZ;  // e_kz / d_kz
 };
 
 TriangleRay triangleRay(vec3 d) {
     vec3 a = abs(d);
-    TriangleRay r;
-    r.kz = a.x > a.y ? (a.x > a.z ? 0u : 2u) : (a.y > a.z ? 1u : 2u);
-    r.kx = r.kz == 2u ? 0u : r.kz + 1u;
-    r.ky = r.kx == 2u ? 0u : r.kx + 1u;
-    if (d[r.kz] < 0.0f) {
-        uint swap = r.kx;
-        r.kx = r.ky;
-        r.ky = swap;
+    uint kz = a.x > a.y ? (a.x > a.z ? 0u : 2u) : (a.y > a.z ? 1u : 2u);
+    uint kx = kz == 2u ? 0u : kz + 1u;
+    uint ky = kx == 2u ? 0u : kx + 1u;
+    if (d[kz] < 0.0f) {
+        uint swap = kx;
+        kx = ky;
+        ky = swap;
     }
-    r.shear = vec3(d[r.kx] / d[r.kz], d[r.ky] / d[r.kz], 1.0f / d[r.kz]);
+    vec3 ez = vec3(0.0f), ex = vec3(0.0f), ey = vec3(0.0f);
+    ez[kz] = 1.0f;
+    ex[kx] = 1.0f;
+    ey[ky] = 1.0f;
+    TriangleRay r;
+    r.rowX = ex - (d[kx] / d[kz]) * ez;
+    r.rowY = ey - (d[ky] / d[kz]) * ez;
+    r.rowZ = ez / d[kz];
     return r;
 }
 
@@ -59,16 +70,16 @@ TriangleRay triangleRay(vec3 d) {
 bool triangleHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, TriangleRay r, float tMax, out float t,
                  out vec3 weights) {
     vec3 A = p0 - o, B = p1 - o, C = p2 - o;
-    float ax = A[r.kx] - r.shear.x * A[r.kz], ay = A[r.ky] - r.shear.y * A[r.kz];
-    float bx = B[r.kx] - r.shear.x * B[r.kz], by = B[r.ky] - r.shear.y * B[r.kz];
-    float cx = C[r.kx] - r.shear.x * C[r.kz], cy = C[r.ky] - r.shear.y * C[r.kz];
+    float ax = dot(A, r.rowX), ay = dot(A, r.rowY);
+    float bx = dot(B, r.rowX), by = dot(B, r.rowY);
+    float cx = dot(C, r.rowX), cy = dot(C, r.rowY);
     precise float u = cx * by - cy * bx;
     precise float v = ax * cy - ay * cx;
     precise float w = bx * ay - by * ax;
     if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
     float det = u + v + w;
     if (det == 0.0f) return false;
-    float T = u * (r.shear.z * A[r.kz]) + v * (r.shear.z * B[r.kz]) + w * (r.shear.z * C[r.kz]);
+    float T = u * dot(A, r.rowZ) + v * dot(B, r.rowZ) + w * dot(C, r.rowZ);
     t = T / det;
     if (!(t > 0.0f && t < tMax)) return false;  // also rejects NaN
     weights = vec3(u, v, w) / det;

@@ -28,6 +28,7 @@ struct TraversalRay {
     vec3 origin;
     vec3 direction;
     vec3 invDirection;
+    vec3 scaledOrigin;  // -origin * invDirection: a slab plane is one fma(bound, invD, this)
     TriangleRay triangle;
 };
 
@@ -45,14 +46,15 @@ TraversalRay traversalRay(vec3 o, vec3 d) {
     r.origin = o;
     r.direction = d;
     r.invDirection = safeInverse(d);
+    r.scaledOrigin = -o * r.invDirection;
     if (kTriangles) r.triangle = triangleRay(d);
     return r;
 }
 
 // Entry distance into [lo, hi] within [0, tMax], or kInfinity on a miss. `<=` keeps flat boxes.
 float slabEntry(vec3 lo, vec3 hi, TraversalRay r, float tMax) {
-    vec3 t0 = (lo - r.origin) * r.invDirection;
-    vec3 t1 = (hi - r.origin) * r.invDirection;
+    vec3 t0 = fma(lo, r.invDirection, r.scaledOrigin);
+    vec3 t1 = fma(hi, r.invDirection, r.scaledOrigin);
     vec3 tNear = min(t0, t1);
     vec3 tFar = max(t0, t1);
     float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0f));
@@ -243,6 +245,43 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
     }
 }
 
+// Any opaque hit in (0, tMax): the closest-hit walk (nearer child first, so an occluder next to
+// the shadow ray's origin is found early) that stops at the first primitive it hits.
+bool occludedByPrimitive(TraversalRay r, float tMax) {
+    HitRecord hit;
+    hit.t = tMax;
+    uint stack[kBvhStackSize];
+    uint stackSize = 0u;
+    uint node = 0u;
+    while (true) {
+        BvhNode n = bvhNodes[node];
+        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
+        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
+        if (tLeft < kInfinity && isLeaf(n.leftRef)) {
+            hitLeaf(n.leftRef, r, hit);
+            if (hit.t < tMax) return true;
+            tLeft = kInfinity;
+        }
+        if (tRight < kInfinity && isLeaf(n.rightRef)) {
+            hitLeaf(n.rightRef, r, hit);
+            if (hit.t < tMax) return true;
+            tRight = kInfinity;
+        }
+        bool left = tLeft < kInfinity, right = tRight < kInfinity;
+        if (left && right) {
+            bool leftFirst = tLeft <= tRight;
+            stack[stackSize++] = leftFirst ? n.rightRef : n.leftRef;
+            node = leftFirst ? n.leftRef : n.rightRef;
+        } else if (left || right) {
+            node = left ? n.leftRef : n.rightRef;
+        } else {
+            if (stackSize == 0u) return false;
+            node = stack[--stackSize];
+        }
+    }
+    return false;
+}
+
 // Fraction of light (per channel) that reaches o + tMax d from o: every surface crossing in
 // (0, tMax) multiplies by its filter; once nothing gets through the search ends (any hit).
 vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
@@ -256,6 +295,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     }
     if (frame.bvhNodeCount == 0u) return transmittance;
     TraversalRay r = traversalRay(o, d);
+    if (!kTransparentShadows) return occludedByPrimitive(r, tMax) ? vec3(0.0f) : transmittance;
     uint stack[kBvhStackSize];
     uint stackSize = 1u;
     stack[0] = 0u;

@@ -20,6 +20,7 @@ layout(constant_id = kSpecSpheres) const bool kSpheres = true;
 layout(constant_id = kSpecTriangles) const bool kTriangles = true;
 layout(constant_id = kSpecCones) const bool kCones = true;
 layout(constant_id = kSpecSmoothNormals) const bool kSmoothNormals = true;
+layout(constant_id = kSpecSubgroupCounters) const bool kSubgroupCounters = false;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };

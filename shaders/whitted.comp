@@ -7,6 +7,8 @@
 // `weight` used for the min_weight cut-off (the same product without the attenuations). A node adds
 // coefficient * (1 - kt) * local and pushes its mirror and refracted children.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 #include "phong_shading.glsl"
 
@@ -112,8 +114,16 @@ void main() {
     }
 
     radiance[local.y * tile.extent.x + local.x] = vec4(colour, 1.0f);  // tile-local
-    atomicAdd(counters.camera, rayCounts[kKindCamera]);
-    atomicAdd(counters.shadow, gShadowRays);
-    atomicAdd(counters.reflected, rayCounts[kKindReflected]);
-    atomicAdd(counters.refracted, rayCounts[kKindRefracted]);
+    // Ray counts: atomics are costly (on lavapipe they were half the time of a miss-only frame),
+    // so where the device can, a subgroup sums first and one lane adds; zero counts add nothing.
+    uvec4 counts = uvec4(rayCounts[kKindCamera], gShadowRays, rayCounts[kKindReflected],
+                         rayCounts[kKindRefracted]);
+    if (kSubgroupCounters) {
+        counts = subgroupAdd(counts);
+        if (!subgroupElect()) return;
+    }
+    if (counts.x != 0u) atomicAdd(counters.camera, counts.x);
+    if (counts.y != 0u) atomicAdd(counters.shadow, counts.y);
+    if (counts.z != 0u) atomicAdd(counters.reflected, counts.z);
+    if (counts.w != 0u) atomicAdd(counters.refracted, counts.w);
 }

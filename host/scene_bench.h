@@ -1,0 +1,29 @@
+// scene_bench.h — `eclair bench-scenes`: the acceleration benchmark. Renders each scene on the
+// Vulkan backend and on the CPU reference (optionally also with camera rays only) and prints one
+// Markdown table: primitives, BVH build ms, render ms, Mrays/s by ray kind, and the GPU-vs-CPU
+// image error, with the machine and the device.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eclair {
+
+struct SceneBenchOptions {
+    std::vector<std::string> scenes;
+    std::optional<int> width;
+    std::optional<int> height;
+    int repeat = 3;            // best of N renders for each timing
+    bool cameraOnly = false;   // also a row with max depth 0 and no shadow rays
+    bool cpu = true;           // also run the CPU reference
+    std::string device;
+    unsigned threads = 0;
+};
+
+int runSceneBench(const SceneBenchOptions& options);
+
+// "AMD EPYC 7B13, 2 hardware threads" from /proc/cpuinfo (or what is known).
+std::string describeMachine();
+
+}  // namespace eclair
