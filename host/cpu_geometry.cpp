@@ -38,26 +38,42 @@ bool solveSphere(const Sphere& s, const Ray& ray, double& tNear, double& tFar) {
                           glm::dot(oc, oc) - s.radius * s.radius, tNear, tFar);
 }
 
-// Triangle by signed volumes (Plücker tests) in double: the edge from p to q, seen from the ray
-// origin, contributes det(p - o, q - o, d). Two triangles sharing an edge compute exactly
-// opposite values for it (a x b = -(b x a) holds bit for bit), so the test is watertight. A hit
-// has all three of one sign (zeros allowed); the weights are the barycentric coordinates.
+// Triangle by the watertight test of Woop, Benthin and Wald (JCGT 2013), in double: the vertices
+// are moved into a frame where the ray is the +z axis through the origin, each vertex once, so
+// that the 2D edge functions of two triangles sharing an edge (or a vertex) are computed from the
+// same numbers. An edge function is the difference of two rounded products, whose sign is exact
+// for those numbers, so a ray cannot pass between triangles at an edge or at a vertex. (A 3D
+// signed-volume test, det(p - o, q - o, d), is exact per edge but not at vertices: around a
+// shared vertex its rounded signs can be inconsistent, and the watertightness test caught rays
+// passing through.) A hit has all three of one sign (zeros allowed); the weights are the
+// barycentric coordinates.
 bool solveTriangle(const Triangle& tri, const Ray& ray, double& t, Vec3& weights) {
-    const Vec3 a = tri.vertex[0] - ray.origin;
-    const Vec3 b = tri.vertex[1] - ray.origin;
-    const Vec3 c = tri.vertex[2] - ray.origin;
     const Vec3& d = ray.direction;
-    const double e0 = glm::dot(glm::cross(b, c), d);  // weight of vertex 0
-    const double e1 = glm::dot(glm::cross(c, a), d);
-    const double e2 = glm::dot(glm::cross(a, b), d);
+    const Vec3 magnitude = glm::abs(d);
+    const int z = magnitude.x > magnitude.y ? (magnitude.x > magnitude.z ? 0 : 2)
+                                            : (magnitude.y > magnitude.z ? 1 : 2);
+    int x = (z + 1) % 3, y = (z + 2) % 3;
+    if (d[z] < 0.0) std::swap(x, y);  // keep the handedness
+    const double shearX = d[x] / d[z], shearY = d[y] / d[z], scaleZ = 1.0 / d[z];
+
+    struct Projected {
+        double x, y, z;
+    };
+    auto project = [&](const Vec3& vertex) {
+        const Vec3 p = vertex - ray.origin;
+        return Projected{p[x] - shearX * p[z], p[y] - shearY * p[z], scaleZ * p[z]};
+    };
+    const Projected a = project(tri.vertex[0]), b = project(tri.vertex[1]), c = project(tri.vertex[2]);
+    const double e0 = c.x * b.y - c.y * b.x;  // opposite vertex 0
+    const double e1 = a.x * c.y - a.y * c.x;
+    const double e2 = b.x * a.y - b.y * a.x;
     const bool anyNegative = e0 < 0.0 || e1 < 0.0 || e2 < 0.0;
     const bool anyPositive = e0 > 0.0 || e1 > 0.0 || e2 > 0.0;
     if (anyNegative && anyPositive) return false;
     const double sum = e0 + e1 + e2;
     if (sum == 0.0) return false;  // the ray lies in the triangle's plane
     weights = Vec3(e0, e1, e2) / sum;
-    // The hit point is the weighted vertex sum; t is its distance along the unit direction.
-    t = glm::dot(weights.x * a + weights.y * b + weights.z * c, d);
+    t = weights.x * a.z + weights.y * b.z + weights.z * c.z;
     return true;
 }
 

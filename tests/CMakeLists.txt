@@ -8,6 +8,7 @@ add_executable(eclair_tests
     illumination_test.cpp
     image_compare_test.cpp
     image_io_test.cpp
+    primitive_test.cpp
     render_parity_test.cpp
     scene_features_test.cpp
     scene_loader_test.cpp
