@@ -14,8 +14,14 @@
 namespace eclair::cpu {
 
 // Entry distance of the ray into `box` within [0, tMax], or +infinity on a miss. An axis with a
-// zero direction component is inside its slab or misses outright (no 0 * infinity).
+// zero direction component is inside its slab or misses outright (no 0 * infinity). Each far
+// distance is enlarged by 1 + 2 gamma(3), the bound on its rounding error (Ize, "Robust BVH Ray
+// Traversal", JCGT 2013), so a ray through a box's corner or edge, aimed at a triangle vertex
+// there, still enters the box.
 inline double slabEntry(const Aabb& box, const Ray& ray, double tMax) {
+    constexpr double kEpsilon = std::numeric_limits<double>::epsilon() * 0.5;
+    constexpr double kGamma3 = 3.0 * kEpsilon / (1.0 - 3.0 * kEpsilon);
+    constexpr double kFarScale = 1.0 + 2.0 * kGamma3;
     if (box.empty()) return std::numeric_limits<double>::infinity();
     double tNear = 0.0, tFar = tMax;
     for (int a = 0; a < 3; ++a) {
@@ -27,7 +33,7 @@ inline double slabEntry(const Aabb& box, const Ray& ray, double tMax) {
         double t0 = (box.min[a] - o) / d, t1 = (box.max[a] - o) / d;
         if (t0 > t1) std::swap(t0, t1);
         tNear = std::max(tNear, t0);
-        tFar = std::min(tFar, t1);
+        tFar = std::min(tFar, t1 * kFarScale);
         if (tNear > tFar) return std::numeric_limits<double>::infinity();
     }
     return tNear;

@@ -28,7 +28,6 @@ struct TraversalRay {
     vec3 origin;
     vec3 direction;
     vec3 invDirection;
-    vec3 scaledOrigin;  // -origin * invDirection: a slab plane is one fma(bound, invD, this)
     TriangleRay triangle;
 };
 
@@ -46,17 +45,21 @@ TraversalRay traversalRay(vec3 o, vec3 d) {
     r.origin = o;
     r.direction = d;
     r.invDirection = safeInverse(d);
-    r.scaledOrigin = -o * r.invDirection;
     if (kTriangles) r.triangle = triangleRay(d);
     return r;
 }
 
 // Entry distance into [lo, hi] within [0, tMax], or kInfinity on a miss. `<=` keeps flat boxes.
+// The far distances are enlarged by 1 + 2 gamma(3), the bound on their rounding error (Ize,
+// "Robust BVH Ray Traversal", JCGT 2013): a ray through a box corner, aimed at a triangle vertex
+// there, still enters the box. (lo - o) * invD rather than fma(lo, invD, -o * invD): the latter
+// loses the error bound far from the origin.
+const float kSlabFarScale = 1.00000036f;  // 1 + 2 gamma(3), gamma(n) = n u / (1 - n u), u = 2^-24
 float slabEntry(vec3 lo, vec3 hi, TraversalRay r, float tMax) {
-    vec3 t0 = fma(lo, r.invDirection, r.scaledOrigin);
-    vec3 t1 = fma(hi, r.invDirection, r.scaledOrigin);
+    vec3 t0 = (lo - r.origin) * r.invDirection;
+    vec3 t1 = (hi - r.origin) * r.invDirection;
     vec3 tNear = min(t0, t1);
-    vec3 tFar = max(t0, t1);
+    vec3 tFar = max(t0, t1) * kSlabFarScale;
     float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0f));
     float leave = min(min(tFar.x, tFar.y), min(tFar.z, tMax));
     return enter <= leave ? enter : kInfinity;

@@ -9,6 +9,7 @@
 
 #include "bvh_builder.h"
 #include "cpu_bvh_traversal.h"
+#include "cpu_geometry.h"
 
 namespace eclair {
 namespace {
@@ -151,6 +152,95 @@ TEST(BvhTraversal, ClosestHitEqualsBruteForceOnRandomRays) {
         }
     }
     EXPECT_EQ(mismatches, 0) << "seed " << seed;
+}
+
+// Spheres, open cones and triangles (a closed, faceted box mesh and random slivers), each with
+// its own material so a wrong hit shows.
+Scene mixedScene(std::mt19937& rng) {
+    std::uniform_real_distribution<double> position(-10.0, 10.0), size(0.05, 1.0), unit(0.0, 1.0);
+    Scene s;
+    auto material = [&]() {
+        Material m;
+        m.kt = unit(rng);
+        m.diffuse = Vec3(unit(rng), unit(rng), unit(rng));
+        s.materials.push_back(m);
+        return static_cast<std::uint32_t>(s.materials.size() - 1);
+    };
+    auto point = [&]() { return Vec3(position(rng), position(rng), position(rng)); };
+    for (int i = 0; i < 100; ++i) s.spheres.push_back({point(), size(rng), material()});
+    for (int i = 0; i < 100; ++i) {
+        Vec3 base = point();
+        s.cones.push_back({base, size(rng), base + 2.0 * Vec3(size(rng), size(rng), size(rng)), size(rng), material()});
+    }
+    for (int i = 0; i < 500; ++i) {
+        Triangle t;
+        Vec3 p = point();
+        t.vertex = {p, p + 2.0 * Vec3(size(rng) - 0.5, size(rng) - 0.5, size(rng) - 0.5),
+                    p + 2.0 * Vec3(size(rng) - 0.5, size(rng) - 0.5, size(rng) - 0.5)};
+        t.material = material();
+        s.triangles.push_back(t);
+    }
+    // An axis-aligned box mesh: flat BVH boxes and rays along its faces.
+    const Vec3 lo(-3, -2, -1), hi(2, 3, 4);
+    auto corner = [&](int k) { return Vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z); };
+    const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    std::uint32_t boxMaterial = material();
+    for (const auto& f : faces) {
+        Triangle a, b;
+        a.vertex = {corner(f[0]), corner(f[1]), corner(f[2])};
+        b.vertex = {corner(f[0]), corner(f[2]), corner(f[3])};
+        a.material = b.material = boxMaterial;
+        s.triangles.push_back(a);
+        s.triangles.push_back(b);
+    }
+    return s;
+}
+
+TEST(BvhTraversal, SceneGeometryEqualsBruteForceForEveryPrimitiveKind) {
+    const unsigned seed = 4711;
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    const Scene scene = mixedScene(rng);
+    const cpu::SceneGeometry bvh(scene, cpu::PrimitiveSearch::Bvh);
+    const cpu::SceneGeometry brute(scene, cpu::PrimitiveSearch::BruteForce);
+    ASSERT_GT(bvh.bvhStats().nodes, 100u);
+    std::uniform_real_distribution<double> position(-12.0, 12.0), unit(-1.0, 1.0), along(0.5, 30.0);
+    std::uniform_int_distribution<int> axis(0, 5);
+    std::uniform_int_distribution<std::size_t> pick(0, scene.triangles.size() - 1);
+
+    int closestMismatches = 0, shadowMismatches = 0;
+    const int rays = 100000;
+    for (int i = 0; i < rays; ++i) {
+        cpu::Ray ray;
+        ray.origin = {position(rng), position(rng), position(rng)};
+        if (i % 4 == 0) {
+            Vec3 d(0.0);
+            int a = axis(rng);
+            d[a % 3] = a < 3 ? 1.0 : -1.0;
+            if (i % 8 == 0) ray.origin[(a + 1) % 3] = -2.0;  // in the plane of a box face
+            ray.direction = d;
+        } else if (i % 4 == 1) {
+            // Aimed at a triangle's vertex: grazes its box corner.
+            ray.direction = glm::normalize(scene.triangles[pick(rng)].vertex[std::size_t(i % 3)] - ray.origin);
+        } else {
+            ray.direction = glm::normalize(Vec3(unit(rng), unit(rng), unit(rng)));
+        }
+        auto a = bvh.nearestHit(ray), b = brute.nearestHit(ray);
+        // Equal up to ties: where two primitives meet (a ray through the shared edge of the box
+        // mesh), the walk may prune the other one when the box entry rounds an ulp past the hit.
+        bool same = a.has_value() == b.has_value() && (!a || std::abs(a->t - b->t) <= 1e-12 * b->t);
+        if (!same && ++closestMismatches <= 5) {
+            ADD_FAILURE() << "seed " << seed << ", ray " << i << ": BVH " << (a ? a->t : -1.0)
+                          << " vs brute force " << (b ? b->t : -1.0);
+        }
+        const double distance = along(rng);
+        Vec3 ta = bvh.shadowTransmittance(ray, distance), tb = brute.shadowTransmittance(ray, distance);
+        if (glm::length(ta - tb) > 1e-12 && ++shadowMismatches <= 5) {
+            ADD_FAILURE() << "seed " << seed << ", shadow ray " << i << ": BVH " << ta.x << " vs brute force " << tb.x;
+        }
+    }
+    EXPECT_EQ(closestMismatches, 0) << "seed " << seed;
+    EXPECT_EQ(shadowMismatches, 0) << "seed " << seed;
 }
 
 }  // namespace
