@@ -28,10 +28,13 @@ public:
 
     std::string_view word(const char* what) {
         skipSpace();
-        if (pos_ >= text_.size()) fail("unexpected end of file, expected " + std::string(what));
+        if (pos_ >= text_.size()) {
+            // Name the line of the last token: where the truncated directive is.
+            failAt(lastTokenLine_, "unexpected end of file, expected " + std::string(what));
+        }
         std::size_t start = pos_;
         while (pos_ < text_.size() && !isSpace(text_[pos_]) && text_[pos_] != '#') ++pos_;
-        tokenLine_ = line_;
+        tokenLine_ = lastTokenLine_ = line_;
         return text_.substr(start, pos_ - start);
     }
 
@@ -100,6 +103,7 @@ private:
     std::size_t pos_ = 0;
     int line_ = 1;
     int tokenLine_ = 1;
+    int lastTokenLine_ = 1;
 };
 
 struct NffReader {

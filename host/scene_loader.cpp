@@ -171,6 +171,16 @@ std::uint32_t materialIndex(ObjectReader& r, const std::map<std::string, std::ui
     return it->second;
 }
 
+// An array of three points as an object {"0": p0, "1": p1, "2": p2}, so that errors name
+// "key.1" through an ObjectReader.
+json numberedPoints(ObjectReader& r, const std::string& key) {
+    const json& points = r.child(key);
+    if (!points.is_array() || points.size() != 3) r.fail(key, "expected an array of 3 points");
+    json numbered = json::object();
+    for (std::size_t k = 0; k < 3; ++k) numbered[std::to_string(k)] = points[k];
+    return numbered;
+}
+
 Vec3 requireFiniteDirection(ObjectReader& r, const std::string& key) {
     Vec3 v = r.requiredVec3(key);
     if (glm::length(v) == 0.0) r.fail(key, "must not be the zero vector");
@@ -221,19 +231,15 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
         scene.planes.push_back(p);
     } else if (type == "triangle") {
         Triangle t;
-        const json& vertices = r.child("vertices");
-        if (!vertices.is_array() || vertices.size() != 3) r.fail("vertices", "expected an array of 3 points");
-        ObjectReader v(json::object({{"0", vertices[0]}, {"1", vertices[1]}, {"2", vertices[2]}}),
-                       r.keyPath("vertices"), r.file());
+        const json vertices = numberedPoints(r, "vertices");
+        ObjectReader v(vertices, r.keyPath("vertices"), r.file());
         for (std::size_t k = 0; k < 3; ++k) t.vertex[k] = v.requiredVec3(std::to_string(k));
         if (glm::length(glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0])) == 0.0) {
             r.fail("vertices", "degenerate triangle (zero area)");
         }
         if (r.has("normals")) {
-            const json& normals = r.child("normals");
-            if (!normals.is_array() || normals.size() != 3) r.fail("normals", "expected an array of 3 vectors");
-            ObjectReader n(json::object({{"0", normals[0]}, {"1", normals[1]}, {"2", normals[2]}}),
-                           r.keyPath("normals"), r.file());
+            const json normals = numberedPoints(r, "normals");
+            ObjectReader n(normals, r.keyPath("normals"), r.file());
             for (std::size_t k = 0; k < 3; ++k) {
                 t.normal[k] = glm::normalize(requireFiniteDirection(n, std::to_string(k)));
             }

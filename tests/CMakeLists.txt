@@ -8,9 +8,13 @@ add_executable(eclair_tests
     illumination_test.cpp
     image_compare_test.cpp
     image_io_test.cpp
+    nff_reader_test.cpp
+    obj_reader_test.cpp
+    polygon_triangulation_test.cpp
     primitive_test.cpp
     render_parity_test.cpp
     scene_features_test.cpp
+    scene_parity_test.cpp
     scene_loader_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)

@@ -1,8 +1,13 @@
 // scene_loader_test.cpp — good scenes parse; every kind of bad input names the file and key.
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+
+#include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
 
+#include "aabb.h"
 #include "errors.h"
 #include "scene_loader.h"
 #include "test_support.h"
@@ -54,10 +59,107 @@ TEST(SceneLoader, ParsesTheIssueExampleWithComments) {
 }
 
 TEST(SceneLoader, EveryShippedSceneLoads) {
-    EXPECT_NO_THROW(loadScene(test::sourcePath("scenes/showcase.json")));
-    for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes/features"))) {
+    int scenes = 0;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(test::sourcePath("scenes"))) {
+        std::string ext = e.path().extension().string();
+        if (ext != ".json" && ext != ".nff" && ext != ".obj") continue;
         EXPECT_NO_THROW(loadScene(e.path().string())) << e.path();
+        ++scenes;
     }
+    EXPECT_GE(scenes, 23);  // showcase, meshes, 14 feature scenes, 5 SPD scenes, 2 OBJ meshes
+}
+
+// Scene text written next to the shipped scenes, so relative paths resolve into scenes/.
+Scene sceneInScenesFolder(const std::string& json, const std::string& name = "loader_test_scene.json") {
+    const std::string path = test::sourcePath("scenes/" + name);
+    std::ofstream(path) << json;
+    struct Remove {
+        std::string path;
+        ~Remove() { std::filesystem::remove(path); }
+    } remove{path};
+    return loadScene(path);
+}
+
+std::string loadError(const std::string& json, const std::string& name = "loader_test_scene.json") {
+    try {
+        sceneInScenesFolder(json, name);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(SceneLoader, MeshIsPlacedScaledRotatedTranslated) {
+    Scene s = sceneInScenesFolder(R"({
+      "materials": {"red": {"diffuse": [1, 0, 0]}},
+      "objects": [{"type": "mesh", "file": "meshes/l_prism.obj", "material": "red",
+                   "transform": {"scale": [2, 1, 1], "rotate": {"axis": [0, 0, 1], "degrees": 90},
+                                 "translate": [10, 0, 0]}}]})");
+    ASSERT_EQ(s.materials.size(), 1u);  // the override replaces the MTL materials
+    ASSERT_FALSE(s.triangles.empty());
+    Aabb box;
+    for (const Triangle& t : s.triangles) {
+        EXPECT_EQ(t.material, 0u);
+        box.grow(boundsOf(t));
+    }
+    // The prism spans [0,2] x [0,2] x [0,0.5]: scaled x2 in x, then turned 90 degrees about z
+    // (x -> y, y -> -x), then moved by 10 in x.
+    EXPECT_NEAR(box.min.x, 8.0, 1e-12);
+    EXPECT_NEAR(box.max.x, 10.0, 1e-12);
+    EXPECT_NEAR(box.min.y, 0.0, 1e-12);
+    EXPECT_NEAR(box.max.y, 4.0, 1e-12);
+    EXPECT_NEAR(box.max.z, 0.5, 1e-12);
+}
+
+TEST(SceneLoader, MirroringTransformKeepsWindingNormalsOutside) {
+    const char* json = R"({"objects": [{"type": "mesh", "file": "meshes/icosphere.obj"%s}]})";
+    char plain[256], mirrored[256];
+    std::snprintf(plain, sizeof plain, json, "");
+    std::snprintf(mirrored, sizeof mirrored, json, R"(, "transform": {"scale": [-1, 1, 1]})");
+    for (const char* text : {plain, mirrored}) {
+        Scene s = sceneInScenesFolder(text);
+        for (const Triangle& t : s.triangles) {
+            Vec3 n = glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0]);
+            Vec3 centre = (t.vertex[0] + t.vertex[1] + t.vertex[2]) / 3.0;
+            ASSERT_GT(glm::dot(n, centre), 0.0) << "winding normal points inwards";
+            ASSERT_GT(glm::dot(t.normal[0], t.vertex[0]), 0.0) << "vertex normal points inwards";
+        }
+    }
+}
+
+TEST(SceneLoader, IncludeTakesGeometryMaterialsAndOptionallyLights) {
+    Scene with = sceneInScenesFolder(R"({"objects": [{"type": "include", "file": "spd/tree-sf3.nff"}]})");
+    Scene without = sceneInScenesFolder(
+        R"({"objects": [{"type": "include", "file": "spd/tree-sf3.nff", "lights": false,
+                         "transform": {"scale": 2}}]})");
+    EXPECT_EQ(with.cones.size(), 15u);
+    EXPECT_EQ(with.spheres.size(), 15u);
+    EXPECT_EQ(with.pointLights.size(), 7u);
+    EXPECT_TRUE(without.pointLights.empty());
+    EXPECT_EQ(without.spheres[0].radius, 2.0 * with.spheres[0].radius);
+    EXPECT_EQ(with.materials.size(), without.materials.size());
+}
+
+TEST(SceneLoader, ImportErrorsNameTheObjectAndTheFile) {
+    EXPECT_NE(loadError(R"({"objects": [{"type": "mesh", "file": "meshes/nope.obj"}]})")
+                  .find("objects[0].file: in \"meshes/nope.obj\": "), std::string::npos);
+    EXPECT_NE(loadError(R"({"objects": [{"type": "mesh", "file": "spd/tree-sf3.nff"}]})")
+                  .find("a mesh must be an .obj file"), std::string::npos);
+    EXPECT_NE(loadError(R"({"objects": [{"type": "include", "file": "spd/tree-sf3.nff",
+                                         "transform": {"scale": [1, 2, 1]}}]})")
+                  .find("objects[0].file: transform: a non-uniform scale cannot place spheres or cones"),
+              std::string::npos);
+    EXPECT_NE(loadError(R"({"objects": [{"type": "include", "file": "loader_cycle.json"}]})", "loader_cycle.json")
+                  .find("includes itself"), std::string::npos);
+    EXPECT_NE(loadError(R"({"objects": [{"type": "mesh", "file": "meshes/icosphere.obj",
+                                         "transform": {"rotate": {"axis": [0, 0, 0], "degrees": 5}}}]})")
+                  .find("objects[0].transform.rotate.axis: must not be the zero vector"), std::string::npos);
+    EXPECT_NE(loadError(R"({"objects": [{"type": "triangle", "vertices": [[0,0,0], [1,1,1], [2,2,2]],
+                                         "material": "m"}], "materials": {"m": {}}})")
+                  .find("objects[0].vertices: degenerate triangle"), std::string::npos);
+    EXPECT_NE(loadError(R"({"objects": [{"type": "cone", "base": [0,0,0], "apex": [0,1,0], "base_radius": -1,
+                                         "apex_radius": 1, "material": "m"}], "materials": {"m": {}}})")
+                  .find("objects[0].base_radius"), std::string::npos);
 }
 
 TEST(SceneLoader, MalformedJsonNamesLineAndColumn) {
