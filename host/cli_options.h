@@ -20,7 +20,7 @@ struct RenderOptions {
     std::optional<int> height;
     std::optional<int> maxDepth;
     unsigned threads = 0;              // CPU backend; 0 = all hardware threads
-    unsigned tileSize = 256;           // Vulkan backend: pixels per tile side, one submit each
+    unsigned tileSize = 0;             // Vulkan backend: pixels per tile side, one submit each; 0 = automatic
     bool shadows = true;               // --no-shadows turns shadow rays off
     bool stats = false;                // print BVH and ray statistics
     bool validation = false;           // Vulkan validation layer; any message is an error

@@ -119,7 +119,10 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess
 }  // namespace
 
 RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& options) {
-    ensure(options.tileSize >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
+    const std::uint32_t tile =
+        options.tileSize != 0 ? options.tileSize
+                              : (context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 128u : 512u);
+    ensure(tile >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
     const auto setupStart = Clock::now();
     const SceneFeatures features = options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
     auto specialization = specializationFor(features, scene.render.maxDepth);
@@ -144,7 +147,6 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     stage(gpu::kBindingVertexNormals, data.vertexNormals);
 
     // Per-tile output: radiance of one tile and the ray counters, with their readback copies.
-    const std::uint32_t tile = options.tileSize;
     const VkDeviceSize tileBytes = VkDeviceSize(tile) * tile * sizeof(gpu::vec4);
     GpuBuffer radiance(context, tileBytes,
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,

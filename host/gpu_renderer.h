@@ -12,7 +12,9 @@
 namespace eclair {
 
 struct GpuRenderOptions {
-    std::uint32_t tileSize = 256;  // pixels per tile side; one submit per tile
+    // Pixels per tile side, one submit per tile; 0 = automatic: 128 on a CPU device (lavapipe:
+    // small tiles reuse their output memory, 8.1 vs 6.8 Mrays/s at 256 on the bunny), 512 on a GPU.
+    std::uint32_t tileSize = 0;
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
 };
 

@@ -248,43 +248,6 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
     }
 }
 
-// Any opaque hit in (0, tMax): the closest-hit walk (nearer child first, so an occluder next to
-// the shadow ray's origin is found early) that stops at the first primitive it hits.
-bool occludedByPrimitive(TraversalRay r, float tMax) {
-    HitRecord hit;
-    hit.t = tMax;
-    uint stack[kBvhStackSize];
-    uint stackSize = 0u;
-    uint node = 0u;
-    while (true) {
-        BvhNode n = bvhNodes[node];
-        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
-        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
-        if (tLeft < kInfinity && isLeaf(n.leftRef)) {
-            hitLeaf(n.leftRef, r, hit);
-            if (hit.t < tMax) return true;
-            tLeft = kInfinity;
-        }
-        if (tRight < kInfinity && isLeaf(n.rightRef)) {
-            hitLeaf(n.rightRef, r, hit);
-            if (hit.t < tMax) return true;
-            tRight = kInfinity;
-        }
-        bool left = tLeft < kInfinity, right = tRight < kInfinity;
-        if (left && right) {
-            bool leftFirst = tLeft <= tRight;
-            stack[stackSize++] = leftFirst ? n.rightRef : n.leftRef;
-            node = leftFirst ? n.leftRef : n.rightRef;
-        } else if (left || right) {
-            node = left ? n.leftRef : n.rightRef;
-        } else {
-            if (stackSize == 0u) return false;
-            node = stack[--stackSize];
-        }
-    }
-    return false;
-}
-
 // Fraction of light (per channel) that reaches o + tMax d from o: every surface crossing in
 // (0, tMax) multiplies by its filter; once nothing gets through the search ends (any hit).
 vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
@@ -298,7 +261,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     }
     if (frame.bvhNodeCount == 0u) return transmittance;
     TraversalRay r = traversalRay(o, d);
-    if (!kTransparentShadows) return occludedByPrimitive(r, tMax) ? vec3(0.0f) : transmittance;
+
     uint stack[kBvhStackSize];
     uint stackSize = 1u;
     stack[0] = 0u;
