@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "bvh_builder.h"
 #include "cpu_ray.h"
@@ -44,10 +45,11 @@ inline double slabEntry(const Aabb& box, const Ray& ray, double tMax) {
 template <typename Visit>
 void walkBvhNearestFirst(const Bvh& bvh, const Ray& ray, double& tMax, Visit&& visit) {
     if (bvh.nodes.empty()) return;
-    constexpr int kStackSize = 128;
-    ensure(bvh.stats.depth < kStackSize, "CPU BVH walk: tree deeper than its stack");
     constexpr double kMiss = std::numeric_limits<double>::infinity();
-    std::pair<std::uint32_t, double> stack[kStackSize];  // (node index, entry distance)
+    // At most one pending entry per level; any depth (the GPU is limited, the reference is not).
+    thread_local std::vector<std::pair<std::uint32_t, double>> storage;  // (node, entry distance)
+    if (storage.size() < std::size_t(bvh.stats.depth) + 2) storage.resize(std::size_t(bvh.stats.depth) + 2);
+    std::pair<std::uint32_t, double>* stack = storage.data();
     int size = 0;
     std::uint32_t node = 0;
     for (;;) {
@@ -85,10 +87,11 @@ void walkBvhNearestFirst(const Bvh& bvh, const Ray& ray, double& tMax, Visit&& v
 template <typename Visit>
 void walkBvhAll(const Bvh& bvh, const Ray& ray, double tMax, Visit&& visit) {
     if (bvh.nodes.empty()) return;
-    constexpr int kStackSize = 128;
-    ensure(bvh.stats.depth < kStackSize, "CPU BVH walk: tree deeper than its stack");
     constexpr double kMiss = std::numeric_limits<double>::infinity();
-    std::uint32_t stack[kStackSize];
+    // Both children may be pushed at each level: at most depth + 1 entries.
+    thread_local std::vector<std::uint32_t> storage;
+    if (storage.size() < 2 * std::size_t(bvh.stats.depth) + 2) storage.resize(2 * std::size_t(bvh.stats.depth) + 2);
+    std::uint32_t* stack = storage.data();
     int size = 0;
     stack[size++] = 0;
     while (size > 0) {

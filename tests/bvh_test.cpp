@@ -245,3 +245,25 @@ TEST(BvhTraversal, SceneGeometryEqualsBruteForceForEveryPrimitiveKind) {
 
 }  // namespace
 }  // namespace eclair
+
+namespace eclair {
+namespace {
+
+TEST(BvhTraversal, ReferenceWalksTreesOfAnyDepth) {
+    // Spheres at x = 2^-k nest the tree about as deep as there are spheres (> 64, the GPU's limit).
+    Scene s;
+    s.materials.resize(1);
+    for (int k = 0; k < 300; ++k) s.spheres.push_back({Vec3(std::ldexp(1.0, -k), 0, 0), std::ldexp(0.1, -k), 0});
+    const cpu::SceneGeometry bvh(s, cpu::PrimitiveSearch::Bvh), brute(s, cpu::PrimitiveSearch::BruteForce);
+    ASSERT_GT(bvh.bvhStats().depth, 64);
+    for (int k = 0; k < 300; k += 7) {
+        cpu::Ray ray{{std::ldexp(1.0, -k), 0, -1}, {0, 0, 1}};
+        auto a = bvh.nearestHit(ray), b = brute.nearestHit(ray);
+        ASSERT_TRUE(a && b) << k;
+        EXPECT_EQ(a->t, b->t) << k;
+        EXPECT_EQ(bvh.shadowTransmittance(ray, 10.0), brute.shadowTransmittance(ray, 10.0));
+    }
+}
+
+}  // namespace
+}  // namespace eclair

@@ -151,5 +151,48 @@ TEST_F(Cli, DevicesListsLavapipe) {
     EXPECT_NE(r.output.find("Default device:"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, RendersNffAndObjFilesDirectlyWithStats) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    for (const char* file : {"scenes/spd/tetra-sf3.nff", "scenes/meshes/icosphere.obj"}) {
+        RunResult r = run("render " + test::sourcePath(file) + " -o " + path("out.png") +
+                          " --width 32 --height 24 --stats --validation");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_TRUE(fs::exists(path("out.png")));
+        EXPECT_NE(r.output.find("triangles"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("  bvh         built in"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("SAH cost"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("  Mrays/s     camera "), std::string::npos) << r.output;
+        fs::remove(path("out.png"));
+    }
+}
+
+TEST_F(Cli, BadNffExitsOneWithFileAndLine) {
+    std::string scene = write("bad.nff", "v\nfrom 0 0 -5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n"
+                                         "f 1 1 1 1 0 0 0 1\ns 0 0 0 -2\n");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("bad.nff:9: negative sphere radius"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(Cli, NoShadowsFlagTracesNoShadowRays) {
+    RunResult r = run("render " + test::sourcePath("scenes/spd/tetra-sf3.nff") + " -o " + path("out.pfm") +
+                      " --backend cpu --width 16 --height 16 --no-shadows");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("rays        camera 256, shadow 0,"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, BenchScenesPrintsTheTableWithMachineAndDevice) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    RunResult r = run("bench-scenes " + test::sourcePath("scenes/spd/tetra-sf3.nff") +
+                      " --width 16 --height 16 --repeat 1 --camera-only");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Machine: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Vulkan device: llvmpipe"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| tetra-sf3.nff (load "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| camera only | Vulkan | 16x16 | 64 |"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| Whitted, depth 4 | CPU | 16x16 |"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace eclair

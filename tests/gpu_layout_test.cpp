@@ -1,5 +1,7 @@
 // gpu_layout_test.cpp — the std430 records are pinned by static_asserts in gpu_types.h; here we
 // check that packing fills them as the shaders expect and that the stack limit is enforced.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "cpu_geometry.h"
@@ -90,6 +92,20 @@ TEST(GpuLayout, PackSceneTagsEveryPrimitiveKind) {
         }
     }
     EXPECT_EQ(seen, 3);
+}
+
+TEST(GpuLayout, PackSceneRefusesABvhDeeperThanTheTraversalStack) {
+    // Spheres at x = 2^-k: every split can only peel off the outermost few, so the tree is about
+    // as deep as there are spheres.
+    Scene s;
+    s.materials.resize(1);
+    for (int k = 0; k < 300; ++k) s.spheres.push_back({Vec3(std::ldexp(1.0, -k), 0, 0), std::ldexp(0.1, -k), 0});
+    try {
+        packScene(s);
+        FAIL() << "no error";
+    } catch (const UnsupportedError& e) {
+        EXPECT_NE(std::string(e.what()).find("exceeds the shader's traversal stack of 64"), std::string::npos) << e.what();
+    }
 }
 
 TEST(GpuLayout, StackSizeFollowsMaxDepthAndIsChecked) {
