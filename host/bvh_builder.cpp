@@ -109,9 +109,13 @@ private:
                     const Aabb& centroidBounds) const {
         Split best;
         const double area = std::max(bounds.area(), 1e-300);
-        std::vector<Bin> bins(static_cast<std::size_t>(settings_.bins));
-        std::vector<double> rightArea(bins.size());
-        std::vector<std::uint32_t> rightCount(bins.size());
+        // Scratch reused across nodes (one allocation per build, not per node).
+        std::vector<Bin>& bins = bins_;
+        std::vector<double>& rightArea = rightArea_;
+        std::vector<std::uint32_t>& rightCount = rightCount_;
+        bins.resize(static_cast<std::size_t>(settings_.bins));
+        rightArea.resize(bins.size());
+        rightCount.resize(bins.size());
         for (int axis = 0; axis < 3; ++axis) {
             const double lo = centroidBounds.min[axis];
             const double extent = centroidBounds.max[axis] - lo;
@@ -153,6 +157,9 @@ private:
     std::vector<Vec3> centroids_;
     Bvh bvh_;
     double rootArea_ = 1.0;
+    mutable std::vector<Bin> bins_;            // bestSplit scratch
+    mutable std::vector<double> rightArea_;
+    mutable std::vector<std::uint32_t> rightCount_;
 };
 
 }  // namespace

@@ -180,7 +180,8 @@ Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec
     if (vDotR > 0.0) {
         double w = m.ks;
         if (m.fresnel) {
-            double f0 = std::pow((m.ior - 1.0) / (m.ior + 1.0), 2.0);
+            const double r0 = (m.ior - 1.0) / (m.ior + 1.0);
+            const double f0 = r0 * r0;
             w = f0 + (1.0 - f0) * std::pow(1.0 - nDotL, 5.0);
         }
         specular = w * std::pow(vDotR, m.shininess) * m.specular;

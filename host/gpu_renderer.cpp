@@ -39,9 +39,9 @@ StagedBuffer stageRecords(const VulkanContext& context, const std::vector<T>& re
         GpuBuffer(context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                   MemoryUse::DeviceLocal),
         GpuBuffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload)};
-    std::vector<T> padded = records;
-    if (padded.empty()) padded.push_back(T{});
-    b.staging.write(padded.data(), padded.size() * sizeof(T));
+    // An empty buffer is one zero record (Vulkan has no zero-sized buffers).
+    const T empty{};
+    b.staging.write(records.empty() ? &empty : records.data(), bytes);
     return b;
 }
 
