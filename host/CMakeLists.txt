@@ -16,6 +16,7 @@ add_library(eclair_core STATIC
     polygon_triangulation.cpp
     scene_bench.cpp
     scene_merge.cpp
+    text_file.cpp
     transform.cpp
     scene_features.cpp
     scene_loader.cpp

@@ -17,20 +17,12 @@
 #include "aabb.h"
 #include "errors.h"
 #include "polygon_triangulation.h"
+#include "text_file.h"
 
 namespace eclair {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readText(const fs::path& path, const std::string& what) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path.string() + ": cannot open " + what + ": " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw SceneError(path.string() + ": read error: " + std::strerror(errno));
-    return text.str();
-}
 
 std::vector<std::string_view> splitWords(std::string_view line) {
     std::vector<std::string_view> words;
@@ -177,12 +169,12 @@ Material fromMtl(const tinyobj::material_t& mtl, const std::string& source) {
 
 Scene readObj(const std::string& path) {
     const fs::path file(path);
-    const std::string text = readText(file, "OBJ file");
+    const std::string text = readTextFile(path, "OBJ file");
     const std::vector<MtlReference> mtllibs = validateObj(text, path);
     std::string mtlText;
     for (const MtlReference& ref : mtllibs) {
         fs::path mtl = findMtl(file.parent_path(), ref, path);
-        mtlText += readText(mtl, "material file") + "\n";
+        mtlText += readTextFile(mtl.string(), "material file") + "\n";
     }
 
     tinyobj::ObjReaderConfig config;
@@ -210,6 +202,11 @@ Scene readObj(const std::string& path) {
         std::size_t k = 3 * static_cast<std::size_t>(i);
         return Vec3(attrib.normals[k], attrib.normals[k + 1], attrib.normals[k + 2]);
     };
+    std::size_t triangleCount = 0;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        for (unsigned char n : shape.mesh.num_face_vertices) triangleCount += n >= 3 ? n - 2u : 0u;
+    }
+    scene.triangles.reserve(triangleCount);
     std::size_t dropped = 0;
     std::vector<Vec3> points, normals;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {

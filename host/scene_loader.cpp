@@ -16,6 +16,7 @@
 #include "nff_reader.h"
 #include "obj_reader.h"
 #include "scene_merge.h"
+#include "text_file.h"
 
 namespace eclair {
 namespace {
@@ -349,17 +350,6 @@ Scene parseJson(std::string_view text, const std::string& sourceName, const Load
     return scene;
 }
 
-std::string readSceneText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw SceneError(path + ": cannot open scene file: " + std::strerror(errno));
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw SceneError(path + ": read error: " + std::strerror(errno));
-    return text.str();
-}
-
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -385,7 +375,7 @@ Scene loadSceneFile(const std::string& path, LoadContext context) {
         frameMeshScene(scene);
         return scene;
     }
-    const std::string text = readSceneText(path);
+    const std::string text = readTextFile(path, "scene file");
     if (ext == ".nff") return parseNff(text, path);
     if (ext == ".json") return parseJson(text, path, context);
     throw SceneError(path + ": unknown scene format \"" + ext + "\" (expected .json, .nff or .obj)");

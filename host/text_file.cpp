@@ -1,0 +1,23 @@
+#include "text_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include "errors.h"
+
+namespace eclair {
+
+std::string readTextFile(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) throw SceneError(path + ": cannot open " + what + ": " + std::strerror(errno));
+    const std::streamoff size = in.tellg();
+    if (size < 0) throw SceneError(path + ": cannot read " + what + ": not a regular file");
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.seekg(0);
+    in.read(text.data(), size);  // one copy, straight into the string
+    if (in.gcount() != size) throw SceneError(path + ": read error: " + std::strerror(errno));
+    return text;
+}
+
+}  // namespace eclair
