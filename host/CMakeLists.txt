@@ -1,11 +1,13 @@
 # eclair_core: everything but main(), so the tests link the same code the binary runs.
 add_library(eclair_core STATIC
+    antialiasing.cpp
     bench.cpp
     bounded_primitives.cpp
     bvh_builder.cpp
     compute_pipeline.cpp
     cpu_geometry.cpp
     cpu_renderer.cpp
+    gpu_commands.cpp
     gpu_renderer.cpp
     gpu_scene.cpp
     image_compare.cpp
@@ -13,6 +15,7 @@ add_library(eclair_core STATIC
     json_reader.cpp
     nff_reader.cpp
     obj_reader.cpp
+    pixel_sampler.cpp
     polygon_triangulation.cpp
     scene_bench.cpp
     scene_merge.cpp

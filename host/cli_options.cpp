@@ -24,6 +24,11 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--max-depth", r.maxDepth, "Maximum ray-tree depth (overrides render.max_depth)")->check(CLI::Range(0, 64));
     render->add_option("--threads", r.threads, "CPU backend threads (default: all)")->check(CLI::Range(0u, 1024u));
     render->add_option("--tile", r.tileSize, "Vulkan tile side in pixels, one submit per tile (default: 128 on CPU devices, 512 on GPUs)")->check(CLI::Range(8u, 4096u));
+    render->add_option("--aa", r.aa, "Antialiasing: none (pixel centres), uniform or adaptive (overrides render.aa.mode)")
+        ->check(CLI::IsMember({"none", "uniform", "adaptive"}));
+    render->add_option("--spp", r.spp, "Uniform: samples per pixel (overrides render.aa.spp)");
+    render->add_option("--threshold", r.threshold, "Adaptive: sRGB difference that refines, in (0, 1] (overrides render.aa.threshold)");
+    render->add_option("--max-spp", r.maxSpp, "Adaptive: most samples per pixel, base_spp x 4^k (overrides render.aa.max_spp)");
     render->add_flag("!--no-shadows", r.shadows, "Trace no shadow rays (overrides render.shadows)");
     render->add_flag("--stats", r.stats, "Print BVH statistics (build time, nodes, depth, leaf sizes, SAH cost) and rays per second by kind");
     render->add_flag("--validation", r.validation, "Enable the Vulkan validation layer; any message fails the render");

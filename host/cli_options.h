@@ -22,6 +22,10 @@ struct RenderOptions {
     unsigned threads = 0;              // CPU backend; 0 = all hardware threads
     unsigned tileSize = 0;             // Vulkan backend: pixels per tile side, one submit each; 0 = automatic
     bool shadows = true;               // --no-shadows turns shadow rays off
+    std::optional<std::string> aa;     // antialiasing overrides (render.aa)
+    std::optional<int> spp;
+    std::optional<double> threshold;
+    std::optional<int> maxSpp;
     bool stats = false;                // print BVH and ray statistics
     bool validation = false;           // Vulkan validation layer; any message is an error
     bool quiet = false;

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
+#include <memory>
 #include <vector>
 
+#include "antialiasing.h"
 #include "compute_pipeline.h"
 #include "errors.h"
+#include "gpu_commands.h"
 #include "gpu_scene.h"
 #include "shaders/shader_sources.h"
 #include "vulkan_buffer.h"
@@ -21,99 +23,84 @@ double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// A device-local storage buffer holding `records` (at least one record: Vulkan has no empty
-// buffers), plus the staging buffer its contents are copied from.
-struct StagedBuffer {
-    GpuBuffer device;
-    GpuBuffer staging;
-};
+constexpr VkBufferUsageFlags kStorage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-template <typename T>
-StagedBuffer stageRecords(const VulkanContext& context, const std::vector<T>& records) {
-    VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(T), records.size() * sizeof(T));
-    if (bytes > context.limits().maxStorageBufferRange) {
-        throw UnsupportedError("scene buffer of " + std::to_string(bytes) +
-                               " bytes exceeds the device's maxStorageBufferRange");
-    }
-    StagedBuffer b{
-        GpuBuffer(context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                  MemoryUse::DeviceLocal),
-        GpuBuffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload)};
-    // An empty buffer is one zero record (Vulkan has no zero-sized buffers).
-    const T empty{};
-    b.staging.write(records.empty() ? &empty : records.data(), bytes);
-    return b;
+// Shader writes done before later passes read them (compute to compute).
+void computeBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
+    bufferBarrier(cmd, buffer, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
 }
 
-// One primary command buffer from its own pool, submitted and waited on with a fence.
-class CommandRunner {
-public:
-    explicit CommandRunner(const VulkanContext& context) : context_(context) {
-        VkCommandPoolCreateInfo poolInfo{
-            .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-            .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
-            .queueFamilyIndex = context.queueFamily(),
-        };
-        VkCommandPool pool = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateCommandPool(context.device(), &poolInfo, nullptr, &pool));
-        pool_ = CommandPoolHandle(context.device(), pool);
-        VkCommandBufferAllocateInfo alloc{
-            .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-            .commandPool = pool,
-            .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-            .commandBufferCount = 1,
-        };
-        VK_CHECK(vkAllocateCommandBuffers(context.device(), &alloc, &commands_));
-        VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence fence = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateFence(context.device(), &fenceInfo, nullptr, &fence));
-        fence_ = FenceHandle(context.device(), fence);
-    }
-
-    VkCommandBuffer begin() {
-        VK_CHECK(vkResetCommandBuffer(commands_, 0));
-        VkCommandBufferBeginInfo info{
-            .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-            .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT,
-        };
-        VK_CHECK(vkBeginCommandBuffer(commands_, &info));
-        return commands_;
-    }
-
-    void submitAndWait() {
-        VK_CHECK(vkEndCommandBuffer(commands_));
-        VkFence fence = fence_.get();
-        VK_CHECK(vkResetFences(context_.device(), 1, &fence));
-        VkSubmitInfo submit{
-            .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
-            .commandBufferCount = 1,
-            .pCommandBuffers = &commands_,
-        };
-        VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
-        VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    }
-
-private:
-    const VulkanContext& context_;
-    CommandPoolHandle pool_;             // frees commands_
-    VkCommandBuffer commands_ = VK_NULL_HANDLE;
-    FenceHandle fence_;
+// Everything one frame needs on the device: the scene, the outputs, and the pipelines.
+struct Frame {
+    std::vector<StagedBuffer> scene;  // with their bindings in sceneBindings
+    std::vector<gpu::uint> sceneBindings;
+    GpuBuffer radiance, radianceReadback;  // kPassImage: one tile of averaged samples
+    GpuBuffer counters, countersReadback;
+    GpuBuffer pixelSamples, pixelLevels, workLists, adaptive, pixelsReadback, adaptiveReadback;
+    std::vector<std::unique_ptr<ComputePipeline>> pipelines;  // by role, see below
+    ComputePipeline* tracer = nullptr;    // kPassImage or kPassAdaptiveBase
+    ComputePipeline* refiner = nullptr;   // kPassAdaptiveRefine
+    ComputePipeline* detector = nullptr;  // adaptive_detect.comp
+    ComputePipeline* arguments = nullptr; // adaptive_args.comp
 };
 
-void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess,
-                   VkAccessFlags dstAccess, VkPipelineStageFlags srcStage,
-                   VkPipelineStageFlags dstStage) {
-    VkBufferMemoryBarrier barrier{
-        .sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER,
-        .srcAccessMask = srcAccess,
-        .dstAccessMask = dstAccess,
-        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-        .buffer = buffer,
-        .offset = 0,
-        .size = VK_WHOLE_SIZE,
-    };
-    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, std::uint32_t x,
+              std::uint32_t y) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline());
+    VkDescriptorSet set = p.descriptorSet();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    vkCmdDispatch(cmd, x, y, 1);
+}
+
+void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline());
+    VkDescriptorSet set = p.descriptorSet();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    vkCmdDispatchIndirect(cmd, args, offsetof(gpu::AdaptiveControl, dispatchX));
+}
+
+std::uint32_t groupsFor(std::uint32_t n) { return (n + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize; }
+
+// Traces tile after tile, one submit each, calling `done(push)` after each submit.
+template <typename Done>
+void traceTiles(CommandRunner& runner, Frame& f, std::uint32_t tile, std::uint32_t width, std::uint32_t height,
+                bool readTile, Done&& done) {
+    for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
+        for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
+            gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
+            VkCommandBuffer cmd = runner.begin();
+            dispatch(cmd, *f.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+            if (readTile) {
+                // Barrier to ensure the shader's writes are done before they are copied out.
+                bufferBarrier(cmd, f.radiance.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                              VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+                const VkDeviceSize usedBytes = VkDeviceSize(push.extent.x) * push.extent.y * sizeof(gpu::vec4);
+                VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = usedBytes};
+                vkCmdCopyBuffer(cmd, f.radiance.handle(), f.radianceReadback.handle(), 1, &region);
+                // Barrier to ensure the copy is visible to the host once the fence signals.
+                bufferBarrier(cmd, f.radianceReadback.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT,
+                              VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT);
+            }
+            runner.submitAndWait();
+            done(push);
+        }
+    }
+}
+
+// Copies `from` into the host-visible `to` at the end of `cmd`.
+void readBack(VkCommandBuffer cmd, const GpuBuffer& from, const GpuBuffer& to) {
+    // Barrier to ensure every shader write has landed before the copy.
+    bufferBarrier(cmd, from.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = from.size()};
+    vkCmdCopyBuffer(cmd, from.handle(), to.handle(), 1, &region);
+    // Barrier to ensure the copy is visible to the host once the fence signals.
+    bufferBarrier(cmd, to.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT);
 }
 
 }  // namespace
@@ -123,19 +110,27 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
         options.tileSize != 0 ? options.tileSize
                               : (context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 128u : 512u);
     ensure(tile >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
+    const Antialiasing& aa = scene.render.aa;
+    const bool adaptive = aa.mode == AaMode::Adaptive;
     const auto setupStart = Clock::now();
     const SceneFeatures features = options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
     auto specialization = specializationFor(features, scene.render.maxDepth);
     specialization[gpu::kSpecSubgroupCounters] = context_.info().subgroupAdd ? 1u : 0u;
-    const GpuSceneData data = packScene(scene);
+    specialization[gpu::kSpecSampling] = aa.mode != AaMode::None ? 1u : 0u;
+    GpuSceneData data = packScene(scene);
+    data.frame.samplesPerPixel = static_cast<gpu::uint>(
+        aa.mode == AaMode::Uniform ? aa.spp : adaptive ? aa.baseSpp : 1);
+    data.frame.sampleSeed = aa.seed;
+    data.frame.aaThreshold = static_cast<float>(aa.threshold);
     const VulkanContext& context = context_;
+    const auto width = static_cast<std::uint32_t>(scene.width);
+    const auto height = static_cast<std::uint32_t>(scene.height);
+    const VkDeviceSize pixels = VkDeviceSize(width) * height;
 
-    // Scene buffers, by binding.
-    std::vector<StagedBuffer> sceneBuffers;
-    std::vector<gpu::uint> sceneBindings;
+    Frame f;
     auto stage = [&](gpu::uint binding, const auto& records) {
-        sceneBuffers.push_back(stageRecords(context, records));
-        sceneBindings.push_back(binding);
+        f.scene.push_back(stageRecords(context, records));
+        f.sceneBindings.push_back(binding);
     };
     stage(gpu::kBindingFrame, std::vector<gpu::FrameUniforms>{data.frame});
     stage(gpu::kBindingMaterials, data.materials);
@@ -146,56 +141,81 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     stage(gpu::kBindingBvhNodes, data.bvhNodes);
     stage(gpu::kBindingVertexNormals, data.vertexNormals);
 
-    // Per-tile output: radiance of one tile and the ray counters, with their readback copies.
-    const VkDeviceSize tileBytes = VkDeviceSize(tile) * tile * sizeof(gpu::vec4);
-    GpuBuffer radiance(context, tileBytes,
-                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                       MemoryUse::DeviceLocal);
-    GpuBuffer radianceReadback(context, tileBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
-    GpuBuffer counters(context, sizeof(gpu::RayCounters),
-                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                           VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       MemoryUse::DeviceLocal);
-    GpuBuffer countersReadback(context, sizeof(gpu::RayCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               MemoryUse::Readback);
-
-    ComputePipeline pipeline(context, {.spirv = whittedShaderSpirv(),
-                                       .storageBufferCount = gpu::kBindingCount,
-                                       .pushConstantBytes = sizeof(gpu::TilePush),
-                                       .specialization = specialization});
-    std::vector<VkBuffer> bindings(gpu::kBindingCount, VK_NULL_HANDLE);
-    for (std::size_t i = 0; i < sceneBuffers.size(); ++i) {
-        bindings[sceneBindings[i]] = sceneBuffers[i].device.handle();
+    // Outputs: the radiance of one tile (no AA, uniform) or the whole image's pixel samples and
+    // work lists (adaptive), the ray counters, and their readback copies. Unused ones get a
+    // minimal buffer (every binding must have one).
+    const VkDeviceSize tileBytes = adaptive ? 16 : VkDeviceSize(tile) * tile * sizeof(gpu::vec4);
+    const VkDeviceSize imagePixels = adaptive ? pixels : 1;
+    f.radiance = GpuBuffer(context, tileBytes, kStorage, MemoryUse::DeviceLocal);
+    f.radianceReadback = GpuBuffer(context, tileBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    f.counters = GpuBuffer(context, sizeof(gpu::RayCounters), kStorage, MemoryUse::DeviceLocal);
+    f.countersReadback = GpuBuffer(context, sizeof(gpu::RayCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    f.pixelSamples = GpuBuffer(context, imagePixels * sizeof(gpu::PixelSamples), kStorage, MemoryUse::DeviceLocal);
+    f.pixelLevels = GpuBuffer(context, imagePixels * sizeof(gpu::uint), kStorage, MemoryUse::DeviceLocal);
+    f.workLists = GpuBuffer(context, 2 * imagePixels * sizeof(gpu::uint), kStorage, MemoryUse::DeviceLocal);
+    f.adaptive = GpuBuffer(context, sizeof(gpu::AdaptiveControl), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                           MemoryUse::DeviceLocal);
+    if (adaptive) {
+        f.pixelsReadback = GpuBuffer(context, f.pixelSamples.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+        f.adaptiveReadback = GpuBuffer(context, sizeof(gpu::AdaptiveControl), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       MemoryUse::Readback);
     }
-    bindings[gpu::kBindingImage] = radiance.handle();
-    bindings[gpu::kBindingCounters] = counters.handle();
+    if (f.pixelSamples.size() > context.limits().maxStorageBufferRange) {
+        throw UnsupportedError("adaptive antialiasing at " + std::to_string(width) + "x" + std::to_string(height) +
+                               " needs a pixel buffer beyond the device's maxStorageBufferRange");
+    }
+
+    std::vector<VkBuffer> bindings(gpu::kBindingCount, VK_NULL_HANDLE);
+    for (std::size_t i = 0; i < f.scene.size(); ++i) bindings[f.sceneBindings[i]] = f.scene[i].device.handle();
+    bindings[gpu::kBindingImage] = f.radiance.handle();
+    bindings[gpu::kBindingCounters] = f.counters.handle();
+    bindings[gpu::kBindingPixelSamples] = f.pixelSamples.handle();
+    bindings[gpu::kBindingPixelLevels] = f.pixelLevels.handle();
+    bindings[gpu::kBindingWorkLists] = f.workLists.handle();
+    bindings[gpu::kBindingAdaptive] = f.adaptive.handle();
     ensure(std::none_of(bindings.begin(), bindings.end(), [](VkBuffer b) { return b == VK_NULL_HANDLE; }),
            "every binding has a buffer");
-    pipeline.bindBuffers(bindings);
+    auto pipeline = [&](std::span<const std::uint32_t> spirv, gpu::uint pass) {
+        auto values = specialization;
+        values[gpu::kSpecPass] = pass;
+        f.pipelines.push_back(std::make_unique<ComputePipeline>(
+            context, ComputePipelineDesc{.spirv = spirv,
+                                         .storageBufferCount = gpu::kBindingCount,
+                                         .pushConstantBytes = sizeof(gpu::TilePush),
+                                         .specialization = values}));
+        f.pipelines.back()->bindBuffers(bindings);
+        return f.pipelines.back().get();
+    };
+    f.tracer = pipeline(whittedShaderSpirv(), adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage);
+    if (adaptive) {
+        f.refiner = pipeline(whittedShaderSpirv(), gpu::kPassAdaptiveRefine);
+        f.detector = pipeline(adaptiveDetectShaderSpirv(), gpu::kPassImage);
+        f.arguments = pipeline(adaptiveArgsShaderSpirv(), gpu::kPassImage);
+    }
 
-    // Upload: copy every staging buffer to its device buffer.
+    // Upload: copy every staging buffer to its device buffer; zero the counters and lists.
     CommandRunner runner(context);
     VkCommandBuffer cmd = runner.begin();
-    for (StagedBuffer& b : sceneBuffers) {
+    for (StagedBuffer& b : f.scene) {
         VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = b.device.size()};
         vkCmdCopyBuffer(cmd, b.staging.handle(), b.device.handle(), 1, &region);
         // Barrier to ensure the copies land before any dispatch reads the scene.
         bufferBarrier(cmd, b.device.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     }
+    for (const GpuBuffer* b : {&f.counters, &f.pixelLevels, &f.adaptive}) {
+        vkCmdFillBuffer(cmd, b->handle(), 0, VK_WHOLE_SIZE, 0);
+        // Barrier to ensure the zeros are in place before any shader adds to them.
+        bufferBarrier(cmd, b->handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    }
     runner.submitAndWait();
 
-    // One empty dispatch (a zero-sized tile: every invocation returns at once) so that a driver
-    // that compiles the pipeline lazily (lavapipe JITs at first dispatch) does it during setup.
+    // One empty dispatch per pipeline (a zero-sized tile: every invocation returns at once) so
+    // that a driver that compiles pipelines lazily (lavapipe JITs at first dispatch) does it
+    // during setup. The list passes see list counts of zero (detection in its list mode).
     cmd = runner.begin();
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
-    {
-        VkDescriptorSet set = pipeline.descriptorSet();
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
-        gpu::TilePush empty{.origin = {0, 0}, .extent = {0, 0}};
-        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof empty, &empty);
-        vkCmdDispatch(cmd, 1, 1, 1);
-    }
+    for (const auto& p : f.pipelines) dispatch(cmd, *p, gpu::TilePush{.mode = gpu::kDetectPropagate}, 1, 1);
     runner.submitAndWait();
 
     RenderResult result;
@@ -205,55 +225,71 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();
 
-    std::vector<gpu::vec4> tilePixels(std::size_t(tile) * tile);
-    const auto width = static_cast<std::uint32_t>(scene.width);
-    const auto height = static_cast<std::uint32_t>(scene.height);
-    for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
-        for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
-            gpu::TilePush push{.origin = {x0, y0},
-                               .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
-            cmd = runner.begin();
-            vkCmdFillBuffer(cmd, counters.handle(), 0, VK_WHOLE_SIZE, 0);
-            // Barrier to ensure the counters are zero before the shader adds to them.
-            bufferBarrier(cmd, counters.handle(), VK_ACCESS_TRANSFER_WRITE_BIT,
-                          VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
-                          VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
-            VkDescriptorSet set = pipeline.descriptorSet();
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
-            vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            const std::uint32_t groupsX = (push.extent.x + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
-            const std::uint32_t groupsY = (push.extent.y + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
-            vkCmdDispatch(cmd, groupsX, groupsY, 1);
-            // Barrier to ensure the shader's writes are done before they are copied out.
-            for (VkBuffer b : {radiance.handle(), counters.handle()}) {
-                bufferBarrier(cmd, b, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
-                              VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-            }
-            const VkDeviceSize usedBytes = VkDeviceSize(push.extent.x) * push.extent.y * sizeof(gpu::vec4);
-            VkBufferCopy pixelsRegion{.srcOffset = 0, .dstOffset = 0, .size = usedBytes};
-            vkCmdCopyBuffer(cmd, radiance.handle(), radianceReadback.handle(), 1, &pixelsRegion);
-            VkBufferCopy countersRegion{.srcOffset = 0, .dstOffset = 0, .size = sizeof(gpu::RayCounters)};
-            vkCmdCopyBuffer(cmd, counters.handle(), countersReadback.handle(), 1, &countersRegion);
-            // Barrier to ensure the copies are visible to the host once the fence signals.
-            for (VkBuffer b : {radianceReadback.handle(), countersReadback.handle()}) {
-                bufferBarrier(cmd, b, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT,
-                              VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT);
-            }
-            runner.submitAndWait();
-
-            radianceReadback.read(tilePixels.data(), usedBytes);
+    if (!adaptive) {
+        std::vector<gpu::vec4> tilePixels(std::size_t(tile) * tile);
+        traceTiles(runner, f, tile, width, height, true, [&](const gpu::TilePush& push) {
+            f.radianceReadback.read(tilePixels.data(), std::size_t(push.extent.x) * push.extent.y * sizeof(gpu::vec4));
             for (std::uint32_t y = 0; y < push.extent.y; ++y) {
                 for (std::uint32_t x = 0; x < push.extent.x; ++x) {
                     const gpu::vec4& p = tilePixels[std::size_t(y) * push.extent.x + x];
-                    result.image.at(int(x0 + x), int(y0 + y)) = glm::vec3(p);
+                    result.image.at(int(push.origin.x + x), int(push.origin.y + y)) = glm::vec3(p);
                 }
             }
-            gpu::RayCounters c{};
-            countersReadback.read(&c, sizeof c);
-            result.rays += RayCounts{c.camera, c.shadow, c.reflected, c.refracted};
+        });
+    } else {
+        // Base pass, tile by tile, into the whole image's pixel samples.
+        traceTiles(runner, f, tile, width, height, false, [](const gpu::TilePush&) {});
+        // Detection, list building and refinement, all on the device in one submit.
+        cmd = runner.begin();
+        for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
+        dispatch(cmd, *f.detector, gpu::TilePush{.level = 0, .mode = gpu::kDetectBase}, groupsFor(width), groupsFor(height));
+        const int levels = adaptiveLevels(aa);
+        for (int k = 1; k <= levels; ++k) {
+            const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
+            // Barrier to ensure the list and its count are written before the arguments are made.
+            computeBarrier(cmd, f.workLists.handle());
+            computeBarrier(cmd, f.adaptive.handle());
+            computeBarrier(cmd, f.pixelLevels.handle());
+            dispatch(cmd, *f.arguments, gpu::TilePush{.listIn = built, .level = gpu::uint(k)}, 1, 1);
+            // Barrier to ensure the indirect arguments are written before the dispatches read them.
+            bufferBarrier(cmd, f.adaptive.handle(), VK_ACCESS_SHADER_WRITE_BIT,
+                          VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                          VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            const gpu::TilePush refine{.listIn = built, .targetSamples = gpu::uint(adaptiveTarget(aa, k)), .level = gpu::uint(k)};
+            dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
+            if (k == levels) break;
+            // Barrier to ensure the refined samples are written before detection reads them.
+            computeBarrier(cmd, f.pixelSamples.handle());
+            gpu::TilePush detect = refine;
+            detect.mode = gpu::kDetectPropagate;
+            dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle());
         }
+        readBack(cmd, f.pixelSamples, f.pixelsReadback);
+        readBack(cmd, f.adaptive, f.adaptiveReadback);
+        runner.submitAndWait();
+
+        std::vector<gpu::PixelSamples> samples(pixels);
+        f.pixelsReadback.read(samples.data(), samples.size() * sizeof(gpu::PixelSamples));
+        for (std::uint32_t y = 0; y < height; ++y) {
+            for (std::uint32_t x = 0; x < width; ++x) {
+                const gpu::PixelSamples& p = samples[std::size_t(y) * width + x];
+                result.image.at(int(x), int(y)) = p.sum / float(std::max(p.count, 1u));
+            }
+        }
+        gpu::AdaptiveControl control{};
+        f.adaptiveReadback.read(&control, sizeof control);
+        for (int k = 0; k < levels; ++k) result.adaptiveLevelPixels.push_back(control.levelPixels[k]);
     }
+
+    cmd = runner.begin();
+    bufferBarrier(cmd, f.counters.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    readBack(cmd, f.counters, f.countersReadback);
+    runner.submitAndWait();
+    gpu::RayCounters c{};
+    f.countersReadback.read(&c, sizeof c);
+    result.rays = RayCounts{c.camera, c.shadow, c.reflected, c.refracted};
     result.renderSeconds = secondsSince(renderStart);
     return result;
 }

@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 
+#include "antialiasing.h"
 #include "cli_options.h"
 #include "cpu_renderer.h"
 #include "errors.h"
@@ -33,6 +34,40 @@ int listDevices() {
     return 0;
 }
 
+// --aa, --spp, --threshold, --max-spp over the scene's render.aa; a bad combination is a usage
+// error (exit 1) naming the option.
+void applyAntialiasingOverrides(const RenderOptions& o, Antialiasing& aa) {
+    if (o.aa) aa.mode = *aaModeNamed(*o.aa);
+    if (o.spp) aa.spp = *o.spp;
+    if (o.threshold) aa.threshold = *o.threshold;
+    if (o.maxSpp) aa.maxSpp = *o.maxSpp;
+    if (std::string problem = antialiasingProblem(aa); !problem.empty()) {
+        throw SceneError("antialiasing: " + problem);
+    }
+}
+
+std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) {
+    char text[256];
+    switch (aa.mode) {
+    case AaMode::None: return "none (one ray through each pixel centre)";
+    case AaMode::Uniform:
+        std::snprintf(text, sizeof text, "uniform, %d samples per pixel", aa.spp);
+        return text;
+    case AaMode::Adaptive: {
+        std::snprintf(text, sizeof text, "adaptive, base %d spp, up to %d, threshold %.4g; pixels refined by level:",
+                      aa.baseSpp, aa.maxSpp, aa.threshold);
+        std::string out = text;
+        for (std::size_t k = 0; k < r.adaptiveLevelPixels.size(); ++k) {
+            std::snprintf(text, sizeof text, " %d spp %llu", adaptiveTarget(aa, int(k) + 1),
+                          static_cast<unsigned long long>(r.adaptiveLevelPixels[k]));
+            out += text;
+        }
+        return out;
+    }
+    }
+    return "?";
+}
+
 double mrays(std::uint64_t rays, double seconds) {
     return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0;
 }
@@ -56,6 +91,7 @@ void printSummary(const RenderOptions& o, const Scene& scene, const RenderResult
     std::printf("  device      %s [%s]\n", r.device.c_str(), o.backend == Backend::Vulkan ? "vulkan" : "cpu");
     std::printf("  resolution  %dx%d, max depth %d\n", scene.width, scene.height, scene.render.maxDepth);
     std::printf("  features    %s\n", deriveFeatures(scene).describe().c_str());
+    std::printf("  antialias   %s\n", describeAntialiasing(scene.render.aa, r).c_str());
     std::printf("  geometry    %zu spheres, %zu triangles, %zu cones, %zu planes; %zu materials\n",
                 scene.spheres.size(), scene.triangles.size(), scene.cones.size(), scene.planes.size(),
                 scene.materials.size());
@@ -81,6 +117,7 @@ int render(const RenderOptions& o) {
     if (o.height) scene.height = *o.height;
     if (o.maxDepth) scene.render.maxDepth = *o.maxDepth;
     if (!o.shadows) scene.render.shadows = false;
+    applyAntialiasingOverrides(o, scene.render.aa);
 
     RenderResult result;
     if (o.backend == Backend::Cpu) {

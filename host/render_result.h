@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "bvh_builder.h"
 #include "image.h"
@@ -32,6 +33,7 @@ struct RenderResult {
     double setupSeconds = 0.0;  // BVH build; Vulkan: also packing, upload, pipeline creation
     double renderSeconds = 0.0; // tracing, including readback
     BvhStats bvh;               // the tree the backend traced (build time included)
+    std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
 };
 
 }  // namespace eclair

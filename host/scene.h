@@ -21,11 +21,26 @@ struct Camera {
     double fov = 40.0;
 };
 
+// Antialiasing: how many camera rays each pixel gets and where (docs/antialiasing.md). Every mode
+// estimates the box-filtered pixel average; uniform and adaptive average samples clamped to [0, 1]
+// (display-referred), at Owen-scrambled Sobol' positions (host/pixel_sampler.h).
+enum class AaMode { None, Uniform, Adaptive };
+
+struct Antialiasing {
+    AaMode mode = AaMode::None;  // none: one ray through the pixel centre
+    int spp = 16;                // uniform: samples per pixel
+    int baseSpp = 4;             // adaptive: first pass, 1 or 4
+    int maxSpp = 64;             // adaptive: most samples a pixel gets, a power of 4 above baseSpp
+    double threshold = 1.0 / 32.0;  // adaptive: sRGB difference (per channel) that refines
+    std::uint32_t seed = 0;      // scrambles the sample positions (independent renders)
+};
+
 struct RenderSettings {
     int maxDepth = 5;                      // primary rays have depth 0
     double minWeight = 0.0;                // cut-off on the product of kr/kt factors
     Vec3 rayAttenuation{1.0, 0.0, 0.0};    // f(d) applied to child rays (a0, a1, a2)
     bool shadows = true;                   // trace shadow rays
+    Antialiasing aa;
 };
 
 struct Material {

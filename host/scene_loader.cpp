@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "antialiasing.h"
 #include "errors.h"
 #include "json_reader.h"
 #include "nff_reader.h"
@@ -96,6 +97,26 @@ void readRender(ObjectReader r, RenderSettings& s) {
     s.rayAttenuation =
         requireAttenuation(r, "ray_attenuation", r.vec3("ray_attenuation", s.rayAttenuation));
     s.shadows = r.boolean("shadows", s.shadows);
+    if (r.has("aa")) {
+        ObjectReader aa(r.child("aa"), r.keyPath("aa"), r.file());
+        const std::string mode = aa.string("mode", aaModeName(s.aa.mode));
+        if (auto m = aaModeNamed(mode)) {
+            s.aa.mode = *m;
+        } else {
+            aa.fail("mode", "unknown mode \"" + mode + "\" (expected none, uniform or adaptive)");
+        }
+        s.aa.spp = aa.integer("spp", s.aa.spp);
+        s.aa.baseSpp = aa.integer("base_spp", s.aa.baseSpp);
+        s.aa.maxSpp = aa.integer("max_spp", s.aa.maxSpp);
+        s.aa.threshold = aa.number("threshold", s.aa.threshold);
+        const int seed = aa.integer("seed", 0);
+        if (seed < 0) aa.fail("seed", "must not be negative");
+        s.aa.seed = static_cast<std::uint32_t>(seed);
+        if (std::string problem = antialiasingProblem(s.aa); !problem.empty()) {
+            aa.fail(problem.substr(0, problem.find(' ')), problem.substr(problem.find(' ') + 1));
+        }
+        aa.finish();
+    }
     r.finish();
 }
 

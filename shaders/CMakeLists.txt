@@ -1,5 +1,7 @@
 # The compute shaders, compiled to SPIR-V at build time and embedded in eclair_shaders.
 add_library(eclair_shaders STATIC shader_sources.cpp)
 eclair_compile_shader(TARGET eclair_shaders SOURCE whitted.comp NAME whitted_spv)
+eclair_compile_shader(TARGET eclair_shaders SOURCE adaptive_detect.comp NAME adaptive_detect_spv)
+eclair_compile_shader(TARGET eclair_shaders SOURCE adaptive_args.comp NAME adaptive_args_spv)
 target_include_directories(eclair_shaders PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(eclair_shaders PRIVATE eclair_warnings)

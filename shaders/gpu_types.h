@@ -48,7 +48,12 @@ ECLAIR_CONST uint kBindingImage = 6u;       // vec4[] linear RGB radiance of one
 ECLAIR_CONST uint kBindingCounters = 7u;    // RayCounters (atomic)
 ECLAIR_CONST uint kBindingBvhNodes = 8u;    // BvhNode[] over the primitives, depth first, root at 0
 ECLAIR_CONST uint kBindingVertexNormals = 9u;  // VertexNormals[], indexed like Primitive[]
-ECLAIR_CONST uint kBindingCount = 10u;
+// Adaptive antialiasing, over the whole image (one record when not adaptive):
+ECLAIR_CONST uint kBindingPixelSamples = 10u;  // PixelSamples[width * height], row-major
+ECLAIR_CONST uint kBindingPixelLevels = 11u;   // uint[width * height]: highest level requested
+ECLAIR_CONST uint kBindingWorkLists = 12u;     // uint[2 * width * height]: two lists of y << 16 | x
+ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indirect arguments)
+ECLAIR_CONST uint kBindingCount = 14u;
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -69,7 +74,25 @@ ECLAIR_CONST uint kSpecTriangles = 12u;          // bool: the BVH holds triangle
 ECLAIR_CONST uint kSpecCones = 13u;              // bool: the BVH holds open cones/cylinders
 ECLAIR_CONST uint kSpecSmoothNormals = 14u;      // bool: some triangle has vertex normals
 ECLAIR_CONST uint kSpecSubgroupCounters = 15u;   // bool: sum ray counts per subgroup first
-ECLAIR_CONST uint kSpecCount = 16u;
+ECLAIR_CONST uint kSpecSampling = 16u;           // bool: antialiasing samples (else pixel centres)
+ECLAIR_CONST uint kSpecPass = 17u;               // uint: which pass this pipeline runs (kPass*)
+ECLAIR_CONST uint kSpecCount = 18u;
+
+// Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
+// adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list).
+ECLAIR_CONST uint kPassImage = 0u;
+ECLAIR_CONST uint kPassAdaptiveBase = 1u;
+ECLAIR_CONST uint kPassAdaptiveRefine = 2u;
+
+// Modes of adaptive_detect.comp (push constant `mode`).
+ECLAIR_CONST uint kDetectBase = 0u;       // every pixel after the base pass
+ECLAIR_CONST uint kDetectPropagate = 1u;  // the pixels of a work list after a refinement level
+
+// Work-list items per refinement workgroup (8 x 8 invocations).
+ECLAIR_CONST uint kListGroupSize = 64u;
+
+// PixelSamples::flags
+ECLAIR_CONST uint kPixelHashMismatch = 1u;  // the samples' ray-tree hashes differ
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.
@@ -118,8 +141,13 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint pointLightCount; // 132
     uint areaLightCount;  // 136
     uint bvhNodeCount;    // 140: 0 when the scene has no bounded primitives
+    uint samplesPerPixel; // 144: kPassImage: samples averaged per pixel; adaptive: base samples
+    uint sampleSeed;      // 148: scrambles the sample positions
+    float aaThreshold;    // 152: adaptive: sRGB per-channel difference that refines
+    uint pad0;            // 156
 };
-ECLAIR_CHECK_SIZE(FrameUniforms, 144)
+ECLAIR_CHECK_SIZE(FrameUniforms, 160)
+ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)
 ECLAIR_CHECK_OFFSET(FrameUniforms, width, 112)
@@ -241,12 +269,46 @@ ECLAIR_STRUCT(RayCounters) {
 };
 ECLAIR_CHECK_SIZE(RayCounters, 16)
 
-// Push constants: the tile of pixels one dispatch covers.
-ECLAIR_STRUCT(TilePush) {
-    uvec2 origin;  // 0: first pixel (x, y) of the tile
-    uvec2 extent;  // 8: tile size in pixels
+// One pixel's samples so far (adaptive antialiasing), 48 bytes. Samples are clamped to [0, 1];
+// lo / hi are per-channel extremes of their sRGB encodings.
+ECLAIR_STRUCT(PixelSamples) {
+    vec3 sum;    //  0: sum of the clamped linear samples
+    uint count;  // 12
+    vec3 lo;     // 16
+    uint hash;   // 28: ray-tree hash of sample 0
+    vec3 hi;     // 32
+    uint flags;  // 44: kPixelHashMismatch
 };
-ECLAIR_CHECK_SIZE(TilePush, 16)
+ECLAIR_CHECK_SIZE(PixelSamples, 48)
+ECLAIR_CHECK_OFFSET(PixelSamples, count, 12)
+ECLAIR_CHECK_OFFSET(PixelSamples, hash, 28)
+ECLAIR_CHECK_OFFSET(PixelSamples, flags, 44)
+
+// Adaptive work-list counts and the indirect dispatch over the current list, 64 bytes.
+ECLAIR_STRUCT(AdaptiveControl) {
+    uint listCount[2];    //  0: items in work list 0 and 1
+    uint pad0;            //  8
+    uint pad1;            // 12
+    uint dispatchX;       // 16: a VkDispatchIndirectCommand over the list just built
+    uint dispatchY;       // 20
+    uint dispatchZ;       // 24
+    uint pad2;            // 28
+    uint levelPixels[8];  // 32: pixels listed for refinement level 1, 2, ...
+};
+ECLAIR_CHECK_SIZE(AdaptiveControl, 64)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, levelPixels, 32)
+
+// Push constants: the tile of pixels one dispatch covers, or the work list it reads.
+ECLAIR_STRUCT(TilePush) {
+    uvec2 origin;        //  0: first pixel (x, y) of the tile
+    uvec2 extent;        //  8: tile size in pixels
+    uint listIn;         // 16: refinement / propagation: the work list read (0 or 1)
+    uint targetSamples;  // 20: refinement: samples a listed pixel is brought to
+    uint level;          // 24: the level being refined / detected after (0 = base)
+    uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
+};
+ECLAIR_CHECK_SIZE(TilePush, 32)
 
 #ifdef __cplusplus
 }  // namespace gpu

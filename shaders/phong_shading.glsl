@@ -18,6 +18,7 @@ float distanceAttenuation(vec3 a, float d) {
 }
 
 uint gShadowRays = 0u;
+uint gShadowHash = 0u;  // bit i: shadow ray i of the current hit point was blocked (adaptive AA)
 
 // Light arriving at P from one point light, times the Lambert and Phong terms.
 // N faces the viewer (V), so a light behind the surface (N.L <= 0) contributes nothing.
@@ -36,6 +37,7 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
     if (kShadows) {
         ++gShadowRays;
         visibility = shadowTransmittance(shadowOrigin, L, length(lightPos - shadowOrigin));
+        gShadowHash = (gShadowHash << 1u) | uint(visibility == vec3(0.0f));
         if (visibility == vec3(0.0f)) return vec3(0.0f);
     }
 

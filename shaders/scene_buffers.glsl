@@ -21,6 +21,8 @@ layout(constant_id = kSpecTriangles) const bool kTriangles = true;
 layout(constant_id = kSpecCones) const bool kCones = true;
 layout(constant_id = kSpecSmoothNormals) const bool kSmoothNormals = true;
 layout(constant_id = kSpecSubgroupCounters) const bool kSubgroupCounters = false;
+layout(constant_id = kSpecSampling) const bool kSampling = false;
+layout(constant_id = kSpecPass) const uint kPass = kPassImage;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
@@ -32,6 +34,10 @@ layout(std430, binding = kBindingImage) writeonly buffer ImageBlock { vec4 radia
 layout(std430, binding = kBindingCounters) buffer CounterBlock { RayCounters counters; };
 layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
 layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
+layout(std430, binding = kBindingPixelSamples) buffer PixelSampleBlock { PixelSamples pixelSamples[]; };
+layout(std430, binding = kBindingPixelLevels) buffer PixelLevelBlock { uint pixelLevels[]; };
+layout(std430, binding = kBindingWorkLists) buffer WorkListBlock { uint workLists[]; };
+layout(std430, binding = kBindingAdaptive) buffer AdaptiveBlock { AdaptiveControl adaptive; };
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 

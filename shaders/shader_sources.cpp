@@ -1,12 +1,22 @@
 // shader_sources.cpp — the one translation unit that holds the embedded SPIR-V words.
 #include "shader_sources.h"
 
+#include "shaders/adaptive_args_spv.h"
+#include "shaders/adaptive_detect_spv.h"
 #include "shaders/whitted_spv.h"
 
 namespace eclair {
 
 std::span<const std::uint32_t> whittedShaderSpirv() {
     return {whitted_spv, sizeof(whitted_spv) / sizeof(whitted_spv[0])};
+}
+
+std::span<const std::uint32_t> adaptiveDetectShaderSpirv() {
+    return {adaptive_detect_spv, sizeof(adaptive_detect_spv) / sizeof(adaptive_detect_spv[0])};
+}
+
+std::span<const std::uint32_t> adaptiveArgsShaderSpirv() {
+    return {adaptive_args_spv, sizeof(adaptive_args_spv) / sizeof(adaptive_args_spv[0])};
 }
 
 }  // namespace eclair

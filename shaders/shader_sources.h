@@ -6,7 +6,11 @@
 
 namespace eclair {
 
-// The Whitted ray-tree kernel (whitted.comp).
+// The Whitted ray-tree kernel (whitted.comp): every pass that traces rays.
 std::span<const std::uint32_t> whittedShaderSpirv();
+// Adaptive antialiasing: which pixels to refine (adaptive_detect.comp), and the indirect
+// dispatch over the list built (adaptive_args.comp).
+std::span<const std::uint32_t> adaptiveDetectShaderSpirv();
+std::span<const std::uint32_t> adaptiveArgsShaderSpirv();
 
 }  // namespace eclair

@@ -11,6 +11,7 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
 #include "phong_shading.glsl"
+#include "pixel_sampler.glsl"
 
 layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
 
@@ -40,19 +41,24 @@ bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
     return true;
 }
 
-void main() {
-    uvec2 local = gl_GlobalInvocationID.xy;
-    if (local.x >= tile.extent.x || local.y >= tile.extent.y) return;
-    uvec2 pixel = tile.origin + local;
+// The ray-tree hash of a sample (adaptive antialiasing): what it hit at every node, the branch
+// taken and the shadow-ray outcomes, so samples that see different things are told apart even
+// when their colours are close. Compiled out unless this is an adaptive pass.
+const bool kHashing = kPass != kPassImage;
+void mixHash(inout uint h, uint value) {
+    h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
+}
 
-    // Camera ray through the pixel centre; row 0 is the top of the image.
-    float sx = 2.0f * (float(pixel.x) + 0.5f) / float(frame.width) - 1.0f;
-    float sy = 1.0f - 2.0f * (float(pixel.y) + 0.5f) / float(frame.height);
+// Radiance along the camera ray through film position `film` (pixels, from the top-left corner).
+// Adds the rays it traces to rayCounts (camera, reflected, refracted) and gShadowRays.
+vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
+    // Row 0 is the top of the image.
+    float sx = 2.0f * film.x / float(frame.width) - 1.0f;
+    float sy = 1.0f - 2.0f * film.y / float(frame.height);
     vec3 direction = normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
 
     uint stackSize = 1u;
     gStack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera);
-    uvec3 rayCounts = uvec3(0u);  // camera, reflected, refracted
     vec3 colour = vec3(0.0f);
 
     while (stackSize > 0u) {
@@ -61,9 +67,11 @@ void main() {
 
         HitRecord hit;
         if (!closestHit(ray.origin, ray.direction, hit)) {
+            if (kHashing) mixHash(hash, 0xFFFFFFFFu);
             colour += ray.coefficient * frame.background.rgb;
             continue;
         }
+        if (kHashing) mixHash(hash, (hit.kind << 28u) ^ hit.index ^ (ray.kind << 26u));
         float coefficient = ray.coefficient;
         if (kRayAttenuation && ray.depth > 0u) {
             coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
@@ -84,7 +92,9 @@ void main() {
         float offset = spawnOffset(P);
 
         float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
+        gShadowHash = 0u;
         colour += coefficient * (1.0f - kt) * localColour(P, P + Ng * offset, N, V, m);
+        if (kHashing) mixHash(hash, gShadowHash);
         if (ray.depth >= frame.maxDepth) continue;
 
         // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
@@ -113,7 +123,73 @@ void main() {
         }
     }
 
-    radiance[local.y * tile.extent.x + local.x] = vec4(colour, 1.0f);  // tile-local
+    return colour;
+}
+
+vec3 srgbEncode(vec3 c) {
+    return mix(12.92f * c, 1.055f * pow(c, vec3(1.0f / 2.4f)) - 0.055f, greaterThan(c, vec3(0.0031308f)));
+}
+
+// Which pixel this invocation serves and which of its samples it adds: a pixel of the tile
+// (samples [0, n)), or an item of the work list (samples [count, target)).
+bool assignment(out uvec2 pixel, out uint first, out uint last, out uvec2 local) {
+    if (kPass == kPassAdaptiveRefine) {
+        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+        uint item = group * kListGroupSize + gl_LocalInvocationIndex;
+        if (item >= adaptive.listCount[tile.listIn]) return false;
+        uint packed = workLists[tile.listIn * frame.width * frame.height + item];
+        pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
+        first = pixelSamples[pixel.y * frame.width + pixel.x].count;
+        last = tile.targetSamples;
+        local = uvec2(0u);
+        return true;
+    }
+    local = gl_GlobalInvocationID.xy;
+    if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
+    pixel = tile.origin + local;
+    first = 0u;
+    last = kSampling ? frame.samplesPerPixel : 1u;
+    return true;
+}
+
+void main() {
+    uvec2 pixel, local;
+    uint first, last;
+    if (!assignment(pixel, first, last, local)) return;
+
+    uvec3 rayCounts = uvec3(0u);  // camera, reflected, refracted
+    vec3 sum = vec3(0.0f);
+    vec3 lo = vec3(1.0f), hi = vec3(0.0f);
+    uint firstHash = 0u, flags = 0u;
+    if (kPass == kPassAdaptiveRefine) {
+        PixelSamples p = pixelSamples[pixel.y * frame.width + pixel.x];
+        sum = p.sum;
+        lo = p.lo;
+        hi = p.hi;
+        firstHash = p.hash;
+        flags = p.flags;
+    }
+    for (uint s = first; s < last; ++s) {
+        // Samples in ascending index order: the sum does not depend on the work lists' order.
+        vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
+        uint hash = 0u;
+        vec3 c = traceCameraRay(vec2(pixel) + offset, rayCounts, hash);
+        if (kSampling) c = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
+        sum += c;
+        if (kHashing) {
+            vec3 e = srgbEncode(c);
+            lo = min(lo, e);
+            hi = max(hi, e);
+            if (s == 0u) firstHash = hash;
+            else if (hash != firstHash) flags |= kPixelHashMismatch;
+        }
+    }
+    if (kPass == kPassImage) {
+        radiance[local.y * tile.extent.x + local.x] = vec4(sum / float(last), 1.0f);  // tile-local
+    } else {
+        pixelSamples[pixel.y * frame.width + pixel.x] = PixelSamples(sum, last, lo, firstHash, hi, flags);
+    }
+
     // Ray counts: atomics are costly (on lavapipe they were half the time of a miss-only frame),
     // so where the device can, a subgroup sums first and one lane adds; zero counts add nothing.
     uvec4 counts = uvec4(rayCounts[kKindCamera], gShadowRays, rayCounts[kKindReflected],

@@ -13,7 +13,10 @@ namespace eclair {
 namespace {
 
 TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
-    EXPECT_EQ(sizeof(gpu::FrameUniforms), 144u);
+    EXPECT_EQ(sizeof(gpu::FrameUniforms), 160u);
+    EXPECT_EQ(sizeof(gpu::PixelSamples), 48u);
+    EXPECT_EQ(sizeof(gpu::AdaptiveControl), 64u);
+    EXPECT_EQ(sizeof(gpu::TilePush), 32u);
     EXPECT_EQ(sizeof(gpu::Material), 64u);
     EXPECT_EQ(sizeof(gpu::Primitive), 48u);
     EXPECT_EQ(sizeof(gpu::VertexNormals), 48u);

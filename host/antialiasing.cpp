@@ -1,0 +1,46 @@
+#include "antialiasing.h"
+
+namespace eclair {
+
+std::optional<AaMode> aaModeNamed(const std::string& name) {
+    if (name == "none") return AaMode::None;
+    if (name == "uniform") return AaMode::Uniform;
+    if (name == "adaptive") return AaMode::Adaptive;
+    return std::nullopt;
+}
+
+const char* aaModeName(AaMode mode) {
+    switch (mode) {
+    case AaMode::None: return "none";
+    case AaMode::Uniform: return "uniform";
+    case AaMode::Adaptive: return "adaptive";
+    }
+    return "?";
+}
+
+std::string antialiasingProblem(const Antialiasing& aa) {
+    if (aa.spp < 1 || aa.spp > kMaxUniformSpp) return "spp must be in [1, " + std::to_string(kMaxUniformSpp) + "]";
+    if (aa.baseSpp != 1 && aa.baseSpp != 4) return "base_spp must be 1 or 4";
+    if (aa.maxSpp <= aa.baseSpp || aa.maxSpp > kMaxAdaptiveSpp) {
+        return "max_spp must be above base_spp and at most " + std::to_string(kMaxAdaptiveSpp);
+    }
+    for (int n = aa.baseSpp; n != aa.maxSpp; n *= 4) {
+        if (n > aa.maxSpp) return "max_spp must be base_spp times a power of 4 (e.g. 16, 64, 256)";
+    }
+    if (!(aa.threshold > 0.0 && aa.threshold <= 1.0)) return "threshold must be in (0, 1]";
+    return "";
+}
+
+int adaptiveLevels(const Antialiasing& aa) {
+    int levels = 0;
+    for (int n = aa.baseSpp; n < aa.maxSpp; n *= 4) ++levels;
+    return levels;
+}
+
+int adaptiveTarget(const Antialiasing& aa, int level) {
+    int n = aa.baseSpp;
+    for (int k = 0; k < level; ++k) n *= 4;
+    return n;
+}
+
+}  // namespace eclair

@@ -1,0 +1,80 @@
+#version 450
+// adaptive_detect.comp — decides which pixels adaptive antialiasing refines next, and appends
+// them to a work list (compaction on the GPU: no readback between levels).
+//
+// Two pixels disagree when their mean colours differ by more than the threshold in some sRGB
+// channel or when their first samples' ray-tree hashes differ; a pixel disagrees with itself when
+// its samples span more than the threshold or their hashes differ.
+//   kDetectBase, over every pixel: list a pixel when it or a neighbour disagrees with itself, or
+//     it disagrees with a neighbour (a 3 x 3 dilation of the edge set, symmetric by construction).
+//   kDetectPropagate, over the pixels just refined: list a pixel again while it disagrees with
+//     itself, and list every neighbour it now disagrees with (propagation finds the features the
+//     base samples missed).
+// pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
+#extension GL_GOOGLE_include_directive : require
+
+#include "scene_buffers.glsl"
+
+layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
+
+vec3 srgbMean(PixelSamples p) {
+    vec3 c = p.sum / float(max(p.count, 1u));
+    return mix(12.92f * c, 1.055f * pow(c, vec3(1.0f / 2.4f)) - 0.055f, greaterThan(c, vec3(0.0031308f)));
+}
+
+bool disagreesWithItself(PixelSamples p) {
+    return (p.flags & kPixelHashMismatch) != 0u || any(greaterThan(p.hi - p.lo, vec3(frame.aaThreshold)));
+}
+
+bool disagree(PixelSamples a, PixelSamples b) {
+    return a.hash != b.hash || any(greaterThan(abs(srgbMean(a) - srgbMean(b)), vec3(frame.aaThreshold)));
+}
+
+uint outList() { return tile.mode == kDetectBase ? 0u : 1u - tile.listIn; }
+
+void list(uvec2 pixel, uint level) {
+    uint index = pixel.y * frame.width + pixel.x;
+    if (atomicMax(pixelLevels[index], level) >= level) return;  // already listed this deep
+    uint out_ = outList();
+    uint slot = atomicAdd(adaptive.listCount[out_], 1u);
+    workLists[out_ * frame.width * frame.height + slot] = (pixel.y << 16u) | pixel.x;
+}
+
+void main() {
+    const ivec2 size = ivec2(frame.width, frame.height);
+    uvec2 pixel;
+    if (tile.mode == kDetectBase) {
+        pixel = gl_GlobalInvocationID.xy;
+        if (pixel.x >= frame.width || pixel.y >= frame.height) return;
+    } else {
+        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+        uint item = group * kListGroupSize + gl_LocalInvocationIndex;
+        if (item >= adaptive.listCount[tile.listIn]) return;
+        uint packed = workLists[tile.listIn * frame.width * frame.height + item];
+        pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
+    }
+    PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
+    const uint next = tile.level + 1u;
+
+    if (tile.mode == kDetectBase) {
+        bool refine = disagreesWithItself(self);
+        for (int dy = -1; dy <= 1 && !refine; ++dy) {
+            for (int dx = -1; dx <= 1 && !refine; ++dx) {
+                ivec2 q = ivec2(pixel) + ivec2(dx, dy);
+                if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+                PixelSamples other = pixelSamples[q.y * size.x + q.x];
+                refine = disagree(self, other) || disagreesWithItself(other);
+            }
+        }
+        if (refine) list(pixel, next);
+        return;
+    }
+    if (disagreesWithItself(self)) list(pixel, next);
+    for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            ivec2 q = ivec2(pixel) + ivec2(dx, dy);
+            if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+            if (disagree(self, pixelSamples[q.y * size.x + q.x])) list(uvec2(q), next);
+        }
+    }
+}
