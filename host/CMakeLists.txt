@@ -6,6 +6,7 @@ add_library(eclair_core STATIC
     bvh_builder.cpp
     compute_pipeline.cpp
     cpu_geometry.cpp
+    cpu_pixel_sampling.cpp
     cpu_renderer.cpp
     gpu_commands.cpp
     gpu_renderer.cpp

@@ -208,6 +208,7 @@ SurfaceHit SceneGeometry::surfaceAt(const Candidate& c, const Ray& ray) const {
     hit.t = c.t;
     hit.point = ray.origin + c.t * ray.direction;
     hit.material = materialOf(c.ref);
+    hit.primitive = (static_cast<std::uint32_t>(c.ref.kind) << 28) | c.ref.index;
     switch (c.ref.kind) {
     case PrimitiveKind::Sphere: {
         const Sphere& s = scene_.spheres[c.ref.index];
@@ -257,7 +258,8 @@ std::optional<SurfaceHit> SceneGeometry::nearestHit(const Ray& ray) const {
 
     std::optional<SurfaceHit> hit;
     if (best) hit = surfaceAt(*best, ray);
-    for (const Plane& p : scene_.planes) {
+    for (std::size_t i = 0; i < scene_.planes.size(); ++i) {
+        const Plane& p = scene_.planes[i];
         std::optional<double> t = solvePlane(p, ray);
         if (!t || !(*t > 0.0) || *t >= tMax) continue;
         tMax = *t;
@@ -267,6 +269,7 @@ std::optional<SurfaceHit> SceneGeometry::nearestHit(const Ray& ray) const {
         planeHit.outwardNormal = p.normal;
         planeHit.shadingNormal = p.normal;
         planeHit.material = p.material;
+        planeHit.primitive = (3u << 28) | static_cast<std::uint32_t>(i);
         hit = planeHit;
     }
     return hit;

@@ -21,6 +21,9 @@ double attenuationAt(const Vec3& a, double d) {
     return denominator <= 1.0 ? 1.0 : 1.0 / denominator;
 }
 
+// Folds a value into a ray-tree hash (the order of values matters).
+void mixHash(std::uint32_t& h, std::uint32_t value) { h ^= value + 0x9e3779b9u + (h << 6) + (h >> 2); }
+
 // Mirror direction of d about n.
 Vec3 mirror(const Vec3& d, const Vec3& n) { return d - 2.0 * glm::dot(d, n) * n; }
 
@@ -47,35 +50,29 @@ CpuRenderer::CpuRenderer(const Scene& scene, unsigned threads, cpu::PrimitiveSea
     tanHalfFov_ = std::tan(c.fov * std::numbers::pi / 360.0);
 }
 
-Ray CpuRenderer::cameraRay(int x, int y) const {
+Ray CpuRenderer::cameraRay(double fx, double fy) const {
     double aspect = double(scene_.width) / double(scene_.height);
-    double sx = (2.0 * (x + 0.5) / scene_.width - 1.0) * aspect;
-    double sy = 1.0 - 2.0 * (y + 0.5) / scene_.height;
+    double sx = (2.0 * fx / scene_.width - 1.0) * aspect;
+    double sy = 1.0 - 2.0 * fy / scene_.height;
     return {scene_.camera.from, glm::normalize(w_ + tanHalfFov_ * (sx * u_ + sy * v_))};
 }
 
-Vec3 CpuRenderer::tracePixel(int x, int y, RayCounts& counts) const {
-    ++counts.camera;
-    return trace(cameraRay(x, y), 0, 1.0, counts);
+Vec3 CpuRenderer::traceSample(double fx, double fy, Tally& tally) const {
+    ++tally.counts.camera;
+    return trace(cameraRay(fx, fy), 0, 1.0, tally);
 }
+
+Vec3 CpuRenderer::tracePixel(int x, int y, Tally& tally) const { return traceSample(x + 0.5, y + 0.5, tally); }
 
 RenderResult CpuRenderer::render() const {
     auto start = std::chrono::steady_clock::now();
     RenderResult result;
     result.image = Image(scene_.width, scene_.height);
-    std::atomic<int> nextRow{0};
-    std::vector<RayCounts> perThread(threads_);
-    auto worker = [&](unsigned id) {
-        for (int y = nextRow++; y < scene_.height; y = nextRow++) {
-            for (int x = 0; x < scene_.width; ++x) {
-                result.image.at(x, y) = glm::vec3(tracePixel(x, y, perThread[id]));
-            }
-        }
-    };
-    std::vector<std::jthread> pool;
-    for (unsigned i = 0; i < threads_; ++i) pool.emplace_back(worker, i);
-    pool.clear();  // joins
-    for (const RayCounts& c : perThread) result.rays += c;
+    switch (scene_.render.aa.mode) {
+    case AaMode::None: renderCentres(result); break;
+    case AaMode::Uniform: renderUniform(result); break;
+    case AaMode::Adaptive: renderAdaptive(result); break;
+    }
     result.device = "CPU reference (" + std::to_string(threads_) + " threads, double)";
     result.bvh = geometry_.bvhStats();
     result.setupSeconds = result.bvh.buildMilliseconds * 1e-3;
@@ -84,15 +81,17 @@ RenderResult CpuRenderer::render() const {
     return result;
 }
 
-Vec3 CpuRenderer::traceChild(const Ray& ray, int depth, double weight, RayCounts& counts,
+Vec3 CpuRenderer::traceChild(const Ray& ray, int depth, double weight, Tally& tally,
                              std::uint64_t RayCounts::*kind) const {
     if (!(weight > 0.0) || weight < scene_.render.minWeight) return Vec3(0.0);
-    ++(counts.*kind);
-    return trace(ray, depth, weight, counts);
+    ++(tally.counts.*kind);
+    mixHash(tally.hash, kind == &RayCounts::reflected ? 1u : 2u);
+    return trace(ray, depth, weight, tally);
 }
 
-Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& counts) const {
+Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, Tally& tally) const {
     std::optional<cpu::SurfaceHit> hit = geometry_.nearestHit(ray);
+    mixHash(tally.hash, hit ? hit->primitive : 0xFFFFFFFFu);
     if (!hit) return scene_.background;
 
     // Surfaces are two-sided: the normals are turned to face the incoming ray. The geometric
@@ -104,8 +103,10 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& cou
     const Vec3 ng = entering ? hit->outwardNormal : -hit->outwardNormal;
     Vec3 n = entering ? hit->shadingNormal : -hit->shadingNormal;
     if (glm::dot(n, v) <= 0.0) n = ng;
+    tally.shadowBits = 0;
     Vec3 local = localIllumination(hit->point, cpu::spawnOrigin(hit->point, ng, +1.0), n, v, m,
-                                   counts);
+                                   tally);
+    mixHash(tally.hash, tally.shadowBits);
 
     // I = (1 - kt) (local + kr I_mirror) + kt I_refracted; on total internal reflection the
     // refracted ray is the mirror ray, which then carries weight (1 - kt) kr + kt.
@@ -122,12 +123,12 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& cou
             }
         }
         Ray mirrorRay{cpu::spawnOrigin(hit->point, ng, +1.0), glm::normalize(mirror(ray.direction, n))};
-        intensity += mirrorFactor * traceChild(mirrorRay, depth + 1, weight * mirrorFactor, counts,
+        intensity += mirrorFactor * traceChild(mirrorRay, depth + 1, weight * mirrorFactor, tally,
                                                &RayCounts::reflected);
         if (refracted) {
             Ray refractRay{cpu::spawnOrigin(hit->point, ng, -1.0), *refracted};
             intensity += refractFactor * traceChild(refractRay, depth + 1, weight * refractFactor,
-                                                    counts, &RayCounts::refracted);
+                                                    tally, &RayCounts::refracted);
         }
     }
     // A child ray's intensity is attenuated over the distance from its parent's hit.
@@ -136,10 +137,10 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, RayCounts& cou
 }
 
 Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n,
-                                    const Vec3& v, const Material& m, RayCounts& counts) const {
+                                    const Vec3& v, const Material& m, Tally& tally) const {
     Vec3 colour = m.ka * m.diffuse * scene_.ambient;
     for (const PointLight& light : scene_.pointLights) {
-        colour += lightSample(p, shadowOrigin, n, v, m, light.position, light.intensity, light.attenuation, counts);
+        colour += lightSample(p, shadowOrigin, n, v, m, light.position, light.intensity, light.attenuation, tally);
     }
     for (const AreaLight& light : scene_.areaLights) {
         Vec3 sampleIntensity = light.intensity / double(light.samplesU * light.samplesV);
@@ -147,7 +148,7 @@ Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& shadowOrigin, con
             for (int i = 0; i < light.samplesU; ++i) {
                 Vec3 position = light.corner + ((i + 0.5) / light.samplesU) * light.edgeU +
                                 ((j + 0.5) / light.samplesV) * light.edgeV;
-                colour += lightSample(p, shadowOrigin, n, v, m, position, sampleIntensity, light.attenuation, counts);
+                colour += lightSample(p, shadowOrigin, n, v, m, position, sampleIntensity, light.attenuation, tally);
             }
         }
     }
@@ -157,7 +158,7 @@ Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& shadowOrigin, con
 Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n,
                               const Vec3& v, const Material& m,
                               const Vec3& position, const Vec3& intensity,
-                              const Vec3& attenuation, RayCounts& counts) const {
+                              const Vec3& attenuation, Tally& tally) const {
     Vec3 toLight = position - p;
     double distance = glm::length(toLight);
     if (!(distance > 0.0)) return Vec3(0.0);
@@ -167,9 +168,10 @@ Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec
 
     Vec3 visible(1.0);
     if (scene_.render.shadows) {
-        ++counts.shadow;
+        ++tally.counts.shadow;
         visible = geometry_.shadowTransmittance({shadowOrigin, l},
                                                 glm::length(position - shadowOrigin));
+        tally.shadowBits = (tally.shadowBits << 1) | std::uint32_t(visible == Vec3(0.0));
         if (visible == Vec3(0.0)) return Vec3(0.0);
     }
 

@@ -8,6 +8,14 @@
 
 namespace eclair {
 
+// What tracing one camera sample adds up: rays by kind, and the sample's ray-tree hash (what it
+// hit at each node, the branch, the shadow-ray outcomes) for adaptive antialiasing.
+struct Tally {
+    RayCounts counts;
+    std::uint32_t hash = 0;
+    std::uint32_t shadowBits = 0;  // of the current hit: bit i set when shadow ray i was blocked
+};
+
 class CpuRenderer {
 public:
     // threads = 0: one per hardware thread. Builds the reference's BVH unless brute force.
@@ -19,23 +27,34 @@ public:
     const cpu::SceneGeometry& geometry() const { return geometry_; }
 
     // The radiance of one camera ray through pixel (x, y)'s centre (for tests).
-    Vec3 tracePixel(int x, int y, RayCounts& counts) const;
+    Vec3 tracePixel(int x, int y, Tally& tally) const;
+    // The radiance of the camera ray through film position (fx, fy), in pixels from the image's
+    // top-left corner.
+    Vec3 traceSample(double fx, double fy, Tally& tally) const;
 
 private:
     // Intensity returned along `ray`, a node of the ray tree at `depth` with path `weight`.
-    Vec3 trace(const cpu::Ray& ray, int depth, double weight, RayCounts& counts) const;
+    Vec3 trace(const cpu::Ray& ray, int depth, double weight, Tally& tally) const;
     // A child ray: traced only while its weight is positive and >= min_weight.
-    Vec3 traceChild(const cpu::Ray& ray, int depth, double weight, RayCounts& counts,
+    Vec3 traceChild(const cpu::Ray& ray, int depth, double weight, Tally& tally,
                     std::uint64_t RayCounts::*kind) const;
     // ka Sd Ia + sum over light samples of f(d) Il (kd Sd N.L + W Ss (V.R)^n), shadowed.
     // Shadow rays start at shadowOrigin; n is the shading normal facing v.
     Vec3 localIllumination(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n, const Vec3& v,
-                           const Material& m, RayCounts& counts) const;
+                           const Material& m, Tally& tally) const;
     Vec3 lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n, const Vec3& v,
                      const Material& m,
                      const Vec3& position, const Vec3& intensity, const Vec3& attenuation,
-                     RayCounts& counts) const;
-    cpu::Ray cameraRay(int x, int y) const;
+                     Tally& tally) const;
+    cpu::Ray cameraRay(double fx, double fy) const;
+    // The antialiasing modes (cpu_pixel_sampling.cpp): one sample at each pixel centre, N
+    // uniform samples, adaptive refinement. Each fills result.image and result.rays.
+    void renderCentres(RenderResult& result) const;
+    void renderUniform(RenderResult& result) const;
+    void renderAdaptive(RenderResult& result) const;
+    // Runs body(y, tally) for every row on threads_ threads and adds the tallies to `rays`.
+    template <typename Body>
+    void forEachRow(RayCounts& rays, Body&& body) const;
 
     const Scene& scene_;
     unsigned threads_;

@@ -65,15 +65,22 @@ void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::
 
 std::uint32_t groupsFor(std::uint32_t n) { return (n + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize; }
 
-// Traces tile after tile, one submit each, calling `done(push)` after each submit.
+// Traces tile after tile, one submit each holding one dispatch per sample index, calling
+// `done(push)` after each submit.
 template <typename Done>
 void traceTiles(CommandRunner& runner, Frame& f, std::uint32_t tile, std::uint32_t width, std::uint32_t height,
-                bool readTile, Done&& done) {
+                std::uint32_t samples, bool readTile, Done&& done) {
+    const VkBuffer accumulated = readTile ? f.radiance.handle() : f.pixelSamples.handle();
     for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
         for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
             gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
             VkCommandBuffer cmd = runner.begin();
-            dispatch(cmd, *f.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+            for (std::uint32_t s = 0; s < samples; ++s) {
+                // Barrier to ensure the previous sample's sums are written before this one adds.
+                if (s > 0) computeBarrier(cmd, accumulated);
+                push.sampleIndex = s;
+                dispatch(cmd, *f.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+            }
             if (readTile) {
                 // Barrier to ensure the shader's writes are done before they are copied out.
                 bufferBarrier(cmd, f.radiance.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
@@ -117,6 +124,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     auto specialization = specializationFor(features, scene.render.maxDepth);
     specialization[gpu::kSpecSubgroupCounters] = context_.info().subgroupAdd ? 1u : 0u;
     specialization[gpu::kSpecSampling] = aa.mode != AaMode::None ? 1u : 0u;
+    specialization[gpu::kSpecLoopGuard] = context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1u : 0u;
     GpuSceneData data = packScene(scene);
     data.frame.samplesPerPixel = static_cast<gpu::uint>(
         aa.mode == AaMode::Uniform ? aa.spp : adaptive ? aa.baseSpp : 1);
@@ -227,18 +235,18 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
 
     if (!adaptive) {
         std::vector<gpu::vec4> tilePixels(std::size_t(tile) * tile);
-        traceTiles(runner, f, tile, width, height, true, [&](const gpu::TilePush& push) {
+        traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, true, [&](const gpu::TilePush& push) {
             f.radianceReadback.read(tilePixels.data(), std::size_t(push.extent.x) * push.extent.y * sizeof(gpu::vec4));
             for (std::uint32_t y = 0; y < push.extent.y; ++y) {
                 for (std::uint32_t x = 0; x < push.extent.x; ++x) {
-                    const gpu::vec4& p = tilePixels[std::size_t(y) * push.extent.x + x];
-                    result.image.at(int(push.origin.x + x), int(push.origin.y + y)) = glm::vec3(p);
+                    const gpu::vec4& p = tilePixels[std::size_t(y) * push.extent.x + x];  // (sum, count)
+                    result.image.at(int(push.origin.x + x), int(push.origin.y + y)) = glm::vec3(p) / p.w;
                 }
             }
         });
     } else {
         // Base pass, tile by tile, into the whole image's pixel samples.
-        traceTiles(runner, f, tile, width, height, false, [](const gpu::TilePush&) {});
+        traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, false, [](const gpu::TilePush&) {});
         // Detection, list building and refinement, all on the device in one submit.
         cmd = runner.begin();
         for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
@@ -256,8 +264,14 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
                           VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                           VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-            const gpu::TilePush refine{.listIn = built, .targetSamples = gpu::uint(adaptiveTarget(aa, k)), .level = gpu::uint(k)};
-            dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
+            gpu::TilePush refine{.listIn = built, .targetSamples = gpu::uint(adaptiveTarget(aa, k)), .level = gpu::uint(k)};
+            // One dispatch per sample index: a listed pixel traces index s when it has s samples.
+            for (int s = aa.baseSpp; s < adaptiveTarget(aa, k); ++s) {
+                // Barrier to ensure the previous sample's sums are written before this one adds.
+                if (s > aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
+                refine.sampleIndex = gpu::uint(s);
+                dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
+            }
             if (k == levels) break;
             // Barrier to ensure the refined samples are written before detection reads them.
             computeBarrier(cmd, f.pixelSamples.handle());
@@ -290,6 +304,12 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     gpu::RayCounters c{};
     f.countersReadback.read(&c, sizeof c);
     result.rays = RayCounts{c.camera, c.shadow, c.reflected, c.refracted};
+    if (c.loopLimit > 0) {
+        throw UnsupportedError(std::to_string(c.loopLimit) + " shader invocation(s) came near " + context.info().name +
+                               "'s limit of 65,535 loop iterations per invocation, past which it cuts loops short: "
+                               "the image would be wrong. Use --backend cpu, fewer area-light samples, or a smaller "
+                               "max_depth");
+    }
     result.renderSeconds = secondsSince(renderStart);
     return result;
 }

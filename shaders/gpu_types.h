@@ -76,7 +76,13 @@ ECLAIR_CONST uint kSpecSmoothNormals = 14u;      // bool: some triangle has vert
 ECLAIR_CONST uint kSpecSubgroupCounters = 15u;   // bool: sum ray counts per subgroup first
 ECLAIR_CONST uint kSpecSampling = 16u;           // bool: antialiasing samples (else pixel centres)
 ECLAIR_CONST uint kSpecPass = 17u;               // uint: which pass this pipeline runs (kPass*)
-ECLAIR_CONST uint kSpecCount = 18u;
+ECLAIR_CONST uint kSpecLoopGuard = 18u;          // bool: count loop iterations (lavapipe's limit)
+ECLAIR_CONST uint kSpecCount = 19u;
+
+// An invocation whose loops ran this many iterations is reported: lavapipe ends all of an
+// invocation's loops at 65,535 (shared by its SIMD lanes, so a lane's own count is a lower
+// bound: the margin covers the lanes' divergence).
+ECLAIR_CONST uint kLoopGuardLimit = 49152u;
 
 // Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
 // adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list).
@@ -266,8 +272,12 @@ ECLAIR_STRUCT(RayCounters) {
     uint shadow;     //  4
     uint reflected;  //  8: includes mirror rays that replace a totally reflected refraction
     uint refracted;  // 12
+    uint loopLimit;  // 16: invocations that came near the device's loop limit (kLoopGuardLimit)
+    uint pad0;       // 20
+    uint pad1;       // 24
+    uint pad2;       // 28
 };
-ECLAIR_CHECK_SIZE(RayCounters, 16)
+ECLAIR_CHECK_SIZE(RayCounters, 32)
 
 // One pixel's samples so far (adaptive antialiasing), 48 bytes. Samples are clamped to [0, 1];
 // lo / hi are per-channel extremes of their sRGB encodings.
@@ -307,8 +317,12 @@ ECLAIR_STRUCT(TilePush) {
     uint targetSamples;  // 20: refinement: samples a listed pixel is brought to
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
+    uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces
+    uint pad0;           // 36
+    uint pad1;           // 40
+    uint pad2;           // 44
 };
-ECLAIR_CHECK_SIZE(TilePush, 32)
+ECLAIR_CHECK_SIZE(TilePush, 48)
 
 #ifdef __cplusplus
 }  // namespace gpu

@@ -64,6 +64,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m) {
     vec3 colour = m.ka * m.diffuse * frame.ambient.rgb;
     if (kPointLights) {
         for (uint i = 0u; i < frame.pointLightCount; ++i) {
+            ECLAIR_LOOP_TICK();
             PointLight light = pointLights[i];
             colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,
                                         light.attenuation);
@@ -71,9 +72,12 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m) {
     }
     if (kAreaLights) {
         for (uint i = 0u; i < frame.areaLightCount; ++i) {
+            ECLAIR_LOOP_TICK();
             AreaLight light = areaLights[i];
             for (uint v = 0u; v < light.samplesV; ++v) {
+                ECLAIR_LOOP_TICK();
                 for (uint u = 0u; u < light.samplesU; ++u) {
+                    ECLAIR_LOOP_TICK();
                     vec3 position = light.corner
                                   + ((float(u) + 0.5f) / float(light.samplesU)) * light.edgeU
                                   + ((float(v) + 0.5f) / float(light.samplesV)) * light.edgeV;

@@ -18,6 +18,7 @@ uint owenScramble(uint x, uint seed) { return bitfieldReverse(laineKarras(bitfie
 uint sobolSecond(uint index) {
     uint result = 0u, v = 0x80000000u;
     for (; index != 0u; index >>= 1u, v ^= v >> 1u) {
+        ECLAIR_LOOP_TICK();
         if ((index & 1u) != 0u) result ^= v;
     }
     return result;

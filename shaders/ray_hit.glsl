@@ -84,6 +84,7 @@ bool isCone(uint kind) { return kCones && (kind == kPrimitiveCone || (!kSpheres 
 void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
     uint end = leafFirst(ref) + leafCount(ref);
     for (uint i = leafFirst(ref); i < end; ++i) {
+        ECLAIR_LOOP_TICK();
         Primitive p = primitives[i];
         uint kind = primitiveKind(p);
         if (isSphere(kind)) {
@@ -126,6 +127,7 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     uint stackSize = 0u;
     uint node = 0u;
     while (true) {
+        ECLAIR_LOOP_TICK();
         BvhNode n = bvhNodes[node];
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
@@ -159,6 +161,7 @@ bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
     hit.weights = vec3(0.0f);
     closestPrimitiveHit(traversalRay(o, d), hit);
     for (uint i = 0u; i < frame.planeCount; ++i) {
+        ECLAIR_LOOP_TICK();
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < hit.t) {
             hit.t = t;
@@ -223,6 +226,7 @@ vec3 crossingFilter(uint material) {
 void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) {
     uint end = leafFirst(ref) + leafCount(ref);
     for (uint i = leafFirst(ref); i < end; ++i) {
+        ECLAIR_LOOP_TICK();
         Primitive p = primitives[i];
         uint kind = primitiveKind(p);
         uint crossings = 0u;
@@ -243,7 +247,10 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
                             uint(valid.y && t1 > 0.0f && t1 < tMax);
             }
         }
-        for (uint k = 0u; k < crossings; ++k) transmittance *= crossingFilter(primitiveMaterial(p.tag));
+        for (uint k = 0u; k < crossings; ++k) {
+            ECLAIR_LOOP_TICK();
+            transmittance *= crossingFilter(primitiveMaterial(p.tag));
+        }
         if (!kTransparentShadows && crossings > 0u) return;
     }
 }
@@ -253,6 +260,7 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
 vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     vec3 transmittance = vec3(1.0f);
     for (uint i = 0u; i < frame.planeCount; ++i) {
+        ECLAIR_LOOP_TICK();
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < tMax) {
             transmittance *= crossingFilter(planes[i].material);
@@ -266,6 +274,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     uint stackSize = 1u;
     stack[0] = 0u;
     while (stackSize > 0u) {
+        ECLAIR_LOOP_TICK();
         BvhNode n = bvhNodes[stack[--stackSize]];
         if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
             if (isLeaf(n.leftRef)) {

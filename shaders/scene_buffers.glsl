@@ -23,6 +23,15 @@ layout(constant_id = kSpecSmoothNormals) const bool kSmoothNormals = true;
 layout(constant_id = kSpecSubgroupCounters) const bool kSubgroupCounters = false;
 layout(constant_id = kSpecSampling) const bool kSampling = false;
 layout(constant_id = kSpecPass) const uint kPass = kPassImage;
+layout(constant_id = kSpecLoopGuard) const bool kLoopGuard = false;
+
+// lavapipe (llvmpipe) ends every loop of an invocation once all its loops together have run
+// 65,535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter per invocation), which would
+// silently cut ray trees short. On such devices every loop ticks this counter, and the kernel
+// reports invocations that come near the limit (RayCounters::loopLimit); the host refuses the
+// image. Each invocation traces one camera sample, which keeps heavy scenes far below it.
+uint gLoopIterations = 0u;
+#define ECLAIR_LOOP_TICK() if (kLoopGuard) ++gLoopIterations
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
@@ -30,7 +39,7 @@ layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Pr
 layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
 layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };
 layout(std430, binding = kBindingAreaLights) readonly buffer AreaLightBlock { AreaLight areaLights[]; };
-layout(std430, binding = kBindingImage) writeonly buffer ImageBlock { vec4 radiance[]; };
+layout(std430, binding = kBindingImage) buffer ImageBlock { vec4 radiance[]; };
 layout(std430, binding = kBindingCounters) buffer CounterBlock { RayCounters counters; };
 layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
 layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };

@@ -44,7 +44,7 @@ bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
 // The ray-tree hash of a sample (adaptive antialiasing): what it hit at every node, the branch
 // taken and the shadow-ray outcomes, so samples that see different things are told apart even
 // when their colours are close. Compiled out unless this is an adaptive pass.
-const bool kHashing = kPass != kPassImage;
+const bool kHashing = kPass != kPassImage;  // adaptive passes
 void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
@@ -62,6 +62,7 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
     vec3 colour = vec3(0.0f);
 
     while (stackSize > 0u) {
+        ECLAIR_LOOP_TICK();
         PendingRay ray = gStack[--stackSize];
         ++rayCounts[ray.kind];
 
@@ -130,70 +131,62 @@ vec3 srgbEncode(vec3 c) {
     return mix(12.92f * c, 1.055f * pow(c, vec3(1.0f / 2.4f)) - 0.055f, greaterThan(c, vec3(0.0031308f)));
 }
 
-// Which pixel this invocation serves and which of its samples it adds: a pixel of the tile
-// (samples [0, n)), or an item of the work list (samples [count, target)).
-bool assignment(out uvec2 pixel, out uint first, out uint last, out uvec2 local) {
+// Which pixel this invocation serves: a pixel of the tile, or an item of the work list.
+bool assignment(out uvec2 pixel, out uvec2 local) {
     if (kPass == kPassAdaptiveRefine) {
         uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
         uint item = group * kListGroupSize + gl_LocalInvocationIndex;
         if (item >= adaptive.listCount[tile.listIn]) return false;
         uint packed = workLists[tile.listIn * frame.width * frame.height + item];
         pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
-        first = pixelSamples[pixel.y * frame.width + pixel.x].count;
-        last = tile.targetSamples;
         local = uvec2(0u);
         return true;
     }
     local = gl_GlobalInvocationID.xy;
     if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
     pixel = tile.origin + local;
-    first = 0u;
-    last = kSampling ? frame.samplesPerPixel : 1u;
     return true;
 }
 
+// Each invocation traces one sample, tile.sampleIndex, of its pixel and adds it to what the
+// earlier dispatches gathered: one dispatch per sample index keeps every invocation's ray tree
+// small (see kLoopGuard) and the sums in ascending sample order, whatever the lists' order.
 void main() {
     uvec2 pixel, local;
-    uint first, last;
-    if (!assignment(pixel, first, last, local)) return;
+    if (!assignment(pixel, local)) return;
+    const uint s = tile.sampleIndex;
+    const uint index = pixel.y * frame.width + pixel.x;
+    PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(1.0f), 0u, vec3(0.0f), 0u);
+    if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
+    if (kPass == kPassAdaptiveRefine && p.count != s) return;  // not at this sample yet, or done
 
     uvec3 rayCounts = uvec3(0u);  // camera, reflected, refracted
-    vec3 sum = vec3(0.0f);
-    vec3 lo = vec3(1.0f), hi = vec3(0.0f);
-    uint firstHash = 0u, flags = 0u;
-    if (kPass == kPassAdaptiveRefine) {
-        PixelSamples p = pixelSamples[pixel.y * frame.width + pixel.x];
-        sum = p.sum;
-        lo = p.lo;
-        hi = p.hi;
-        firstHash = p.hash;
-        flags = p.flags;
-    }
-    for (uint s = first; s < last; ++s) {
-        // Samples in ascending index order: the sum does not depend on the work lists' order.
-        vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
-        uint hash = 0u;
-        vec3 c = traceCameraRay(vec2(pixel) + offset, rayCounts, hash);
-        if (kSampling) c = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
-        sum += c;
-        if (kHashing) {
-            vec3 e = srgbEncode(c);
-            lo = min(lo, e);
-            hi = max(hi, e);
-            if (s == 0u) firstHash = hash;
-            else if (hash != firstHash) flags |= kPixelHashMismatch;
-        }
-    }
+    vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
+    uint hash = 0u;
+    vec3 c = traceCameraRay(vec2(pixel) + offset, rayCounts, hash);
+    if (kSampling) c = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
+
     if (kPass == kPassImage) {
-        radiance[local.y * tile.extent.x + local.x] = vec4(sum / float(last), 1.0f);  // tile-local
+        // Tile-local sum of the samples so far; the host divides by their number.
+        uint slot = local.y * tile.extent.x + local.x;
+        radiance[slot] = s == 0u ? vec4(c, 1.0f) : radiance[slot] + vec4(c, 1.0f);
     } else {
-        pixelSamples[pixel.y * frame.width + pixel.x] = PixelSamples(sum, last, lo, firstHash, hi, flags);
+        vec3 e = srgbEncode(c);
+        p.sum += c;
+        p.count = s + 1u;
+        p.lo = min(p.lo, e);
+        p.hi = max(p.hi, e);
+        if (s == 0u) p.hash = hash;
+        else if (hash != p.hash) p.flags |= kPixelHashMismatch;
+        pixelSamples[index] = p;
     }
 
     // Ray counts: atomics are costly (on lavapipe they were half the time of a miss-only frame),
     // so where the device can, a subgroup sums first and one lane adds; zero counts add nothing.
     uvec4 counts = uvec4(rayCounts[kKindCamera], gShadowRays, rayCounts[kKindReflected],
                          rayCounts[kKindRefracted]);
+    bool nearLimit = kLoopGuard && gLoopIterations >= kLoopGuardLimit;
+    if (nearLimit) atomicAdd(counters.loopLimit, 1u);
     if (kSubgroupCounters) {
         counts = subgroupAdd(counts);
         if (!subgroupElect()) return;

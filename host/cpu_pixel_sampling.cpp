@@ -1,0 +1,169 @@
+// cpu_pixel_sampling.cpp — the CPU reference's antialiasing: one ray per pixel centre, uniform
+// supersampling, and adaptive refinement, written from docs/antialiasing.md independently of the
+// shaders (the same rules, its own code, double precision).
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "antialiasing.h"
+#include "cpu_renderer.h"
+#include "pixel_sampler.h"
+
+namespace eclair {
+namespace {
+
+Vec3 clamp01(const Vec3& c) { return glm::clamp(c, Vec3(0.0), Vec3(1.0)); }
+
+double srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
+Vec3 srgb(const Vec3& c) { return {srgb(c.x), srgb(c.y), srgb(c.z)}; }
+
+// One pixel's samples so far.
+struct PixelState {
+    Vec3 sum{0.0};
+    int count = 0;
+    Vec3 lo{1.0}, hi{0.0};  // per-channel extremes of the samples' sRGB encodings
+    std::uint32_t hash = 0;  // of sample 0
+    bool mismatch = false;   // some sample's hash differs from sample 0's
+    int level = 0;           // highest refinement level this pixel was listed for
+
+    Vec3 srgbMean() const { return srgb(sum / double(std::max(count, 1))); }
+};
+
+}  // namespace
+
+template <typename Body>
+void CpuRenderer::forEachRow(RayCounts& rays, Body&& body) const {
+    std::atomic<int> nextRow{0};
+    std::vector<Tally> perThread(threads_);
+    auto worker = [&](unsigned id) {
+        for (int y = nextRow++; y < scene_.height; y = nextRow++) body(y, perThread[id]);
+    };
+    std::vector<std::jthread> pool;
+    for (unsigned i = 0; i < threads_; ++i) pool.emplace_back(worker, i);
+    pool.clear();  // joins
+    for (const Tally& t : perThread) rays += t.counts;
+}
+
+void CpuRenderer::renderCentres(RenderResult& result) const {
+    forEachRow(result.rays, [&](int y, Tally& tally) {
+        for (int x = 0; x < scene_.width; ++x) result.image.at(x, y) = glm::vec3(tracePixel(x, y, tally));
+    });
+}
+
+void CpuRenderer::renderUniform(RenderResult& result) const {
+    const Antialiasing& aa = scene_.render.aa;
+    forEachRow(result.rays, [&](int y, Tally& tally) {
+        for (int x = 0; x < scene_.width; ++x) {
+            Vec3 sum(0.0);
+            for (int s = 0; s < aa.spp; ++s) {
+                glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
+                sum += clamp01(traceSample(x + o.x, y + o.y, tally));
+            }
+            result.image.at(x, y) = glm::vec3(sum / double(aa.spp));
+        }
+    });
+}
+
+// Breadth-first refinement (docs/antialiasing.md §6): a base pass, then levels that bring listed
+// pixels to baseSpp * 4^k samples. Pixels disagree when their sRGB means differ by more than the
+// threshold in a channel or their first samples' hashes differ; a pixel disagrees with itself
+// when its samples span more than the threshold or their hashes differ. After the base pass a
+// pixel is listed when it or a neighbour disagrees with itself or it disagrees with a neighbour;
+// after each level, a refined pixel is listed again while it disagrees with itself, and so is
+// every neighbour it now disagrees with.
+void CpuRenderer::renderAdaptive(RenderResult& result) const {
+    const Antialiasing& aa = scene_.render.aa;
+    const int w = scene_.width, h = scene_.height;
+    std::vector<PixelState> pixels(std::size_t(w) * std::size_t(h));
+    auto at = [&](int x, int y) -> PixelState& { return pixels[std::size_t(y) * std::size_t(w) + std::size_t(x)]; };
+    auto addSamples = [&](int x, int y, int target, Tally& tally) {
+        PixelState& p = at(x, y);
+        for (int s = p.count; s < target; ++s) {
+            glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
+            tally.hash = 0;
+            Vec3 c = clamp01(traceSample(x + o.x, y + o.y, tally));
+            p.sum += c;
+            Vec3 e = srgb(c);
+            p.lo = glm::min(p.lo, e);
+            p.hi = glm::max(p.hi, e);
+            if (s == 0) p.hash = tally.hash;
+            else if (tally.hash != p.hash) p.mismatch = true;
+        }
+        p.count = std::max(p.count, target);
+    };
+    auto selfDisagrees = [&](const PixelState& p) {
+        Vec3 span = p.hi - p.lo;
+        return p.mismatch || std::max({span.x, span.y, span.z}) > aa.threshold;
+    };
+    auto disagree = [&](const PixelState& a, const PixelState& b) {
+        Vec3 d = glm::abs(a.srgbMean() - b.srgbMean());
+        return a.hash != b.hash || std::max({d.x, d.y, d.z}) > aa.threshold;
+    };
+    auto forNeighbours = [&](int x, int y, auto&& f) {
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                int qx = x + dx, qy = y + dy;
+                if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+                f(qx, qy);
+            }
+        }
+    };
+
+    forEachRow(result.rays, [&](int y, Tally& tally) {
+        for (int x = 0; x < w; ++x) addSamples(x, y, aa.baseSpp, tally);
+    });
+
+    // Lists hold pixels in the order they were found; each pixel's result depends only on its
+    // own samples, so the order does not matter.
+    std::vector<std::pair<int, int>> list;
+    auto enlist = [&](int x, int y, int level, std::vector<std::pair<int, int>>& into) {
+        if (at(x, y).level >= level) return;
+        at(x, y).level = level;
+        into.emplace_back(x, y);
+    };
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const PixelState& self = at(x, y);
+            bool refine = selfDisagrees(self);
+            forNeighbours(x, y, [&](int qx, int qy) {
+                refine = refine || disagree(self, at(qx, qy)) || selfDisagrees(at(qx, qy));
+            });
+            if (refine) enlist(x, y, 1, list);
+        }
+    }
+    const int levels = adaptiveLevels(aa);
+    for (int k = 1; k <= levels; ++k) {
+        result.adaptiveLevelPixels.push_back(list.size());
+        const int target = adaptiveTarget(aa, k);
+        std::atomic<std::size_t> next{0};
+        std::vector<Tally> perThread(threads_);
+        {
+            std::vector<std::jthread> pool;
+            for (unsigned t = 0; t < threads_; ++t) {
+                pool.emplace_back([&, t] {
+                    for (std::size_t i = next++; i < list.size(); i = next++) {
+                        addSamples(list[i].first, list[i].second, target, perThread[t]);
+                    }
+                });
+            }
+        }
+        for (const Tally& t : perThread) result.rays += t.counts;
+        if (k == levels) break;
+        std::vector<std::pair<int, int>> nextList;
+        for (auto [x, y] : list) {
+            const PixelState& self = at(x, y);
+            if (selfDisagrees(self)) enlist(x, y, k + 1, nextList);
+            forNeighbours(x, y, [&](int qx, int qy) {
+                if (disagree(self, at(qx, qy))) enlist(qx, qy, k + 1, nextList);
+            });
+        }
+        list = std::move(nextList);
+    }
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) result.image.at(x, y) = glm::vec3(at(x, y).sum / double(at(x, y).count));
+    }
+}
+
+}  // namespace eclair
