@@ -1,5 +1,6 @@
 # eclair_core: everything but main(), so the tests link the same code the binary runs.
 add_library(eclair_core STATIC
+    aa_bench.cpp
     antialiasing.cpp
     bench.cpp
     bounded_primitives.cpp
@@ -14,6 +15,7 @@ add_library(eclair_core STATIC
     image_compare.cpp
     image_io.cpp
     json_reader.cpp
+    loglog_plot.cpp
     nff_reader.cpp
     obj_reader.cpp
     pixel_sampler.cpp

@@ -56,6 +56,17 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     sceneBench->add_option("--device", sb.device, "Vulkan device: index or name substring");
     sceneBench->add_option("--threads", sb.threads, "CPU reference threads (default: all)")->check(CLI::Range(0u, 1024u));
 
+    AaBenchOptions& ab = out.aaBench;
+    CLI::App* aaBench = app.add_subcommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
+    aaBench->add_option("scenes", ab.scenes, "Scene files")->required();
+    aaBench->add_option("--width", ab.width, "Image width (default 160)")->check(CLI::Range(8, 4096));
+    aaBench->add_option("--height", ab.height, "Image height (default 120)")->check(CLI::Range(8, 4096));
+    aaBench->add_option("--reference-spp", ab.referenceSpp, "Samples per pixel of each of the two reference renders (default 256)")->check(CLI::Range(16, 4096));
+    aaBench->add_option("--cache", ab.cacheDir, "Folder for cached references (default .eclair-cache)");
+    aaBench->add_option("--out", ab.outDir, "Folder for aa-report.csv, aa-report.md and the plots (default aa-report)");
+    aaBench->add_option("--repeat", ab.repeat, "Best of N renders for each timing (default 2)")->check(CLI::Range(1, 20));
+    aaBench->add_option("--device", ab.device, "Vulkan device: index or name substring");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -64,6 +75,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     out.command = devices->parsed() ? Command::Devices
                   : bench->parsed() ? Command::Bench
                   : sceneBench->parsed() ? Command::SceneBench
+                  : aaBench->parsed() ? Command::AaBench
                                     : Command::Render;
     if (out.command == Command::Render && r.outputPath.empty()) {
         r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";

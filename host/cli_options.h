@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "aa_bench.h"
 #include "bench.h"
 #include "scene_bench.h"
 
@@ -31,13 +32,14 @@ struct RenderOptions {
     bool quiet = false;
 };
 
-enum class Command { Render, Devices, Bench, SceneBench };
+enum class Command { Render, Devices, Bench, SceneBench, AaBench };
 
 struct CommandLine {
     Command command = Command::Render;
     RenderOptions render;
     BenchOptions bench;
     SceneBenchOptions sceneBench;
+    AaBenchOptions aaBench;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work

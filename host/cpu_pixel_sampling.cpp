@@ -70,7 +70,7 @@ void CpuRenderer::renderUniform(RenderResult& result) const {
 // pixels to baseSpp * 4^k samples. Pixels disagree when their sRGB means differ by more than the
 // threshold in a channel or their first samples' hashes differ; a pixel disagrees with itself
 // when its samples span more than the threshold or their hashes differ. After the base pass a
-// pixel is listed when it or a neighbour disagrees with itself or it disagrees with a neighbour;
+// pixel is listed when it disagrees with itself or with one of its 8 neighbours;
 // after each level, a refined pixel is listed again while it disagrees with itself, and so is
 // every neighbour it now disagrees with.
 void CpuRenderer::renderAdaptive(RenderResult& result) const {
@@ -128,7 +128,7 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
             const PixelState& self = at(x, y);
             bool refine = selfDisagrees(self);
             forNeighbours(x, y, [&](int qx, int qy) {
-                refine = refine || disagree(self, at(qx, qy)) || selfDisagrees(at(qx, qy));
+                refine = refine || disagree(self, at(qx, qy));
             });
             if (refine) enlist(x, y, 1, list);
         }

@@ -85,13 +85,16 @@ Vec3 CpuRenderer::traceChild(const Ray& ray, int depth, double weight, Tally& ta
                              std::uint64_t RayCounts::*kind) const {
     if (!(weight > 0.0) || weight < scene_.render.minWeight) return Vec3(0.0);
     ++(tally.counts.*kind);
-    mixHash(tally.hash, kind == &RayCounts::reflected ? 1u : 2u);
+    if (weight >= scene_.render.aa.threshold) mixHash(tally.hash, kind == &RayCounts::reflected ? 1u : 2u);
     return trace(ray, depth, weight, tally);
 }
 
 Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, Tally& tally) const {
     std::optional<cpu::SurfaceHit> hit = geometry_.nearestHit(ray);
-    mixHash(tally.hash, hit ? hit->primitive : 0xFFFFFFFFu);
+    // Only rays that weigh at least the adaptive threshold enter the hash: what a lighter ray
+    // sees cannot move the pixel by the threshold.
+    const bool hashed = weight >= scene_.render.aa.threshold;
+    if (hashed) mixHash(tally.hash, hit ? hit->primitive : 0xFFFFFFFFu);
     if (!hit) return scene_.background;
 
     // Surfaces are two-sided: the normals are turned to face the incoming ray. The geometric
@@ -106,7 +109,7 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, Tally& tally) 
     tally.shadowBits = 0;
     Vec3 local = localIllumination(hit->point, cpu::spawnOrigin(hit->point, ng, +1.0), n, v, m,
                                    tally);
-    mixHash(tally.hash, tally.shadowBits);
+    if (hashed) mixHash(tally.hash, tally.shadowBits);
 
     // I = (1 - kt) (local + kr I_mirror) + kt I_refracted; on total internal reflection the
     // refracted ray is the mirror ray, which then carries weight (1 - kt) kr + kt.
@@ -141,6 +144,7 @@ Vec3 CpuRenderer::localIllumination(const Vec3& p, const Vec3& shadowOrigin, con
     Vec3 colour = m.ka * m.diffuse * scene_.ambient;
     for (const PointLight& light : scene_.pointLights) {
         colour += lightSample(p, shadowOrigin, n, v, m, light.position, light.intensity, light.attenuation, tally);
+        tally.shadowBits = (tally.shadowBits << 1) | std::uint32_t(tally.blocked);  // hard edges only
     }
     for (const AreaLight& light : scene_.areaLights) {
         Vec3 sampleIntensity = light.intensity / double(light.samplesU * light.samplesV);
@@ -164,6 +168,7 @@ Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec
     if (!(distance > 0.0)) return Vec3(0.0);
     Vec3 l = toLight / distance;
     double nDotL = glm::dot(n, l);
+    tally.blocked = false;
     if (nDotL <= 0.0) return Vec3(0.0);  // the light is behind the surface
 
     Vec3 visible(1.0);
@@ -171,7 +176,7 @@ Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec
         ++tally.counts.shadow;
         visible = geometry_.shadowTransmittance({shadowOrigin, l},
                                                 glm::length(position - shadowOrigin));
-        tally.shadowBits = (tally.shadowBits << 1) | std::uint32_t(visible == Vec3(0.0));
+        tally.blocked = visible == Vec3(0.0);
         if (visible == Vec3(0.0)) return Vec3(0.0);
     }
 

@@ -13,7 +13,8 @@ namespace eclair {
 struct Tally {
     RayCounts counts;
     std::uint32_t hash = 0;
-    std::uint32_t shadowBits = 0;  // of the current hit: bit i set when shadow ray i was blocked
+    std::uint32_t shadowBits = 0;  // of the current hit: bit i set when point light i was blocked
+    bool blocked = false;          // the last shadow ray was blocked
 };
 
 class CpuRenderer {

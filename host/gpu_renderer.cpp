@@ -247,11 +247,28 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     } else {
         // Base pass, tile by tile, into the whole image's pixel samples.
         traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, false, [](const gpu::TilePush&) {});
-        // Detection, list building and refinement, all on the device in one submit.
+        // Detection, list building and refinement, all on the device in one submit. Timestamps
+        // bracket each detection + list-building step (the refinement's overhead).
+        const int levels = adaptiveLevels(aa);
+        const bool timed = context.limits().timestampComputeAndGraphics && context.limits().timestampPeriod > 0.0f;
+        const std::uint32_t queries = 2u * std::uint32_t(levels);
+        QueryPoolHandle queryPool;
+        if (timed) {
+            VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                       .queryType = VK_QUERY_TYPE_TIMESTAMP,
+                                       .queryCount = queries};
+            VkQueryPool pool = VK_NULL_HANDLE;
+            VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool));
+            queryPool = QueryPoolHandle(context.device(), pool);
+        }
+        auto stamp = [&](VkCommandBuffer c, std::uint32_t query) {
+            if (timed) vkCmdWriteTimestamp(c, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queryPool.get(), query);
+        };
         cmd = runner.begin();
+        if (timed) vkCmdResetQueryPool(cmd, queryPool.get(), 0, queries);
+        stamp(cmd, 0);
         for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
         dispatch(cmd, *f.detector, gpu::TilePush{.level = 0, .mode = gpu::kDetectBase}, groupsFor(width), groupsFor(height));
-        const int levels = adaptiveLevels(aa);
         for (int k = 1; k <= levels; ++k) {
             const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
             // Barrier to ensure the list and its count are written before the arguments are made.
@@ -264,6 +281,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
                           VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                           VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
             gpu::TilePush refine{.listIn = built, .targetSamples = gpu::uint(adaptiveTarget(aa, k)), .level = gpu::uint(k)};
             // One dispatch per sample index: a listed pixel traces index s when it has s samples.
             for (int s = aa.baseSpp; s < adaptiveTarget(aa, k); ++s) {
@@ -275,6 +293,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
             if (k == levels) break;
             // Barrier to ensure the refined samples are written before detection reads them.
             computeBarrier(cmd, f.pixelSamples.handle());
+            stamp(cmd, 2u * std::uint32_t(k));
             gpu::TilePush detect = refine;
             detect.mode = gpu::kDetectPropagate;
             dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle());
@@ -294,6 +313,14 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
         gpu::AdaptiveControl control{};
         f.adaptiveReadback.read(&control, sizeof control);
         for (int k = 0; k < levels; ++k) result.adaptiveLevelPixels.push_back(control.levelPixels[k]);
+        if (timed) {
+            std::vector<std::uint64_t> ticks(queries);
+            VK_CHECK(vkGetQueryPoolResults(context.device(), queryPool.get(), 0, queries, ticks.size() * sizeof(std::uint64_t),
+                                           ticks.data(), sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+            double sum = 0.0;
+            for (std::uint32_t q = 0; q + 1 < queries; q += 2) sum += double(ticks[q + 1] - ticks[q]);
+            result.adaptiveDetectSeconds = sum * double(context.limits().timestampPeriod) * 1e-9;
+        }
     }
 
     cmd = runner.begin();

@@ -62,6 +62,10 @@ std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) 
                           static_cast<unsigned long long>(r.adaptiveLevelPixels[k]));
             out += text;
         }
+        if (r.adaptiveDetectSeconds >= 0.0) {
+            std::snprintf(text, sizeof text, "; detection and lists %.1f ms", r.adaptiveDetectSeconds * 1e3);
+            out += text;
+        }
         return out;
     }
     }
@@ -150,6 +154,7 @@ int main(int argc, char** argv) {
             case Command::Devices: return listDevices();
             case Command::Bench: return runBench(cli.bench);
             case Command::SceneBench: return runSceneBench(cli.sceneBench);
+            case Command::AaBench: return runAaBench(cli.aaBench);
             case Command::Render: return render(cli.render);
         }
         return 4;

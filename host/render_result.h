@@ -34,6 +34,7 @@ struct RenderResult {
     double renderSeconds = 0.0; // tracing, including readback
     BvhStats bvh;               // the tree the backend traced (build time included)
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
+    double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
 };
 
 }  // namespace eclair

@@ -48,5 +48,6 @@ using PipelineLayoutHandle = DeviceHandle<VkPipelineLayout, vkDestroyPipelineLay
 using PipelineHandle = DeviceHandle<VkPipeline, vkDestroyPipeline>;
 using CommandPoolHandle = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
 using FenceHandle = DeviceHandle<VkFence, vkDestroyFence>;
+using QueryPoolHandle = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
 
 }  // namespace eclair

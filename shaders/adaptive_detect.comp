@@ -5,8 +5,9 @@
 // Two pixels disagree when their mean colours differ by more than the threshold in some sRGB
 // channel or when their first samples' ray-tree hashes differ; a pixel disagrees with itself when
 // its samples span more than the threshold or their hashes differ.
-//   kDetectBase, over every pixel: list a pixel when it or a neighbour disagrees with itself, or
-//     it disagrees with a neighbour (a 3 x 3 dilation of the edge set, symmetric by construction).
+//   kDetectBase, over every pixel: list a pixel when it disagrees with itself or with one of its
+//     8 neighbours (both sides of an edge, by symmetry; no wider dilation: propagation after each
+//     level recovers what this misses, and a dilation refined a third more pixels for nothing).
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it disagrees with
 //     itself, and list every neighbour it now disagrees with (propagation finds the features the
 //     base samples missed).
@@ -63,7 +64,7 @@ void main() {
                 ivec2 q = ivec2(pixel) + ivec2(dx, dy);
                 if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
                 PixelSamples other = pixelSamples[q.y * size.x + q.x];
-                refine = disagree(self, other) || disagreesWithItself(other);
+                refine = disagree(self, other);
             }
         }
         if (refine) list(pixel, next);

@@ -18,7 +18,10 @@ float distanceAttenuation(vec3 a, float d) {
 }
 
 uint gShadowRays = 0u;
-uint gShadowHash = 0u;  // bit i: shadow ray i of the current hit point was blocked (adaptive AA)
+// Adaptive AA: bit i set when the shadow ray to point light i of the current hit was blocked
+// (hard shadow edges; area-light penumbrae vary smoothly and are left to the colour test).
+uint gShadowHash = 0u;
+bool gBlocked = false;  // the last shadow ray was blocked
 
 // Light arriving at P from one point light, times the Lambert and Phong terms.
 // N faces the viewer (V), so a light behind the surface (N.L <= 0) contributes nothing.
@@ -30,6 +33,7 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
     if (!(distance > 0.0f)) return vec3(0.0f);
     vec3 L = toLight / distance;
     float NdotL = dot(N, L);
+    gBlocked = false;
     if (NdotL <= 0.0f) return vec3(0.0f);
 
     // Hard shadow: a shadow ray from just above P to the light.
@@ -37,7 +41,7 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
     if (kShadows) {
         ++gShadowRays;
         visibility = shadowTransmittance(shadowOrigin, L, length(lightPos - shadowOrigin));
-        gShadowHash = (gShadowHash << 1u) | uint(visibility == vec3(0.0f));
+        gBlocked = visibility == vec3(0.0f);
         if (visibility == vec3(0.0f)) return vec3(0.0f);
     }
 
@@ -68,6 +72,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m) {
             PointLight light = pointLights[i];
             colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,
                                         light.attenuation);
+            gShadowHash = (gShadowHash << 1u) | uint(gBlocked);
         }
     }
     if (kAreaLights) {

@@ -67,12 +67,15 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         ++rayCounts[ray.kind];
 
         HitRecord hit;
+        // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
+        // cannot move the pixel by the threshold, so its edges need no refinement.
+        bool hashed = kHashing && ray.weight >= frame.aaThreshold;
         if (!closestHit(ray.origin, ray.direction, hit)) {
-            if (kHashing) mixHash(hash, 0xFFFFFFFFu);
+            if (hashed) mixHash(hash, 0xFFFFFFFFu);
             colour += ray.coefficient * frame.background.rgb;
             continue;
         }
-        if (kHashing) mixHash(hash, (hit.kind << 28u) ^ hit.index ^ (ray.kind << 26u));
+        if (hashed) mixHash(hash, (hit.kind << 28u) ^ hit.index ^ (ray.kind << 26u));
         float coefficient = ray.coefficient;
         if (kRayAttenuation && ray.depth > 0u) {
             coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
@@ -95,7 +98,7 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
         gShadowHash = 0u;
         colour += coefficient * (1.0f - kt) * localColour(P, P + Ng * offset, N, V, m);
-        if (kHashing) mixHash(hash, gShadowHash);
+        if (hashed) mixHash(hash, gShadowHash);
         if (ray.depth >= frame.maxDepth) continue;
 
         // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal

@@ -1,0 +1,24 @@
+// aa_bench.h — `eclair bench-aa`: what each antialiasing mode buys, measured against a
+// ground-truth reference (docs/antialiasing.md). Writes a CSV, a Markdown table and, per scene,
+// a PNG of error against time and against rays (log-log, one curve per mode).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace eclair {
+
+struct AaBenchOptions {
+    std::vector<std::string> scenes;
+    int width = 160;
+    int height = 120;
+    int referenceSpp = 256;             // per reference render; the reference is two of them
+    std::string cacheDir = ".eclair-cache";  // references are cached here
+    std::string outDir = "aa-report";
+    int repeat = 2;                     // best of N for each timing
+    std::string device;
+};
+
+int runAaBench(const AaBenchOptions& options);
+
+}  // namespace eclair
