@@ -124,6 +124,22 @@ Image referenceFor(GpuRenderer& gpu, const Scene& scene, const std::string& path
     return mean;
 }
 
+// The cost at which the adaptive curve reaches `rmse`: the points sorted by cost, the first
+// segment that crosses it, interpolated log-log; < 0 when no point reaches it.
+double costAtError(std::vector<std::pair<double, double>> costError, double rmse) {
+    std::sort(costError.begin(), costError.end());
+    for (std::size_t i = 0; i < costError.size(); ++i) {
+        if (costError[i].second > rmse) continue;
+        if (i == 0) return costError[0].first;
+        auto [c0, e0] = costError[i - 1];
+        auto [c1, e1] = costError[i];
+        if (!(e0 > e1)) return c1;
+        double f = (std::log(e0) - std::log(rmse)) / (std::log(e0) - std::log(e1));
+        return std::exp(std::log(c0) + f * (std::log(c1) - std::log(c0)));
+    }
+    return -1.0;
+}
+
 std::string fixed(double v, int digits) {
     char text[64];
     std::snprintf(text, sizeof text, "%.*f", digits, v);
@@ -199,9 +215,22 @@ int runAaBench(const AaBenchOptions& o) {
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;
         }
         md << "\n";
+        std::vector<std::pair<double, double>> raysCurve, timeCurve;
+        for (const Row& r : rows) {
+            if (r.run.mode != "adaptive") continue;
+            raysCurve.push_back({double(r.cameraRays), r.error.rmse});
+            timeCurve.push_back({r.ms, r.error.rmse});
+        }
+        const double raysAt = costAtError(raysCurve, u16->error.rmse), msAt = costAtError(timeCurve, u16->error.rmse);
+        if (raysAt > 0 && msAt > 0) {
+            md << "- Equal error, interpolated along the adaptive curve (log-log, between the sweep's points): uniform 16 "
+                  "spp's RMSE with "
+               << fixed(raysAt / double(u16->cameraRays), 3) << " of its camera rays (target <= 0.333) and "
+               << fixed(msAt / u16->ms, 3) << " of its time (target <= 0.5).\n";
+        }
         if (cheapest) {
-            md << "- Equal error: adaptive " << cheapest->run.setting << " reaches uniform 16 spp's RMSE ("
-               << general(cheapest->error.rmse) << " <= " << general(u16->error.rmse) << ") with "
+            md << "- Cheapest sweep point at or below that error: adaptive " << cheapest->run.setting << " ("
+               << general(cheapest->error.rmse) << " <= " << general(u16->error.rmse) << "), with "
                << fixed(double(cheapest->cameraRays) / double(u16->cameraRays), 3) << " of its camera rays (target <= 0.333), "
                << fixed(double(cheapest->totalRays) / double(u16->totalRays), 3) << " of its total rays and "
                << fixed(cheapest->ms / u16->ms, 3) << " of its time (target <= 0.5).\n";

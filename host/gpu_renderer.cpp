@@ -332,8 +332,8 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     f.countersReadback.read(&c, sizeof c);
     result.rays = RayCounts{c.camera, c.shadow, c.reflected, c.refracted};
     if (c.loopLimit > 0) {
-        throw UnsupportedError(std::to_string(c.loopLimit) + " shader invocation(s) came near " + context.info().name +
-                               "'s limit of 65,535 loop iterations per invocation, past which it cuts loops short: "
+        throw UnsupportedError(std::to_string(c.loopLimit) + " subgroup(s) of shader invocations came near " + context.info().name +
+                               "'s limit of 65,535 loop iterations, past which it cuts loops short: "
                                "the image would be wrong. Use --backend cpu, fewer area-light samples, or a smaller "
                                "max_depth");
     }

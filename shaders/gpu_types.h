@@ -79,10 +79,10 @@ ECLAIR_CONST uint kSpecPass = 17u;               // uint: which pass this pipeli
 ECLAIR_CONST uint kSpecLoopGuard = 18u;          // bool: count loop iterations (lavapipe's limit)
 ECLAIR_CONST uint kSpecCount = 19u;
 
-// An invocation whose loops ran this many iterations is reported: lavapipe ends all of an
-// invocation's loops at 65,535 (shared by its SIMD lanes, so a lane's own count is a lower
-// bound: the margin covers the lanes' divergence).
-ECLAIR_CONST uint kLoopGuardLimit = 49152u;
+// A subgroup whose lanes' loop iterations add up to this many is reported: lavapipe ends all
+// loops of the lanes it runs in lock step once their shared count reaches 65,535, and the sum
+// of the lanes' own counts bounds that shared count from above.
+ECLAIR_CONST uint kLoopGuardLimit = 60000u;
 
 // Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
 // adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list).

@@ -188,12 +188,18 @@ void main() {
     // so where the device can, a subgroup sums first and one lane adds; zero counts add nothing.
     uvec4 counts = uvec4(rayCounts[kKindCamera], gShadowRays, rayCounts[kKindReflected],
                          rayCounts[kKindRefracted]);
-    bool nearLimit = kLoopGuard && gLoopIterations >= kLoopGuardLimit;
-    if (nearLimit) atomicAdd(counters.loopLimit, 1u);
+    // The loop limiter is shared by the lanes that run in lock step, and a loop iteration runs
+    // when any of them needs it: the sum of the lanes' own counts bounds the shared count from
+    // above (never under-reports; may refuse a render that would just have fitted).
+    uint loops = gLoopIterations;
     if (kSubgroupCounters) {
         counts = subgroupAdd(counts);
+        if (kLoopGuard) loops = subgroupAdd(loops);
         if (!subgroupElect()) return;
+    } else if (kLoopGuard) {
+        loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
     }
+    if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
     if (counts.x != 0u) atomicAdd(counters.camera, counts.x);
     if (counts.y != 0u) atomicAdd(counters.shadow, counts.y);
     if (counts.z != 0u) atomicAdd(counters.reflected, counts.z);

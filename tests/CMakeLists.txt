@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(eclair_tests
+    antialiasing_test.cpp
     bvh_test.cpp
     cli_test.cpp
     gpu_layout_test.cpp

@@ -250,5 +250,21 @@ TEST(SceneLoader, MinimalSceneUsesDocumentedDefaults) {
     EXPECT_DOUBLE_EQ(s.materials[0].kd, 0.7);
 }
 
+TEST(SceneLoader, AntialiasingSettingsParseAndAreChecked) {
+    Scene s = test::sceneFromJson(R"({"render": {"aa": {"mode": "adaptive", "base_spp": 1, "max_spp": 16,
+                                                      "threshold": 0.05, "seed": 3}}})");
+    EXPECT_EQ(s.render.aa.mode, AaMode::Adaptive);
+    EXPECT_EQ(s.render.aa.baseSpp, 1);
+    EXPECT_EQ(s.render.aa.maxSpp, 16);
+    EXPECT_EQ(s.render.aa.threshold, 0.05);
+    EXPECT_EQ(s.render.aa.seed, 3u);
+    EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "fancy"}}})"),
+              "bad.json: render.aa.mode: unknown mode \"fancy\" (expected none, uniform or adaptive)");
+    EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "adaptive", "max_spp": 32}}})"),
+              "bad.json: render.aa.max_spp: must be base_spp times a power of 4 (e.g. 16, 64, 256)");
+    EXPECT_EQ(errorFor(R"({"render": {"aa": {"spp": 0}}})"), "bad.json: render.aa.spp: must be in [1, 4096]");
+    EXPECT_EQ(errorFor(R"({"render": {"aa": {"sp": 4}}})"), "bad.json: render.aa.sp: unknown key");
+}
+
 }  // namespace
 }  // namespace eclair

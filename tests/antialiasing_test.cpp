@@ -1,0 +1,202 @@
+// antialiasing_test.cpp — sample positions, uniform supersampling and adaptive refinement on
+// both backends, and lavapipe's loop limit refused rather than rendered wrong.
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "antialiasing.h"
+#include "errors.h"
+#include "gpu_renderer.h"
+#include "image_compare.h"
+#include "pixel_sampler.h"
+#include "scene_loader.h"
+#include "test_support.h"
+
+namespace eclair {
+namespace {
+
+// Every 4^k-sample prefix is stratified: one sample in each cell of a 2^k x 2^k grid.
+TEST(PixelSampler, PrefixesOfFourToTheKAreStratified) {
+    for (std::uint32_t seed : {0u, 7u}) {
+        for (std::uint32_t y = 0; y < 6; ++y) {
+            for (std::uint32_t x = 0; x < 6; ++x) {
+                for (int side : {2, 4, 8}) {
+                    std::set<int> cells;
+                    for (int i = 0; i < side * side; ++i) {
+                        glm::dvec2 o = sampleOffset(x, y, std::uint32_t(i), seed);
+                        ASSERT_GE(o.x, 0.0);
+                        ASSERT_LT(o.x, 1.0);
+                        ASSERT_GE(o.y, 0.0);
+                        ASSERT_LT(o.y, 1.0);
+                        ASSERT_EQ(o.x * 16777216.0, std::floor(o.x * 16777216.0)) << "not a multiple of 2^-24";
+                        cells.insert(int(o.y * side) * side + int(o.x * side));
+                    }
+                    EXPECT_EQ(int(cells.size()), side * side) << "pixel (" << x << ", " << y << "), " << side << "x" << side;
+                }
+            }
+        }
+    }
+}
+
+TEST(PixelSampler, PositionsDependOnPixelIndexAndSeedOnly) {
+    EXPECT_EQ(sampleOffset(3, 4, 5, 0), sampleOffset(3, 4, 5, 0));
+    EXPECT_NE(sampleOffset(3, 4, 5, 0), sampleOffset(4, 3, 5, 0));
+    EXPECT_NE(sampleOffset(3, 4, 5, 0), sampleOffset(3, 4, 5, 1));
+    EXPECT_NE(sampleOffset(3, 4, 0, 0), sampleOffset(3, 5, 0, 0));  // decorrelated between pixels
+}
+
+TEST(Antialiasing, SettingsAreValidated) {
+    Antialiasing aa;
+    EXPECT_EQ(antialiasingProblem(aa), "");
+    EXPECT_EQ(adaptiveLevels(aa), 2);  // 4 -> 16 -> 64
+    EXPECT_EQ(adaptiveTarget(aa, 2), 64);
+    aa.maxSpp = 32;
+    EXPECT_NE(antialiasingProblem(aa).find("power of 4"), std::string::npos);
+    aa = Antialiasing{};
+    aa.baseSpp = 2;
+    EXPECT_NE(antialiasingProblem(aa).find("base_spp"), std::string::npos);
+    aa = Antialiasing{};
+    aa.threshold = 0.0;
+    EXPECT_NE(antialiasingProblem(aa).find("threshold"), std::string::npos);
+}
+
+Scene withAa(Scene s, AaMode mode, int spp = 16) {
+    s.render.aa.mode = mode;
+    s.render.aa.spp = spp;
+    return s;
+}
+
+// A red sphere on a grey backdrop, and a floor, lit by one light: edges and a hard shadow.
+Scene edgeScene() {
+    return test::sceneFromJson(R"({
+      "camera": {"from": [0, 1, -5], "at": [0, 0.3, 0], "fov": 40},
+      "image": {"width": 48, "height": 36},
+      "ambient": [0.2, 0.2, 0.2], "background": [0.4, 0.4, 0.45],
+      "materials": {"red": {"diffuse": [1, 0.1, 0.1]}, "floor": {"ks": 0}},
+      "lights": [{"type": "point", "position": [-3, 5, -4]}],
+      "objects": [{"type": "sphere", "center": [0, 0.5, 0], "radius": 0.8, "material": "red"},
+                  {"type": "plane", "point": [0, -0.3, 0], "normal": [0, 1, 0], "material": "floor"}]})");
+}
+
+class Sampling : public ::testing::TestWithParam<Backend> {
+protected:
+    void SetUp() override {
+        if (GetParam() == Backend::Vulkan) ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    }
+    RenderResult render(const Scene& s) { return test::renderWith(GetParam(), s); }
+};
+
+TEST_P(Sampling, FlatRegionGetsNoRefinement) {
+    Scene s = test::sceneFromJson(R"({
+      "image": {"width": 32, "height": 24}, "ambient": [1, 1, 1],
+      "materials": {"flat": {"ka": 0.5, "kd": 0, "ks": 0}},
+      "objects": [{"type": "plane", "point": [0, 0, 5], "normal": [0, 0, -1], "material": "flat"}]})");
+    RenderResult r = render(withAa(s, AaMode::Adaptive));
+    ASSERT_EQ(r.adaptiveLevelPixels.size(), 2u);
+    EXPECT_EQ(r.adaptiveLevelPixels[0], 0u);
+    EXPECT_EQ(r.adaptiveLevelPixels[1], 0u);
+    EXPECT_EQ(r.rays.camera, 32u * 24u * 4u);  // the base pass only
+}
+
+TEST_P(Sampling, EdgesAreRefinedAndMatchUniformSampling) {
+    RenderResult adaptive = render(withAa(edgeScene(), AaMode::Adaptive));
+    RenderResult uniform = render(withAa(edgeScene(), AaMode::Uniform, 64));
+    ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), 2u);
+    const std::uint64_t pixels = 48 * 36;
+    EXPECT_GT(adaptive.adaptiveLevelPixels[0], 30u) << "the silhouette and the shadow edge";
+    EXPECT_LT(adaptive.adaptiveLevelPixels[0], pixels / 2) << "but not the flat areas";
+    ImageComparison c = compareImages(adaptive.image, uniform.image);
+    std::cout << "[ adaptive ] vs uniform 64: " << c.summary() << "\n";
+    EXPECT_LT(c.maxAbsDiff, 0.05) << c.summary();
+}
+
+TEST_P(Sampling, OnePixelThinPoleIsFound) {
+    // A pole 0.12 pixels wide: the base samples hit it in some pixels only; propagation finds the rest.
+    Scene s = test::sceneFromJson(R"({
+      "camera": {"from": [0, 0, -5], "at": [0, 0, 0], "fov": 40},
+      "image": {"width": 40, "height": 40}, "ambient": [1, 1, 1], "background": [0, 0, 0],
+      "materials": {"white": {"ka": 1, "kd": 0, "ks": 0, "diffuse": [1, 1, 1]}},
+      "objects": [{"type": "cylinder", "base": [0.013, -1.2, 0], "apex": [0.013, 1.2, 0], "radius": 0.0055,
+                   "material": "white"}]})");
+    RenderResult adaptive = render(withAa(s, AaMode::Adaptive));
+    RenderResult uniform = render(withAa(s, AaMode::Uniform, 64));
+    double adaptiveSum = 0, uniformSum = 0;
+    for (const glm::vec3& p : adaptive.image.pixels) adaptiveSum += p.x;
+    for (const glm::vec3& p : uniform.image.pixels) uniformSum += p.x;
+    EXPECT_GT(uniformSum, 2.5) << "the pole covers about 0.12 px in each of its 26 rows";
+    EXPECT_NEAR(adaptiveSum, uniformSum, 0.1 * uniformSum) << "the pole's coverage";
+    ImageComparison c = compareImages(adaptive.image, uniform.image);
+    EXPECT_LT(c.maxAbsDiff, 0.1) << c.summary();
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Sampling, ::testing::Values(Backend::Cpu, Backend::Vulkan),
+                         [](const auto& p) { return std::string(test::backendName(p.param)); });
+
+TEST(SamplingParity, UniformVulkanMatchesTheCpuReference) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    for (const char* name : {"shadows", "refraction", "area_light"}) {
+        Scene s = loadScene(test::sourcePath(std::string("scenes/features/") + name + ".json"));
+        s.width = 64;
+        s.height = 48;
+        s = withAa(s, AaMode::Uniform, 4);
+        ImageComparison c = compareImages(test::renderWith(Backend::Vulkan, s).image, test::renderWith(Backend::Cpu, s).image);
+        std::cout << "[ parity   ] uniform 4 spp " << name << ": " << c.summary() << "\n";
+        EXPECT_TRUE(c.passes({})) << name << ": " << c.summary();
+    }
+}
+
+TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
+    s.width = 80;
+    s.height = 60;
+    s = withAa(s, AaMode::Adaptive);
+    RenderResult gpu = test::renderWith(Backend::Vulkan, s), cpu = test::renderWith(Backend::Cpu, s);
+    ASSERT_EQ(gpu.adaptiveLevelPixels.size(), cpu.adaptiveLevelPixels.size());
+    for (std::size_t k = 0; k < gpu.adaptiveLevelPixels.size(); ++k) {
+        double a = double(gpu.adaptiveLevelPixels[k]), b = double(cpu.adaptiveLevelPixels[k]);
+        EXPECT_LE(std::abs(a - b), 0.005 * b + 2) << "level " << k + 1 << ": " << a << " vs " << b;
+    }
+    ImageComparison c = compareImages(gpu.image, cpu.image);
+    std::cout << "[ parity   ] adaptive showcase: " << c.summary() << "\n";
+    EXPECT_TRUE(c.passes({})) << c.summary();
+}
+
+TEST(SamplingParity, TilingDoesNotChangeSampledImages) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    GpuRenderer renderer(*test::vulkanContext());
+    for (AaMode mode : {AaMode::Uniform, AaMode::Adaptive}) {
+        Scene s = withAa(edgeScene(), mode, 4);
+        EXPECT_EQ(renderer.render(s, {.tileSize = 16}).image.pixels, renderer.render(s, {.tileSize = 128}).image.pixels)
+            << aaModeName(mode);
+    }
+    EXPECT_TRUE(test::vulkanContext()->takeValidationMessages().empty());
+}
+
+TEST(SamplingParity, LavapipeLoopLimitIsRefusedNotRenderedWrong) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    if (test::vulkanContext()->info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) GTEST_SKIP() << "not a CPU device";
+    // One camera ray whose tree runs far more than 65,535 loop iterations: a 64 x 64 area light
+    // seen from a mirror floor and three mirrors.
+    Scene s = test::sceneFromJson(R"({
+      "image": {"width": 8, "height": 8}, "render": {"max_depth": 6},
+      "materials": {"mirror": {"kr": 0.9}},
+      "lights": [{"type": "area", "corner": [-2, 6, -2], "edge_u": [4, 0, 0], "edge_v": [0, 0, 4], "samples": [64, 64]}],
+      "objects": [{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "mirror"},
+                  {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "mirror"},
+                  {"type": "sphere", "center": [2.2, 0, 0], "radius": 1, "material": "mirror"},
+                  {"type": "sphere", "center": [-2.2, 0, 0], "radius": 1, "material": "mirror"}]})");
+    try {
+        GpuRenderer(*test::vulkanContext()).render(s);
+        FAIL() << "rendered past the loop limit";
+    } catch (const UnsupportedError& e) {
+        EXPECT_NE(std::string(e.what()).find("65,535 loop iterations"), std::string::npos) << e.what();
+    }
+    test::vulkanContext()->takeValidationMessages();
+}
+
+}  // namespace
+}  // namespace eclair
