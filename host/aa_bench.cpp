@@ -80,8 +80,8 @@ std::vector<Run> sweep() {
     struct Setting {
         int base, inverse, maxSpp;
     };
-    for (Setting s : {Setting{1, 16, 16}, {4, 4, 16}, {4, 8, 16}, {4, 16, 16}, {4, 32, 16}, {4, 4, 64}, {4, 8, 64},
-                      {4, 16, 64}, {4, 32, 64}}) {
+    for (Setting s : {Setting{1, 16, 16}, {1, 16, 64}, {1, 32, 64}, {1, 64, 64}, {4, 8, 16}, {4, 32, 16}, {4, 8, 64},
+                      {4, 16, 64}, {4, 32, 64}, {4, 64, 64}}) {
         Antialiasing aa;
         aa.mode = AaMode::Adaptive;
         aa.baseSpp = s.base;

@@ -23,7 +23,7 @@ Vec3 srgb(const Vec3& c) { return {srgb(c.x), srgb(c.y), srgb(c.z)}; }
 struct PixelState {
     Vec3 sum{0.0};
     int count = 0;
-    Vec3 lo{1.0}, hi{0.0};  // per-channel extremes of the samples' sRGB encodings
+    Vec3 srgbSum{0.0}, srgbSquares{0.0};  // of the samples' sRGB encodings
     std::uint32_t hash = 0;  // of sample 0
     bool mismatch = false;   // some sample's hash differs from sample 0's
     int level = 0;           // highest refinement level this pixel was listed for
@@ -66,13 +66,13 @@ void CpuRenderer::renderUniform(RenderResult& result) const {
     });
 }
 
-// Breadth-first refinement (docs/antialiasing.md §6): a base pass, then levels that bring listed
+// Breadth-first refinement (docs/antialiasing.md): a base pass, then levels that bring listed
 // pixels to baseSpp * 4^k samples. Pixels disagree when their sRGB means differ by more than the
-// threshold in a channel or their first samples' hashes differ; a pixel disagrees with itself
-// when its samples span more than the threshold or their hashes differ. After the base pass a
-// pixel is listed when it disagrees with itself or with one of its 8 neighbours;
-// after each level, a refined pixel is listed again while it disagrees with itself, and so is
-// every neighbour it now disagrees with.
+// threshold in a channel or their first samples' hashes differ; a pixel is uncertain while the
+// standard error of its sRGB mean exceeds half the threshold in a channel. After the base pass a
+// pixel is listed when it is uncertain, its samples' hashes differ, or it disagrees with one of
+// its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain, and
+// so is every neighbour it now disagrees with that was not refined at this level.
 void CpuRenderer::renderAdaptive(RenderResult& result) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -86,16 +86,21 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
             Vec3 c = clamp01(traceSample(x + o.x, y + o.y, tally));
             p.sum += c;
             Vec3 e = srgb(c);
-            p.lo = glm::min(p.lo, e);
-            p.hi = glm::max(p.hi, e);
+            p.srgbSum += e;
+            p.srgbSquares += e * e;
             if (s == 0) p.hash = tally.hash;
             else if (tally.hash != p.hash) p.mismatch = true;
         }
         p.count = std::max(p.count, target);
     };
-    auto selfDisagrees = [&](const PixelState& p) {
-        Vec3 span = p.hi - p.lo;
-        return p.mismatch || std::max({span.x, span.y, span.z}) > aa.threshold;
+    // The standard error of the pixel's sRGB mean above half the threshold in some channel.
+    auto uncertain = [&](const PixelState& p) {
+        if (p.count < 2) return false;
+        const double n = double(p.count);
+        const Vec3 mean = p.srgbSum / n;
+        const Vec3 variance = glm::max(Vec3(0.0), (p.srgbSquares - p.srgbSum * mean) / (n - 1.0));
+        const Vec3 squaredError = variance / n;
+        return std::max({squaredError.x, squaredError.y, squaredError.z}) > 0.25 * aa.threshold * aa.threshold;
     };
     auto disagree = [&](const PixelState& a, const PixelState& b) {
         Vec3 d = glm::abs(a.srgbMean() - b.srgbMean());
@@ -126,7 +131,7 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             const PixelState& self = at(x, y);
-            bool refine = selfDisagrees(self);
+            bool refine = uncertain(self) || self.mismatch;
             forNeighbours(x, y, [&](int qx, int qy) {
                 refine = refine || disagree(self, at(qx, qy));
             });
@@ -154,9 +159,9 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
-            if (selfDisagrees(self)) enlist(x, y, k + 1, nextList);
+            if (uncertain(self)) enlist(x, y, k + 1, nextList);
             forNeighbours(x, y, [&](int qx, int qy) {
-                if (disagree(self, at(qx, qy))) enlist(qx, qy, k + 1, nextList);
+                if (at(qx, qy).level < k && disagree(self, at(qx, qy))) enlist(qx, qy, k + 1, nextList);
             });
         }
         list = std::move(nextList);

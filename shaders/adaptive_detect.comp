@@ -3,14 +3,13 @@
 // them to a work list (compaction on the GPU: no readback between levels).
 //
 // Two pixels disagree when their mean colours differ by more than the threshold in some sRGB
-// channel or when their first samples' ray-tree hashes differ; a pixel disagrees with itself when
-// its samples span more than the threshold or their hashes differ.
-//   kDetectBase, over every pixel: list a pixel when it disagrees with itself or with one of its
-//     8 neighbours (both sides of an edge, by symmetry; no wider dilation: propagation after each
-//     level recovers what this misses, and a dilation refined a third more pixels for nothing).
-//   kDetectPropagate, over the pixels just refined: list a pixel again while it disagrees with
-//     itself, and list every neighbour it now disagrees with (propagation finds the features the
-//     base samples missed).
+// channel or when their first samples' ray-tree hashes differ. A pixel is uncertain while the
+// standard error of its mean exceeds half the threshold in some sRGB channel.
+//   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
+//     differ, or it disagrees with one of its 8 neighbours (both sides of an edge).
+//   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
+//     (its own error decides how far it goes), and list every neighbour it now disagrees with
+//     that was not refined at this level (propagation finds what the base samples missed).
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
 #extension GL_GOOGLE_include_directive : require
 
@@ -23,8 +22,12 @@ vec3 srgbMean(PixelSamples p) {
     return mix(12.92f * c, 1.055f * pow(c, vec3(1.0f / 2.4f)) - 0.055f, greaterThan(c, vec3(0.0031308f)));
 }
 
-bool disagreesWithItself(PixelSamples p) {
-    return (p.flags & kPixelHashMismatch) != 0u || any(greaterThan(p.hi - p.lo, vec3(frame.aaThreshold)));
+bool uncertain(PixelSamples p) {
+    if (p.count < 2u) return false;
+    float n = float(p.count);
+    vec3 mean = p.srgbSum / n;
+    vec3 variance = max(vec3(0.0f), (p.srgbSquares - p.srgbSum * mean) / (n - 1.0f));
+    return any(greaterThan(variance / n, vec3(0.25f * frame.aaThreshold * frame.aaThreshold)));
 }
 
 bool disagree(PixelSamples a, PixelSamples b) {
@@ -58,7 +61,7 @@ void main() {
     const uint next = tile.level + 1u;
 
     if (tile.mode == kDetectBase) {
-        bool refine = disagreesWithItself(self);
+        bool refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
         for (int dy = -1; dy <= 1 && !refine; ++dy) {
             for (int dx = -1; dx <= 1 && !refine; ++dx) {
                 ivec2 q = ivec2(pixel) + ivec2(dx, dy);
@@ -70,12 +73,13 @@ void main() {
         if (refine) list(pixel, next);
         return;
     }
-    if (disagreesWithItself(self)) list(pixel, next);
+    if (uncertain(self)) list(pixel, next);
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
             ivec2 q = ivec2(pixel) + ivec2(dx, dy);
             if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
-            if (disagree(self, pixelSamples[q.y * size.x + q.x])) list(uvec2(q), next);
+            uint index = q.y * size.x + q.x;
+            if (pixelLevels[index] < tile.level && disagree(self, pixelSamples[index])) list(uvec2(q), next);
         }
     }
 }

@@ -280,14 +280,14 @@ ECLAIR_STRUCT(RayCounters) {
 ECLAIR_CHECK_SIZE(RayCounters, 32)
 
 // One pixel's samples so far (adaptive antialiasing), 48 bytes. Samples are clamped to [0, 1];
-// lo / hi are per-channel extremes of their sRGB encodings.
+// the sums of their sRGB encodings and of its squares give the standard error of the mean.
 ECLAIR_STRUCT(PixelSamples) {
-    vec3 sum;    //  0: sum of the clamped linear samples
-    uint count;  // 12
-    vec3 lo;     // 16
-    uint hash;   // 28: ray-tree hash of sample 0
-    vec3 hi;     // 32
-    uint flags;  // 44: kPixelHashMismatch
+    vec3 sum;          //  0: sum of the clamped linear samples
+    uint count;        // 12
+    vec3 srgbSum;      // 16: sum of the samples' sRGB encodings
+    uint hash;         // 28: ray-tree hash of sample 0
+    vec3 srgbSquares;  // 32: sum of their squares
+    uint flags;        // 44: kPixelHashMismatch
 };
 ECLAIR_CHECK_SIZE(PixelSamples, 48)
 ECLAIR_CHECK_OFFSET(PixelSamples, count, 12)

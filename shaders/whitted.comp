@@ -159,7 +159,7 @@ void main() {
     if (!assignment(pixel, local)) return;
     const uint s = tile.sampleIndex;
     const uint index = pixel.y * frame.width + pixel.x;
-    PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(1.0f), 0u, vec3(0.0f), 0u);
+    PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
     if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
     if (kPass == kPassAdaptiveRefine && p.count != s) return;  // not at this sample yet, or done
 
@@ -177,8 +177,8 @@ void main() {
         vec3 e = srgbEncode(c);
         p.sum += c;
         p.count = s + 1u;
-        p.lo = min(p.lo, e);
-        p.hi = max(p.hi, e);
+        p.srgbSum += e;
+        p.srgbSquares += e * e;
         if (s == 0u) p.hash = hash;
         else if (hash != p.hash) p.flags |= kPixelHashMismatch;
         pixelSamples[index] = p;
