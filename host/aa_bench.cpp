@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "antialiasing.h"
+#include "best_of.h"
 #include "errors.h"
 #include "gpu_renderer.h"
 #include "image_io.h"
@@ -179,11 +180,7 @@ int runAaBench(const AaBenchOptions& o) {
         for (const Run& run : sweep()) {
             Scene s = scene;
             s.render.aa = run.aa;
-            RenderResult best;
-            for (int i = 0; i < o.repeat; ++i) {
-                RenderResult r = gpu.render(s);
-                if (i == 0 || r.renderSeconds < best.renderSeconds) best = std::move(r);
-            }
+            RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s); });
             Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3,
                     double(best.rays.camera) / double(s.width * s.height), best.rays.camera, best.rays.total(),
                     measure(best.image, reference)};

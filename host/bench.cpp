@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "best_of.h"
 #include "cpu_renderer.h"
 #include "gpu_renderer.h"
 #include "image_compare.h"
@@ -13,15 +14,6 @@
 namespace eclair {
 namespace {
 
-template <typename Render>
-RenderResult bestOf(int repeat, Render render) {
-    RenderResult best = render();
-    for (int i = 1; i < repeat; ++i) {
-        RenderResult r = render();
-        if (r.renderSeconds < best.renderSeconds) best = std::move(r);
-    }
-    return best;
-}
 
 double mrays(const RenderResult& r) { return double(r.rays.total()) / r.renderSeconds * 1e-6; }
 

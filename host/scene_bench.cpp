@@ -7,6 +7,7 @@
 #include <fstream>
 #include <thread>
 
+#include "best_of.h"
 #include "cpu_renderer.h"
 #include "gpu_renderer.h"
 #include "image_compare.h"
@@ -15,15 +16,6 @@
 namespace eclair {
 namespace {
 
-template <typename Render>
-RenderResult bestOf(int repeat, Render render) {
-    RenderResult best = render();
-    for (int i = 1; i < repeat; ++i) {
-        RenderResult r = render();
-        if (r.renderSeconds < best.renderSeconds) best = std::move(r);
-    }
-    return best;
-}
 
 double mrays(std::uint64_t rays, double seconds) { return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0; }
 
