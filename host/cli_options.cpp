@@ -67,6 +67,10 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     aaBench->add_option("--repeat", ab.repeat, "Best of N renders for each timing (default 2)")->check(CLI::Range(1, 20));
     aaBench->add_option("--device", ab.device, "Vulkan device: index or name substring");
 
+    CLI::App* stability = app.add_subcommand("stability", "Hard numerical cases on both backends against exact answers and gates (first part of the suite: S1, S4, S7, S12)");
+    stability->add_option("--device", out.stability.device, "Vulkan device: index or name substring");
+    stability->add_flag("--cpu-only", out.stability.cpuOnly, "Run the CPU reference only");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -76,6 +80,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
                   : bench->parsed() ? Command::Bench
                   : sceneBench->parsed() ? Command::SceneBench
                   : aaBench->parsed() ? Command::AaBench
+                  : stability->parsed() ? Command::Stability
                                     : Command::Render;
     if (out.command == Command::Render && r.outputPath.empty()) {
         r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";

@@ -7,6 +7,7 @@
 #include "aa_bench.h"
 #include "bench.h"
 #include "scene_bench.h"
+#include "stability_suite.h"
 
 namespace eclair {
 
@@ -32,7 +33,7 @@ struct RenderOptions {
     bool quiet = false;
 };
 
-enum class Command { Render, Devices, Bench, SceneBench, AaBench };
+enum class Command { Render, Devices, Bench, SceneBench, AaBench, Stability };
 
 struct CommandLine {
     Command command = Command::Render;
@@ -40,6 +41,7 @@ struct CommandLine {
     BenchOptions bench;
     SceneBenchOptions sceneBench;
     AaBenchOptions aaBench;
+    StabilityOptions stability;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work

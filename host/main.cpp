@@ -155,6 +155,7 @@ int main(int argc, char** argv) {
             case Command::Bench: return runBench(cli.bench);
             case Command::SceneBench: return runSceneBench(cli.sceneBench);
             case Command::AaBench: return runAaBench(cli.aaBench);
+            case Command::Stability: return runStability(cli.stability);
             case Command::Render: return render(cli.render);
         }
         return 4;

@@ -16,6 +16,7 @@ add_executable(eclair_tests
     render_parity_test.cpp
     scene_features_test.cpp
     scene_parity_test.cpp
+    stability_test.cpp
     scene_loader_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)

@@ -1,0 +1,35 @@
+// stability_suite.h — `eclair stability`: hard numerical cases from docs/robustness-catalogue
+// (§P3) built as scenes, rendered on the Vulkan backend and the CPU reference, each measured
+// against an exact double-precision answer and a gate. A first part of the suite: S1 (far
+// spheres), S4 (shadow acne with the scene translated far from the origin), S7 (watertight
+// meshes at far centres), S12 (no NaN/Inf pixel).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vulkan_context.h"
+
+namespace eclair {
+
+struct StabilityResult {
+    std::string id;      // "S1" ...
+    std::string metric;  // what is measured, with the worst case's parameters
+    double vulkan = -1;  // -1: not run
+    double cpu = -1;
+    double gate = 0;     // pass when value <= gate
+    bool pass() const { return (vulkan < 0 || vulkan <= gate) && (cpu < 0 || cpu <= gate); }
+};
+
+// Runs every case; `context` null: CPU reference only.
+std::vector<StabilityResult> runStabilitySuite(VulkanContext* context);
+
+struct StabilityOptions {
+    std::string device;
+    bool cpuOnly = false;
+};
+
+// Prints the table; exit status 0 when every gate passes, 1 otherwise.
+int runStability(const StabilityOptions& options);
+
+}  // namespace eclair
