@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -11,6 +12,9 @@
 
 #include "cpu_renderer.h"
 #include "gpu_renderer.h"
+#include "image_compare.h"
+#include "scene_loader.h"
+#include "scene_merge.h"
 
 namespace eclair {
 namespace {
@@ -157,6 +161,95 @@ double meshLeaks(const Render& render, const Vec3& centre, Finiteness& finite) {
     return 100.0 * double(leaks) / double(counted);
 }
 
+// S6: a receiver plane under an infinite opaque occluder plane g = 4 x the spawn offset above it,
+// seen by a camera inside the gap, lit from above: every receiver point is in shadow, so any lit
+// pixel is light leaking through the occluder (the spawn offset carried the shadow ray past it).
+double occluderLeaks(const Render& render, double offset, Finiteness& finite) {
+    const Vec3 c(offset);
+    const double spawn = 1e-4 * (1.0 + std::abs(offset) + 1.0);  // the model's offset near c
+    const double gap = 4.0 * spawn;
+    Scene s;
+    s.width = 64;
+    s.height = 48;
+    s.camera = {c + Vec3(0, 0.5 * gap, 0), c + Vec3(0, -0.3 * gap, -gap), {0, 1, 0}, 40.0};
+    s.render.maxDepth = 0;
+    s.materials.push_back(matte());
+    s.planes.push_back({c, {0, 1, 0}, 0});                  // the receiver
+    s.planes.push_back({c + Vec3(0, gap, 0), {0, 1, 0}, 0});  // the occluder
+    s.pointLights.push_back({c + Vec3(0, 10, 0), Vec3(1.0), {1, 0, 0}});
+    RenderResult r = render(s);
+    finite.check(r.image);
+    long lit = 0;
+    for (const glm::vec3& p : r.image.pixels) lit += p.x > 1.0f / 255.0f;
+    return 100.0 * double(lit) / double(r.image.pixels.size());
+}
+
+// S11: a camera whose rays are all NaN (from = NaN): every pixel must be a deterministic miss
+// (the background), with no NaN and no hang. Returns the % of pixels that are not.
+double invalidRays(const Render& render, double which, Finiteness& finite) {
+    Scene s;
+    s.width = s.height = 32;
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    s.camera.from = which == 0 ? Vec3(nan, 0, -5) : Vec3(0, inf, -5);
+    s.background = {0.25, 0.5, 0.75};
+    s.materials.push_back(matte());
+    s.spheres.push_back({{0, 0, 0}, 1.0, 0});
+    s.triangles.push_back({{Vec3(-1, -1, 1), Vec3(1, -1, 1), Vec3(0, 1, 1)}, {}, false, 0});
+    s.cones.push_back({{2, -1, 0}, 0.5, {2, 1, 0}, 0.25, 0});
+    s.planes.push_back({{0, -1, 0}, {0, 1, 0}, 0});
+    s.pointLights.push_back({{0, 5, -5}, Vec3(1.0), {1, 0, 0}});
+    RenderResult r = render(s);
+    finite.check(r.image);
+    long wrong = 0;
+    for (const glm::vec3& p : r.image.pixels) wrong += p != glm::vec3(s.background);
+    return 100.0 * double(wrong) / double(r.image.pixels.size());
+}
+
+// A small scene with every feature of the model: glass, mirror and Phong spheres, a reflective
+// floor, point and area lights with attenuation (after scenes/showcase.json).
+constexpr const char* kAgreementScene = R"({
+  "camera": {"from": [0, 2.2, -8], "at": [0, 0.6, 0], "fov": 38},
+  "image": {"width": 96, "height": 72}, "ambient": [0.15, 0.15, 0.15], "background": [0.05, 0.06, 0.12],
+  "render": {"max_depth": 6, "ray_attenuation": [1, 0.02, 0]},
+  "materials": {"floor": {"ka": 0.3, "kd": 0.7, "ks": 0.1, "n": 10, "diffuse": [0.85, 0.8, 0.7], "kr": 0.15},
+                "mirror": {"ka": 0.05, "kd": 0.05, "ks": 0.6, "n": 200, "kr": 0.9},
+                "glass": {"ka": 0.02, "kd": 0.05, "ks": 0.5, "n": 120, "kr": 0.1, "kt": 0.88, "ior": 1.5},
+                "plastic": {"ka": 0.25, "kd": 0.75, "ks": 0.5, "n": 40, "diffuse": [0.9, 0.55, 0.1]}},
+  "lights": [{"type": "point", "position": [-6, 8, -6], "intensity": [0.7, 0.7, 0.65], "attenuation": [1, 0, 0.002]},
+             {"type": "area", "corner": [-1, 6, 1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2], "samples": [3, 3],
+              "intensity": [0.5, 0.45, 0.4]}],
+  "objects": [{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "floor"},
+              {"type": "sphere", "center": [0, 0.3, 0], "radius": 1.3, "material": "glass"},
+              {"type": "sphere", "center": [-2.6, 0.2, 1.2], "radius": 1.2, "material": "mirror"},
+              {"type": "sphere", "center": [2.5, -0.2, 0.8], "radius": 0.8, "material": "plastic"}]})";
+
+// S14: that scene on both backends with everything translated by T: % of pixels off by more
+// than 1/255 (catalogue §P2), the float32 GPU against the double reference.
+double showcaseDisagreement(GpuRenderer& gpu, double offset, Finiteness& finiteGpu, Finiteness& finiteCpu) {
+    Scene s = parseSceneJson(kAgreementScene, "stability S14 scene");
+    if (offset != 0.0) {
+        Scene moved = s;
+        moved.spheres.clear();
+        moved.planes.clear();
+        moved.triangles.clear();
+        moved.cones.clear();
+        moved.materials.clear();
+        moved.pointLights.clear();
+        moved.areaLights.clear();
+        MergeOptions o;
+        o.transform.translation = Vec3(offset);
+        o.lights = true;
+        mergeScene(moved, s, o, "stability");
+        moved.camera.from += Vec3(offset);
+        moved.camera.at += Vec3(offset);
+        s = moved;
+    }
+    RenderResult g = gpu.render(s), c = CpuRenderer(s).render();
+    finiteGpu.check(g.image);
+    finiteCpu.check(c.image);
+    return 100.0 * compareImages(g.image, c.image).fractionOver1();
+}
+
 }  // namespace
 
 std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
@@ -192,6 +285,17 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     const std::vector<Vec3> centres = {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)};
     worst("S7", "watertight mesh: % rays through vertices/edges that leak, 3 centres", 0.0, {0, 1, 2},
           [&](const Render& r, double k, Finiteness& f) { return meshLeaks(r, centres[std::size_t(k)], f); }, "centre");
+    worst("S6", "occluder leak: % receiver pixels lit through an occluder 4 spawn offsets above, T = 0, 1e3, 1e4",
+          0.0, {0, 1e3, 1e4}, occluderLeaks, "T");
+    worst("S11", "invalid rays (camera at NaN, at Inf): % pixels not a clean miss", 0.0, {0, 1}, invalidRays, "case");
+    if (gpu) {
+        for (double t : {0.0, 1e3, 1e4, 1e5}) {
+            char what[160];
+            std::snprintf(what, sizeof what, "GPU vs CPU: %% showcase pixels off by > 1/255, translated by T = %g", t);
+            double v = showcaseDisagreement(*gpu, t, finiteGpu, finiteCpu);
+            results.push_back({"S14", what, v, -1, t == 0.0 ? 0.1 : std::numeric_limits<double>::quiet_NaN()});
+        }
+    }
     results.push_back({"S12", "NaN/Inf pixels over every render above", double(gpu ? finiteGpu.nonFinite : -1),
                        double(finiteCpu.nonFinite), 0.0});
     return results;
@@ -206,10 +310,12 @@ int runStability(const StabilityOptions& o) {
     bool all = true;
     for (const StabilityResult& r : results) {
         all = all && r.pass();
-        char vulkan[32] = "-";
+        char vulkan[32] = "-", cpu[32] = "-", gate[32] = "report";
         if (r.vulkan >= 0) std::snprintf(vulkan, sizeof vulkan, "%.4g", r.vulkan);
-        std::printf("| %s | %s | %s | %.4g | <= %g | %s |\n", r.id.c_str(), r.metric.c_str(), vulkan, r.cpu, r.gate,
-                    r.pass() ? "pass" : "FAIL");
+        if (r.cpu >= 0) std::snprintf(cpu, sizeof cpu, "%.4g", r.cpu);
+        if (r.gated()) std::snprintf(gate, sizeof gate, "<= %g", r.gate);
+        std::printf("| %s | %s | %s | %s | %s | %s |\n", r.id.c_str(), r.metric.c_str(), vulkan, cpu, gate,
+                    !r.gated() ? "-" : r.pass() ? "pass" : "FAIL");
     }
     return all ? 0 : 1;
 }

@@ -1,8 +1,9 @@
 // stability_suite.h — `eclair stability`: hard numerical cases from docs/robustness-catalogue
 // (§P3) built as scenes, rendered on the Vulkan backend and the CPU reference, each measured
 // against an exact double-precision answer and a gate. A first part of the suite: S1 (far
-// spheres), S4 (shadow acne with the scene translated far from the origin), S7 (watertight
-// meshes at far centres), S12 (no NaN/Inf pixel).
+// spheres), S4 (shadow acne with the scene translated far from the origin), S6 (occluder leaks),
+// S7 (watertight meshes at far centres), S11 (invalid rays), S12 (no NaN/Inf pixel), S14
+// (GPU-vs-CPU agreement, gated at the origin, reported far from it).
 #pragma once
 
 #include <string>
@@ -17,8 +18,9 @@ struct StabilityResult {
     std::string metric;  // what is measured, with the worst case's parameters
     double vulkan = -1;  // -1: not run
     double cpu = -1;
-    double gate = 0;     // pass when value <= gate
-    bool pass() const { return (vulkan < 0 || vulkan <= gate) && (cpu < 0 || cpu <= gate); }
+    double gate = 0;     // pass when value <= gate; NaN: reported, not gated
+    bool gated() const { return gate == gate; }
+    bool pass() const { return !gated() || ((vulkan < 0 || vulkan <= gate) && (cpu < 0 || cpu <= gate)); }
 };
 
 // Runs every case; `context` null: CPU reference only.
