@@ -124,6 +124,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     auto specialization = specializationFor(features, scene.render.maxDepth);
     specialization[gpu::kSpecSubgroupCounters] = context_.info().subgroupAdd ? 1u : 0u;
     specialization[gpu::kSpecSampling] = aa.mode != AaMode::None ? 1u : 0u;
+    specialization[gpu::kSpecNaive] = options.naive;
     specialization[gpu::kSpecLoopGuard] = context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1u : 0u;
     GpuSceneData data = packScene(scene);
     data.frame.samplesPerPixel = static_cast<gpu::uint>(

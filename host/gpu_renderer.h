@@ -16,6 +16,7 @@ struct GpuRenderOptions {
     // small tiles reuse their output memory, 8.1 vs 6.8 Mrays/s at 256 on the bunny), 512 on a GPU.
     std::uint32_t tileSize = 0;
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
+    std::uint32_t naive = 0;       // gpu::kNaive* bits: robust techniques swapped for naive ones
 };
 
 class GpuRenderer {

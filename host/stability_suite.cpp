@@ -12,6 +12,7 @@
 
 #include "cpu_renderer.h"
 #include "gpu_renderer.h"
+#include "gpu_types.h"
 #include "image_compare.h"
 #include "scene_loader.h"
 #include "scene_merge.h"
@@ -223,34 +224,102 @@ constexpr const char* kAgreementScene = R"({
               {"type": "sphere", "center": [-2.6, 0.2, 1.2], "radius": 1.2, "material": "mirror"},
               {"type": "sphere", "center": [2.5, -0.2, 0.8], "radius": 0.8, "material": "plastic"}]})";
 
+// The agreement scene with everything translated by `offset` in every axis.
+Scene agreementScene(double offset);
+
 // S14: that scene on both backends with everything translated by T: % of pixels off by more
 // than 1/255 (catalogue §P2), the float32 GPU against the double reference.
 double showcaseDisagreement(GpuRenderer& gpu, double offset, Finiteness& finiteGpu, Finiteness& finiteCpu) {
-    Scene s = parseSceneJson(kAgreementScene, "stability S14 scene");
-    if (offset != 0.0) {
-        Scene moved = s;
-        moved.spheres.clear();
-        moved.planes.clear();
-        moved.triangles.clear();
-        moved.cones.clear();
-        moved.materials.clear();
-        moved.pointLights.clear();
-        moved.areaLights.clear();
-        MergeOptions o;
-        o.transform.translation = Vec3(offset);
-        o.lights = true;
-        mergeScene(moved, s, o, "stability");
-        moved.camera.from += Vec3(offset);
-        moved.camera.at += Vec3(offset);
-        s = moved;
-    }
+    const Scene s = agreementScene(offset);
     RenderResult g = gpu.render(s), c = CpuRenderer(s).render();
     finiteGpu.check(g.image);
     finiteCpu.check(c.image);
     return 100.0 * compareImages(g.image, c.image).fractionOver1();
 }
 
+Scene agreementScene(double offset) {
+    Scene s = parseSceneJson(kAgreementScene, "stability S14 scene");
+    if (offset == 0.0) return s;
+    Scene moved = s;
+    moved.spheres.clear();
+    moved.planes.clear();
+    moved.materials.clear();
+    moved.pointLights.clear();
+    moved.areaLights.clear();
+    MergeOptions o;
+    o.transform.translation = Vec3(offset);
+    o.lights = true;
+    mergeScene(moved, s, o, "stability");
+    moved.camera.from += Vec3(offset);
+    moved.camera.at += Vec3(offset);
+    return moved;
+}
+
+// The timing scene: the agreement scene plus a tessellated sphere (4,096 triangles).
+Scene timingScene() {
+    Scene s = agreementScene(0.0);
+    s.width = 160;
+    s.height = 120;
+    const Vec3 c(1.2, -0.55, -1.9);
+    const int rings = 32, segments = 64;
+    auto point = [&](int i, int j) {
+        double theta = M_PI * i / rings, phi = 2.0 * M_PI * j / segments;
+        return c + 0.45 * Vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+    };
+    for (int i = 0; i < rings; ++i) {
+        for (int j = 0; j < segments; ++j) {
+            Triangle a, b;
+            a.vertex = {point(i, j), point(i + 1, j), point(i + 1, j + 1)};
+            b.vertex = {point(i, j), point(i + 1, j + 1), point(i, j + 1)};
+            a.material = b.material = 3;  // plastic
+            if (i > 0) s.triangles.push_back(a);
+            if (i + 1 < rings) s.triangles.push_back(b);
+        }
+    }
+    return s;
+}
+
 }  // namespace
+
+std::vector<RobustnessRow> measureRobustness(VulkanContext& context, int repeat) {
+    GpuRenderer renderer(context);
+    const std::pair<const char*, std::uint32_t> variants[] = {
+        {"all robust", 0u},
+        {"textbook sphere quadratic", gpu::kNaiveSphere},
+        {"fixed spawn offset 1e-4", gpu::kNaiveOffset},
+        {"plain slab test", gpu::kNaiveSlab},
+        {"no Newton step on quadrics", gpu::kNaiveRefinement},
+        {"Moller-Trumbore triangles", gpu::kNaiveTriangle},
+    };
+    std::vector<RobustnessRow> rows;
+    Finiteness finite;
+    for (auto [name, bits] : variants) {
+        const Render render = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b}); };
+        RobustnessRow row{name, bits};
+        for (double d : {100.0, 400.0, 4100.0}) row.farSphere = std::max(row.farSphere, farSphereMisclassified(render, d, finite));
+        for (double t : {0.0, 1e2, 1e3, 1e4, 1e5}) row.acne = std::max(row.acne, acne(render, t, finite));
+        for (double t : {0.0, 1e3, 1e4}) row.leak = std::max(row.leak, occluderLeaks(render, t, finite));
+        for (const Vec3& c : {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)}) {
+            row.watertight = std::max(row.watertight, meshLeaks(render, c, finite));
+        }
+        for (double t : {0.0, 1e3}) {
+            Scene s = agreementScene(t);
+            s.width = 96;
+            s.height = 72;
+            double v = 100.0 * compareImages(render(s).image, CpuRenderer(s).render().image).fractionOver1();
+            (t == 0.0 ? row.agreement : row.agreementFar) = v;
+        }
+        const Scene timing = timingScene();
+        RenderResult best = render(timing);
+        for (int i = 1; i < repeat; ++i) {
+            RenderResult r = render(timing);
+            if (r.renderSeconds < best.renderSeconds) best = std::move(r);
+        }
+        row.mraysPerSecond = double(best.rays.total()) / best.renderSeconds * 1e-6;
+        rows.push_back(row);
+    }
+    return rows;
+}
 
 std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     std::unique_ptr<GpuRenderer> gpu;
@@ -316,6 +385,19 @@ int runStability(const StabilityOptions& o) {
         if (r.gated()) std::snprintf(gate, sizeof gate, "<= %g", r.gate);
         std::printf("| %s | %s | %s | %s | %s | %s |\n", r.id.c_str(), r.metric.c_str(), vulkan, cpu, gate,
                     !r.gated() ? "-" : r.pass() ? "pass" : "FAIL");
+    }
+    if (context) {
+        std::printf("\nRobustness against speed (Vulkan): one robust technique at a time swapped for its naive "
+                    "alternative; metrics as above (worst case, %%), Mrays/s on a 160x120 glass/mirror scene with a "
+                    "4,032-triangle sphere (best of 3)\n\n");
+        std::printf("| variant | S1 far sphere | S4 acne | S6 leak | S7 watertight | S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
+                    "|---|---|---|---|---|---|---|---|---|\n");
+        std::vector<RobustnessRow> rows = measureRobustness(*context);
+        for (const RobustnessRow& r : rows) {
+            std::printf("| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n", r.variant.c_str(), r.farSphere,
+                        r.acne, r.leak, r.watertight, r.agreement, r.agreementFar, r.mraysPerSecond,
+                        r.mraysPerSecond / rows.front().mraysPerSecond);
+        }
     }
     return all ? 0 : 1;
 }

@@ -26,6 +26,16 @@ struct StabilityResult {
 // Runs every case; `context` null: CPU reference only.
 std::vector<StabilityResult> runStabilitySuite(VulkanContext* context);
 
+// Robustness against speed: the GPU metrics with one robust technique swapped for its naive
+// alternative (gpu::kNaive* bits, 0 = all robust), and the Mrays/s of a timing scene.
+struct RobustnessRow {
+    std::string variant;
+    std::uint32_t naive = 0;
+    double farSphere = 0, acne = 0, leak = 0, watertight = 0, agreement = 0, agreementFar = 0;  // %
+    double mraysPerSecond = 0;
+};
+std::vector<RobustnessRow> measureRobustness(VulkanContext& context, int repeat = 3);
+
 struct StabilityOptions {
     std::string device;
     bool cpuOnly = false;

@@ -77,7 +77,16 @@ ECLAIR_CONST uint kSpecSubgroupCounters = 15u;   // bool: sum ray counts per sub
 ECLAIR_CONST uint kSpecSampling = 16u;           // bool: antialiasing samples (else pixel centres)
 ECLAIR_CONST uint kSpecPass = 17u;               // uint: which pass this pipeline runs (kPass*)
 ECLAIR_CONST uint kSpecLoopGuard = 18u;          // bool: count loop iterations (lavapipe's limit)
-ECLAIR_CONST uint kSpecCount = 19u;
+ECLAIR_CONST uint kSpecNaive = 19u;              // uint: kNaive* bits, robust techniques swapped out
+ECLAIR_CONST uint kSpecCount = 20u;
+
+// The cheaper, naive alternatives of the robust techniques, for `eclair stability` to measure
+// what robustness costs and buys; 0 (every technique robust) everywhere else.
+ECLAIR_CONST uint kNaiveSphere = 1u;        // textbook quadratic b^2 - 4ac for spheres
+ECLAIR_CONST uint kNaiveOffset = 2u;        // fixed spawn offset kRayEpsilon, not scaled by |P|
+ECLAIR_CONST uint kNaiveSlab = 4u;          // slab test without the 1 + 2 gamma(3) far scale
+ECLAIR_CONST uint kNaiveRefinement = 8u;    // no Newton step on sphere and cone hits
+ECLAIR_CONST uint kNaiveTriangle = 16u;     // Moller-Trumbore triangles instead of watertight WBW
 
 // A subgroup whose lanes' loop iterations add up to this many is reported: lavapipe ends all
 // loops of the lanes it runs in lock step once their shared count reaches 65,535, and the sum

@@ -8,6 +8,7 @@
 // Offset of a spawned ray's origin: scales with the magnitude of the point (see gpu_types.h).
 float spawnOffset(vec3 p) {
     vec3 a = abs(p);
+    if ((kNaive & kNaiveOffset) != 0u) return kRayEpsilon;  // fixed, for comparison
     return kRayEpsilon * (1.0f + max(a.x, max(a.y, a.z)));
 }
 

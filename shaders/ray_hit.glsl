@@ -59,7 +59,7 @@ float slabEntry(vec3 lo, vec3 hi, TraversalRay r, float tMax) {
     vec3 t0 = (lo - r.origin) * r.invDirection;
     vec3 t1 = (hi - r.origin) * r.invDirection;
     vec3 tNear = min(t0, t1);
-    vec3 tFar = max(t0, t1) * kSlabFarScale;
+    vec3 tFar = max(t0, t1) * ((kNaive & kNaiveSlab) != 0u ? 1.0f : kSlabFarScale);
     float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0f));
     float leave = min(min(tFar.x, tFar.y), min(tFar.z, tMax));
     return enter <= leave ? enter : kInfinity;
@@ -188,13 +188,14 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     // For quadrics, one Newton step on the implicit function along d from P itself: the
     // distance from o carries the cancellation error of the quadratic's constant term, the
     // residual at P does not, and the normal of a thin cylinder or small sphere is sensitive to it.
+    const bool refine = (kNaive & kNaiveRefinement) == 0u;
     if (kSpheres && hit.kind == kPrimitiveSphere) {
         vec3 f = P - p.a;
         float slope = dot(f, d);
-        if (slope != 0.0f) P -= ((dot(f, f) - p.b.x * p.b.x) / (2.0f * slope)) * d;
+        if (refine && slope != 0.0f) P -= ((dot(f, f) - p.b.x * p.b.x) / (2.0f * slope)) * d;
         s.normal = normalize((P - p.a) / p.b.x);
     } else if (kCones && hit.kind == kPrimitiveCone) {
-        P += coneNewtonStep(p, P, d) * d;
+        if (refine) P += coneNewtonStep(p, P, d) * d;
         s.normal = coneNormal(p, P);
     } else {
         s.normal = normalize(cross(p.b.xyz - p.a, p.c.xyz - p.a));

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu_types.h"
 #include "stability_suite.h"
 #include "test_support.h"
 
@@ -28,6 +29,36 @@ TEST(StabilitySuite, CpuReferenceAloneRunsEveryCase) {
         EXPECT_LT(r.vulkan, 0.0);
         EXPECT_TRUE(r.pass()) << r.id << ": CPU " << r.cpu;
     }
+}
+
+}  // namespace
+}  // namespace eclair
+
+namespace eclair {
+namespace {
+
+// The gates can fail: each naive alternative trips the metric its robust technique protects.
+TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::vector<RobustnessRow> rows = measureRobustness(*test::vulkanContext(), 1);
+    ASSERT_EQ(rows.size(), 6u);
+    auto row = [&](std::uint32_t bits) {
+        for (const RobustnessRow& r : rows) {
+            if (r.naive == bits) return r;
+        }
+        return RobustnessRow{};
+    };
+    for (const RobustnessRow& r : rows) {
+        std::cout << "[ naive    ] " << r.variant << ": S1 " << r.farSphere << " %, S4 " << r.acne << " %, S6 " << r.leak
+                  << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, "
+                  << r.mraysPerSecond << " Mrays/s\n";
+    }
+    const RobustnessRow robust = row(0);
+    EXPECT_EQ(robust.farSphere + robust.acne + robust.leak + robust.watertight, 0.0);
+    EXPECT_GT(row(gpu::kNaiveSphere).farSphere, 1.0) << "the textbook quadratic loses far spheres";
+    EXPECT_GT(row(gpu::kNaiveOffset).acne, 1.0) << "a fixed offset gives acne far from the origin";
+    EXPECT_GT(row(gpu::kNaiveTriangle).watertight, 1.0) << "Moller-Trumbore leaks at shared edges";
+    test::vulkanContext()->takeValidationMessages();
 }
 
 }  // namespace
