@@ -67,7 +67,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     aaBench->add_option("--repeat", ab.repeat, "Best of N renders for each timing (default 2)")->check(CLI::Range(1, 20));
     aaBench->add_option("--device", ab.device, "Vulkan device: index or name substring");
 
-    CLI::App* stability = app.add_subcommand("stability", "Hard numerical cases on both backends against exact answers and gates (first part of the suite: S1, S4, S7, S12)");
+    CLI::App* stability = app.add_subcommand("stability", "Hard numerical cases on both backends against exact answers and gates (first part of the suite: S1, S4, S6, S7, S10, S11, S12, S14), then robustness against speed");
     stability->add_option("--device", out.stability.device, "Vulkan device: index or name substring");
     stability->add_flag("--cpu-only", out.stability.cpuOnly, "Run the CPU reference only");
 

@@ -125,6 +125,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     specialization[gpu::kSpecSubgroupCounters] = context_.info().subgroupAdd ? 1u : 0u;
     specialization[gpu::kSpecSampling] = aa.mode != AaMode::None ? 1u : 0u;
     specialization[gpu::kSpecNaive] = options.naive;
+    specialization[gpu::kSpecCountNodes] = options.countNodes ? 1u : 0u;
     specialization[gpu::kSpecLoopGuard] = context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1u : 0u;
     GpuSceneData data = packScene(scene);
     data.frame.samplesPerPixel = static_cast<gpu::uint>(
@@ -332,6 +333,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     gpu::RayCounters c{};
     f.countersReadback.read(&c, sizeof c);
     result.rays = RayCounts{c.camera, c.shadow, c.reflected, c.refracted};
+    result.bvhNodeVisits = c.nodes;
     if (c.loopLimit > 0) {
         throw UnsupportedError(std::to_string(c.loopLimit) + " subgroup(s) of shader invocations came near " + context.info().name +
                                "'s limit of 65,535 loop iterations, past which it cuts loops short: "

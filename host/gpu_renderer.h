@@ -17,6 +17,7 @@ struct GpuRenderOptions {
     std::uint32_t tileSize = 0;
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
     std::uint32_t naive = 0;       // gpu::kNaive* bits: robust techniques swapped for naive ones
+    bool countNodes = false;       // count BVH node visits into RenderResult::bvhNodeVisits
 };
 
 class GpuRenderer {

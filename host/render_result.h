@@ -35,6 +35,7 @@ struct RenderResult {
     BvhStats bvh;               // the tree the backend traced (build time included)
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
+    std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
 };
 
 }  // namespace eclair

@@ -224,6 +224,32 @@ constexpr const char* kAgreementScene = R"({
               {"type": "sphere", "center": [-2.6, 0.2, 1.2], "radius": 1.2, "material": "mirror"},
               {"type": "sphere", "center": [2.5, -0.2, 0.8], "radius": 0.8, "material": "plastic"}]})";
 
+// S10: BVH nodes visited per camera ray when every ray has an exactly zero x component (a
+// one-pixel-wide image looking down +z), over the same rays turned by 1e-3 rad (H21). A slab
+// test that computes 0 * infinity degrades on the first; the ratio must stay <= 2.
+double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite) {
+    auto nodesPerRay = [&](double angle) {
+        Scene s;
+        s.width = 1;
+        s.height = 256;
+        s.camera.from = {0.3, 0.45, -20};
+        s.camera.at = s.camera.from + Vec3(std::sin(angle), 0, std::cos(angle));
+        s.camera.fov = 30;
+        s.render.maxDepth = 0;
+        s.ambient = Vec3(1.0);
+        s.materials.push_back(emitting());
+        for (int i = 0; i < 8; ++i) {
+            for (int j = 0; j < 8; ++j) {
+                for (int k = 0; k < 8; ++k) s.spheres.push_back({Vec3(i - 3.5, j - 3.5, k - 3.5), 0.2, 0});
+            }
+        }
+        RenderResult r = gpu.render(s, {.countNodes = true});
+        finite.check(r.image);
+        return double(r.bvhNodeVisits) / double(r.rays.total());
+    };
+    return nodesPerRay(0.0) / nodesPerRay(1e-3);
+}
+
 // The agreement scene with everything translated by `offset` in every axis.
 Scene agreementScene(double offset);
 
@@ -358,6 +384,8 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
           0.0, {0, 1e3, 1e4}, occluderLeaks, "T");
     worst("S11", "invalid rays (camera at NaN, at Inf): % pixels not a clean miss", 0.0, {0, 1}, invalidRays, "case");
     if (gpu) {
+        results.push_back({"S10", "axis-aligned rays: BVH nodes per ray, exact-axis camera over one turned by 1e-3 rad",
+                           axisAlignedCostRatio(*gpu, finiteGpu), -1, 2.0});
         for (double t : {0.0, 1e3, 1e4, 1e5}) {
             char what[160];
             std::snprintf(what, sizeof what, "GPU vs CPU: %% showcase pixels off by > 1/255, translated by T = %g", t);

@@ -78,7 +78,8 @@ ECLAIR_CONST uint kSpecSampling = 16u;           // bool: antialiasing samples (
 ECLAIR_CONST uint kSpecPass = 17u;               // uint: which pass this pipeline runs (kPass*)
 ECLAIR_CONST uint kSpecLoopGuard = 18u;          // bool: count loop iterations (lavapipe's limit)
 ECLAIR_CONST uint kSpecNaive = 19u;              // uint: kNaive* bits, robust techniques swapped out
-ECLAIR_CONST uint kSpecCount = 20u;
+ECLAIR_CONST uint kSpecCountNodes = 20u;         // bool: count BVH node visits (RayCounters::nodes)
+ECLAIR_CONST uint kSpecCount = 21u;
 
 // The cheaper, naive alternatives of the robust techniques, for `eclair stability` to measure
 // what robustness costs and buys; 0 (every technique robust) everywhere else.
@@ -282,7 +283,7 @@ ECLAIR_STRUCT(RayCounters) {
     uint reflected;  //  8: includes mirror rays that replace a totally reflected refraction
     uint refracted;  // 12
     uint loopLimit;  // 16: invocations that came near the device's loop limit (kLoopGuardLimit)
-    uint pad0;       // 20
+    uint nodes;      // 20: BVH nodes visited, when kSpecCountNodes
     uint pad1;       // 24
     uint pad2;       // 28
 };

@@ -129,6 +129,7 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     while (true) {
         ECLAIR_LOOP_TICK();
         BvhNode n = bvhNodes[node];
+        if (kCountNodes) ++gNodeVisits;
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
         if (tLeft < kInfinity && isLeaf(n.leftRef)) {
@@ -277,6 +278,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     while (stackSize > 0u) {
         ECLAIR_LOOP_TICK();
         BvhNode n = bvhNodes[stack[--stackSize]];
+        if (kCountNodes) ++gNodeVisits;
         if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
             if (isLeaf(n.leftRef)) {
                 filterLeaf(n.leftRef, r, tMax, transmittance);

@@ -25,6 +25,8 @@ layout(constant_id = kSpecSampling) const bool kSampling = false;
 layout(constant_id = kSpecPass) const uint kPass = kPassImage;
 layout(constant_id = kSpecLoopGuard) const bool kLoopGuard = false;
 layout(constant_id = kSpecNaive) const uint kNaive = 0u;
+layout(constant_id = kSpecCountNodes) const bool kCountNodes = false;
+uint gNodeVisits = 0u;
 
 // lavapipe (llvmpipe) ends every loop of an invocation once all its loops together have run
 // 65,535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter per invocation), which would

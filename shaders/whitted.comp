@@ -192,14 +192,17 @@ void main() {
     // when any of them needs it: the sum of the lanes' own counts bounds the shared count from
     // above (never under-reports; may refuse a render that would just have fitted).
     uint loops = gLoopIterations;
+    uint nodes = gNodeVisits;
     if (kSubgroupCounters) {
         counts = subgroupAdd(counts);
         if (kLoopGuard) loops = subgroupAdd(loops);
+        if (kCountNodes) nodes = subgroupAdd(nodes);
         if (!subgroupElect()) return;
     } else if (kLoopGuard) {
         loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
     }
     if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
+    if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
     if (counts.x != 0u) atomicAdd(counters.camera, counts.x);
     if (counts.y != 0u) atomicAdd(counters.shadow, counts.y);
     if (counts.z != 0u) atomicAdd(counters.reflected, counts.z);
