@@ -250,6 +250,28 @@ double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite) {
     return nodesPerRay(0.0) / nodesPerRay(1e-3);
 }
 
+// S16: a Phong highlight at V.R = 0.5^(1/n), exactly 0.5 in exact arithmetic (H30), on one
+// pixel: the relative error in %. Vulkan allows pow a relative error of about 2^(n 2^-21) - 1.
+double highlightError(const Render& render, double n, Finiteness& finite) {
+    Scene s;
+    s.width = s.height = 1;
+    s.camera = {{0, 0, -5}, {0, 0, 0}, {0, 1, 0}, 40.0};
+    s.render.maxDepth = 0;
+    s.render.shadows = false;
+    Material m;
+    m.ka = m.kd = 0.0;
+    m.ks = 1.0;
+    m.shininess = n;
+    m.specular = Vec3(1.0);
+    s.materials.push_back(m);
+    s.planes.push_back({{0, 0, 0}, {0, 0, -1}, 0});
+    const double theta = std::acos(std::pow(0.5, 1.0 / n));  // the angle between V = N and R
+    s.pointLights.push_back({Vec3(std::sin(theta), 0, -std::cos(theta)) * 10.0, Vec3(1.0), {1, 0, 0}});
+    RenderResult r = render(s);
+    finite.check(r.image);
+    return 100.0 * std::abs(double(r.image.at(0, 0).x) - 0.5) / 0.5;
+}
+
 // The agreement scene with everything translated by `offset` in every axis.
 Scene agreementScene(double offset);
 
@@ -392,6 +414,13 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
             double v = showcaseDisagreement(*gpu, t, finiteGpu, finiteCpu);
             results.push_back({"S14", what, v, -1, t == 0.0 ? 0.1 : std::numeric_limits<double>::quiet_NaN()});
         }
+    }
+    for (double n : {10.0, 1e3, 1e4, 1e5}) {
+        char what[200];
+        std::snprintf(what, sizeof what, "Phong highlight at n = %g: %% relative error (Vulkan's pow allowance %.3g %%)", n,
+                      100.0 * (std::exp2(n * std::ldexp(1.0, -21)) - 1.0));
+        results.push_back({"S16", what, gpu ? highlightError(vulkan, n, finiteGpu) : -1, highlightError(cpu, n, finiteCpu),
+                           std::numeric_limits<double>::quiet_NaN()});
     }
     results.push_back({"S12", "NaN/Inf pixels over every render above", double(gpu ? finiteGpu.nonFinite : -1),
                        double(finiteCpu.nonFinite), 0.0});
