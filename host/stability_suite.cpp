@@ -272,6 +272,49 @@ double highlightError(const Render& render, double n, Finiteness& finite) {
     return 100.0 * std::abs(double(r.image.at(0, 0).x) - 0.5) / 0.5;
 }
 
+// S8: the GPU's BVH against its own brute force (the same primitive tests, every primitive) on
+// a random field of spheres, cones and triangles with shadows: % of pixels that differ at all
+// (H22), over a normal view and a one-pixel-wide one whose rays all have a zero x component.
+double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite) {
+    std::mt19937 rng(2222);
+    std::uniform_real_distribution<double> position(-4.0, 4.0), size(0.05, 0.5), unit(0.0, 1.0);
+    Scene s;
+    s.ambient = Vec3(0.2);
+    auto point = [&]() { return Vec3(position(rng), position(rng), position(rng)); };
+    for (int i = 0; i < 8; ++i) {
+        Material m = matte();
+        m.diffuse = Vec3(unit(rng), unit(rng), unit(rng));
+        m.ka = 0.3;
+        s.materials.push_back(m);
+    }
+    auto material = [&]() { return std::uint32_t(unit(rng) * 7.99); };
+    for (int i = 0; i < 120; ++i) s.spheres.push_back({point(), size(rng), material()});
+    for (int i = 0; i < 60; ++i) {
+        Vec3 b = point();
+        s.cones.push_back({b, size(rng), b + Vec3(size(rng), 2 * size(rng), size(rng)), size(rng), material()});
+    }
+    for (int i = 0; i < 300; ++i) {
+        Triangle t;
+        Vec3 p = point();
+        t.vertex = {p, p + Vec3(size(rng), size(rng), -size(rng)), p + Vec3(-size(rng), size(rng), size(rng))};
+        t.material = material();
+        s.triangles.push_back(t);
+    }
+    s.pointLights.push_back({{3, 9, -6}, Vec3(0.8), {1, 0, 0}});
+    long differing = 0, pixels = 0;
+    for (int view = 0; view < 2; ++view) {
+        s.width = view == 0 ? 96 : 1;
+        s.height = view == 0 ? 72 : 256;
+        s.camera = {{0.3, 0.2, -12}, view == 0 ? Vec3(0.0) : Vec3(0.3, 0.2, 0), {0, 1, 0}, 40.0};
+        RenderResult a = gpu.render(s), b = gpu.render(s, {.naive = gpu::kNaiveBruteForce});
+        finite.check(a.image);
+        finite.check(b.image);
+        for (std::size_t i = 0; i < a.image.pixels.size(); ++i) differing += a.image.pixels[i] != b.image.pixels[i];
+        pixels += long(a.image.pixels.size());
+    }
+    return 100.0 * double(differing) / double(pixels);
+}
+
 // The agreement scene with everything translated by `offset` in every axis.
 Scene agreementScene(double offset);
 
@@ -406,6 +449,8 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
           0.0, {0, 1e3, 1e4}, occluderLeaks, "T");
     worst("S11", "invalid rays (camera at NaN, at Inf): % pixels not a clean miss", 0.0, {0, 1}, invalidRays, "case");
     if (gpu) {
+        results.push_back({"S8", "GPU BVH vs GPU brute force: % pixels that differ, random spheres/cones/triangles",
+                           bvhAgainstBruteForce(*gpu, finiteGpu), -1, 0.0});
         results.push_back({"S10", "axis-aligned rays: BVH nodes per ray, exact-axis camera over one turned by 1e-3 rad",
                            axisAlignedCostRatio(*gpu, finiteGpu), -1, 2.0});
         for (double t : {0.0, 1e3, 1e4, 1e5}) {

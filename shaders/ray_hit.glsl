@@ -123,6 +123,13 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
 // children the nearer is visited first and the farther is pushed.
 void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
+    if ((kNaive & kNaiveBruteForce) != 0u) {  // every primitive, in leaf order: the BVH's oracle
+        for (uint first = 0u; first < frame.primitiveCount; first += 16u) {
+            ECLAIR_LOOP_TICK();
+            hitLeaf(kBvhLeafBit | ((min(16u, frame.primitiveCount - first) - 1u) << 27u) | first, r, hit);
+        }
+        return;
+    }
     uint stack[kBvhStackSize];
     uint stackSize = 0u;
     uint node = 0u;
@@ -271,6 +278,14 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     }
     if (frame.bvhNodeCount == 0u) return transmittance;
     TraversalRay r = traversalRay(o, d);
+    if ((kNaive & kNaiveBruteForce) != 0u) {
+        for (uint first = 0u; first < frame.primitiveCount; first += 16u) {
+            ECLAIR_LOOP_TICK();
+            filterLeaf(kBvhLeafBit | ((min(16u, frame.primitiveCount - first) - 1u) << 27u) | first, r, tMax, transmittance);
+            if (transmittance == vec3(0.0f)) return transmittance;
+        }
+        return transmittance;
+    }
 
     uint stack[kBvhStackSize];
     uint stackSize = 1u;
