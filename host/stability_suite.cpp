@@ -315,6 +315,30 @@ double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite) {
     return 100.0 * double(differing) / double(pixels);
 }
 
+// S13: energy at a glass surface seen from inside (H24/H28): a one-pixel camera in the glass looks
+// at its boundary plane at angle `degrees`; nothing else is there, so whether the ray refracts
+// out or is totally reflected back in, both children return the background and the pixel must
+// be ((1 - kt) kr + kt) background exactly. Returns the relative deviation.
+double glassEnergyError(const Render& render, double degrees, Finiteness& finite) {
+    Scene s;
+    s.width = s.height = 1;
+    const double a = degrees * std::numbers::pi / 180.0;
+    s.camera = {{0, 0, 0}, {std::sin(a), 0, std::cos(a)}, {0, 1, 0}, 10.0};
+    s.background = {0.8, 0.6, 0.4};
+    s.render.maxDepth = 1;
+    Material glass;
+    glass.ka = glass.kd = glass.ks = 0.0;
+    glass.kr = 0.1;
+    glass.kt = 0.9;
+    glass.ior = 1.5;
+    s.materials.push_back(glass);
+    s.planes.push_back({{0, 0, 1}, {0, 0, 1}, 0});  // the outside is z > 1: the camera is inside
+    RenderResult r = render(s);
+    finite.check(r.image);
+    const double expected = ((1.0 - glass.kt) * glass.kr + glass.kt) * s.background.x;
+    return std::abs(double(r.image.at(0, 0).x) - expected) / expected;
+}
+
 // The agreement scene with everything translated by `offset` in every axis.
 Scene agreementScene(double offset);
 
@@ -445,6 +469,13 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     const std::vector<Vec3> centres = {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)};
     worst("S7", "watertight mesh: % rays through vertices/edges that leak, 3 centres", 0.0, {0, 1, 2},
           [&](const Render& r, double k, Finiteness& f) { return meshLeaks(r, centres[std::size_t(k)], f); }, "centre");
+    {
+        const double critical = std::asin(1.0 / 1.5) * 180.0 / std::numbers::pi;
+        std::vector<double> angles = {0.0, 20.0, 40.0, 60.0, 80.0, 89.9};
+        for (int k = -4; k <= 4; ++k) angles.push_back(critical * (1.0 + k * 1e-7));
+        worst("S13", "glass from inside, across the critical angle and to grazing: relative energy error", 1e-6, angles,
+              glassEnergyError, "degrees");
+    }
     worst("S6", "occluder leak: % receiver pixels lit through an occluder 4 spawn offsets above, T = 0, 1e3, 1e4",
           0.0, {0, 1e3, 1e4}, occluderLeaks, "T");
     worst("S11", "invalid rays (camera at NaN, at Inf): % pixels not a clean miss", 0.0, {0, 1}, invalidRays, "case");

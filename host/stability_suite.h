@@ -4,7 +4,8 @@
 // spheres), S4 (shadow acne with the scene translated far from the origin), S6 (occluder leaks),
 // S7 (watertight meshes at far centres), S11 (invalid rays), S12 (no NaN/Inf pixel), S14
 // (GPU-vs-CPU agreement, gated at the origin, reported far from it), S8 (GPU BVH against its own
-// brute force), S10 (axis-aligned rays' cost), S16 (highlight error, reported).
+// brute force), S10 (axis-aligned rays' cost), S13 (glass energy across the critical angle),
+// S16 (highlight error, reported).
 #pragma once
 
 #include <string>

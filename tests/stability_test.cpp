@@ -24,7 +24,7 @@ TEST(StabilitySuite, EveryGatePassesOnBothBackends) {
 
 TEST(StabilitySuite, CpuReferenceAloneRunsEveryCase) {
     auto results = runStabilitySuite(nullptr);
-    ASSERT_EQ(results.size(), 10u);  // 6 gated + 4 highlight reports
+    ASSERT_EQ(results.size(), 11u);  // 7 gated + 4 highlight reports
     for (const StabilityResult& r : results) {
         EXPECT_LT(r.vulkan, 0.0);
         EXPECT_TRUE(r.pass()) << r.id << ": CPU " << r.cpu;
