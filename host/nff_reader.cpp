@@ -1,6 +1,5 @@
 #include "nff_reader.h"
 
-#include <charconv>
 #include <cmath>
 #include <vector>
 
@@ -8,6 +7,7 @@
 
 #include "errors.h"
 #include "polygon_triangulation.h"
+#include "text_file.h"
 
 namespace eclair {
 namespace {
@@ -46,11 +46,7 @@ public:
     double number(const char* what) {
         std::string_view w = word(what);
         double value = 0.0;
-        const char* first = w.data();
-        const char* last = w.data() + w.size();
-        if (first != last && *first == '+') ++first;
-        auto [end, ec] = std::from_chars(first, last, value);
-        if (ec != std::errc() || end != last) {
+        if (!parseNumber(w, value)) {
             fail("expected " + std::string(what) + ", got \"" + std::string(w) + "\"");
         }
         if (!std::isfinite(value)) fail(std::string(what) + " is not a finite number: \"" + std::string(w) + "\"");
@@ -161,12 +157,8 @@ struct NffReader {
     bool peekNumberOnLine(int line) {
         Tokens probe = in;
         if (probe.atEnd() || probe.line() != line) return false;
-        std::string_view w = probe.word("number");
         double v;
-        const char* first = w.data();
-        if (!w.empty() && *first == '+') ++first;
-        auto [end, ec] = std::from_chars(first, w.data() + w.size(), v);
-        return ec == std::errc() && end == w.data() + w.size();
+        return parseNumber(probe.word("number"), v);
     }
 
     void readMaterial() {

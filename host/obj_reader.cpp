@@ -36,14 +36,6 @@ std::vector<std::string_view> splitWords(std::string_view line) {
     return words;
 }
 
-bool parseNumber(std::string_view w, double& value) {
-    const char* first = w.data();
-    const char* last = w.data() + w.size();
-    if (first != last && *first == '+') ++first;
-    auto [end, ec] = std::from_chars(first, last, value);
-    return ec == std::errc() && end == last;
-}
-
 bool parseIndex(std::string_view w, long& value) {
     auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
     return ec == std::errc() && end == w.data() + w.size();

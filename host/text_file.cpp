@@ -1,6 +1,7 @@
 #include "text_file.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 
@@ -18,6 +19,14 @@ std::string readTextFile(const std::string& path, const std::string& what) {
     in.read(text.data(), size);  // one copy, straight into the string
     if (in.gcount() != size) throw SceneError(path + ": read error: " + std::strerror(errno));
     return text;
+}
+
+bool parseNumber(std::string_view token, double& value) {
+    const char* first = token.data();
+    const char* last = token.data() + token.size();
+    if (first != last && *first == '+') ++first;
+    auto [end, ec] = std::from_chars(first, last, value);
+    return ec == std::errc() && end == last;
 }
 
 }  // namespace eclair

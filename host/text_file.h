@@ -2,10 +2,15 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace eclair {
 
 // The file's bytes. Throws SceneError "path: cannot open <what>: reason" or "path: read error".
 std::string readTextFile(const std::string& path, const std::string& what);
+
+// The whole of `token` as a decimal number (a leading '+' allowed; "nan" and "inf" parse, so
+// callers check finiteness); false when any character is left over.
+bool parseNumber(std::string_view token, double& value);
 
 }  // namespace eclair
