@@ -23,10 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double srgb(double c) {
-    c = std::clamp(c, 0.0, 1.0);
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
+double srgb(double c) { return linearToSrgb(std::clamp(c, 0.0, 1.0)); }
 
 // Errors of `test` against `reference`: RMSE of the linear values; on sRGB-encoded values, PSNR,
 // the largest channel difference and the share of pixels with a channel off by more than 1/255.

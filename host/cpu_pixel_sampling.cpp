@@ -9,6 +9,7 @@
 
 #include "antialiasing.h"
 #include "cpu_renderer.h"
+#include "image_io.h"
 #include "pixel_sampler.h"
 
 namespace eclair {
@@ -16,8 +17,7 @@ namespace {
 
 Vec3 clamp01(const Vec3& c) { return glm::clamp(c, Vec3(0.0), Vec3(1.0)); }
 
-double srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
-Vec3 srgb(const Vec3& c) { return {srgb(c.x), srgb(c.y), srgb(c.z)}; }
+Vec3 srgb(const Vec3& c) { return {linearToSrgb(c.x), linearToSrgb(c.y), linearToSrgb(c.z)}; }
 
 // One pixel's samples so far.
 struct PixelState {
@@ -34,11 +34,11 @@ struct PixelState {
 }  // namespace
 
 template <typename Body>
-void CpuRenderer::forEachRow(RayCounts& rays, Body&& body) const {
-    std::atomic<int> nextRow{0};
+void CpuRenderer::forEachIndex(std::size_t count, RayCounts& rays, Body&& body) const {
+    std::atomic<std::size_t> next{0};
     std::vector<Tally> perThread(threads_);
     auto worker = [&](unsigned id) {
-        for (int y = nextRow++; y < scene_.height; y = nextRow++) body(y, perThread[id]);
+        for (std::size_t i = next++; i < count; i = next++) body(i, perThread[id]);
     };
     std::vector<std::jthread> pool;
     for (unsigned i = 0; i < threads_; ++i) pool.emplace_back(worker, i);
@@ -47,14 +47,16 @@ void CpuRenderer::forEachRow(RayCounts& rays, Body&& body) const {
 }
 
 void CpuRenderer::renderCentres(RenderResult& result) const {
-    forEachRow(result.rays, [&](int y, Tally& tally) {
+    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = int(row);
         for (int x = 0; x < scene_.width; ++x) result.image.at(x, y) = glm::vec3(tracePixel(x, y, tally));
     });
 }
 
 void CpuRenderer::renderUniform(RenderResult& result) const {
     const Antialiasing& aa = scene_.render.aa;
-    forEachRow(result.rays, [&](int y, Tally& tally) {
+    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = int(row);
         for (int x = 0; x < scene_.width; ++x) {
             Vec3 sum(0.0);
             for (int s = 0; s < aa.spp; ++s) {
@@ -116,7 +118,8 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
         }
     };
 
-    forEachRow(result.rays, [&](int y, Tally& tally) {
+    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = int(row);
         for (int x = 0; x < w; ++x) addSamples(x, y, aa.baseSpp, tally);
     });
 
@@ -142,19 +145,9 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
     for (int k = 1; k <= levels; ++k) {
         result.adaptiveLevelPixels.push_back(list.size());
         const int target = adaptiveTarget(aa, k);
-        std::atomic<std::size_t> next{0};
-        std::vector<Tally> perThread(threads_);
-        {
-            std::vector<std::jthread> pool;
-            for (unsigned t = 0; t < threads_; ++t) {
-                pool.emplace_back([&, t] {
-                    for (std::size_t i = next++; i < list.size(); i = next++) {
-                        addSamples(list[i].first, list[i].second, target, perThread[t]);
-                    }
-                });
-            }
-        }
-        for (const Tally& t : perThread) result.rays += t.counts;
+        forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
+            addSamples(list[i].first, list[i].second, target, tally);
+        });
         if (k == levels) break;
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {

@@ -53,9 +53,10 @@ private:
     void renderCentres(RenderResult& result) const;
     void renderUniform(RenderResult& result) const;
     void renderAdaptive(RenderResult& result) const;
-    // Runs body(y, tally) for every row on threads_ threads and adds the tallies to `rays`.
+    // Runs body(i, tally) for every i in [0, count) on threads_ threads (rows, or the pixels of
+    // a work list) and adds the tallies to `rays`.
     template <typename Body>
-    void forEachRow(RayCounts& rays, Body&& body) const;
+    void forEachIndex(std::size_t count, RayCounts& rays, Body&& body) const;
 
     const Scene& scene_;
     unsigned threads_;

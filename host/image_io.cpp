@@ -60,6 +60,11 @@ float linearToSrgb(float linear) {
     return 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
 
+double linearToSrgb(double linear) {
+    if (linear <= 0.0031308) return 12.92 * linear;
+    return 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
 std::uint8_t encodeSrgb8(float linear) {
     if (!(linear > 0.0f)) return 0;  // also NaN
     float v = linearToSrgb(std::min(linear, 1.0f));

@@ -18,8 +18,10 @@ ImageFormat imageFormatFor(const std::string& path);
 
 void writeImage(const std::string& path, const Image& image);
 
-// IEC 61966-2-1 transfer of a linear value in [0, 1].
+// IEC 61966-2-1 transfer of a linear value in [0, 1] (float for images, double for the CPU
+// reference's adaptive sampling and the antialiasing report).
 float linearToSrgb(float linear);
+double linearToSrgb(double linear);
 // Clamp to [0, 1], sRGB-encode and quantise to 8 bits; NaN becomes 0.
 std::uint8_t encodeSrgb8(float linear);
 

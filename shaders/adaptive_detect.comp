@@ -14,13 +14,11 @@
 #extension GL_GOOGLE_include_directive : require
 
 #include "scene_buffers.glsl"
+#include "srgb.glsl"
 
 layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
 
-vec3 srgbMean(PixelSamples p) {
-    vec3 c = p.sum / float(max(p.count, 1u));
-    return mix(12.92f * c, 1.055f * pow(c, vec3(1.0f / 2.4f)) - 0.055f, greaterThan(c, vec3(0.0031308f)));
-}
+vec3 srgbMean(PixelSamples p) { return srgbEncode(p.sum / float(max(p.count, 1u))); }
 
 bool uncertain(PixelSamples p) {
     if (p.count < 2u) return false;

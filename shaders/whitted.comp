@@ -12,6 +12,7 @@
 
 #include "phong_shading.glsl"
 #include "pixel_sampler.glsl"
+#include "srgb.glsl"
 
 layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
 
@@ -128,10 +129,6 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
     }
 
     return colour;
-}
-
-vec3 srgbEncode(vec3 c) {
-    return mix(12.92f * c, 1.055f * pow(c, vec3(1.0f / 2.4f)) - 0.055f, greaterThan(c, vec3(0.0031308f)));
 }
 
 // Which pixel this invocation serves: a pixel of the tile, or an item of the work list.
