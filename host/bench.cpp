@@ -15,7 +15,7 @@ namespace eclair {
 namespace {
 
 
-double mrays(const RenderResult& r) { return double(r.rays.total()) / r.renderSeconds * 1e-6; }
+double mrays(const RenderResult& r) { return mraysPerSecond(r.rays.total(), r.renderSeconds); }
 
 }  // namespace
 

@@ -46,20 +46,23 @@ struct Frame {
     ComputePipeline* arguments = nullptr; // adaptive_args.comp
 };
 
-void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, std::uint32_t x,
-              std::uint32_t y) {
+// Binds the pipeline, its buffers and the push constants for the dispatch that follows.
+void bindForDispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline());
     VkDescriptorSet set = p.descriptorSet();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+}
+
+void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, std::uint32_t x,
+              std::uint32_t y) {
+    bindForDispatch(cmd, p, push);
     vkCmdDispatch(cmd, x, y, 1);
 }
 
+// Over the work list just built: the arguments adaptive_args.comp wrote into AdaptiveControl.
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline());
-    VkDescriptorSet set = p.descriptorSet();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    bindForDispatch(cmd, p, push);
     vkCmdDispatchIndirect(cmd, args, offsetof(gpu::AdaptiveControl, dispatchX));
 }
 

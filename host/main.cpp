@@ -72,10 +72,6 @@ std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) 
     return "?";
 }
 
-double mrays(std::uint64_t rays, double seconds) {
-    return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0;
-}
-
 void printStats(const RenderResult& r) {
     const BvhStats& b = r.bvh;
     std::printf("  bvh         built in %.1f ms: %zu nodes, %zu leaves, depth %d, leaf size mean %.2f max %u, "
@@ -85,7 +81,7 @@ void printStats(const RenderResult& r) {
     const double s = r.renderSeconds;
     std::printf("  Mrays/s     camera %.2f, shadow %.2f, reflected %.2f, refracted %.2f (each kind's count "
                 "over the whole render time)\n",
-                mrays(c.camera, s), mrays(c.shadow, s), mrays(c.reflected, s), mrays(c.refracted, s));
+                mraysPerSecond(c.camera, s), mraysPerSecond(c.shadow, s), mraysPerSecond(c.reflected, s), mraysPerSecond(c.refracted, s));
 }
 
 void printSummary(const RenderOptions& o, const Scene& scene, const RenderResult& r,
@@ -105,7 +101,7 @@ void printSummary(const RenderOptions& o, const Scene& scene, const RenderResult
                 static_cast<unsigned long long>(c.camera), static_cast<unsigned long long>(c.shadow),
                 static_cast<unsigned long long>(c.reflected), static_cast<unsigned long long>(c.refracted));
     std::printf("  throughput  %.2f Mrays/s (%llu rays in the render time)\n",
-                mrays(c.total(), r.renderSeconds), static_cast<unsigned long long>(c.total()));
+                mraysPerSecond(c.total(), r.renderSeconds), static_cast<unsigned long long>(c.total()));
     if (o.stats) printStats(r);
 }
 

@@ -26,6 +26,11 @@ struct RayCounts {
     }
 };
 
+// Million rays per second; 0 for a zero time.
+inline double mraysPerSecond(std::uint64_t rays, double seconds) {
+    return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0;
+}
+
 struct RenderResult {
     Image image;
     RayCounts rays;

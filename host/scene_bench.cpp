@@ -17,7 +17,6 @@ namespace eclair {
 namespace {
 
 
-double mrays(std::uint64_t rays, double seconds) { return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0; }
 
 void printRow(const std::string& scene, const std::string& variant, const char* backend,
               const Scene& s, const RenderResult& r, const std::string& error) {
@@ -26,8 +25,8 @@ void printRow(const std::string& scene, const std::string& variant, const char* 
     std::printf("| %s | %s | %s | %dx%d | %zu | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %s |\n",
                 scene.c_str(), variant.c_str(), backend, s.width, s.height,
                 s.spheres.size() + s.triangles.size() + s.cones.size() + s.planes.size(),
-                r.bvh.buildMilliseconds, r.setupSeconds * 1e3, t * 1e3, mrays(c.camera, t),
-                mrays(c.shadow, t), mrays(c.reflected, t), mrays(c.refracted, t), mrays(c.total(), t),
+                r.bvh.buildMilliseconds, r.setupSeconds * 1e3, t * 1e3, mraysPerSecond(c.camera, t),
+                mraysPerSecond(c.shadow, t), mraysPerSecond(c.reflected, t), mraysPerSecond(c.refracted, t), mraysPerSecond(c.total(), t),
                 error.c_str());
     std::fflush(stdout);
 }

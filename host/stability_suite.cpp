@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "best_of.h"
 #include "cpu_renderer.h"
 #include "gpu_renderer.h"
 #include "gpu_types.h"
@@ -119,10 +120,10 @@ double acne(const Render& render, double offset, Finiteness& finite) {
     return 100.0 * std::max(measure(sphere), measure(plane));
 }
 
-// S7: a height-field mesh whose vertices lie on every other pixel's camera ray (H14, built
-// around `centre`): interior pixels aim exactly at a vertex or an edge; % that miss the mesh.
-double meshLeaks(const Render& render, const Vec3& centre, Finiteness& finite) {
-    std::mt19937 rng(1280);
+}  // namespace
+
+Scene vertexAimedMeshScene(const Vec3& centre, std::uint32_t seed) {
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<double> depth(2.0, 3.0);
     Scene s;
     s.width = s.height = 65;
@@ -149,14 +150,21 @@ double meshLeaks(const Render& render, const Vec3& centre, Finiteness& finite) {
             s.triangles.push_back(t2);
         }
     }
+    return s;
+}
+
+namespace {
+
+// S7: that mesh around `centre`: % of interior pixels that miss it.
+double meshLeaks(const Render& render, const Vec3& centre, Finiteness& finite) {
+    const Scene s = vertexAimedMeshScene(centre, 1280);
     RenderResult r = render(s);
     finite.check(r.image);
     long leaks = 0, counted = 0;
     for (int y = 1; y + 1 < s.height; ++y) {
         for (int x = 1; x + 1 < s.width; ++x) {
             ++counted;
-            const glm::vec3 p = r.image.at(x, y);  // the mesh is grey, the background magenta
-            leaks += p.x > 0.75f && p.y < 0.25f;
+            leaks += Vec3(r.image.at(x, y)) == s.background;
         }
     }
     return 100.0 * double(leaks) / double(counted);
@@ -425,12 +433,8 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, int repeat)
             (t == 0.0 ? row.agreement : row.agreementFar) = v;
         }
         const Scene timing = timingScene();
-        RenderResult best = render(timing);
-        for (int i = 1; i < repeat; ++i) {
-            RenderResult r = render(timing);
-            if (r.renderSeconds < best.renderSeconds) best = std::move(r);
-        }
-        row.mraysPerSecond = double(best.rays.total()) / best.renderSeconds * 1e-6;
+        const RenderResult best = bestOf(repeat, [&] { return render(timing); });
+        row.mraysPerSecond = mraysPerSecond(best.rays.total(), best.renderSeconds);
         rows.push_back(row);
     }
     return rows;

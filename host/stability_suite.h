@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "scene.h"
 #include "vulkan_context.h"
 
 namespace eclair {
@@ -24,6 +25,12 @@ struct StabilityResult {
     bool gated() const { return gate == gate; }
     bool pass() const { return !gated() || ((vulkan < 0 || vulkan <= gate) && (cpu < 0 || cpu <= gate)); }
 };
+
+// The S7 case (robustness catalogue H14): a 65 x 65 image and a height-field mesh, built around
+// `centre`, whose vertices lie on every other pixel's camera ray at random depths (`seed`), so
+// each interior pixel's ray passes exactly (before rounding) through a vertex or an edge. The
+// mesh is grey (ambient only), the background magenta: a background pixel inside is a leak.
+Scene vertexAimedMeshScene(const Vec3& centre, std::uint32_t seed);
 
 // Runs every case; `context` null: CPU reference only.
 std::vector<StabilityResult> runStabilitySuite(VulkanContext* context);

@@ -3,11 +3,11 @@
 // vertices and edges of a mesh. Each hand-computed scene is one pixel whose ray hits a known point.
 #include <cmath>
 #include <iostream>
-#include <random>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "stability_suite.h"
 #include "test_support.h"
 
 namespace eclair {
@@ -124,46 +124,13 @@ TEST_P(Primitives, RayThroughASharedEdgeOrVertexHits) {
 
 // A height-field mesh in front of the camera whose vertices lie on every other pixel's camera
 // ray, at random depths: each pixel in between aims exactly (before rounding) at an edge, each
-// pixel on the grid at a vertex. No interior pixel may show the background.
+// pixel on the grid at a vertex (the stability suite's S7 scene). No interior pixel may show the
+// background.
 TEST_P(Primitives, MeshIsWatertightForRaysThroughVerticesAndEdges) {
     const unsigned seed = 20261214;
     std::cout << "[ seed     ] " << seed << "\n";
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> depth(2.0, 3.0);
-    Scene s;
-    s.width = s.height = 65;
-    s.camera.from = {0.25, -0.5, 0.125};
-    s.camera.at = {1.25, 0.5, 3.0};
-    s.camera.up = {0.1, 1, 0};
-    s.camera.fov = 50;
-    s.background = {1, 0, 1};
-    s.ambient = Vec3(1.0);
-    s.materials.push_back(diffuseOnly(0.0));
-    s.materials[0].ka = 1.0;
-
-    const Vec3 w = glm::normalize(s.camera.at - s.camera.from);
-    const Vec3 u = glm::normalize(glm::cross(w, s.camera.up));
-    const Vec3 v = glm::cross(u, w);
-    const double tanHalf = std::tan(s.camera.fov * M_PI / 360.0);
-    auto direction = [&](int x, int y) {
-        double sx = (2.0 * (x + 0.5) / s.width - 1.0), sy = 1.0 - 2.0 * (y + 0.5) / s.height;
-        return glm::normalize(w + tanHalf * (sx * u + sy * v));
-    };
-    const int n = s.width / 2 + 1;  // vertices on pixels 0, 2, 4, ...
-    std::vector<Vec3> grid(std::size_t(n * n));
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) grid[std::size_t(j * n + i)] = s.camera.from + depth(rng) * direction(2 * i, 2 * j);
-    }
-    for (int j = 0; j + 1 < n; ++j) {
-        for (int i = 0; i + 1 < n; ++i) {
-            const Vec3& a = grid[std::size_t(j * n + i)];
-            const Vec3& b = grid[std::size_t(j * n + i + 1)];
-            const Vec3& c = grid[std::size_t((j + 1) * n + i)];
-            const Vec3& d = grid[std::size_t((j + 1) * n + i + 1)];
-            s.triangles.push_back(triangle(a, b, d));  // the diagonal a-d passes pixel (2i+1, 2j+1)
-            s.triangles.push_back(triangle(a, d, c));
-        }
-    }
+    const Scene s = vertexAimedMeshScene(Vec3(0.0), seed);
+    ASSERT_EQ(s.triangles.size(), 2u * 32u * 32u);
     RenderResult r = renderWith(GetParam(), s);
     int leaks = 0;
     for (int y = 1; y + 1 < s.height; ++y) {
