@@ -22,6 +22,7 @@ add_library(eclair_core STATIC
     polygon_triangulation.cpp
     scene_bench.cpp
     scene_merge.cpp
+    stability_probes.cpp
     stability_suite.cpp
     text_file.cpp
     transform.cpp

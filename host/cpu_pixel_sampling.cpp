@@ -53,6 +53,19 @@ void CpuRenderer::renderCentres(RenderResult& result) const {
     });
 }
 
+std::vector<std::uint32_t> CpuRenderer::pixelSignatures() const {
+    std::vector<std::uint32_t> signatures(std::size_t(scene_.width) * std::size_t(scene_.height));
+    RayCounts rays;
+    forEachIndex(std::size_t(scene_.height), rays, [&](std::size_t row, Tally& tally) {
+        for (int x = 0; x < scene_.width; ++x) {
+            tally.signature = 0;
+            tracePixel(x, int(row), tally);
+            signatures[row * std::size_t(scene_.width) + std::size_t(x)] = tally.signature;
+        }
+    });
+    return signatures;
+}
+
 void CpuRenderer::renderUniform(RenderResult& result) const {
     const Antialiasing& aa = scene_.render.aa;
     forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {

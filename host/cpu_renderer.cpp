@@ -10,6 +10,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "path_signature.h"
+
 namespace eclair {
 namespace {
 
@@ -59,7 +61,7 @@ Ray CpuRenderer::cameraRay(double fx, double fy) const {
 
 Vec3 CpuRenderer::traceSample(double fx, double fy, Tally& tally) const {
     ++tally.counts.camera;
-    return trace(cameraRay(fx, fy), 0, 1.0, tally);
+    return trace(cameraRay(fx, fy), 0, gpu::kSignatureRoot, 1.0, tally);
 }
 
 Vec3 CpuRenderer::tracePixel(int x, int y, Tally& tally) const { return traceSample(x + 0.5, y + 0.5, tally); }
@@ -81,21 +83,24 @@ RenderResult CpuRenderer::render() const {
     return result;
 }
 
-Vec3 CpuRenderer::traceChild(const Ray& ray, int depth, double weight, Tally& tally,
+Vec3 CpuRenderer::traceChild(const Ray& ray, int depth, std::uint32_t path, double weight, Tally& tally,
                              std::uint64_t RayCounts::*kind) const {
     if (!(weight > 0.0) || weight < scene_.render.minWeight) return Vec3(0.0);
     ++(tally.counts.*kind);
     if (weight >= scene_.render.aa.threshold) mixHash(tally.hash, kind == &RayCounts::reflected ? 1u : 2u);
-    return trace(ray, depth, weight, tally);
+    return trace(ray, depth, path, weight, tally);
 }
 
-Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, Tally& tally) const {
+Vec3 CpuRenderer::trace(const Ray& ray, int depth, std::uint32_t path, double weight, Tally& tally) const {
     std::optional<cpu::SurfaceHit> hit = geometry_.nearestHit(ray);
     // Only rays that weigh at least the adaptive threshold enter the hash: what a lighter ray
     // sees cannot move the pixel by the threshold.
     const bool hashed = weight >= scene_.render.aa.threshold;
     if (hashed) mixHash(tally.hash, hit ? hit->primitive : 0xFFFFFFFFu);
-    if (!hit) return scene_.background;
+    if (!hit) {
+        tally.signature += gpu::signatureNode(path, gpu::kSignatureMiss, 0u);
+        return scene_.background;
+    }
 
     // Surfaces are two-sided: the normals are turned to face the incoming ray. The geometric
     // normal decides inside/outside and the side spawned rays start on; the shading normal
@@ -110,6 +115,7 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, Tally& tally) 
     Vec3 local = localIllumination(hit->point, cpu::spawnOrigin(hit->point, ng, +1.0), n, v, m,
                                    tally);
     if (hashed) mixHash(tally.hash, tally.shadowBits);
+    tally.signature += gpu::signatureNode(path, hit->primitive, tally.shadowBits);
 
     // I = (1 - kt) (local + kr I_mirror) + kt I_refracted; on total internal reflection the
     // refracted ray is the mirror ray, which then carries weight (1 - kt) kr + kt.
@@ -126,12 +132,12 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, double weight, Tally& tally) 
             }
         }
         Ray mirrorRay{cpu::spawnOrigin(hit->point, ng, +1.0), glm::normalize(mirror(ray.direction, n))};
-        intensity += mirrorFactor * traceChild(mirrorRay, depth + 1, weight * mirrorFactor, tally,
-                                               &RayCounts::reflected);
+        intensity += mirrorFactor * traceChild(mirrorRay, depth + 1, gpu::signatureMirrorChild(path),
+                                               weight * mirrorFactor, tally, &RayCounts::reflected);
         if (refracted) {
             Ray refractRay{cpu::spawnOrigin(hit->point, ng, -1.0), *refracted};
-            intensity += refractFactor * traceChild(refractRay, depth + 1, weight * refractFactor,
-                                                    tally, &RayCounts::refracted);
+            intensity += refractFactor * traceChild(refractRay, depth + 1, gpu::signatureRefractedChild(path),
+                                                    weight * refractFactor, tally, &RayCounts::refracted);
         }
     }
     // A child ray's intensity is attenuated over the distance from its parent's hit.

@@ -8,11 +8,13 @@
 
 namespace eclair {
 
-// What tracing one camera sample adds up: rays by kind, and the sample's ray-tree hash (what it
-// hit at each node, the branch, the shadow-ray outcomes) for adaptive antialiasing.
+// What tracing one camera sample adds up: rays by kind, the sample's ray-tree hash (what it hit
+// at each node, the branch, the shadow-ray outcomes) for adaptive antialiasing, and its path
+// signature (shaders/path_signature.h), which the shader's probes compute alike.
 struct Tally {
     RayCounts counts;
     std::uint32_t hash = 0;
+    std::uint32_t signature = 0;
     std::uint32_t shadowBits = 0;  // of the current hit: bit i set when point light i was blocked
     bool blocked = false;          // the last shadow ray was blocked
 };
@@ -25,6 +27,10 @@ public:
 
     RenderResult render() const;
 
+    // The path signature (Tally::signature) of every pixel centre's ray tree, row-major: what the
+    // shader's probes report as PixelProbe::signature.
+    std::vector<std::uint32_t> pixelSignatures() const;
+
     const cpu::SceneGeometry& geometry() const { return geometry_; }
 
     // The radiance of one camera ray through pixel (x, y)'s centre (for tests).
@@ -34,10 +40,11 @@ public:
     Vec3 traceSample(double fx, double fy, Tally& tally) const;
 
 private:
-    // Intensity returned along `ray`, a node of the ray tree at `depth` with path `weight`.
-    Vec3 trace(const cpu::Ray& ray, int depth, double weight, Tally& tally) const;
+    // Intensity returned along `ray`, a node of the ray tree at `depth` with path `weight` and
+    // signature path `path`.
+    Vec3 trace(const cpu::Ray& ray, int depth, std::uint32_t path, double weight, Tally& tally) const;
     // A child ray: traced only while its weight is positive and >= min_weight.
-    Vec3 traceChild(const cpu::Ray& ray, int depth, double weight, Tally& tally,
+    Vec3 traceChild(const cpu::Ray& ray, int depth, std::uint32_t path, double weight, Tally& tally,
                     std::uint64_t RayCounts::*kind) const;
     // ka Sd Ia + sum over light samples of f(d) Il (kd Sd N.L + W Ss (V.R)^n), shadowed.
     // Shadow rays start at shadowOrigin; n is the shading normal facing v.

@@ -37,6 +37,7 @@ struct Frame {
     std::vector<StagedBuffer> scene;  // with their bindings in sceneBindings
     std::vector<gpu::uint> sceneBindings;
     GpuBuffer radiance, radianceReadback;  // kPassImage: one tile of averaged samples
+    GpuBuffer probes, probesReadback;      // GpuRenderOptions::probe: one tile of PixelProbes
     GpuBuffer counters, countersReadback;
     GpuBuffer pixelSamples, pixelLevels, workLists, adaptive, pixelsReadback, adaptiveReadback;
     std::vector<std::unique_ptr<ComputePipeline>> pipelines;  // by role, see below
@@ -70,10 +71,14 @@ std::uint32_t groupsFor(std::uint32_t n) { return (n + gpu::kWorkgroupSize - 1) 
 
 // Traces tile after tile, one submit each holding one dispatch per sample index, calling
 // `done(push)` after each submit.
+// With `readTile`, the tile's output (radiance, or probes) is copied to its readback buffer.
 template <typename Done>
 void traceTiles(CommandRunner& runner, Frame& f, std::uint32_t tile, std::uint32_t width, std::uint32_t height,
-                std::uint32_t samples, bool readTile, Done&& done) {
+                std::uint32_t samples, bool readTile, bool probing, Done&& done) {
     const VkBuffer accumulated = readTile ? f.radiance.handle() : f.pixelSamples.handle();
+    const GpuBuffer& output = probing ? f.probes : f.radiance;
+    const GpuBuffer& readback = probing ? f.probesReadback : f.radianceReadback;
+    const VkDeviceSize recordBytes = probing ? sizeof(gpu::PixelProbe) : sizeof(gpu::vec4);
     for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
         for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
             gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
@@ -86,13 +91,13 @@ void traceTiles(CommandRunner& runner, Frame& f, std::uint32_t tile, std::uint32
             }
             if (readTile) {
                 // Barrier to ensure the shader's writes are done before they are copied out.
-                bufferBarrier(cmd, f.radiance.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                bufferBarrier(cmd, output.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
                               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-                const VkDeviceSize usedBytes = VkDeviceSize(push.extent.x) * push.extent.y * sizeof(gpu::vec4);
+                const VkDeviceSize usedBytes = VkDeviceSize(push.extent.x) * push.extent.y * recordBytes;
                 VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = usedBytes};
-                vkCmdCopyBuffer(cmd, f.radiance.handle(), f.radianceReadback.handle(), 1, &region);
+                vkCmdCopyBuffer(cmd, output.handle(), readback.handle(), 1, &region);
                 // Barrier to ensure the copy is visible to the host once the fence signals.
-                bufferBarrier(cmd, f.radianceReadback.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT,
+                bufferBarrier(cmd, readback.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT,
                               VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT);
             }
             runner.submitAndWait();
@@ -122,6 +127,9 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     ensure(tile >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
     const Antialiasing& aa = scene.render.aa;
     const bool adaptive = aa.mode == AaMode::Adaptive;
+    if (options.probe && aa.mode != AaMode::None) {
+        throw UnsupportedError("probing pixels needs render.aa mode \"none\"");
+    }
     const auto setupStart = Clock::now();
     const SceneFeatures features = options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
     auto specialization = specializationFor(features, scene.render.maxDepth);
@@ -129,6 +137,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     specialization[gpu::kSpecSampling] = aa.mode != AaMode::None ? 1u : 0u;
     specialization[gpu::kSpecNaive] = options.naive;
     specialization[gpu::kSpecCountNodes] = options.countNodes ? 1u : 0u;
+    specialization[gpu::kSpecProbe] = options.probe ? 1u : 0u;
     specialization[gpu::kSpecLoopGuard] = context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1u : 0u;
     GpuSceneData data = packScene(scene);
     data.frame.samplesPerPixel = static_cast<gpu::uint>(
@@ -153,6 +162,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     stage(gpu::kBindingAreaLights, data.areaLights);
     stage(gpu::kBindingBvhNodes, data.bvhNodes);
     stage(gpu::kBindingVertexNormals, data.vertexNormals);
+    stage(gpu::kBindingPrimitiveIds, options.probe ? data.primitiveIds : std::vector<gpu::uint>{});
 
     // Outputs: the radiance of one tile (no AA, uniform) or the whole image's pixel samples and
     // work lists (adaptive), the ray counters, and their readback copies. Unused ones get a
@@ -161,6 +171,12 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const VkDeviceSize imagePixels = adaptive ? pixels : 1;
     f.radiance = GpuBuffer(context, tileBytes, kStorage, MemoryUse::DeviceLocal);
     f.radianceReadback = GpuBuffer(context, tileBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    const VkDeviceSize probeBytes = options.probe ? VkDeviceSize(tile) * tile * sizeof(gpu::PixelProbe)
+                                                  : sizeof(gpu::PixelProbe);
+    f.probes = GpuBuffer(context, probeBytes, kStorage, MemoryUse::DeviceLocal);
+    if (options.probe) {
+        f.probesReadback = GpuBuffer(context, probeBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    }
     f.counters = GpuBuffer(context, sizeof(gpu::RayCounters), kStorage, MemoryUse::DeviceLocal);
     f.countersReadback = GpuBuffer(context, sizeof(gpu::RayCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
     f.pixelSamples = GpuBuffer(context, imagePixels * sizeof(gpu::PixelSamples), kStorage, MemoryUse::DeviceLocal);
@@ -186,6 +202,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     bindings[gpu::kBindingPixelLevels] = f.pixelLevels.handle();
     bindings[gpu::kBindingWorkLists] = f.workLists.handle();
     bindings[gpu::kBindingAdaptive] = f.adaptive.handle();
+    bindings[gpu::kBindingProbes] = f.probes.handle();
     ensure(std::none_of(bindings.begin(), bindings.end(), [](VkBuffer b) { return b == VK_NULL_HANDLE; }),
            "every binding has a buffer");
     auto pipeline = [&](std::span<const std::uint32_t> spirv, gpu::uint pass) {
@@ -238,9 +255,21 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();
 
-    if (!adaptive) {
+    if (options.probe) {
+        result.probes.resize(std::size_t(pixels));
+        std::vector<gpu::PixelProbe> tileProbes(std::size_t(tile) * tile);
+        traceTiles(runner, f, tile, width, height, 1, true, true, [&](const gpu::TilePush& push) {
+            f.probesReadback.read(tileProbes.data(), std::size_t(push.extent.x) * push.extent.y * sizeof(gpu::PixelProbe));
+            for (std::uint32_t y = 0; y < push.extent.y; ++y) {
+                for (std::uint32_t x = 0; x < push.extent.x; ++x) {
+                    result.probes[std::size_t(push.origin.y + y) * width + push.origin.x + x] =
+                        tileProbes[std::size_t(y) * push.extent.x + x];
+                }
+            }
+        });
+    } else if (!adaptive) {
         std::vector<gpu::vec4> tilePixels(std::size_t(tile) * tile);
-        traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, true, [&](const gpu::TilePush& push) {
+        traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, true, false, [&](const gpu::TilePush& push) {
             f.radianceReadback.read(tilePixels.data(), std::size_t(push.extent.x) * push.extent.y * sizeof(gpu::vec4));
             for (std::uint32_t y = 0; y < push.extent.y; ++y) {
                 for (std::uint32_t x = 0; x < push.extent.x; ++x) {
@@ -251,7 +280,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
         });
     } else {
         // Base pass, tile by tile, into the whole image's pixel samples.
-        traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, false, [](const gpu::TilePush&) {});
+        traceTiles(runner, f, tile, width, height, data.frame.samplesPerPixel, false, false, [](const gpu::TilePush&) {});
         // Detection, list building and refinement, all on the device in one submit. Timestamps
         // bracket each detection + list-building step (the refinement's overhead).
         const int levels = adaptiveLevels(aa);

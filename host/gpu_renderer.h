@@ -18,6 +18,9 @@ struct GpuRenderOptions {
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
     std::uint32_t naive = 0;       // gpu::kNaive* bits: robust techniques swapped for naive ones
     bool countNodes = false;       // count BVH node visits into RenderResult::bvhNodeVisits
+    // Fill RenderResult::probes (each pixel centre's camera ray, hit and path signature) instead
+    // of the image; needs render.aa mode none.
+    bool probe = false;
 };
 
 class GpuRenderer {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bvh_builder.h"
+#include "gpu_types.h"
 #include "image.h"
 
 namespace eclair {
@@ -41,6 +42,7 @@ struct RenderResult {
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
     std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
+    std::vector<gpu::PixelProbe> probes;  // Vulkan with GpuRenderOptions::probe, row-major
 };
 
 }  // namespace eclair

@@ -10,18 +10,24 @@
 
 #include <glm/geometric.hpp>
 
-#include "best_of.h"
 #include "cpu_renderer.h"
 #include "gpu_renderer.h"
 #include "gpu_types.h"
 #include "image_compare.h"
 #include "scene_loader.h"
 #include "scene_merge.h"
+#include "stability_probes.h"
 
 namespace eclair {
 namespace {
 
 using Render = std::function<RenderResult(const Scene&)>;
+
+std::string shortNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
 
 // Counts NaN/Inf pixels over every render of the suite (S12).
 struct Finiteness {
@@ -45,17 +51,6 @@ Material matte() {
     m.kd = 1.0;
     m.diffuse = Vec3(1.0);
     return m;
-}
-
-// The camera ray through pixel (x, y)'s centre, exactly as the model defines it, in double.
-Vec3 cameraDirection(const Scene& s, int x, int y) {
-    const Vec3 w = glm::normalize(s.camera.at - s.camera.from);
-    const Vec3 u = glm::normalize(glm::cross(w, s.camera.up));
-    const Vec3 v = glm::cross(u, w);
-    const double t = std::tan(s.camera.fov * std::numbers::pi / 360.0);
-    const double sx = (2.0 * (x + 0.5) / s.width - 1.0) * double(s.width) / s.height;
-    const double sy = 1.0 - 2.0 * (y + 0.5) / s.height;
-    return glm::normalize(w + t * (sx * u + sy * v));
 }
 
 // S1: a unit sphere D radii away filling the view (H1); % of pixels whose hit/miss differs from
@@ -404,7 +399,7 @@ Scene timingScene() {
 
 }  // namespace
 
-std::vector<RobustnessRow> measureRobustness(VulkanContext& context, int repeat) {
+std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const RobustnessOptions& o) {
     GpuRenderer renderer(context);
     const std::pair<const char*, std::uint32_t> variants[] = {
         {"all robust", 0u},
@@ -414,28 +409,49 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, int repeat)
         {"no Newton step on quadrics", gpu::kNaiveRefinement},
         {"Moller-Trumbore triangles", gpu::kNaiveTriangle},
     };
+    // Quick: only each metric's worst case of the full sweep.
+    auto sweep = [&](std::initializer_list<double> all, double worst) {
+        return o.quick ? std::vector<double>{worst} : std::vector<double>(all);
+    };
+    const std::vector<Vec3> meshCentres = {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)};
     std::vector<RobustnessRow> rows;
     Finiteness finite;
     for (auto [name, bits] : variants) {
         const Render render = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b}); };
+        const Render bruteForce = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b | gpu::kNaiveBruteForce}); };
+        const GpuRenderOptions options{.naive = bits};
         RobustnessRow row{name, bits};
-        for (double d : {100.0, 400.0, 4100.0}) row.farSphere = std::max(row.farSphere, farSphereMisclassified(render, d, finite));
-        for (double t : {0.0, 1e2, 1e3, 1e4, 1e5}) row.acne = std::max(row.acne, acne(render, t, finite));
-        for (double t : {0.0, 1e3, 1e4}) row.leak = std::max(row.leak, occluderLeaks(render, t, finite));
-        for (const Vec3& c : {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)}) {
-            row.watertight = std::max(row.watertight, meshLeaks(render, c, finite));
+        for (double d : sweep({100, 400, 4100}, 4100)) row.farSphere = std::max(row.farSphere, farSphereMisclassified(render, d, finite));
+        for (double d : sweep({100, 4100, 1e4}, 4100)) {
+            const double fov = 2.0 * std::atan(1.25 / d) * 180.0 / std::numbers::pi;
+            row.sphereDistance = std::max(row.sphereDistance, sphereDistanceError(&renderer, Vec3(0.0), {0, 0, -d}, {0, 0, 0}, fov, options).vulkan);
         }
-        for (double t : {0.0, 1e3}) {
-            Scene s = agreementScene(t);
-            s.width = 96;
-            s.height = 72;
-            double v = 100.0 * compareImages(render(s).image, CpuRenderer(s).render().image).fractionOver1();
-            (t == 0.0 ? row.agreement : row.agreementFar) = v;
+        for (double r : sweep({1e3, 1e4, 1e5, 1e6}, 1e3)) row.groundHeight = std::max(row.groundHeight, groundHeightError(&renderer, r, options).vulkan);
+        for (double t : sweep({0, 1e2, 1e3, 1e4, 1e5}, 1e5)) row.acne = std::max(row.acne, acne(render, t, finite));
+        for (double t : sweep({0, 1e3, 1e4}, 1e4)) row.leak = std::max(row.leak, occluderLeaks(render, t, finite));
+        for (double k : sweep({0, 1, 2}, 0)) row.watertight = std::max(row.watertight, meshLeaks(render, meshCentres[std::size_t(k)], finite));
+        for (double t : sweep({0, 1e2, 1e4, 1e5}, 0)) row.nodeMisses = std::max(row.nodeMisses, nodeFalseMisses(render, bruteForce, t));
+        if (!o.quick) {
+            for (double t : {0.0, 1e3}) {
+                Scene s = agreementScene(t);
+                s.width = 96;
+                s.height = 72;
+                double v = 100.0 * compareImages(render(s).image, CpuRenderer(s).render().image).fractionOver1();
+                (t == 0.0 ? row.agreement : row.agreementFar) = v;
+            }
         }
-        const Scene timing = timingScene();
-        const RenderResult best = bestOf(repeat, [&] { return render(timing); });
-        row.mraysPerSecond = mraysPerSecond(best.rays.total(), best.renderSeconds);
         rows.push_back(row);
+    }
+    // Speed, side by side: every variant once per round, the best round of each kept, so a busy
+    // spell of this shared machine does not land on one variant.
+    if (o.repeat > 0) {
+        const Scene timing = timingScene();
+        for (int round = 0; round < o.repeat; ++round) {
+            for (RobustnessRow& row : rows) {
+                const RenderResult r = renderer.render(timing, {.naive = row.naive});
+                row.mraysPerSecond = std::max(row.mraysPerSecond, mraysPerSecond(r.rays.total(), r.renderSeconds));
+            }
+        }
     }
     return rows;
 }
@@ -466,8 +482,45 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
         }
         results.push_back(r);
     };
-    worst("S1", "far unit sphere: % pixels misclassified, D = 100, 400, 4100 radii", 0.0, {100, 400, 4100},
-          farSphereMisclassified, "D");
+    worst("S1", "far unit sphere: % pixels misclassified, D = 100, 400, 4100, 7500, 1e4 radii", 0.0,
+          {100, 400, 4100, 7500, 1e4}, farSphereMisclassified, "D");
+    auto pair = [&](const std::string& id, const std::string& what, BackendPair v, double gate) {
+        results.push_back({id, what, v.vulkan, v.cpu, gate});
+    };
+    GpuRenderer* gpuRenderer = gpu.get();
+    for (double d : {100.0, 400.0, 4100.0, 7500.0, 1e4}) {
+        pair("S2", "sphere hit distance, relative error: unit sphere " + shortNumber(d) + " radii away",
+             sphereDistanceError(gpuRenderer, Vec3(0.0), {0, 0, -d}, {0, 0, 0}, 2.0 * std::atan(1.25 / d) * 180.0 / std::numbers::pi),
+             1e-6);
+    }
+    {
+        const Vec3 c(0.3, -0.2, 0.7), toward = glm::normalize(Vec3(0.2, 0.5, -1.0));
+        pair("S2", "sphere hit distance, relative error: camera at the centre", 
+             sphereDistanceError(gpuRenderer, c, c, c + Vec3(0, 0, 1), 90.0), 1e-6);
+        pair("S2", "sphere hit distance, relative error: camera (1 - 1e-6) r from the centre",
+             sphereDistanceError(gpuRenderer, c, c + (1.0 - 1e-6) * toward, c - toward, 60.0), 1e-6);
+        const Vec3 surface = c + toward;  // a refracted ray's origin: one spawn offset inside
+        const double offset = double(gpu::kRayEpsilon) * (1.0 + std::max({std::abs(surface.x), std::abs(surface.y), std::abs(surface.z)}));
+        pair("S2", "sphere hit distance, relative error: refracted ray from one spawn offset inside",
+             sphereDistanceError(gpuRenderer, c, surface - offset * toward, c, 60.0), 1e-6);
+    }
+    for (double radius : {1e3, 1e4, 1e5, 1e6}) {
+        pair("S3", "ground sphere R = " + shortNumber(radius) + ", camera 1 above: hit height error in ulp(R)",
+             groundHeightError(gpuRenderer, radius), 0.5);
+    }
+    {
+        const SceneRender cpuBvh = [](const Scene& s) { return CpuRenderer(s).render(); };
+        const SceneRender cpuBrute = [](const Scene& s) { return CpuRenderer(s, 0, cpu::PrimitiveSearch::BruteForce).render(); };
+        const SceneRender gpuBvh = [&](const Scene& s) { return gpu->render(s); };
+        const SceneRender gpuBrute = [&](const Scene& s) { return gpu->render(s, {.naive = gpu::kNaiveBruteForce}); };
+        StabilityResult r{"S9", "node tests: % of rays at flat leaf boxes' corners/edges falsely missed, T = 0, 1e2, 1e4, 1e5",
+                          gpu ? 0.0 : -1.0, 0.0, 0.0};
+        for (double t : {0.0, 1e2, 1e4, 1e5}) {
+            r.cpu = std::max(r.cpu, nodeFalseMisses(cpuBvh, cpuBrute, t));
+            if (gpu) r.vulkan = std::max(r.vulkan, nodeFalseMisses(gpuBvh, gpuBrute, t));
+        }
+        results.push_back(r);
+    }
     worst("S4", "shadow acne: % lit pixels self-shadowed, scene translated by T = 0 ... 1e5", 0.0,
           {0, 1e2, 1e3, 1e4, 1e5}, acne, "T");
     const std::vector<Vec3> centres = {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)};
@@ -488,6 +541,19 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
                            bvhAgainstBruteForce(*gpu, finiteGpu), -1, 0.0});
         results.push_back({"S10", "axis-aligned rays: BVH nodes per ray, exact-axis camera over one turned by 1e-3 rad",
                            axisAlignedCostRatio(*gpu, finiteGpu), -1, 2.0});
+        results.push_back({"S13", "glass spheres from outside and inside (depth 6): % pixels whose ray-tree path differs from the reference's",
+                           glassSignatureFlips(*gpu), -1, 0.0});
+        for (double t : {0.0, 1e2, 1e3, 1e4}) {
+            std::string what = "path flips vs the reference, H34 scene translated by T = " + shortNumber(t) + ", depth 0/1/2/3/6: ";
+            double deepest = 0.0;
+            for (int depth : {0, 1, 2, 3, 6}) {
+                deepest = pathFlips(*gpu, t, depth);
+                char v[32];
+                std::snprintf(v, sizeof v, depth == 0 ? "%.3g" : "/%.3g", deepest);
+                what += v;
+            }
+            results.push_back({"S15", what + " %", deepest, -1, std::numeric_limits<double>::quiet_NaN()});
+        }
         for (double t : {0.0, 1e3, 1e4, 1e5}) {
             char what[160];
             std::snprintf(what, sizeof what, "GPU vs CPU: %% showcase pixels off by > 1/255, translated by T = %g", t);
@@ -526,14 +592,15 @@ int runStability(const StabilityOptions& o) {
     if (context) {
         std::printf("\nRobustness against speed (Vulkan): one robust technique at a time swapped for its naive "
                     "alternative; metrics as above (worst case, %%), Mrays/s on a 160x120 glass/mirror scene with a "
-                    "4,032-triangle sphere (best of 3)\n\n");
-        std::printf("| variant | S1 far sphere | S4 acne | S6 leak | S7 watertight | S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
-                    "|---|---|---|---|---|---|---|---|---|\n");
-        std::vector<RobustnessRow> rows = measureRobustness(*context);
+                    "4,032-triangle sphere (best of 3 rounds, variants interleaved)\n\n");
+        std::printf("| variant | S1 far sphere | S2 t error | S3 ulp(R) | S4 acne | S6 leak | S7 watertight | S9 node misses | "
+                    "S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        std::vector<RobustnessRow> rows = measureRobustness(*context, {});
         for (const RobustnessRow& r : rows) {
-            std::printf("| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n", r.variant.c_str(), r.farSphere,
-                        r.acne, r.leak, r.watertight, r.agreement, r.agreementFar, r.mraysPerSecond,
-                        r.mraysPerSecond / rows.front().mraysPerSecond);
+            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n", r.variant.c_str(),
+                        r.farSphere, r.sphereDistance, r.groundHeight, r.acne, r.leak, r.watertight, r.nodeMisses, r.agreement,
+                        r.agreementFar, r.mraysPerSecond, r.mraysPerSecond / rows.front().mraysPerSecond);
         }
     }
     return all ? 0 : 1;

@@ -41,9 +41,16 @@ struct RobustnessRow {
     std::string variant;
     std::uint32_t naive = 0;
     double farSphere = 0, acne = 0, leak = 0, watertight = 0, agreement = 0, agreementFar = 0;  // %
+    double sphereDistance = 0;  // S2, relative
+    double groundHeight = 0;    // S3, ulp(R)
+    double nodeMisses = 0;      // S9, %
     double mraysPerSecond = 0;
 };
-std::vector<RobustnessRow> measureRobustness(VulkanContext& context, int repeat = 3);
+struct RobustnessOptions {
+    int repeat = 3;      // timing rounds (0: no timing)
+    bool quick = false;  // only each metric's worst case, no S14 (for the test)
+};
+std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const RobustnessOptions& options);
 
 struct StabilityOptions {
     std::string device;

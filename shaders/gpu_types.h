@@ -53,7 +53,10 @@ ECLAIR_CONST uint kBindingPixelSamples = 10u;  // PixelSamples[width * height], 
 ECLAIR_CONST uint kBindingPixelLevels = 11u;   // uint[width * height]: highest level requested
 ECLAIR_CONST uint kBindingWorkLists = 12u;     // uint[2 * width * height]: two lists of y << 16 | x
 ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indirect arguments)
-ECLAIR_CONST uint kBindingCount = 14u;
+// Probes (`eclair stability`; one record unless kSpecProbe):
+ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
+ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: kind << 28 | scene index
+ECLAIR_CONST uint kBindingCount = 16u;
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -79,7 +82,8 @@ ECLAIR_CONST uint kSpecPass = 17u;               // uint: which pass this pipeli
 ECLAIR_CONST uint kSpecLoopGuard = 18u;          // bool: count loop iterations (lavapipe's limit)
 ECLAIR_CONST uint kSpecNaive = 19u;              // uint: kNaive* bits, robust techniques swapped out
 ECLAIR_CONST uint kSpecCountNodes = 20u;         // bool: count BVH node visits (RayCounters::nodes)
-ECLAIR_CONST uint kSpecCount = 21u;
+ECLAIR_CONST uint kSpecProbe = 21u;              // bool: write each pixel's PixelProbe (no image)
+ECLAIR_CONST uint kSpecCount = 22u;
 
 // The cheaper, naive alternatives of the robust techniques, for `eclair stability` to measure
 // what robustness costs and buys; 0 (every technique robust) everywhere else.
@@ -318,6 +322,19 @@ ECLAIR_STRUCT(AdaptiveControl) {
 };
 ECLAIR_CHECK_SIZE(AdaptiveControl, 64)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
+
+// What the stability suite reads of a pixel's centre ray instead of its colour, 32 bytes: the
+// camera ray as the shader built it, the distance and point of its closest hit as the shader
+// found them, and the ray tree's path signature (path_signature.h), comparable across backends.
+ECLAIR_STRUCT(PixelProbe) {
+    vec3 direction;  //  0: the camera ray's unit direction (its origin is FrameUniforms::eye)
+    float t;         // 12: closest-hit distance; -1 for a miss
+    vec3 point;      // 16: the hit point the shading used (refined for spheres and cones)
+    uint signature;  // 28: sum of signatureNode over the ray tree's nodes
+};
+ECLAIR_CHECK_SIZE(PixelProbe, 32)
+ECLAIR_CHECK_OFFSET(PixelProbe, t, 12)
+ECLAIR_CHECK_OFFSET(PixelProbe, signature, 28)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, levelPixels, 32)
 
 // Push constants: the tile of pixels one dispatch covers, or the work list it reads.

@@ -196,11 +196,15 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     // For quadrics, one Newton step on the implicit function along d from P itself: the
     // distance from o carries the cancellation error of the quadratic's constant term, the
     // residual at P does not, and the normal of a thin cylinder or small sphere is sensitive to it.
+    // A sphere is refined only when o is more than 2 radii from its centre: the residual's own
+    // rounding moves P by about ulp(r), which is worse than the root's error when o is close to a
+    // large sphere (a ground sphere seen from just above: 0.99 against 0.33 ulp(R), S3).
     const bool refine = (kNaive & kNaiveRefinement) == 0u;
     if (kSpheres && hit.kind == kPrimitiveSphere) {
-        vec3 f = P - p.a;
+        vec3 f = P - p.a, fromCentre = o - p.a;
         float slope = dot(f, d);
-        if (refine && slope != 0.0f) P -= ((dot(f, f) - p.b.x * p.b.x) / (2.0f * slope)) * d;
+        bool far = dot(fromCentre, fromCentre) > 4.0f * p.b.x * p.b.x;
+        if (refine && far && slope != 0.0f) P -= ((dot(f, f) - p.b.x * p.b.x) / (2.0f * slope)) * d;
         s.normal = normalize((P - p.a) / p.b.x);
     } else if (kCones && hit.kind == kPrimitiveCone) {
         if (refine) P += coneNewtonStep(p, P, d) * d;

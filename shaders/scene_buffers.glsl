@@ -26,6 +26,7 @@ layout(constant_id = kSpecPass) const uint kPass = kPassImage;
 layout(constant_id = kSpecLoopGuard) const bool kLoopGuard = false;
 layout(constant_id = kSpecNaive) const uint kNaive = 0u;
 layout(constant_id = kSpecCountNodes) const bool kCountNodes = false;
+layout(constant_id = kSpecProbe) const bool kProbe = false;
 uint gNodeVisits = 0u;
 
 // lavapipe (llvmpipe) ends every loop of an invocation once all its loops together have run
@@ -50,6 +51,8 @@ layout(std430, binding = kBindingPixelSamples) buffer PixelSampleBlock { PixelSa
 layout(std430, binding = kBindingPixelLevels) buffer PixelLevelBlock { uint pixelLevels[]; };
 layout(std430, binding = kBindingWorkLists) buffer WorkListBlock { uint workLists[]; };
 layout(std430, binding = kBindingAdaptive) buffer AdaptiveBlock { AdaptiveControl adaptive; };
+layout(std430, binding = kBindingProbes) writeonly buffer ProbeBlock { PixelProbe probes[]; };
+layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdBlock { uint primitiveIds[]; };
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 

@@ -10,6 +10,7 @@
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
+#include "path_signature.h"
 #include "phong_shading.glsl"
 #include "pixel_sampler.glsl"
 #include "srgb.glsl"
@@ -20,6 +21,7 @@ const uint kKindCamera = 0u;
 const uint kKindReflected = 1u;
 const uint kKindRefracted = 2u;
 
+// With kProbe, `kind` also carries the node's signature path above its two kind bits.
 struct PendingRay {
     vec3 origin;
     float coefficient;
@@ -28,6 +30,8 @@ struct PendingRay {
     uint depth;
     uint kind;
 };
+uint pendingKind(PendingRay ray) { return kProbe ? ray.kind & 3u : ray.kind; }
+uint pendingPath(PendingRay ray) { return ray.kind >> 2u; }
 
 PendingRay gStack[kStackSize];
 
@@ -50,6 +54,9 @@ void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
 
+// kProbe: what the stability suite reads instead of the colour (see PixelProbe).
+PixelProbe gProbe = PixelProbe(vec3(0.0f), -1.0f, vec3(0.0f), 0u);
+
 // Radiance along the camera ray through film position `film` (pixels, from the top-left corner).
 // Adds the rays it traces to rayCounts (camera, reflected, refracted) and gShadowRays.
 vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
@@ -59,13 +66,16 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
     vec3 direction = normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
 
     uint stackSize = 1u;
-    gStack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera);
+    gStack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u,
+                           kProbe ? kKindCamera | kSignatureRoot << 2u : kKindCamera);
+    if (kProbe) gProbe.direction = direction;
     vec3 colour = vec3(0.0f);
 
     while (stackSize > 0u) {
         ECLAIR_LOOP_TICK();
         PendingRay ray = gStack[--stackSize];
-        ++rayCounts[ray.kind];
+        const uint kind = pendingKind(ray);
+        ++rayCounts[kind];
 
         HitRecord hit;
         // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
@@ -73,10 +83,11 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         bool hashed = kHashing && ray.weight >= frame.aaThreshold;
         if (!closestHit(ray.origin, ray.direction, hit)) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
+            if (kProbe) gProbe.signature += signatureNode(pendingPath(ray), kSignatureMiss, 0u);
             colour += ray.coefficient * frame.background.rgb;
             continue;
         }
-        if (hashed) mixHash(hash, (hit.kind << 28u) ^ hit.index ^ (ray.kind << 26u));
+        if (hashed) mixHash(hash, (hit.kind << 28u) ^ hit.index ^ (kind << 26u));
         float coefficient = ray.coefficient;
         if (kRayAttenuation && ray.depth > 0u) {
             coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
@@ -100,6 +111,14 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         gShadowHash = 0u;
         colour += coefficient * (1.0f - kt) * localColour(P, P + Ng * offset, N, V, m);
         if (hashed) mixHash(hash, gShadowHash);
+        if (kProbe) {
+            if (kind == kKindCamera) {
+                gProbe.t = hit.t;
+                gProbe.point = P;
+            }
+            uint surfaceId = hit.kind == kHitPlane ? kHitPlane << 28u | hit.index : primitiveIds[hit.index];
+            gProbe.signature += signatureNode(pendingPath(ray), surfaceId, gShadowHash);
+        }
         if (ray.depth >= frame.maxDepth) continue;
 
         // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
@@ -117,14 +136,18 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         }
         float refractWeight = ray.weight * refractFactor;
         if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
+            uint childKind = kProbe ? kKindRefracted | signatureRefractedChild(pendingPath(ray)) << 2u
+                                    : kKindRefracted;
             gStack[stackSize++] = PendingRay(P - Ng * offset, coefficient * refractFactor, refracted,
-                                             refractWeight, ray.depth + 1u, kKindRefracted);
+                                             refractWeight, ray.depth + 1u, childKind);
         }
         float mirrorWeight = ray.weight * mirrorFactor;
         if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
             vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
+            uint childKind = kProbe ? kKindReflected | signatureMirrorChild(pendingPath(ray)) << 2u
+                                    : kKindReflected;
             gStack[stackSize++] = PendingRay(P + Ng * offset, coefficient * mirrorFactor, mirror,
-                                             mirrorWeight, ray.depth + 1u, kKindReflected);
+                                             mirrorWeight, ray.depth + 1u, childKind);
         }
     }
 
@@ -166,7 +189,9 @@ void main() {
     vec3 c = traceCameraRay(vec2(pixel) + offset, rayCounts, hash);
     if (kSampling) c = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
 
-    if (kPass == kPassImage) {
+    if (kProbe) {
+        probes[local.y * tile.extent.x + local.x] = gProbe;
+    } else if (kPass == kPassImage) {
         // Tile-local sum of the samples so far; the host divides by their number.
         uint slot = local.y * tile.extent.x + local.x;
         radiance[slot] = s == 0u ? vec4(c, 1.0f) : radiance[slot] + vec4(c, 1.0f);

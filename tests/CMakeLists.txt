@@ -11,6 +11,7 @@ add_executable(eclair_tests
     image_io_test.cpp
     nff_reader_test.cpp
     obj_reader_test.cpp
+    pixel_probe_test.cpp
     polygon_triangulation_test.cpp
     primitive_test.cpp
     render_parity_test.cpp

@@ -1,5 +1,6 @@
 // stability_test.cpp — the gated metrics of `eclair stability` (docs/stability.md) on both
-// backends: far spheres, acne far from the origin, watertight meshes at far centres, no NaN/Inf.
+// backends (far spheres, hit distances, acne far from the origin, watertight meshes, node tests,
+// ray-tree paths, no NaN/Inf), and that each naive alternative fails the gate it should.
 #include <iostream>
 
 #include <gtest/gtest.h>
@@ -24,7 +25,8 @@ TEST(StabilitySuite, EveryGatePassesOnBothBackends) {
 
 TEST(StabilitySuite, CpuReferenceAloneRunsEveryCase) {
     auto results = runStabilitySuite(nullptr);
-    ASSERT_EQ(results.size(), 11u);  // 7 gated + 4 highlight reports
+    // S1, S2 (8 cases), S3 (4 radii), S9, S4, S7, S13, S6, S11, S16 (4 exponents), S12.
+    ASSERT_EQ(results.size(), 24u);
     for (const StabilityResult& r : results) {
         EXPECT_LT(r.vulkan, 0.0);
         EXPECT_TRUE(r.pass()) << r.id << ": CPU " << r.cpu;
@@ -40,7 +42,7 @@ namespace {
 // The gates can fail: each naive alternative trips the metric its robust technique protects.
 TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
-    std::vector<RobustnessRow> rows = measureRobustness(*test::vulkanContext(), 1);
+    std::vector<RobustnessRow> rows = measureRobustness(*test::vulkanContext(), {.repeat = 0, .quick = true});
     ASSERT_EQ(rows.size(), 6u);
     auto row = [&](std::uint32_t bits) {
         for (const RobustnessRow& r : rows) {
@@ -49,7 +51,8 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
         return RobustnessRow{};
     };
     for (const RobustnessRow& r : rows) {
-        std::cout << "[ naive    ] " << r.variant << ": S1 " << r.farSphere << " %, S4 " << r.acne << " %, S6 " << r.leak
+        std::cout << "[ naive    ] " << r.variant << ": S1 " << r.farSphere << " %, S2 " << r.sphereDistance << ", S3 "
+                  << r.groundHeight << " ulp, S9 " << r.nodeMisses << " %, S4 " << r.acne << " %, S6 " << r.leak
                   << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, "
                   << r.mraysPerSecond << " Mrays/s\n";
     }
@@ -58,6 +61,12 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     EXPECT_GT(row(gpu::kNaiveSphere).farSphere, 1.0) << "the textbook quadratic loses far spheres";
     EXPECT_GT(row(gpu::kNaiveOffset).acne, 1.0) << "a fixed offset gives acne far from the origin";
     EXPECT_GT(row(gpu::kNaiveTriangle).watertight, 1.0) << "Moller-Trumbore leaks at shared edges";
+    EXPECT_EQ(robust.nodeMisses, 0.0);
+    EXPECT_LE(robust.sphereDistance, 1e-6);
+    EXPECT_LE(robust.groundHeight, 0.5);
+    EXPECT_GT(row(gpu::kNaiveSlab).nodeMisses, 0.5) << "the plain slab test misses flat boxes at their edges";
+    EXPECT_GT(row(gpu::kNaiveSphere).sphereDistance, 1e-5) << "the textbook quadratic loses far spheres' distance";
+    EXPECT_GT(row(gpu::kNaiveSphere).groundHeight, 0.5) << "and places a ground sphere's points worse";
     test::vulkanContext()->takeValidationMessages();
 }
 

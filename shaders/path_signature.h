@@ -1,0 +1,56 @@
+// path_signature.h — the ray tree's path signature, computed the same way by the shader (with
+// kSpecProbe) and by the CPU reference, so that the two backends' ray trees can be compared
+// pixel by pixel (robustness catalogue H34, stability S13/S15).
+//
+// Every node of the tree contributes signatureNode(path, surface, shadowBits):
+//   path        the node's place in the tree: 1 for the camera ray, 2p for the mirror child of
+//               node p (also when it replaces a totally reflected refraction), 2p + 1 for the
+//               refracted child (kept modulo 2^30: paths beyond depth 29 wrap);
+//   surface     what the ray hit: kind << 28 | index into the scene's list of that kind
+//               (planes: 3 << 28 | index), kSignatureMiss when nothing;
+//   shadowBits  bit i set when the shadow ray to point light i was blocked (0 for a miss).
+// The signature is the sum of the contributions modulo 2^32, so it does not depend on the order
+// in which a backend walks the tree. Read by g++ and glslangValidator alike, like gpu_types.h.
+#ifndef ECLAIR_PATH_SIGNATURE_H
+#define ECLAIR_PATH_SIGNATURE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+namespace gpu {
+using uint = std::uint32_t;
+#define ECLAIR_FUNCTION inline constexpr
+#define ECLAIR_CONST inline constexpr
+#else
+#define ECLAIR_FUNCTION
+#define ECLAIR_CONST const
+#endif
+
+ECLAIR_CONST uint kSignatureMiss = 0xFFFFFFFFu;
+ECLAIR_CONST uint kSignatureRoot = 1u;
+
+// A 32-bit integer finaliser (xor-shift-multiply, the constants of Wellons' "lowbias32"), so
+// that nearby paths and indices give unrelated contributions.
+ECLAIR_FUNCTION uint signatureScramble(uint h) {
+    h ^= h >> 16u;
+    h *= 0x7feb352du;
+    h ^= h >> 15u;
+    h *= 0x846ca68bu;
+    h ^= h >> 16u;
+    return h;
+}
+
+ECLAIR_FUNCTION uint signatureNode(uint path, uint surface, uint shadowBits) {
+    return signatureScramble(signatureScramble(signatureScramble(path) ^ surface) + shadowBits);
+}
+
+ECLAIR_CONST uint kSignaturePathMask = 0x3FFFFFFFu;  // the shader keeps a path in 30 bits
+ECLAIR_FUNCTION uint signatureMirrorChild(uint path) { return (path * 2u) & kSignaturePathMask; }
+ECLAIR_FUNCTION uint signatureRefractedChild(uint path) { return (path * 2u + 1u) & kSignaturePathMask; }
+
+#undef ECLAIR_FUNCTION
+#undef ECLAIR_CONST
+#ifdef __cplusplus
+}  // namespace gpu
+#endif
+
+#endif
