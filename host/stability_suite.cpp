@@ -230,7 +230,7 @@ constexpr const char* kAgreementScene = R"({
 // S10: BVH nodes visited per camera ray when every ray has an exactly zero x component (a
 // one-pixel-wide image looking down +z), over the same rays turned by 1e-3 rad (H21). A slab
 // test that computes 0 * infinity degrades on the first; the ratio must stay <= 2.
-double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite) {
+double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite, std::uint32_t naive = 0) {
     auto nodesPerRay = [&](double angle) {
         Scene s;
         s.width = 1;
@@ -246,7 +246,7 @@ double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite) {
                 for (int k = 0; k < 8; ++k) s.spheres.push_back({Vec3(i - 3.5, j - 3.5, k - 3.5), 0.2, 0});
             }
         }
-        RenderResult r = gpu.render(s, {.countNodes = true});
+        RenderResult r = gpu.render(s, {.naive = naive, .countNodes = true});
         finite.check(r.image);
         return double(r.bvhNodeVisits) / double(r.rays.total());
     };
@@ -278,7 +278,7 @@ double highlightError(const Render& render, double n, Finiteness& finite) {
 // S8: the GPU's BVH against its own brute force (the same primitive tests, every primitive) on
 // a random field of spheres, cones and triangles with shadows: % of pixels that differ at all
 // (H22), over a normal view and a one-pixel-wide one whose rays all have a zero x component.
-double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite) {
+double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite, std::uint32_t naive = 0) {
     std::mt19937 rng(2222);
     std::uniform_real_distribution<double> position(-4.0, 4.0), size(0.05, 0.5), unit(0.0, 1.0);
     Scene s;
@@ -303,13 +303,22 @@ double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite) {
         t.material = material();
         s.triangles.push_back(t);
     }
+    // Axis-aligned triangles whose boxes start exactly at x = 1, the plane the one-pixel-wide
+    // view's rays travel in (H21: (lo - o) / d is 0 / 0 there without the safe inverse).
+    for (int k = 0; k < 24; ++k) {
+        Triangle t;
+        const double y = -4.0 + k / 3.0, z = -6.0 + 0.5 * k;
+        t.vertex = {Vec3(1, y, z), Vec3(1.5, y, z), Vec3(1, y + 0.3, z)};
+        t.material = material();
+        s.triangles.push_back(t);
+    }
     s.pointLights.push_back({{3, 9, -6}, Vec3(0.8), {1, 0, 0}});
     long differing = 0, pixels = 0;
     for (int view = 0; view < 2; ++view) {
         s.width = view == 0 ? 96 : 1;
         s.height = view == 0 ? 72 : 256;
-        s.camera = {{0.3, 0.2, -12}, view == 0 ? Vec3(0.0) : Vec3(0.3, 0.2, 0), {0, 1, 0}, 40.0};
-        RenderResult a = gpu.render(s), b = gpu.render(s, {.naive = gpu::kNaiveBruteForce});
+        s.camera = {{1, 0.2, -12}, view == 0 ? Vec3(0.0) : Vec3(1, 0.2, 0), {0, 1, 0}, 40.0};
+        RenderResult a = gpu.render(s, {.naive = naive}), b = gpu.render(s, {.naive = naive | gpu::kNaiveBruteForce});
         finite.check(a.image);
         finite.check(b.image);
         for (std::size_t i = 0; i < a.image.pixels.size(); ++i) differing += a.image.pixels[i] != b.image.pixels[i];
@@ -408,6 +417,7 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         {"plain slab test", gpu::kNaiveSlab},
         {"no Newton step on quadrics", gpu::kNaiveRefinement},
         {"Moller-Trumbore triangles", gpu::kNaiveTriangle},
+        {"plain 1/d in the slab test", gpu::kNaiveInverse},
     };
     // Quick: only each metric's worst case of the full sweep.
     auto sweep = [&](std::initializer_list<double> all, double worst) {
@@ -431,6 +441,9 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         for (double t : sweep({0, 1e3, 1e4}, 1e4)) row.leak = std::max(row.leak, occluderLeaks(render, t, finite));
         for (double k : sweep({0, 1, 2}, 0)) row.watertight = std::max(row.watertight, meshLeaks(render, meshCentres[std::size_t(k)], finite));
         for (double t : sweep({0, 1e2, 1e4, 1e5}, 0)) row.nodeMisses = std::max(row.nodeMisses, nodeFalseMisses(render, bruteForce, t));
+        row.axisCost = axisAlignedCostRatio(renderer, finite, bits);
+        row.bruteForceMismatch = bvhAgainstBruteForce(renderer, finite, bits);
+        for (double k : {0.0, 1.0}) row.invalidRays = std::max(row.invalidRays, invalidRays(render, k, finite));
         if (!o.quick) {
             for (double t : {0.0, 1e3}) {
                 Scene s = agreementScene(t);
@@ -594,13 +607,14 @@ int runStability(const StabilityOptions& o) {
                     "alternative; metrics as above (worst case, %%), Mrays/s on a 160x120 glass/mirror scene with a "
                     "4,032-triangle sphere (best of 3 rounds, variants interleaved)\n\n");
         std::printf("| variant | S1 far sphere | S2 t error | S3 ulp(R) | S4 acne | S6 leak | S7 watertight | S9 node misses | "
-                    "S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                    "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         std::vector<RobustnessRow> rows = measureRobustness(*context, {});
         for (const RobustnessRow& r : rows) {
-            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n", r.variant.c_str(),
-                        r.farSphere, r.sphereDistance, r.groundHeight, r.acne, r.leak, r.watertight, r.nodeMisses, r.agreement,
-                        r.agreementFar, r.mraysPerSecond, r.mraysPerSecond / rows.front().mraysPerSecond);
+            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.3g | %.4g | %.4g | %.4g | %.2f | %.3f |\n",
+                        r.variant.c_str(), r.farSphere, r.sphereDistance, r.groundHeight, r.acne, r.leak, r.watertight,
+                        r.nodeMisses, r.bruteForceMismatch, r.axisCost, r.invalidRays, r.agreement, r.agreementFar, r.mraysPerSecond,
+                        r.mraysPerSecond / rows.front().mraysPerSecond);
         }
     }
     return all ? 0 : 1;

@@ -44,6 +44,9 @@ struct RobustnessRow {
     double sphereDistance = 0;  // S2, relative
     double groundHeight = 0;    // S3, ulp(R)
     double nodeMisses = 0;      // S9, %
+    double bruteForceMismatch = 0;  // S8, %
+    double axisCost = 0;        // S10, ratio
+    double invalidRays = 0;     // S11, %
     double mraysPerSecond = 0;
 };
 struct RobustnessOptions {

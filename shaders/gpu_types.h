@@ -93,6 +93,7 @@ ECLAIR_CONST uint kNaiveSlab = 4u;          // slab test without the 1 + 2 gamma
 ECLAIR_CONST uint kNaiveRefinement = 8u;    // no Newton step on sphere and cone hits
 ECLAIR_CONST uint kNaiveTriangle = 16u;     // Moller-Trumbore triangles instead of watertight WBW
 ECLAIR_CONST uint kNaiveBruteForce = 32u;   // test every primitive, no BVH (the oracle for S8)
+ECLAIR_CONST uint kNaiveInverse = 64u;      // plain 1 / d in the slab test (IEEE infinities, 0 * inf)
 
 // A subgroup whose lanes' loop iterations add up to this many is reported: lavapipe ends all
 // loops of the lanes it runs in lock step once their shared count reaches 65,535, and the sum

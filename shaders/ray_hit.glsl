@@ -44,7 +44,7 @@ TraversalRay traversalRay(vec3 o, vec3 d) {
     TraversalRay r;
     r.origin = o;
     r.direction = d;
-    r.invDirection = safeInverse(d);
+    r.invDirection = (kNaive & kNaiveInverse) != 0u ? 1.0f / d : safeInverse(d);
     if (kTriangles) r.triangle = triangleRay(d);
     return r;
 }

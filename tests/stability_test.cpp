@@ -43,7 +43,7 @@ namespace {
 TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     std::vector<RobustnessRow> rows = measureRobustness(*test::vulkanContext(), {.repeat = 0, .quick = true});
-    ASSERT_EQ(rows.size(), 6u);
+    ASSERT_EQ(rows.size(), 7u);
     auto row = [&](std::uint32_t bits) {
         for (const RobustnessRow& r : rows) {
             if (r.naive == bits) return r;
@@ -52,7 +52,7 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     };
     for (const RobustnessRow& r : rows) {
         std::cout << "[ naive    ] " << r.variant << ": S1 " << r.farSphere << " %, S2 " << r.sphereDistance << ", S3 "
-                  << r.groundHeight << " ulp, S9 " << r.nodeMisses << " %, S4 " << r.acne << " %, S6 " << r.leak
+                  << r.groundHeight << " ulp, S9 " << r.nodeMisses << " %, S8 " << r.bruteForceMismatch << " %, S4 " << r.acne << " %, S6 " << r.leak
                   << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, "
                   << r.mraysPerSecond << " Mrays/s\n";
     }
@@ -65,6 +65,8 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     EXPECT_LE(robust.sphereDistance, 1e-6);
     EXPECT_LE(robust.groundHeight, 0.5);
     EXPECT_GT(row(gpu::kNaiveSlab).nodeMisses, 0.5) << "the plain slab test misses flat boxes at their edges";
+    EXPECT_EQ(robust.bruteForceMismatch, 0.0);
+    EXPECT_GT(row(gpu::kNaiveInverse).bruteForceMismatch, 0.1) << "0 * inf in the slab test loses boxes";
     EXPECT_GT(row(gpu::kNaiveSphere).sphereDistance, 1e-5) << "the textbook quadratic loses far spheres' distance";
     EXPECT_GT(row(gpu::kNaiveSphere).groundHeight, 0.5) << "and places a ground sphere's points worse";
     test::vulkanContext()->takeValidationMessages();
