@@ -66,7 +66,30 @@ struct Row {
     ErrorMetrics error;
 };
 
-std::vector<Run> sweep() {
+Run adaptiveRun(int base, int inverse, int maxSpp) {
+    Antialiasing aa;
+    aa.mode = AaMode::Adaptive;
+    aa.baseSpp = base;
+    aa.threshold = 1.0 / inverse;
+    aa.maxSpp = maxSpp;
+    return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp), aa};
+}
+
+// "BASE:INVERSE:MAX" -> an adaptive run; throws SceneError naming the option on a bad value.
+Run parseAdaptiveSetting(const std::string& text) {
+    int base = 0, inverse = 0, maxSpp = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%d:%d:%d%c", &base, &inverse, &maxSpp, &tail) != 3 || inverse < 1) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX, e.g. 4:32:64 (threshold 1/32)");
+    }
+    Run run = adaptiveRun(base, inverse, maxSpp);
+    if (const std::string problem = antialiasingProblem(run.aa); !problem.empty()) {
+        throw SceneError("--adaptive \"" + text + "\": " + problem);
+    }
+    return run;
+}
+
+std::vector<Run> sweep(const std::vector<std::string>& adaptive) {
     std::vector<Run> runs;
     runs.push_back({"none", "centre", Antialiasing{}});
     for (int spp : {1, 4, 16, 64}) {
@@ -78,15 +101,15 @@ std::vector<Run> sweep() {
     struct Setting {
         int base, inverse, maxSpp;
     };
-    for (Setting s : {Setting{1, 16, 16}, {1, 16, 64}, {1, 32, 64}, {1, 64, 64}, {4, 8, 16}, {4, 32, 16}, {4, 8, 64},
-                      {4, 16, 64}, {4, 32, 64}, {4, 64, 64}}) {
-        Antialiasing aa;
-        aa.mode = AaMode::Adaptive;
-        aa.baseSpp = s.base;
-        aa.threshold = 1.0 / s.inverse;
-        aa.maxSpp = s.maxSpp;
-        runs.push_back({"adaptive", "base " + std::to_string(s.base) + ", t=1/" + std::to_string(s.inverse) + ", max " +
-                                        std::to_string(s.maxSpp), aa});
+    if (!adaptive.empty()) {
+        for (const std::string& text : adaptive) runs.push_back(parseAdaptiveSetting(text));
+        return runs;
+    }
+    // Base 2 up to 32 (the default, 1/32) over thresholds, two points with one more level, and
+    // base 1 and base 4 for comparison.
+    for (Setting s : {Setting{2, 8, 32}, {2, 16, 32}, {2, 24, 32}, {2, 32, 32}, {2, 64, 32}, {2, 32, 64}, {2, 64, 64},
+                      {1, 32, 32}, {4, 16, 64}, {4, 32, 64}}) {
+        runs.push_back(adaptiveRun(s.base, s.inverse, s.maxSpp));
     }
     return runs;
 }
@@ -152,6 +175,7 @@ std::string general(double v) {
 }  // namespace
 
 int runAaBench(const AaBenchOptions& o) {
+    const std::vector<Run> runs = sweep(o.adaptive);  // bad settings fail before any rendering
     VulkanContext context({.device = o.device});
     GpuRenderer gpu(context);
     fs::create_directories(o.outDir);
@@ -174,7 +198,7 @@ int runAaBench(const AaBenchOptions& o) {
            << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | detect ms | RMSE | PSNR dB | max err | > 1/255 |\n"
            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::vector<Row> rows;
-        for (const Run& run : sweep()) {
+        for (const Run& run : runs) {
             Scene s = scene;
             s.render.aa = run.aa;
             RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s); });

@@ -17,6 +17,9 @@ struct AaBenchOptions {
     std::string outDir = "aa-report";
     int repeat = 2;                     // best of N for each timing
     std::string device;
+    // Adaptive settings to sweep instead of the default ones, each "BASE:INVERSE:MAX" (base_spp,
+    // 1 / threshold, max_spp), e.g. "4:32:64"; empty: the default sweep.
+    std::vector<std::string> adaptive;
 };
 
 int runAaBench(const AaBenchOptions& options);

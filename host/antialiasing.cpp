@@ -1,5 +1,7 @@
 #include "antialiasing.h"
 
+#include <algorithm>
+
 namespace eclair {
 
 std::optional<AaMode> aaModeNamed(const std::string& name) {
@@ -20,27 +22,25 @@ const char* aaModeName(AaMode mode) {
 
 std::string antialiasingProblem(const Antialiasing& aa) {
     if (aa.spp < 1 || aa.spp > kMaxUniformSpp) return "spp must be in [1, " + std::to_string(kMaxUniformSpp) + "]";
-    if (aa.baseSpp != 1 && aa.baseSpp != 4) return "base_spp must be 1 or 4";
+    if (aa.baseSpp != 1 && aa.baseSpp != 2 && aa.baseSpp != 4) return "base_spp must be 1, 2 or 4";
     if (aa.maxSpp <= aa.baseSpp || aa.maxSpp > kMaxAdaptiveSpp) {
         return "max_spp must be above base_spp and at most " + std::to_string(kMaxAdaptiveSpp);
     }
-    for (int n = aa.baseSpp; n != aa.maxSpp; n *= 4) {
-        if (n > aa.maxSpp) return "max_spp must be base_spp times a power of 4 (e.g. 16, 64, 256)";
-    }
+    if ((aa.maxSpp & (aa.maxSpp - 1)) != 0) return "max_spp must be a power of 2 (e.g. 16, 32, 64)";
     if (!(aa.threshold > 0.0 && aa.threshold <= 1.0)) return "threshold must be in (0, 1]";
     return "";
 }
 
 int adaptiveLevels(const Antialiasing& aa) {
-    int levels = 0;
+    int levels = kSweepUpLevels;
     for (int n = aa.baseSpp; n < aa.maxSpp; n *= 4) ++levels;
     return levels;
 }
 
 int adaptiveTarget(const Antialiasing& aa, int level) {
     int n = aa.baseSpp;
-    for (int k = 0; k < level; ++k) n *= 4;
-    return n;
+    for (int k = 0; k < level && n < aa.maxSpp; ++k) n *= 4;
+    return std::min(n, aa.maxSpp);
 }
 
 }  // namespace eclair

@@ -27,6 +27,7 @@ struct RenderOptions {
     std::optional<std::string> aa;     // antialiasing overrides (render.aa)
     std::optional<int> spp;
     std::optional<double> threshold;
+    std::optional<int> baseSpp;
     std::optional<int> maxSpp;
     bool stats = false;                // print BVH and ray statistics
     bool validation = false;           // Vulkan validation layer; any message is an error

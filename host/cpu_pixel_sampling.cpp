@@ -165,7 +165,7 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
-            if (uncertain(self)) enlist(x, y, k + 1, nextList);
+            if (uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) enlist(x, y, k + 1, nextList);
             forNeighbours(x, y, [&](int qx, int qy) {
                 if (at(qx, qy).level < k && disagree(self, at(qx, qy))) enlist(qx, qy, k + 1, nextList);
             });

@@ -284,6 +284,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
         // Detection, list building and refinement, all on the device in one submit. Timestamps
         // bracket each detection + list-building step (the refinement's overhead).
         const int levels = adaptiveLevels(aa);
+        ensure(levels <= kMaxAdaptiveLevels, "adaptive levels fit AdaptiveControl::levelPixels");
         const bool timed = context.limits().timestampComputeAndGraphics && context.limits().timestampPeriod > 0.0f;
         const std::uint32_t queries = 2u * std::uint32_t(levels);
         QueryPoolHandle queryPool;
@@ -330,6 +331,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
             stamp(cmd, 2u * std::uint32_t(k));
             gpu::TilePush detect = refine;
             detect.mode = gpu::kDetectPropagate;
+            detect.nextTarget = gpu::uint(adaptiveTarget(aa, k + 1));
             dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle());
         }
         readBack(cmd, f.pixelSamples, f.pixelsReadback);

@@ -34,12 +34,13 @@ int listDevices() {
     return 0;
 }
 
-// --aa, --spp, --threshold, --max-spp over the scene's render.aa; a bad combination is a usage
+// --aa, --spp, --threshold, --base-spp, --max-spp over the scene's render.aa; a bad combination is a usage
 // error (exit 1) naming the option.
 void applyAntialiasingOverrides(const RenderOptions& o, Antialiasing& aa) {
     if (o.aa) aa.mode = *aaModeNamed(*o.aa);
     if (o.spp) aa.spp = *o.spp;
     if (o.threshold) aa.threshold = *o.threshold;
+    if (o.baseSpp) aa.baseSpp = *o.baseSpp;
     if (o.maxSpp) aa.maxSpp = *o.maxSpp;
     if (std::string problem = antialiasingProblem(aa); !problem.empty()) {
         throw SceneError("antialiasing: " + problem);
@@ -58,7 +59,8 @@ std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) 
                       aa.baseSpp, aa.maxSpp, aa.threshold);
         std::string out = text;
         for (std::size_t k = 0; k < r.adaptiveLevelPixels.size(); ++k) {
-            std::snprintf(text, sizeof text, " %d spp %llu", adaptiveTarget(aa, int(k) + 1),
+            const bool sweepUp = int(k) + 1 == adaptiveLevels(aa);
+            std::snprintf(text, sizeof text, " %d spp%s %llu", adaptiveTarget(aa, int(k) + 1), sweepUp ? " (sweep-up)" : "",
                           static_cast<unsigned long long>(r.adaptiveLevelPixels[k]));
             out += text;
         }

@@ -29,8 +29,8 @@ enum class AaMode { None, Uniform, Adaptive };
 struct Antialiasing {
     AaMode mode = AaMode::None;  // none: one ray through the pixel centre
     int spp = 16;                // uniform: samples per pixel
-    int baseSpp = 4;             // adaptive: first pass, 1 or 4
-    int maxSpp = 64;             // adaptive: most samples a pixel gets, a power of 4 above baseSpp
+    int baseSpp = 2;             // adaptive: first pass, 1, 2 or 4
+    int maxSpp = 32;             // adaptive: most samples a pixel gets, a power of 2 above baseSpp
     double threshold = 1.0 / 32.0;  // adaptive: sRGB difference (per channel) that refines
     std::uint32_t seed = 0;      // scrambles the sample positions (independent renders)
 };

@@ -8,8 +8,9 @@
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
 //     differ, or it disagrees with one of its 8 neighbours (both sides of an edge).
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
-//     (its own error decides how far it goes), and list every neighbour it now disagrees with
-//     that was not refined at this level (propagation finds what the base samples missed).
+//     and below the next level's target (its own error decides how far it goes), and list every
+//     neighbour it now disagrees with that was not refined at this level (propagation finds
+//     what the base samples missed; the last, sweep-up level brings those to max_spp).
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
 #extension GL_GOOGLE_include_directive : require
 
@@ -71,7 +72,7 @@ void main() {
         if (refine) list(pixel, next);
         return;
     }
-    if (uncertain(self)) list(pixel, next);
+    if (uncertain(self) && self.count < tile.nextTarget) list(pixel, next);
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
             ivec2 q = ivec2(pixel) + ivec2(dx, dy);

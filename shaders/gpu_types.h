@@ -347,7 +347,7 @@ ECLAIR_STRUCT(TilePush) {
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
     uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces
-    uint pad0;           // 36
+    uint nextTarget;     // 36: propagation: the samples of the level the list is built for
     uint pad1;           // 40
     uint pad2;           // 44
 };

@@ -51,12 +51,24 @@ TEST(PixelSampler, PositionsDependOnPixelIndexAndSeedOnly) {
 TEST(Antialiasing, SettingsAreValidated) {
     Antialiasing aa;
     EXPECT_EQ(antialiasingProblem(aa), "");
-    EXPECT_EQ(adaptiveLevels(aa), 2);  // 4 -> 16 -> 64
-    EXPECT_EQ(adaptiveTarget(aa, 2), 64);
-    aa.maxSpp = 32;
-    EXPECT_NE(antialiasingProblem(aa).find("power of 4"), std::string::npos);
-    aa = Antialiasing{};
+    EXPECT_EQ(adaptiveLevels(aa), 2 + kSweepUpLevels);  // 2 -> 8 -> 32, then sweep-ups at 32
+    EXPECT_EQ(adaptiveTarget(aa, 1), 8);
+    EXPECT_EQ(adaptiveTarget(aa, 2), 32);
+    EXPECT_EQ(adaptiveTarget(aa, 2 + kSweepUpLevels), 32);
+    aa.maxSpp = 48;
+    EXPECT_NE(antialiasingProblem(aa).find("power of 2"), std::string::npos);
+    aa.maxSpp = 64;  // 2 -> 8 -> 32 -> 64: the last level doubles
+    EXPECT_EQ(antialiasingProblem(aa), "");
+    EXPECT_EQ(adaptiveLevels(aa), 3 + kSweepUpLevels);
+    EXPECT_EQ(adaptiveTarget(aa, 3), 64);
+    aa.baseSpp = 1;
+    aa.maxSpp = kMaxAdaptiveSpp;
+    EXPECT_LE(adaptiveLevels(aa), kMaxAdaptiveLevels);
     aa.baseSpp = 2;
+    aa.maxSpp = 2;
+    EXPECT_NE(antialiasingProblem(aa).find("max_spp must be above base_spp"), std::string::npos);
+    aa = Antialiasing{};
+    aa.baseSpp = 3;
     EXPECT_NE(antialiasingProblem(aa).find("base_spp"), std::string::npos);
     aa = Antialiasing{};
     aa.threshold = 0.0;
@@ -95,16 +107,15 @@ TEST_P(Sampling, FlatRegionGetsNoRefinement) {
       "materials": {"flat": {"ka": 0.5, "kd": 0, "ks": 0}},
       "objects": [{"type": "plane", "point": [0, 0, 5], "normal": [0, 0, -1], "material": "flat"}]})");
     RenderResult r = render(withAa(s, AaMode::Adaptive));
-    ASSERT_EQ(r.adaptiveLevelPixels.size(), 2u);
-    EXPECT_EQ(r.adaptiveLevelPixels[0], 0u);
-    EXPECT_EQ(r.adaptiveLevelPixels[1], 0u);
-    EXPECT_EQ(r.rays.camera, 32u * 24u * 4u);  // the base pass only
+    ASSERT_EQ(r.adaptiveLevelPixels.size(), std::size_t(adaptiveLevels(s.render.aa)));
+    for (std::uint64_t listed : r.adaptiveLevelPixels) EXPECT_EQ(listed, 0u);
+    EXPECT_EQ(r.rays.camera, 32u * 24u * std::uint64_t(s.render.aa.baseSpp));  // the base pass only
 }
 
 TEST_P(Sampling, EdgesAreRefinedAndMatchUniformSampling) {
     RenderResult adaptive = render(withAa(edgeScene(), AaMode::Adaptive));
     RenderResult uniform = render(withAa(edgeScene(), AaMode::Uniform, 64));
-    ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), 2u);
+    ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), std::size_t(adaptiveLevels(Antialiasing{})));
     const std::uint64_t pixels = 48 * 36;
     EXPECT_GT(adaptive.adaptiveLevelPixels[0], 30u) << "the silhouette and the shadow edge";
     EXPECT_LT(adaptive.adaptiveLevelPixels[0], pixels / 2) << "but not the flat areas";

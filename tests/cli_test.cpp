@@ -200,9 +200,9 @@ TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("antialias   uniform, 4 samples per pixel"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("rays        camera 768,"), std::string::npos) << r.output;  // 16 x 12 x 4
-    r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --max-spp 32");
+    r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --max-spp 48");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("antialiasing: max_spp must be base_spp times a power of 4"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("antialiasing: max_spp must be a power of 2"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --aa blurry");
     EXPECT_NE(r.exitCode, 0) << r.output;
 }

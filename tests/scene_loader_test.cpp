@@ -260,8 +260,8 @@ TEST(SceneLoader, AntialiasingSettingsParseAndAreChecked) {
     EXPECT_EQ(s.render.aa.seed, 3u);
     EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "fancy"}}})"),
               "bad.json: render.aa.mode: unknown mode \"fancy\" (expected none, uniform or adaptive)");
-    EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "adaptive", "max_spp": 32}}})"),
-              "bad.json: render.aa.max_spp: must be base_spp times a power of 4 (e.g. 16, 64, 256)");
+    EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "adaptive", "max_spp": 48}}})"),
+              "bad.json: render.aa.max_spp: must be a power of 2 (e.g. 16, 32, 64)");
     EXPECT_EQ(errorFor(R"({"render": {"aa": {"spp": 0}}})"), "bad.json: render.aa.spp: must be in [1, 4096]");
     EXPECT_EQ(errorFor(R"({"render": {"aa": {"sp": 4}}})"), "bad.json: render.aa.sp: unknown key");
 }
