@@ -66,23 +66,26 @@ struct Row {
     ErrorMetrics error;
 };
 
-Run adaptiveRun(int base, int inverse, int maxSpp) {
+Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps) {
     Antialiasing aa;
     aa.mode = AaMode::Adaptive;
     aa.baseSpp = base;
     aa.threshold = 1.0 / inverse;
     aa.maxSpp = maxSpp;
-    return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp), aa};
+    aa.sweepUps = sweepUps;
+    return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp) +
+                            ", sweep " + std::to_string(sweepUps), aa};
 }
 
-// "BASE:INVERSE:MAX" -> an adaptive run; throws SceneError naming the option on a bad value.
+// "BASE:INVERSE:MAX[:SWEEP]" -> an adaptive run; throws SceneError naming the option on a bad value.
 Run parseAdaptiveSetting(const std::string& text) {
-    int base = 0, inverse = 0, maxSpp = 0;
+    int base = 0, inverse = 0, maxSpp = 0, sweepUps = Antialiasing{}.sweepUps;
     char tail = 0;
-    if (std::sscanf(text.c_str(), "%d:%d:%d%c", &base, &inverse, &maxSpp, &tail) != 3 || inverse < 1) {
-        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX, e.g. 4:32:64 (threshold 1/32)");
+    const int fields = std::sscanf(text.c_str(), "%d:%d:%d:%d%c", &base, &inverse, &maxSpp, &sweepUps, &tail);
+    if ((fields != 3 && fields != 4) || inverse < 1) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP], e.g. 2:32:32:2 (threshold 1/32)");
     }
-    Run run = adaptiveRun(base, inverse, maxSpp);
+    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps);
     if (const std::string problem = antialiasingProblem(run.aa); !problem.empty()) {
         throw SceneError("--adaptive \"" + text + "\": " + problem);
     }
@@ -99,17 +102,17 @@ std::vector<Run> sweep(const std::vector<std::string>& adaptive) {
         runs.push_back({"uniform", std::to_string(spp) + " spp", aa});
     }
     struct Setting {
-        int base, inverse, maxSpp;
+        int base, inverse, maxSpp, sweepUps;
     };
     if (!adaptive.empty()) {
         for (const std::string& text : adaptive) runs.push_back(parseAdaptiveSetting(text));
         return runs;
     }
-    // Base 2 up to 32 (the default, 1/32) over thresholds, two points with one more level, and
-    // base 1 and base 4 for comparison.
-    for (Setting s : {Setting{2, 8, 32}, {2, 16, 32}, {2, 24, 32}, {2, 32, 32}, {2, 64, 32}, {2, 32, 64}, {2, 64, 64},
-                      {1, 32, 32}, {4, 16, 64}, {4, 32, 64}}) {
-        runs.push_back(adaptiveRun(s.base, s.inverse, s.maxSpp));
+    // Base 2 up to 32 without sweep-ups over thresholds (the cheapest curve), the default (2
+    // sweep-ups) over thresholds, and base 1 and base 4 for comparison.
+    for (Setting s : {Setting{2, 8, 32, 0}, {2, 16, 32, 0}, {2, 24, 32, 0}, {2, 32, 32, 0}, {2, 64, 32, 0}, {2, 16, 32, 2},
+                      {2, 32, 32, 2}, {2, 64, 32, 2}, {1, 32, 32, 2}, {4, 32, 64, 2}}) {
+        runs.push_back(adaptiveRun(s.base, s.inverse, s.maxSpp, s.sweepUps));
     }
     return runs;
 }
@@ -229,7 +232,10 @@ int runAaBench(const AaBenchOptions& o) {
         for (const Row& r : rows) {
             if (r.run.mode != "adaptive") continue;
             const Antialiasing d{};
-            if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp) defaults = &r;
+            if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp &&
+                r.run.aa.sweepUps == d.sweepUps) {
+                defaults = &r;
+            }
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;
         }
         md << "\n";

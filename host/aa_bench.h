@@ -17,8 +17,8 @@ struct AaBenchOptions {
     std::string outDir = "aa-report";
     int repeat = 2;                     // best of N for each timing
     std::string device;
-    // Adaptive settings to sweep instead of the default ones, each "BASE:INVERSE:MAX" (base_spp,
-    // 1 / threshold, max_spp), e.g. "4:32:64"; empty: the default sweep.
+    // Adaptive settings to sweep instead of the default ones, each "BASE:INVERSE:MAX[:SWEEP]"
+    // (base_spp, 1 / threshold, max_spp, sweep_ups), e.g. "2:32:32:2"; empty: the default sweep.
     std::vector<std::string> adaptive;
 };
 

@@ -28,11 +28,12 @@ std::string antialiasingProblem(const Antialiasing& aa) {
     }
     if ((aa.maxSpp & (aa.maxSpp - 1)) != 0) return "max_spp must be a power of 2 (e.g. 16, 32, 64)";
     if (!(aa.threshold > 0.0 && aa.threshold <= 1.0)) return "threshold must be in (0, 1]";
+    if (aa.sweepUps < 0 || aa.sweepUps > kMaxSweepUps) return "sweep_ups must be in [0, " + std::to_string(kMaxSweepUps) + "]";
     return "";
 }
 
 int adaptiveLevels(const Antialiasing& aa) {
-    int levels = kSweepUpLevels;
+    int levels = aa.sweepUps;
     for (int n = aa.baseSpp; n < aa.maxSpp; n *= 4) ++levels;
     return levels;
 }

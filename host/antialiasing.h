@@ -19,11 +19,11 @@ const char* aaModeName(AaMode mode);
 std::string antialiasingProblem(const Antialiasing& aa);
 
 // Adaptive levels: the base pass is level 0 with baseSpp samples; level k (1 <= k <= levels)
-// brings a pixel to min(baseSpp * 4^k, maxSpp) samples. The last kSweepUpLevels levels sweep up
-// at maxSpp: they refine what propagation finds after the level that reached maxSpp (base 2,
-// max 32: 8, 32, then 32 twice). Every target is a power of 2, so each level's samples are a
+// brings a pixel to min(baseSpp * 4^k, maxSpp) samples. The last sweepUps levels sweep up at
+// maxSpp: they refine what propagation finds after the level that reached maxSpp (base 2, max
+// 32, 2 sweep-ups: 8, 32, 32, 32). Every target is a power of 2, so each level's samples are a
 // stratified Sobol' prefix. At most kMaxAdaptiveLevels levels (base 1, max 1024: 5 + 2).
-inline constexpr int kSweepUpLevels = 2;
+inline constexpr int kMaxSweepUps = 2;
 inline constexpr int kMaxAdaptiveLevels = 8;  // AdaptiveControl::levelPixels
 int adaptiveLevels(const Antialiasing& aa);
 int adaptiveTarget(const Antialiasing& aa, int level);

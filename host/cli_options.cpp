@@ -29,6 +29,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--spp", r.spp, "Uniform: samples per pixel (overrides render.aa.spp)");
     render->add_option("--threshold", r.threshold, "Adaptive: sRGB difference that refines, in (0, 1] (overrides render.aa.threshold)");
     render->add_option("--base-spp", r.baseSpp, "Adaptive: samples of the first pass, 1, 2 or 4 (overrides render.aa.base_spp)");
+    render->add_option("--sweep-ups", r.sweepUps, "Adaptive: levels at max_spp for what propagation finds late, 0 to 2 (overrides render.aa.sweep_ups)");
     render->add_option("--max-spp", r.maxSpp, "Adaptive: most samples per pixel, a power of 2 (overrides render.aa.max_spp)");
     render->add_flag("!--no-shadows", r.shadows, "Trace no shadow rays (overrides render.shadows)");
     render->add_flag("--stats", r.stats, "Print BVH statistics (build time, nodes, depth, leaf sizes, SAH cost) and rays per second by kind");
@@ -67,7 +68,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     aaBench->add_option("--out", ab.outDir, "Folder for aa-report.csv, aa-report.md and the plots (default aa-report)");
     aaBench->add_option("--repeat", ab.repeat, "Best of N renders for each timing (default 2)")->check(CLI::Range(1, 20));
     aaBench->add_option("--device", ab.device, "Vulkan device: index or name substring");
-    aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX (base_spp, 1/threshold, max_spp), e.g. 2:32:32");
+    aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX[:SWEEP] (base_spp, 1/threshold, max_spp, sweep_ups), e.g. 2:32:32:2");
 
     CLI::App* stability = app.add_subcommand("stability", "Hard numerical cases on both backends against exact answers and gates (first part of the suite: S1, S4, S6, S7, S10, S11, S12, S14), then robustness against speed");
     stability->add_option("--device", out.stability.device, "Vulkan device: index or name substring");

@@ -29,6 +29,7 @@ struct RenderOptions {
     std::optional<double> threshold;
     std::optional<int> baseSpp;
     std::optional<int> maxSpp;
+    std::optional<int> sweepUps;
     bool stats = false;                // print BVH and ray statistics
     bool validation = false;           // Vulkan validation layer; any message is an error
     bool quiet = false;

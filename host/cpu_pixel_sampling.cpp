@@ -86,8 +86,9 @@ void CpuRenderer::renderUniform(RenderResult& result) const {
 // threshold in a channel or their first samples' hashes differ; a pixel is uncertain while the
 // standard error of its sRGB mean exceeds half the threshold in a channel. After the base pass a
 // pixel is listed when it is uncertain, its samples' hashes differ, or it disagrees with one of
-// its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain, and
-// so is every neighbour it now disagrees with that was not refined at this level.
+// its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain (and
+// below the next target), and so are the neighbours it now disagrees with that were never
+// refined, or, when its samples' hashes differ, were refined at an earlier level.
 void CpuRenderer::renderAdaptive(RenderResult& result) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -166,8 +167,13 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
             if (uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) enlist(x, y, k + 1, nextList);
+            // Never-refined neighbours on any disagreement; earlier-refined ones only when this
+            // pixel holds a discontinuity (a feature their samples may have missed, not a gradient).
             forNeighbours(x, y, [&](int qx, int qy) {
-                if (at(qx, qy).level < k && disagree(self, at(qx, qy))) enlist(qx, qy, k + 1, nextList);
+                const int level = at(qx, qy).level;
+                if ((level == 0 || (self.mismatch && level < k)) && disagree(self, at(qx, qy))) {
+                    enlist(qx, qy, k + 1, nextList);
+                }
             });
         }
         list = std::move(nextList);

@@ -34,7 +34,7 @@ int listDevices() {
     return 0;
 }
 
-// --aa, --spp, --threshold, --base-spp, --max-spp over the scene's render.aa; a bad combination is a usage
+// --aa, --spp, --threshold, --base-spp, --max-spp, --sweep-ups over the scene's render.aa; a bad combination is a usage
 // error (exit 1) naming the option.
 void applyAntialiasingOverrides(const RenderOptions& o, Antialiasing& aa) {
     if (o.aa) aa.mode = *aaModeNamed(*o.aa);
@@ -42,6 +42,7 @@ void applyAntialiasingOverrides(const RenderOptions& o, Antialiasing& aa) {
     if (o.threshold) aa.threshold = *o.threshold;
     if (o.baseSpp) aa.baseSpp = *o.baseSpp;
     if (o.maxSpp) aa.maxSpp = *o.maxSpp;
+    if (o.sweepUps) aa.sweepUps = *o.sweepUps;
     if (std::string problem = antialiasingProblem(aa); !problem.empty()) {
         throw SceneError("antialiasing: " + problem);
     }
@@ -59,7 +60,7 @@ std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) 
                       aa.baseSpp, aa.maxSpp, aa.threshold);
         std::string out = text;
         for (std::size_t k = 0; k < r.adaptiveLevelPixels.size(); ++k) {
-            const bool sweepUp = int(k) + 1 == adaptiveLevels(aa);
+            const bool sweepUp = int(k) + 1 > adaptiveLevels(aa) - aa.sweepUps;
             std::snprintf(text, sizeof text, " %d spp%s %llu", adaptiveTarget(aa, int(k) + 1), sweepUp ? " (sweep-up)" : "",
                           static_cast<unsigned long long>(r.adaptiveLevelPixels[k]));
             out += text;

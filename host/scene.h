@@ -32,6 +32,7 @@ struct Antialiasing {
     int baseSpp = 2;             // adaptive: first pass, 1, 2 or 4
     int maxSpp = 32;             // adaptive: most samples a pixel gets, a power of 2 above baseSpp
     double threshold = 1.0 / 32.0;  // adaptive: sRGB difference (per channel) that refines
+    int sweepUps = 2;            // adaptive: levels at maxSpp for what propagation finds late, 0 to 2
     std::uint32_t seed = 0;      // scrambles the sample positions (independent renders)
 };
 

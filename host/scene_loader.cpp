@@ -109,6 +109,7 @@ void readRender(ObjectReader r, RenderSettings& s) {
         s.aa.baseSpp = aa.integer("base_spp", s.aa.baseSpp);
         s.aa.maxSpp = aa.integer("max_spp", s.aa.maxSpp);
         s.aa.threshold = aa.number("threshold", s.aa.threshold);
+        s.aa.sweepUps = aa.integer("sweep_ups", s.aa.sweepUps);
         const int seed = aa.integer("seed", 0);
         if (seed < 0) aa.fail("seed", "must not be negative");
         s.aa.seed = static_cast<std::uint32_t>(seed);

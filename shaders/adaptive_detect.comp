@@ -8,9 +8,10 @@
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
 //     differ, or it disagrees with one of its 8 neighbours (both sides of an edge).
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
-//     and below the next level's target (its own error decides how far it goes), and list every
-//     neighbour it now disagrees with that was not refined at this level (propagation finds
-//     what the base samples missed; the last, sweep-up level brings those to max_spp).
+//     and below the next level's target (its own error decides how far it goes), and list the
+//     neighbours it now disagrees with that were never refined, or, when its own samples' hashes
+//     differ, that were refined at an earlier level (propagation finds what the base samples
+//     missed; the sweep-up levels bring those to max_spp).
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
 #extension GL_GOOGLE_include_directive : require
 
@@ -73,12 +74,19 @@ void main() {
         return;
     }
     if (uncertain(self) && self.count < tile.nextTarget) list(pixel, next);
+    // An unrefined neighbour is listed on any disagreement; one refined at an earlier level only
+    // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
+    // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.
+    const bool feature = (self.flags & kPixelHashMismatch) != 0u;
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
             ivec2 q = ivec2(pixel) + ivec2(dx, dy);
             if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
             uint index = q.y * size.x + q.x;
-            if (pixelLevels[index] < tile.level && disagree(self, pixelSamples[index])) list(uvec2(q), next);
+            uint level = pixelLevels[index];
+            if ((level == 0u || (feature && level < tile.level)) && disagree(self, pixelSamples[index])) {
+                list(uvec2(q), next);
+            }
         }
     }
 }

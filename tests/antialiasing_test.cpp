@@ -51,16 +51,21 @@ TEST(PixelSampler, PositionsDependOnPixelIndexAndSeedOnly) {
 TEST(Antialiasing, SettingsAreValidated) {
     Antialiasing aa;
     EXPECT_EQ(antialiasingProblem(aa), "");
-    EXPECT_EQ(adaptiveLevels(aa), 2 + kSweepUpLevels);  // 2 -> 8 -> 32, then sweep-ups at 32
+    EXPECT_EQ(adaptiveLevels(aa), 4);  // 2 -> 8 -> 32, then two sweep-ups at 32
     EXPECT_EQ(adaptiveTarget(aa, 1), 8);
     EXPECT_EQ(adaptiveTarget(aa, 2), 32);
-    EXPECT_EQ(adaptiveTarget(aa, 2 + kSweepUpLevels), 32);
+    EXPECT_EQ(adaptiveTarget(aa, 4), 32);
     aa.maxSpp = 48;
     EXPECT_NE(antialiasingProblem(aa).find("power of 2"), std::string::npos);
     aa.maxSpp = 64;  // 2 -> 8 -> 32 -> 64: the last level doubles
     EXPECT_EQ(antialiasingProblem(aa), "");
-    EXPECT_EQ(adaptiveLevels(aa), 3 + kSweepUpLevels);
+    EXPECT_EQ(adaptiveLevels(aa), 5);
     EXPECT_EQ(adaptiveTarget(aa, 3), 64);
+    aa.sweepUps = 0;
+    EXPECT_EQ(adaptiveLevels(aa), 3);
+    aa.sweepUps = 3;
+    EXPECT_NE(antialiasingProblem(aa).find("sweep_ups"), std::string::npos);
+    aa.sweepUps = 2;
     aa.baseSpp = 1;
     aa.maxSpp = kMaxAdaptiveSpp;
     EXPECT_LE(adaptiveLevels(aa), kMaxAdaptiveLevels);

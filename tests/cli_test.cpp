@@ -203,6 +203,13 @@ TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --max-spp 48");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("antialiasing: max_spp must be a power of 2"), std::string::npos) << r.output;
+    r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --base-spp 4 --max-spp 16 --sweep-ups 0");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("antialias   adaptive, base 4 spp, up to 16"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("sweep-up"), std::string::npos) << r.output;
+    r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --base-spp 3");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("base_spp must be 1, 2 or 4"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --aa blurry");
     EXPECT_NE(r.exitCode, 0) << r.output;
 }

@@ -258,6 +258,10 @@ TEST(SceneLoader, AntialiasingSettingsParseAndAreChecked) {
     EXPECT_EQ(s.render.aa.maxSpp, 16);
     EXPECT_EQ(s.render.aa.threshold, 0.05);
     EXPECT_EQ(s.render.aa.seed, 3u);
+    EXPECT_EQ(s.render.aa.sweepUps, 2) << "the default";
+    EXPECT_EQ(test::sceneFromJson(R"({"render": {"aa": {"mode": "adaptive", "sweep_ups": 0}}})").render.aa.sweepUps, 0);
+    EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "adaptive", "sweep_ups": 5}}})"),
+              "bad.json: render.aa.sweep_ups: must be in [0, 2]");
     EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "fancy"}}})"),
               "bad.json: render.aa.mode: unknown mode \"fancy\" (expected none, uniform or adaptive)");
     EXPECT_EQ(errorFor(R"({"render": {"aa": {"mode": "adaptive", "max_spp": 48}}})"),
