@@ -268,12 +268,17 @@ int runAaBench(const AaBenchOptions& o) {
                << fixed(100.0 * defaults->detectMs / defaults->ms, 2) << " % (target <= 10 %).\n";
         }
 
-        // The plot: error against time and against total rays, one curve per mode.
-        auto series = [&](const std::string& mode, glm::vec3 colour, bool byTime) {
-            PlotSeries s{mode, colour, {}};
+        // The plot: error against time and against total rays, one curve per mode, adaptive split
+        // into its families (base_spp, sweep_ups) so that each curve is one threshold sweep.
+        auto family = [](const Run& run) {
+            if (run.mode != "adaptive") return run.mode;
+            return "adaptive b" + std::to_string(run.aa.baseSpp) + " s" + std::to_string(run.aa.sweepUps);
+        };
+        auto series = [&](const std::string& label, glm::vec3 colour, bool byTime) {
+            PlotSeries s{label, colour, {}};
             std::vector<const Row*> picked;
             for (const Row& r : rows) {
-                if (r.run.mode == mode) picked.push_back(&r);
+                if (family(r.run) == label) picked.push_back(&r);
             }
             std::sort(picked.begin(), picked.end(), [](const Row* a, const Row* b) { return a->totalRays < b->totalRays; });
             for (const Row* r : picked) s.points.push_back({byTime ? r->ms : double(r->totalRays), r->error.rmse});
@@ -283,7 +288,13 @@ int runAaBench(const AaBenchOptions& o) {
         for (bool byTime : {true, false}) {
             PlotPanel p{name + (byTime ? ": RMSE vs time" : ": RMSE vs rays"), byTime ? "render ms" : "total rays", "RMSE", {}};
             p.series.push_back(series("uniform", {0.12f, 0.38f, 0.75f}, byTime));
-            p.series.push_back(series("adaptive", {0.9f, 0.45f, 0.1f}, byTime));
+            const glm::vec3 palette[] = {{0.9f, 0.45f, 0.1f}, {0.75f, 0.15f, 0.15f}, {0.2f, 0.6f, 0.25f}, {0.55f, 0.3f, 0.7f}};
+            std::vector<std::string> families;
+            for (const Row& r : rows) {
+                const std::string f = family(r.run);
+                if (r.run.mode == "adaptive" && std::find(families.begin(), families.end(), f) == families.end()) families.push_back(f);
+            }
+            for (std::size_t i = 0; i < families.size(); ++i) p.series.push_back(series(families[i], palette[i % 4], byTime));
             p.series.push_back(series("none", {0.4f, 0.4f, 0.4f}, byTime));
             panels.push_back(p);
         }
