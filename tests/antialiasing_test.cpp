@@ -148,6 +148,25 @@ TEST_P(Sampling, OnePixelThinPoleIsFound) {
     EXPECT_LT(c.maxAbsDiff, 0.1) << c.summary();
 }
 
+TEST_P(Sampling, PropagationDoesNotChaseASmoothGradient) {
+    // A plane lit from close by: a smooth shading gradient steeper than the threshold between
+    // neighbours, no edge. The base pass lists the steep part (neighbours disagree); propagation
+    // must not then run on through it level after level.
+    Scene s = test::sceneFromJson(R"({
+      "camera": {"from": [0, 0, -3], "at": [0, 0, 0], "fov": 60},
+      "image": {"width": 48, "height": 36}, "ambient": [0, 0, 0],
+      "materials": {"matte": {"ka": 0, "kd": 1, "ks": 0}},
+      "lights": [{"type": "point", "position": [0.3, 0.2, -0.15], "intensity": [1, 1, 1]}],
+      "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, -1], "material": "matte"}]})");
+    RenderResult r = render(withAa(s, AaMode::Adaptive));
+    ASSERT_EQ(r.adaptiveLevelPixels.size(), 4u);
+    std::cout << "[ gradient ] listed by level:";
+    for (std::uint64_t n : r.adaptiveLevelPixels) std::cout << " " << n;
+    std::cout << "\n";
+    EXPECT_GT(r.adaptiveLevelPixels[0], 50u) << "the steep part disagrees with its neighbours";
+    EXPECT_EQ(r.adaptiveLevelPixels[2] + r.adaptiveLevelPixels[3], 0u) << "nothing for the sweep-ups to find";
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Sampling, ::testing::Values(Backend::Cpu, Backend::Vulkan),
                          [](const auto& p) { return std::string(test::backendName(p.param)); });
 
