@@ -194,6 +194,20 @@ TEST_F(Cli, BenchScenesPrintsTheTableWithMachineAndDevice) {
     EXPECT_NE(r.output.find("| Whitted, depth 4 | CPU | 16x16 |"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, BenchAaRefusesBadAdaptiveSettingsBeforeRendering) {
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:x:32");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("--adaptive \"2:x:32\": expected BASE:INVERSE:MAX[:SWEEP]"), std::string::npos) << r.output;
+    r = run("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:48");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("max_spp must be a power of 2"), std::string::npos) << r.output;
+    r = run("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:32:3");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("sweep_ups must be in [0, 2]"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(path("cache"))) << "nothing rendered";
+}
+
 TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
     std::string scene = write("ok.json", kSmallScene);
     RunResult r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa uniform --spp 4");
