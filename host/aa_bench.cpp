@@ -209,7 +209,7 @@ int runAaBench(const AaBenchOptions& o) {
                     double(best.rays.camera) / double(s.width * s.height), best.rays.camera, best.rays.total(),
                     measure(best.image, reference)};
             rows.push_back(row);
-            csv << name << "," << run.mode << "," << run.setting << "," << row.meanSpp << "," << row.cameraRays << ","
+            csv << name << "," << run.mode << ",\"" << run.setting << "\"," << row.meanSpp << "," << row.cameraRays << ","
                 << row.totalRays << "," << row.ms << "," << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "") << ","
                 << row.error.rmse << "," << row.error.psnr << "," << row.error.maxError << ","
                 << 100.0 * row.error.fractionOver1 << "\n";
