@@ -168,12 +168,10 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
             const PixelState& self = at(x, y);
             if (uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) enlist(x, y, k + 1, nextList);
             // Never-refined neighbours on any disagreement; earlier-refined ones only when this
-            // pixel holds a discontinuity and theirs agree (a feature their samples may all have
-            // missed, not a gradient, nor an edge pixel its own uncertainty handles).
+            // pixel holds a discontinuity (a feature their samples may have missed, not a gradient).
             forNeighbours(x, y, [&](int qx, int qy) {
                 const int level = at(qx, qy).level;
-                const bool missedFeature = self.mismatch && level < k && !at(qx, qy).mismatch;
-                if ((level == 0 || missedFeature) && disagree(self, at(qx, qy))) {
+                if ((level == 0 || (self.mismatch && level < k)) && disagree(self, at(qx, qy))) {
                     enlist(qx, qy, k + 1, nextList);
                 }
             });

@@ -10,8 +10,8 @@
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
 //     and below the next level's target (its own error decides how far it goes), and list the
 //     neighbours it now disagrees with that were never refined, or, when its own samples' hashes
-//     differ, that were refined at an earlier level with samples that all agree (propagation
-//     finds what the base samples missed; the sweep-up levels bring those to max_spp).
+//     differ, that were refined at an earlier level (propagation finds what the base samples
+//     missed; the sweep-up levels bring those to max_spp).
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
 #extension GL_GOOGLE_include_directive : require
 
@@ -75,9 +75,8 @@ void main() {
     }
     if (uncertain(self) && self.count < tile.nextTarget) list(pixel, next);
     // An unrefined neighbour is listed on any disagreement; one refined at an earlier level only
-    // when this pixel holds a discontinuity itself (its samples' hashes differ) and the
-    // neighbour's samples all agree: a feature they may all have missed, not a smooth gradient
-    // steeper than the threshold, nor an edge pixel that its own uncertainty already handles.
+    // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
+    // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.
     const bool feature = (self.flags & kPixelHashMismatch) != 0u;
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
@@ -85,9 +84,9 @@ void main() {
             if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
             uint index = q.y * size.x + q.x;
             uint level = pixelLevels[index];
-            PixelSamples other = pixelSamples[index];
-            bool missedFeature = feature && level < tile.level && (other.flags & kPixelHashMismatch) == 0u;
-            if ((level == 0u || missedFeature) && disagree(self, other)) list(uvec2(q), next);
+            if ((level == 0u || (feature && level < tile.level)) && disagree(self, pixelSamples[index])) {
+                list(uvec2(q), next);
+            }
         }
     }
 }
