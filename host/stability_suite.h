@@ -1,11 +1,7 @@
-// stability_suite.h — `eclair stability`: hard numerical cases from docs/robustness-catalogue
-// (§P3) built as scenes, rendered on the Vulkan backend and the CPU reference, each measured
-// against an exact double-precision answer and a gate. A first part of the suite: S1 (far
-// spheres), S4 (shadow acne with the scene translated far from the origin), S6 (occluder leaks),
-// S7 (watertight meshes at far centres), S11 (invalid rays), S12 (no NaN/Inf pixel), S14
-// (GPU-vs-CPU agreement, gated at the origin, reported far from it), S8 (GPU BVH against its own
-// brute force), S10 (axis-aligned rays' cost), S13 (glass energy across the critical angle),
-// S16 (highlight error, reported).
+// stability_suite.h — `eclair stability`: the hard numerical cases of docs/robustness-catalogue
+// (§P3, S1-S16) built as scenes, rendered on the Vulkan backend and the CPU reference, each
+// measured against an exact answer and a gate (docs/stability.md lists them). The cases that read
+// hit distances, hit points and path signatures are in stability_probes.h.
 #pragma once
 
 #include <string>
