@@ -92,6 +92,12 @@ Run parseAdaptiveSetting(const std::string& text) {
     return run;
 }
 
+// An adaptive run's family: the settings a threshold sweep keeps ("adaptive b2 m32 s0").
+std::string familyOf(const Run& run) {
+    return "adaptive b" + std::to_string(run.aa.baseSpp) + " m" + std::to_string(run.aa.maxSpp) + " s" +
+           std::to_string(run.aa.sweepUps);
+}
+
 std::vector<Run> sweep(const std::vector<std::string>& adaptive) {
     std::vector<Run> runs;
     runs.push_back({"none", "centre", Antialiasing{}});
@@ -239,18 +245,30 @@ int runAaBench(const AaBenchOptions& o) {
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;
         }
         md << "\n";
-        std::vector<std::pair<double, double>> raysCurve, timeCurve;
+        // Equal error along each adaptive family's threshold sweep (same base_spp, max_spp and
+        // sweep_ups), interpolated log-log between its points.
+        std::vector<std::string> families;
         for (const Row& r : rows) {
-            if (r.run.mode != "adaptive") continue;
-            raysCurve.push_back({double(r.cameraRays), r.error.rmse});
-            timeCurve.push_back({r.ms, r.error.rmse});
+            if (r.run.mode == "adaptive" && std::find(families.begin(), families.end(), familyOf(r.run)) == families.end()) {
+                families.push_back(familyOf(r.run));
+            }
         }
-        const double raysAt = costAtError(raysCurve, u16->error.rmse), msAt = costAtError(timeCurve, u16->error.rmse);
-        if (raysAt > 0 && msAt > 0) {
-            md << "- Equal error, interpolated along the adaptive curve (log-log, between the sweep's points): uniform 16 "
-                  "spp's RMSE with "
-               << fixed(raysAt / double(u16->cameraRays), 3) << " of its camera rays (target <= 0.333) and "
-               << fixed(msAt / u16->ms, 3) << " of its time (target <= 0.5).\n";
+        for (const std::string& f : families) {
+            std::vector<std::pair<double, double>> raysCurve, timeCurve;
+            for (const Row& r : rows) {
+                if (r.run.mode != "adaptive" || familyOf(r.run) != f) continue;
+                raysCurve.push_back({double(r.cameraRays), r.error.rmse});
+                timeCurve.push_back({r.ms, r.error.rmse});
+            }
+            if (raysCurve.size() < 2) continue;
+            const double raysAt = costAtError(raysCurve, u16->error.rmse), msAt = costAtError(timeCurve, u16->error.rmse);
+            if (raysAt > 0 && msAt > 0) {
+                md << "- Equal error along the " << f << " sweep (interpolated log-log): uniform 16 spp's RMSE with "
+                   << fixed(raysAt / double(u16->cameraRays), 3) << " of its camera rays (target <= 0.333) and "
+                   << fixed(msAt / u16->ms, 3) << " of its time (target <= 0.5).\n";
+            } else {
+                md << "- Equal error along the " << f << " sweep: no point reaches uniform 16 spp's RMSE.\n";
+            }
         }
         if (cheapest) {
             md << "- Cheapest sweep point at or below that error: adaptive " << cheapest->run.setting << " ("
@@ -269,11 +287,8 @@ int runAaBench(const AaBenchOptions& o) {
         }
 
         // The plot: error against time and against total rays, one curve per mode, adaptive split
-        // into its families (base_spp, sweep_ups) so that each curve is one threshold sweep.
-        auto family = [](const Run& run) {
-            if (run.mode != "adaptive") return run.mode;
-            return "adaptive b" + std::to_string(run.aa.baseSpp) + " s" + std::to_string(run.aa.sweepUps);
-        };
+        // into its families so that each curve is one threshold sweep.
+        auto family = [](const Run& run) { return run.mode == "adaptive" ? familyOf(run) : run.mode; };
         auto series = [&](const std::string& label, glm::vec3 colour, bool byTime) {
             PlotSeries s{label, colour, {}};
             std::vector<const Row*> picked;
@@ -289,11 +304,6 @@ int runAaBench(const AaBenchOptions& o) {
             PlotPanel p{name + (byTime ? ": RMSE vs time" : ": RMSE vs rays"), byTime ? "render ms" : "total rays", "RMSE", {}};
             p.series.push_back(series("uniform", {0.12f, 0.38f, 0.75f}, byTime));
             const glm::vec3 palette[] = {{0.9f, 0.45f, 0.1f}, {0.75f, 0.15f, 0.15f}, {0.2f, 0.6f, 0.25f}, {0.55f, 0.3f, 0.7f}};
-            std::vector<std::string> families;
-            for (const Row& r : rows) {
-                const std::string f = family(r.run);
-                if (r.run.mode == "adaptive" && std::find(families.begin(), families.end(), f) == families.end()) families.push_back(f);
-            }
             for (std::size_t i = 0; i < families.size(); ++i) p.series.push_back(series(families[i], palette[i % 4], byTime));
             p.series.push_back(series("none", {0.4f, 0.4f, 0.4f}, byTime));
             panels.push_back(p);

@@ -145,6 +145,9 @@ Image plotLogLog(const std::vector<PlotPanel>& panels, int panelWidth, int heigh
         canvas.text((left + right) / 2 - 3 * int(panel.xLabel.size()), height - 18, panel.xLabel, ink);
         canvas.verticalText(ox + 6, (top + bottom) / 2 + 3 * int(panel.yLabel.size()), panel.yLabel, ink);
         int legendY = top + 6;
+        std::size_t longest = 0;
+        for (const PlotSeries& s : panel.series) longest = std::max(longest, s.name.size());
+        const int legendX = right - 8 - 6 * int(longest) - 26;  // 6-pixel glyphs, a 20-pixel swatch
         for (const PlotSeries& s : panel.series) {
             const glm::vec3 c = toLinear(s.colour);
             for (std::size_t i = 0; i + 1 < s.points.size(); ++i) canvas.line(map(s.points[i]), map(s.points[i + 1]), c, 2);
@@ -154,8 +157,8 @@ Image plotLogLog(const std::vector<PlotPanel>& panels, int panelWidth, int heigh
                     for (int dx = -2; dx <= 2; ++dx) canvas.dot(int(q.x) + dx, int(q.y) + dy, c);
                 }
             }
-            canvas.line({double(right - 120), double(legendY + 3)}, {double(right - 100), double(legendY + 3)}, c, 2);
-            canvas.text(right - 94, legendY, s.name, ink);
+            canvas.line({double(legendX), double(legendY + 3)}, {double(legendX + 20), double(legendY + 3)}, c, 2);
+            canvas.text(legendX + 26, legendY, s.name, ink);
             legendY += 11;
         }
     }
