@@ -317,9 +317,10 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                           VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
             stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
-            gpu::TilePush refine{.listIn = built, .targetSamples = gpu::uint(adaptiveTarget(aa, k)), .level = gpu::uint(k)};
+            gpu::TilePush refine{.listIn = built, .level = gpu::uint(k)};
             // One dispatch per sample index: a listed pixel traces index s when it has s samples.
-            for (int s = aa.baseSpp; s < adaptiveTarget(aa, k); ++s) {
+            const int target = adaptiveTarget(aa, k);
+            for (int s = aa.baseSpp; s < target; ++s) {
                 // Barrier to ensure the previous sample's sums are written before this one adds.
                 if (s > aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
                 refine.sampleIndex = gpu::uint(s);

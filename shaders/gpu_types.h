@@ -343,7 +343,7 @@ ECLAIR_STRUCT(TilePush) {
     uvec2 origin;        //  0: first pixel (x, y) of the tile
     uvec2 extent;        //  8: tile size in pixels
     uint listIn;         // 16: refinement / propagation: the work list read (0 or 1)
-    uint targetSamples;  // 20: refinement: samples a listed pixel is brought to
+    uint pad0;           // 20
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
     uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces

@@ -72,6 +72,10 @@ float childEntry(uint ref, vec3 lo, vec3 hi, TraversalRay r, float tMax) {
 bool isLeaf(uint ref) { return (ref & kBvhLeafBit) != 0u; }
 uint leafFirst(uint ref) { return ref & 0x07FFFFFFu; }
 uint leafCount(uint ref) { return ((ref >> 27) & 0xFu) + 1u; }
+uint leafRef(uint first, uint count) { return kBvhLeafBit | ((count - 1u) << 27u) | first; }
+
+// kNaiveBruteForce: every primitive in leaf order, as leaves of the largest size a ref holds.
+const uint kBruteForceLeaf = 16u;
 
 uint primitiveKind(Primitive p) { return p.tag >> kPrimitiveKindShift; }
 uint primitiveMaterial(uint tag) { return tag & kPrimitiveMaterialMask; }
@@ -124,9 +128,9 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
 void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
     if ((kNaive & kNaiveBruteForce) != 0u) {  // every primitive, in leaf order: the BVH's oracle
-        for (uint first = 0u; first < frame.primitiveCount; first += 16u) {
+        for (uint first = 0u; first < frame.primitiveCount; first += kBruteForceLeaf) {
             ECLAIR_LOOP_TICK();
-            hitLeaf(kBvhLeafBit | ((min(16u, frame.primitiveCount - first) - 1u) << 27u) | first, r, hit);
+            hitLeaf(leafRef(first, min(kBruteForceLeaf, frame.primitiveCount - first)), r, hit);
         }
         return;
     }
@@ -283,9 +287,9 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     if (frame.bvhNodeCount == 0u) return transmittance;
     TraversalRay r = traversalRay(o, d);
     if ((kNaive & kNaiveBruteForce) != 0u) {
-        for (uint first = 0u; first < frame.primitiveCount; first += 16u) {
+        for (uint first = 0u; first < frame.primitiveCount; first += kBruteForceLeaf) {
             ECLAIR_LOOP_TICK();
-            filterLeaf(kBvhLeafBit | ((min(16u, frame.primitiveCount - first) - 1u) << 27u) | first, r, tMax, transmittance);
+            filterLeaf(leafRef(first, min(kBruteForceLeaf, frame.primitiveCount - first)), r, tMax, transmittance);
             if (transmittance == vec3(0.0f)) return transmittance;
         }
         return transmittance;
