@@ -32,11 +32,13 @@ Real exactSphereDistance(const Vec3& origin, const Vec3& direction, const Vec3& 
     return t0 > 0 ? t0 : t1 > 0 ? t1 : -1;
 }
 
+}  // namespace
+
 Material emitting() {
     Material m;
     m.ka = 1.0;
     m.kd = m.ks = 0.0;
-    m.diffuse = Vec3(0.5);
+    m.diffuse = Vec3(1.0);
     return m;
 }
 
@@ -52,7 +54,10 @@ Scene sphereScene(const Vec3& centre, double radius, const Camera& camera, int s
     return s;
 }
 
-}  // namespace
+Scene farSphereScene(double distance) {
+    const double fov = 2.0 * std::atan(1.25 / distance) * 180.0 / std::numbers::pi;
+    return sphereScene(Vec3(0.0), 1.0, Camera{{0, 0, -distance}, {0, 0, 0}, {0, 1, 0}, fov}, 101);
+}
 
 Vec3 cameraDirection(const Scene& s, int x, int y) {
     const Vec3 w = glm::normalize(s.camera.at - s.camera.from);
@@ -72,16 +77,16 @@ RenderResult probed(GpuRenderer& gpu, const Scene& s, GpuRenderOptions options) 
 }
 }  // namespace
 
-BackendPair sphereDistanceError(GpuRenderer* gpu, const Vec3& centre, const Vec3& from, const Vec3& at,
-                                double fovDegrees, const GpuRenderOptions& options) {
-    const Scene s = sphereScene(centre, 1.0, Camera{from, at, {0, 1, 0}, fovDegrees}, 101);
+BackendPair sphereDistanceError(GpuRenderer* gpu, const Scene& s, const GpuRenderOptions& options) {
+    const Vec3 centre = s.spheres.front().center, from = s.camera.from;
+    const double radius = s.spheres.front().radius;
     BackendPair e;
     e.cpu = 0.0;
     const CpuRenderer reference(s);
     for (int y = 0; y < s.height; ++y) {
         for (int x = 0; x < s.width; ++x) {
             const Vec3 d = cameraDirection(s, x, y);
-            const Real exact = exactSphereDistance(from, d, centre, 1.0);
+            const Real exact = exactSphereDistance(from, d, centre, radius);
             const auto hit = reference.geometry().nearestHit({from, d});
             if (exact > 0 && hit) e.cpu = std::max(e.cpu, double(std::abs(Real(hit->t) - exact) / exact));
         }
@@ -91,7 +96,7 @@ BackendPair sphereDistanceError(GpuRenderer* gpu, const Vec3& centre, const Vec3
     const RenderResult r = probed(*gpu, s, options);
     for (const gpu::PixelProbe& p : r.probes) {
         if (p.t < 0.0f) continue;
-        const Real exact = exactSphereDistance(asFloat(from), Vec3(p.direction), asFloat(centre), 1.0);
+        const Real exact = exactSphereDistance(asFloat(from), Vec3(p.direction), asFloat(centre), double(float(radius)));
         if (exact > 0) e.vulkan = std::max(e.vulkan, double(std::abs(Real(p.t) - exact) / exact));
     }
     return e;

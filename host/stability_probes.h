@@ -15,18 +15,27 @@ namespace eclair {
 // The camera ray through pixel (x, y)'s centre, exactly as the model defines it, in double.
 Vec3 cameraDirection(const Scene& scene, int x, int y);
 
+// Ambient only, Sd = 1: a pixel shows Sd exactly where the surface is hit.
+Material emitting();
+
+// One emitting sphere, a camera, no lights, depth 0, size x size pixels.
+Scene sphereScene(const Vec3& centre, double radius, const Camera& camera, int size);
+
+// The robustness catalogue's H1 view: a unit sphere at the origin D radii from the camera,
+// filling a 101 x 101 image.
+Scene farSphereScene(double distance);
+
 // A metric on both backends; -1 where a backend did not run.
 struct BackendPair {
     double vulkan = -1;
     double cpu = -1;
 };
 
-// S2: a unit sphere (robustness catalogue H1/H3/H5) seen from `from`, looking at `at`: the
-// largest relative error of the closest-hit distance over the pixels both the exact answer and
-// the backend hit, each backend against the exact root for the ray it traced (the GPU's float
-// ray from its probe, the reference's double ray). `gpu` null: reference only.
-BackendPair sphereDistanceError(GpuRenderer* gpu, const Vec3& centre, const Vec3& from, const Vec3& at,
-                                double fovDegrees, const GpuRenderOptions& options = {});
+// S2: a scene of one sphere (sphereScene; catalogue H1/H3/H5): the largest relative error of
+// the closest-hit distance over the pixels both the exact answer and the backend hit, each
+// backend against the exact root for the ray it traced (the GPU's float ray from its probe, the
+// reference's double ray). `gpu` null: reference only.
+BackendPair sphereDistanceError(GpuRenderer* gpu, const Scene& sphere, const GpuRenderOptions& options = {});
 
 // S3: a ground sphere of radius R with its top at y = 0, a camera 1 above it looking at ground
 // points 0.5, 2, 10 and 100 away (H2): the largest distance of a hit point from the surface, in

@@ -29,6 +29,8 @@ std::string shortNumber(double v) {
     return text;
 }
 
+
+
 // Counts NaN/Inf pixels over every render of the suite (S12).
 struct Finiteness {
     long nonFinite = 0;
@@ -36,14 +38,6 @@ struct Finiteness {
         for (const glm::vec3& p : image.pixels) nonFinite += !(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
     }
 };
-
-Material emitting() {  // ambient only: the pixel shows Sd exactly where the surface is hit
-    Material m;
-    m.ka = 1.0;
-    m.kd = m.ks = 0.0;
-    m.diffuse = Vec3(1.0);
-    return m;
-}
 
 Material matte() {
     Material m;
@@ -56,15 +50,7 @@ Material matte() {
 // S1: a unit sphere D radii away filling the view (H1); % of pixels whose hit/miss differs from
 // the exact answer (distance from the centre to the ray's line below 1), silhouette ties left out.
 double farSphereMisclassified(const Render& render, double distance, Finiteness& finite) {
-    Scene s;
-    s.width = s.height = 101;
-    s.camera.from = {0, 0, -distance};
-    s.camera.at = {0, 0, 0};
-    s.camera.fov = 2.0 * std::atan(1.25 / distance) * 180.0 / std::numbers::pi;
-    s.ambient = Vec3(1.0);
-    s.render.maxDepth = 0;
-    s.materials.push_back(emitting());
-    s.spheres.push_back({{0, 0, 0}, 1.0, 0});
+    const Scene s = farSphereScene(distance);
     RenderResult r = render(s);
     finite.check(r.image);
     long wrong = 0, counted = 0;
@@ -433,8 +419,7 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         RobustnessRow row{name, bits};
         for (double d : sweep({100, 400, 4100}, 4100)) row.farSphere = std::max(row.farSphere, farSphereMisclassified(render, d, finite));
         for (double d : sweep({100, 4100, 1e4}, 4100)) {
-            const double fov = 2.0 * std::atan(1.25 / d) * 180.0 / std::numbers::pi;
-            row.sphereDistance = std::max(row.sphereDistance, sphereDistanceError(&renderer, Vec3(0.0), {0, 0, -d}, {0, 0, 0}, fov, options).vulkan);
+            row.sphereDistance = std::max(row.sphereDistance, sphereDistanceError(&renderer, farSphereScene(d), options).vulkan);
         }
         for (double r : sweep({1e3, 1e4, 1e5, 1e6}, 1e3)) row.groundHeight = std::max(row.groundHeight, groundHeightError(&renderer, r, options).vulkan);
         for (double t : sweep({0, 1e2, 1e3, 1e4, 1e5}, 1e5)) row.acne = std::max(row.acne, acne(render, t, finite));
@@ -503,19 +488,20 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     GpuRenderer* gpuRenderer = gpu.get();
     for (double d : {100.0, 400.0, 4100.0, 7500.0, 1e4}) {
         pair("S2", "sphere hit distance, relative error: unit sphere " + shortNumber(d) + " radii away",
-             sphereDistanceError(gpuRenderer, Vec3(0.0), {0, 0, -d}, {0, 0, 0}, 2.0 * std::atan(1.25 / d) * 180.0 / std::numbers::pi),
-             1e-6);
+             sphereDistanceError(gpuRenderer, farSphereScene(d)), 1e-6);
     }
     {
         const Vec3 c(0.3, -0.2, 0.7), toward = glm::normalize(Vec3(0.2, 0.5, -1.0));
-        pair("S2", "sphere hit distance, relative error: camera at the centre", 
-             sphereDistanceError(gpuRenderer, c, c, c + Vec3(0, 0, 1), 90.0), 1e-6);
+        auto inside = [&](const Vec3& from, const Vec3& at, double fov) {
+            return sphereDistanceError(gpuRenderer, sphereScene(c, 1.0, Camera{from, at, {0, 1, 0}, fov}, 101));
+        };
+        pair("S2", "sphere hit distance, relative error: camera at the centre", inside(c, c + Vec3(0, 0, 1), 90.0), 1e-6);
         pair("S2", "sphere hit distance, relative error: camera (1 - 1e-6) r from the centre",
-             sphereDistanceError(gpuRenderer, c, c + (1.0 - 1e-6) * toward, c - toward, 60.0), 1e-6);
+             inside(c + (1.0 - 1e-6) * toward, c - toward, 60.0), 1e-6);
         const Vec3 surface = c + toward;  // a refracted ray's origin: one spawn offset inside
         const double offset = double(gpu::kRayEpsilon) * (1.0 + std::max({std::abs(surface.x), std::abs(surface.y), std::abs(surface.z)}));
         pair("S2", "sphere hit distance, relative error: refracted ray from one spawn offset inside",
-             sphereDistanceError(gpuRenderer, c, surface - offset * toward, c, 60.0), 1e-6);
+             inside(surface - offset * toward, c, 60.0), 1e-6);
     }
     for (double radius : {1e3, 1e4, 1e5, 1e6}) {
         pair("S3", "ground sphere R = " + shortNumber(radius) + ", camera 1 above: hit height error in ulp(R)",
