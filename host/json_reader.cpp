@@ -1,18 +1,12 @@
 #include "json_reader.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "errors.h"
+#include "text_file.h"
 
 namespace eclair {
 namespace {
-
-std::string formatNumber(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-}
 
 std::string typeName(const nlohmann::json& v) { return v.type_name(); }
 

@@ -17,19 +17,12 @@
 #include "scene_loader.h"
 #include "scene_merge.h"
 #include "stability_probes.h"
+#include "text_file.h"
 
 namespace eclair {
 namespace {
 
 using Render = std::function<RenderResult(const Scene&)>;
-
-std::string shortNumber(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return text;
-}
-
-
 
 // Counts NaN/Inf pixels over every render of the suite (S12).
 struct Finiteness {
@@ -487,7 +480,7 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     };
     GpuRenderer* gpuRenderer = gpu.get();
     for (double d : {100.0, 400.0, 4100.0, 7500.0, 1e4}) {
-        pair("S2", "sphere hit distance, relative error: unit sphere " + shortNumber(d) + " radii away",
+        pair("S2", "sphere hit distance, relative error: unit sphere " + formatNumber(d) + " radii away",
              sphereDistanceError(gpuRenderer, farSphereScene(d)), 1e-6);
     }
     {
@@ -504,7 +497,7 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
              inside(surface - offset * toward, c, 60.0), 1e-6);
     }
     for (double radius : {1e3, 1e4, 1e5, 1e6}) {
-        pair("S3", "ground sphere R = " + shortNumber(radius) + ", camera 1 above: hit height error in ulp(R)",
+        pair("S3", "ground sphere R = " + formatNumber(radius) + ", camera 1 above: hit height error in ulp(R)",
              groundHeightError(gpuRenderer, radius), 0.5);
     }
     {
@@ -543,7 +536,7 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
         results.push_back({"S13", "glass spheres from outside and inside (depth 6): % pixels whose ray-tree path differs from the reference's",
                            glassSignatureFlips(*gpu), -1, 0.0});
         for (double t : {0.0, 1e2, 1e3, 1e4}) {
-            std::string what = "path flips vs the reference, H34 scene translated by T = " + shortNumber(t) + ", depth 0/1/2/3/6: ";
+            std::string what = "path flips vs the reference, H34 scene translated by T = " + formatNumber(t) + ", depth 0/1/2/3/6: ";
             double deepest = 0.0;
             for (int depth : {0, 1, 2, 3, 6}) {
                 deepest = pathFlips(*gpu, t, depth);

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -27,6 +28,12 @@ bool parseNumber(std::string_view token, double& value) {
     if (first != last && *first == '+') ++first;
     auto [end, ec] = std::from_chars(first, last, value);
     return ec == std::errc() && end == last;
+}
+
+std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
 }
 
 }  // namespace eclair

@@ -13,4 +13,7 @@ std::string readTextFile(const std::string& path, const std::string& what);
 // callers check finiteness); false when any character is left over.
 bool parseNumber(std::string_view token, double& value);
 
+// `value` as a short message would show it: %g, 6 significant digits ("1e+06", "0.5").
+std::string formatNumber(double value);
+
 }  // namespace eclair
