@@ -2,7 +2,7 @@
 # bench-scenes.sh — the acceleration benchmark of issue 3, on the Vulkan backend and the CPU
 # reference. Needs the large scenes of ../shared/scenes (or the folder given as $1) and a built
 # eclair (scripts/setup.sh). Prints:
-#   1. `eclair bench-scenes`: bunny (69,630 triangles) at 640x480 with camera rays only and with
+#   1. `eclair-lab bench-scenes`: bunny (69,630 triangles) at 640x480 with camera rays only and with
 #      its framed lighting and shadows; bunny as glass over a mirror floor (full Whitted: shadow,
 #      reflected and refracted rays); balls-sf4 (7,381 spheres) at 512x512. BVH build ms, render
 #      ms, Mrays/s by ray kind, GPU-vs-CPU error, machine and device.
@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 shared="${1:-../shared/scenes}"
-eclair=build/eclair
+eclair=build/eclair-lab
 [ -x "$eclair" ] || { echo "bench-scenes.sh: $eclair missing: run scripts/setup.sh first" >&2; exit 1; }
 for f in "$shared/meshes/bunny.obj" "$shared/spd/balls-sf4.nff"; do
     [ -f "$f" ] || { echo "bench-scenes.sh: $f not found (pass the shared scenes folder as \$1)" >&2; exit 1; }

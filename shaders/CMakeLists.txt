@@ -1,3 +1,8 @@
+# The shared layouts and formats (gpu_types.h, path_signature.h), read by g++ and glslang alike.
+add_library(eclair_gpu_layout INTERFACE)
+target_include_directories(eclair_gpu_layout INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(eclair_gpu_layout INTERFACE glm::glm)
+
 # The compute shaders, compiled to SPIR-V at build time and embedded in eclair_shaders.
 add_library(eclair_shaders STATIC shader_sources.cpp)
 eclair_compile_shader(TARGET eclair_shaders SOURCE whitted.comp NAME whitted_spv)

@@ -11,6 +11,8 @@
 #ifndef ECLAIR_GPU_TYPES_H
 #define ECLAIR_GPU_TYPES_H
 
+#include "render_limits.h"
+
 #ifdef __cplusplus
 #include <cstddef>
 #include <cstdint>
@@ -319,7 +321,7 @@ ECLAIR_STRUCT(AdaptiveControl) {
     uint dispatchY;       // 20
     uint dispatchZ;       // 24
     uint pad2;            // 28
-    uint levelPixels[8];  // 32: pixels listed for refinement level 1, 2, ...
+    uint levelPixels[kMaxAdaptiveLevels];  // 32: pixels listed for refinement level 1, 2, ...
 };
 ECLAIR_CHECK_SIZE(AdaptiveControl, 64)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)

@@ -7,6 +7,7 @@ add_executable(eclair_tests
     cli_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
+    layering_test.cpp
     image_compare_test.cpp
     image_io_test.cpp
     nff_reader_test.cpp
@@ -21,11 +22,13 @@ add_executable(eclair_tests
     scene_loader_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)
-target_link_libraries(eclair_tests PRIVATE eclair_core GTest::gtest_main eclair_warnings)
+target_link_libraries(eclair_tests PRIVATE eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout
+                                           GTest::gtest_main eclair_warnings)
 target_compile_definitions(eclair_tests PRIVATE
     ECLAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ECLAIR_BINARY="$<TARGET_FILE:eclair>")
-add_dependencies(eclair_tests eclair)
+    ECLAIR_BINARY="$<TARGET_FILE:eclair>"
+    ECLAIR_LAB_BINARY="$<TARGET_FILE:eclair-lab>")
+add_dependencies(eclair_tests eclair eclair-lab)
 
 # Each TEST is its own CTest entry. GPU tests run on lavapipe unless ECLAIR_TEST_DEVICE says
 # otherwise; ECLAIR_REQUIRE_VULKAN=1 (set by .ci/run) turns "no Vulkan device" from a skip

@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include "antialiasing.h"
-#include "errors.h"
-#include "gpu_renderer.h"
-#include "image_compare.h"
-#include "pixel_sampler.h"
-#include "scene_loader.h"
+#include "io/scene_loader.h"
+#include "scene/antialiasing.h"
+#include "scene/errors.h"
+#include "scene/image_compare.h"
+#include "scene/pixel_sampler.h"
 #include "test_support.h"
+#include "vulkan/gpu_renderer.h"
 
 namespace eclair {
 namespace {

@@ -7,9 +7,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "bvh_builder.h"
-#include "cpu_bvh_traversal.h"
-#include "cpu_geometry.h"
+#include "cpu/cpu_bvh_traversal.h"
+#include "cpu/cpu_geometry.h"
+#include "scene/bvh_builder.h"
 
 namespace eclair {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "image_io.h"
+#include "io/image_io.h"
 #include "test_support.h"
 
 namespace eclair {
@@ -19,8 +19,8 @@ struct RunResult {
     std::string output;  // stdout and stderr
 };
 
-RunResult run(const std::string& arguments, const std::string& environment = "") {
-    std::string command = environment + " " + std::string(ECLAIR_BINARY) + " " + arguments + " 2>&1";
+RunResult runBinary(const char* binary, const std::string& arguments, const std::string& environment) {
+    std::string command = environment + " " + std::string(binary) + " " + arguments + " 2>&1";
     RunResult r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -30,6 +30,14 @@ RunResult run(const std::string& arguments, const std::string& environment = "")
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
 }
+
+// The product, eclair.
+RunResult run(const std::string& arguments, const std::string& environment = "") {
+    return runBinary(ECLAIR_BINARY, arguments, environment);
+}
+
+// The lab, eclair-lab: benchmarks and the stability suite.
+RunResult runLab(const std::string& arguments) { return runBinary(ECLAIR_LAB_BINARY, arguments, ""); }
 
 class Cli : public ::testing::Test {
 protected:
@@ -184,7 +192,7 @@ TEST_F(Cli, NoShadowsFlagTracesNoShadowRays) {
 
 TEST_F(Cli, BenchScenesPrintsTheTableWithMachineAndDevice) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
-    RunResult r = run("bench-scenes " + test::sourcePath("scenes/spd/tetra-sf3.nff") +
+    RunResult r = runLab("bench-scenes " + test::sourcePath("scenes/spd/tetra-sf3.nff") +
                       " --width 16 --height 16 --repeat 1 --camera-only");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("Machine: "), std::string::npos) << r.output;
@@ -196,16 +204,44 @@ TEST_F(Cli, BenchScenesPrintsTheTableWithMachineAndDevice) {
 
 TEST_F(Cli, BenchAaRefusesBadAdaptiveSettingsBeforeRendering) {
     std::string scene = write("ok.json", kSmallScene);
-    RunResult r = run("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:x:32");
+    RunResult r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:x:32");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("--adaptive \"2:x:32\": expected BASE:INVERSE:MAX[:SWEEP]"), std::string::npos) << r.output;
-    r = run("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:48");
+    r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:48");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("max_spp must be a power of 2"), std::string::npos) << r.output;
-    r = run("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:32:3");
+    r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:32:3");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("sweep_ups must be in [0, 2]"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(path("cache"))) << "nothing rendered";
+}
+
+TEST_F(Cli, TheProductBinaryCarriesNoLabCommands) {
+    for (const char* command : {"bench", "bench-scenes", "bench-aa", "stability"}) {
+        RunResult r = run(std::string(command) + " " + test::sourcePath("scenes/spd/tetra-sf3.nff"));
+        EXPECT_NE(r.exitCode, 0) << command << ": " << r.output;
+        EXPECT_EQ(r.output.find("Machine: "), std::string::npos) << command << ": " << r.output;
+        r = runLab(std::string(command) + " --help");
+        EXPECT_EQ(r.exitCode, 0) << command << ": " << r.output;
+    }
+    RunResult r = runLab("render x.json");
+    EXPECT_NE(r.exitCode, 0) << r.output;
+}
+
+TEST_F(Cli, BenchAaKeepsItsCacheUnderTheOutputFolder) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    // Run from the test's own folder, so that a cache written to the current folder shows.
+    RunResult r = runBinary(ECLAIR_LAB_BINARY, "bench-aa " + scene + " --out " + path("report") +
+                                                   " --width 8 --height 8 --reference-spp 16 --repeat 1 --adaptive 1:4:4:0",
+                            "cd " + dir_.string() + " &&");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(path("report") + "/aa-report.csv")) << r.output;
+    EXPECT_FALSE(fs::is_empty(path("report") + "/cache")) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / ".eclair-cache"));
+    std::size_t entries = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) entries += e.path().filename() != "ok.json";
+    EXPECT_EQ(entries, 1u) << "only report/ was written beside the scene";
 }
 
 TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu_geometry.h"
-#include "errors.h"
-#include "gpu_scene.h"
+#include "cpu/cpu_geometry.h"
+#include "scene/errors.h"
 #include "test_support.h"
+#include "vulkan/gpu_scene.h"
 
 namespace eclair {
 namespace {

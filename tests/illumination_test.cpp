@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu_geometry.h"
+#include "cpu/cpu_geometry.h"
 #include "test_support.h"
 
 namespace eclair {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "image_compare.h"
+#include "scene/image_compare.h"
 
 namespace eclair {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "errors.h"
-#include "image_io.h"
+#include "io/image_io.h"
+#include "scene/errors.h"
 
 namespace eclair {
 namespace {

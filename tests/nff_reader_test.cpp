@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "errors.h"
-#include "nff_reader.h"
+#include "io/nff_reader.h"
+#include "scene/errors.h"
 
 namespace eclair {
 namespace {

@@ -6,8 +6,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "errors.h"
-#include "obj_reader.h"
+#include "io/obj_reader.h"
+#include "scene/errors.h"
 
 namespace eclair {
 namespace {

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu_renderer.h"
-#include "errors.h"
-#include "gpu_renderer.h"
+#include "cpu/cpu_renderer.h"
 #include "path_signature.h"
+#include "scene/errors.h"
 #include "test_support.h"
+#include "vulkan/gpu_renderer.h"
 
 namespace eclair {
 namespace {
@@ -60,12 +60,12 @@ TEST(PixelProbe, ReportsTheCameraRayAndItsClosestHit) {
     const Scene s = test::sceneFromJson(kMirrorScene);
     GpuRenderer gpu(*test::vulkanContext());
     const RenderResult r = gpu.render(s, {.probe = true});
-    const gpu::PixelProbe& centre = r.probes[4 * 9 + 4];
+    const PixelProbe& centre = r.probes[4 * 9 + 4];
     EXPECT_NEAR(centre.direction.z, 1.0f, 1e-6f);
     EXPECT_NEAR(centre.t, 4.0f, 1e-5f) << "the mirror sphere's front, 4 units ahead";
     EXPECT_NEAR(centre.point.z, -1.0f, 1e-5f);
     EXPECT_EQ(r.probes[0].t, -1.0f) << "a miss";
-    for (const gpu::PixelProbe& p : r.probes) EXPECT_NEAR(std::hypot(p.direction.x, p.direction.y, p.direction.z), 1.0f, 1e-6f);
+    for (const PixelProbe& p : r.probes) EXPECT_NEAR(std::hypot(p.direction.x, p.direction.y, p.direction.z), 1.0f, 1e-6f);
     // Probing replaces the image; it needs one ray per pixel.
     Scene sampled = s;
     sampled.render.aa.mode = AaMode::Uniform;

@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "polygon_triangulation.h"
-#include "transform.h"
+#include "scene/polygon_triangulation.h"
+#include "scene/transform.h"
 
 namespace eclair {
 namespace {

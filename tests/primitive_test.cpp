@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "stability_suite.h"
+#include "lab/stability_suite.h"
 #include "test_support.h"
 
 namespace eclair {

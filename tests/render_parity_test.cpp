@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "gpu_renderer.h"
-#include "image_compare.h"
-#include "scene_loader.h"
+#include "io/scene_loader.h"
+#include "scene/image_compare.h"
 #include "test_support.h"
+#include "vulkan/gpu_renderer.h"
 
 namespace eclair {
 namespace {

@@ -1,7 +1,7 @@
 // scene_features_test.cpp — the feature set is exactly what the scene uses.
 #include <gtest/gtest.h>
 
-#include "scene_features.h"
+#include "scene/scene_features.h"
 #include "test_support.h"
 
 namespace eclair {

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "aabb.h"
-#include "errors.h"
-#include "scene_loader.h"
+#include "io/scene_loader.h"
+#include "scene/aabb.h"
+#include "scene/errors.h"
 #include "test_support.h"
 
 namespace eclair {

@@ -14,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "image_compare.h"
-#include "scene_loader.h"
+#include "io/scene_loader.h"
+#include "scene/image_compare.h"
 #include "test_support.h"
 
 namespace eclair {

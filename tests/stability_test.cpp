@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_types.h"
-#include "stability_suite.h"
+#include "lab/stability_suite.h"
 #include "test_support.h"
 
 namespace eclair {

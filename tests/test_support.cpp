@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <memory>
 
-#include "cpu_renderer.h"
-#include "gpu_renderer.h"
-#include "scene_loader.h"
+#include "cpu/cpu_renderer.h"
+#include "io/scene_loader.h"
+#include "vulkan/gpu_renderer.h"
 
 namespace eclair::test {
 namespace {

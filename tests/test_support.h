@@ -6,10 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_options.h"
-#include "render_result.h"
-#include "scene.h"
-#include "vulkan_context.h"
+#include "scene/render_result.h"
+#include "scene/scene.h"
+#include "vulkan/vulkan_context.h"
 
 namespace eclair::test {
 

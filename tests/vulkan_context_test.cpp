@@ -1,9 +1,9 @@
 // vulkan_context_test.cpp — device choice rules (pure) and a real context on lavapipe.
 #include <gtest/gtest.h>
 
-#include "errors.h"
+#include "scene/errors.h"
 #include "test_support.h"
-#include "vulkan_context.h"
+#include "vulkan/vulkan_context.h"
 
 namespace eclair {
 namespace {

@@ -1,0 +1,186 @@
+// cpu_pixel_sampling.cpp — the CPU reference's antialiasing: one ray per pixel centre, uniform
+// supersampling, and adaptive refinement, written from docs/antialiasing.md independently of the
+// shaders (the same rules, its own code, double precision).
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "cpu/cpu_renderer.h"
+#include "scene/antialiasing.h"
+#include "scene/pixel_sampler.h"
+#include "scene/srgb.h"
+
+namespace eclair {
+namespace {
+
+Vec3 clamp01(const Vec3& c) { return glm::clamp(c, Vec3(0.0), Vec3(1.0)); }
+
+Vec3 srgb(const Vec3& c) { return {linearToSrgb(c.x), linearToSrgb(c.y), linearToSrgb(c.z)}; }
+
+// One pixel's samples so far.
+struct PixelState {
+    Vec3 sum{0.0};
+    int count = 0;
+    Vec3 srgbSum{0.0}, srgbSquares{0.0};  // of the samples' sRGB encodings
+    std::uint32_t hash = 0;  // of sample 0
+    bool mismatch = false;   // some sample's hash differs from sample 0's
+    int level = 0;           // highest refinement level this pixel was listed for
+
+    Vec3 srgbMean() const { return srgb(sum / double(std::max(count, 1))); }
+};
+
+}  // namespace
+
+template <typename Body>
+void CpuRenderer::forEachIndex(std::size_t count, RayCounts& rays, Body&& body) const {
+    std::atomic<std::size_t> next{0};
+    std::vector<Tally> perThread(threads_);
+    auto worker = [&](unsigned id) {
+        for (std::size_t i = next++; i < count; i = next++) body(i, perThread[id]);
+    };
+    std::vector<std::jthread> pool;
+    for (unsigned i = 0; i < threads_; ++i) pool.emplace_back(worker, i);
+    pool.clear();  // joins
+    for (const Tally& t : perThread) rays += t.counts;
+}
+
+void CpuRenderer::renderCentres(RenderResult& result) const {
+    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = int(row);
+        for (int x = 0; x < scene_.width; ++x) result.image.at(x, y) = glm::vec3(tracePixel(x, y, tally));
+    });
+}
+
+std::vector<std::uint32_t> CpuRenderer::pixelSignatures() const {
+    std::vector<std::uint32_t> signatures(std::size_t(scene_.width) * std::size_t(scene_.height));
+    RayCounts rays;
+    forEachIndex(std::size_t(scene_.height), rays, [&](std::size_t row, Tally& tally) {
+        for (int x = 0; x < scene_.width; ++x) {
+            tally.signature = 0;
+            tracePixel(x, int(row), tally);
+            signatures[row * std::size_t(scene_.width) + std::size_t(x)] = tally.signature;
+        }
+    });
+    return signatures;
+}
+
+void CpuRenderer::renderUniform(RenderResult& result) const {
+    const Antialiasing& aa = scene_.render.aa;
+    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = int(row);
+        for (int x = 0; x < scene_.width; ++x) {
+            Vec3 sum(0.0);
+            for (int s = 0; s < aa.spp; ++s) {
+                glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
+                sum += clamp01(traceSample(x + o.x, y + o.y, tally));
+            }
+            result.image.at(x, y) = glm::vec3(sum / double(aa.spp));
+        }
+    });
+}
+
+// Breadth-first refinement (docs/antialiasing.md): a base pass, then levels that bring listed
+// pixels to baseSpp * 4^k samples. Pixels disagree when their sRGB means differ by more than the
+// threshold in a channel or their first samples' hashes differ; a pixel is uncertain while the
+// standard error of its sRGB mean exceeds half the threshold in a channel. After the base pass a
+// pixel is listed when it is uncertain, its samples' hashes differ, or it disagrees with one of
+// its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain (and
+// below the next target), and so are the neighbours it now disagrees with that were never
+// refined, or, when its samples' hashes differ, were refined at an earlier level.
+void CpuRenderer::renderAdaptive(RenderResult& result) const {
+    const Antialiasing& aa = scene_.render.aa;
+    const int w = scene_.width, h = scene_.height;
+    std::vector<PixelState> pixels(std::size_t(w) * std::size_t(h));
+    auto at = [&](int x, int y) -> PixelState& { return pixels[std::size_t(y) * std::size_t(w) + std::size_t(x)]; };
+    auto addSamples = [&](int x, int y, int target, Tally& tally) {
+        PixelState& p = at(x, y);
+        for (int s = p.count; s < target; ++s) {
+            glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
+            tally.hash = 0;
+            Vec3 c = clamp01(traceSample(x + o.x, y + o.y, tally));
+            p.sum += c;
+            Vec3 e = srgb(c);
+            p.srgbSum += e;
+            p.srgbSquares += e * e;
+            if (s == 0) p.hash = tally.hash;
+            else if (tally.hash != p.hash) p.mismatch = true;
+        }
+        p.count = std::max(p.count, target);
+    };
+    // The standard error of the pixel's sRGB mean above half the threshold in some channel.
+    auto uncertain = [&](const PixelState& p) {
+        if (p.count < 2) return false;
+        const double n = double(p.count);
+        const Vec3 mean = p.srgbSum / n;
+        const Vec3 variance = glm::max(Vec3(0.0), (p.srgbSquares - p.srgbSum * mean) / (n - 1.0));
+        const Vec3 squaredError = variance / n;
+        return std::max({squaredError.x, squaredError.y, squaredError.z}) > 0.25 * aa.threshold * aa.threshold;
+    };
+    auto disagree = [&](const PixelState& a, const PixelState& b) {
+        Vec3 d = glm::abs(a.srgbMean() - b.srgbMean());
+        return a.hash != b.hash || std::max({d.x, d.y, d.z}) > aa.threshold;
+    };
+    auto forNeighbours = [&](int x, int y, auto&& f) {
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                int qx = x + dx, qy = y + dy;
+                if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+                f(qx, qy);
+            }
+        }
+    };
+
+    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = int(row);
+        for (int x = 0; x < w; ++x) addSamples(x, y, aa.baseSpp, tally);
+    });
+
+    // Lists hold pixels in the order they were found; each pixel's result depends only on its
+    // own samples, so the order does not matter.
+    std::vector<std::pair<int, int>> list;
+    auto enlist = [&](int x, int y, int level, std::vector<std::pair<int, int>>& into) {
+        if (at(x, y).level >= level) return;
+        at(x, y).level = level;
+        into.emplace_back(x, y);
+    };
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const PixelState& self = at(x, y);
+            bool refine = uncertain(self) || self.mismatch;
+            forNeighbours(x, y, [&](int qx, int qy) {
+                refine = refine || disagree(self, at(qx, qy));
+            });
+            if (refine) enlist(x, y, 1, list);
+        }
+    }
+    const int levels = adaptiveLevels(aa);
+    for (int k = 1; k <= levels; ++k) {
+        result.adaptiveLevelPixels.push_back(list.size());
+        const int target = adaptiveTarget(aa, k);
+        forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
+            addSamples(list[i].first, list[i].second, target, tally);
+        });
+        if (k == levels) break;
+        std::vector<std::pair<int, int>> nextList;
+        for (auto [x, y] : list) {
+            const PixelState& self = at(x, y);
+            if (uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) enlist(x, y, k + 1, nextList);
+            // Never-refined neighbours on any disagreement; earlier-refined ones only when this
+            // pixel holds a discontinuity (a feature their samples may have missed, not a gradient).
+            forNeighbours(x, y, [&](int qx, int qy) {
+                const int level = at(qx, qy).level;
+                if ((level == 0 || (self.mismatch && level < k)) && disagree(self, at(qx, qy))) {
+                    enlist(qx, qy, k + 1, nextList);
+                }
+            });
+        }
+        list = std::move(nextList);
+    }
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) result.image.at(x, y) = glm::vec3(at(x, y).sum / double(at(x, y).count));
+    }
+}
+
+}  // namespace eclair

@@ -1,0 +1,75 @@
+// cpu_renderer.h — the reference renderer: the lecture's recursive ray tree in double precision,
+// multithreaded over rows. Shares the Scene with the Vulkan backend, nothing else.
+#pragma once
+
+#include "cpu/cpu_geometry.h"
+#include "scene/render_result.h"
+#include "scene/scene.h"
+
+namespace eclair {
+
+// What tracing one camera sample adds up: rays by kind, the sample's ray-tree hash (what it hit
+// at each node, the branch, the shadow-ray outcomes) for adaptive antialiasing, and its path
+// signature (shaders/path_signature.h), which the shader's probes compute alike.
+struct Tally {
+    RayCounts counts;
+    std::uint32_t hash = 0;
+    std::uint32_t signature = 0;
+    std::uint32_t shadowBits = 0;  // of the current hit: bit i set when point light i was blocked
+    bool blocked = false;          // the last shadow ray was blocked
+};
+
+class CpuRenderer {
+public:
+    // threads = 0: one per hardware thread. Builds the reference's BVH unless brute force.
+    explicit CpuRenderer(const Scene& scene, unsigned threads = 0,
+                         cpu::PrimitiveSearch search = cpu::PrimitiveSearch::Bvh);
+
+    RenderResult render() const;
+
+    // The path signature (Tally::signature) of every pixel centre's ray tree, row-major: what the
+    // shader's probes report as PixelProbe::signature.
+    std::vector<std::uint32_t> pixelSignatures() const;
+
+    const cpu::SceneGeometry& geometry() const { return geometry_; }
+
+    // The radiance of one camera ray through pixel (x, y)'s centre (for tests).
+    Vec3 tracePixel(int x, int y, Tally& tally) const;
+    // The radiance of the camera ray through film position (fx, fy), in pixels from the image's
+    // top-left corner.
+    Vec3 traceSample(double fx, double fy, Tally& tally) const;
+
+private:
+    // Intensity returned along `ray`, a node of the ray tree at `depth` with path `weight` and
+    // signature path `path`.
+    Vec3 trace(const cpu::Ray& ray, int depth, std::uint32_t path, double weight, Tally& tally) const;
+    // A child ray: traced only while its weight is positive and >= min_weight.
+    Vec3 traceChild(const cpu::Ray& ray, int depth, std::uint32_t path, double weight, Tally& tally,
+                    std::uint64_t RayCounts::*kind) const;
+    // ka Sd Ia + sum over light samples of f(d) Il (kd Sd N.L + W Ss (V.R)^n), shadowed.
+    // Shadow rays start at shadowOrigin; n is the shading normal facing v.
+    Vec3 localIllumination(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n, const Vec3& v,
+                           const Material& m, Tally& tally) const;
+    Vec3 lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec3& n, const Vec3& v,
+                     const Material& m,
+                     const Vec3& position, const Vec3& intensity, const Vec3& attenuation,
+                     Tally& tally) const;
+    cpu::Ray cameraRay(double fx, double fy) const;
+    // The antialiasing modes (cpu_pixel_sampling.cpp): one sample at each pixel centre, N
+    // uniform samples, adaptive refinement. Each fills result.image and result.rays.
+    void renderCentres(RenderResult& result) const;
+    void renderUniform(RenderResult& result) const;
+    void renderAdaptive(RenderResult& result) const;
+    // Runs body(i, tally) for every i in [0, count) on threads_ threads (rows, or the pixels of
+    // a work list) and adds the tallies to `rays`.
+    template <typename Body>
+    void forEachIndex(std::size_t count, RayCounts& rays, Body&& body) const;
+
+    const Scene& scene_;
+    unsigned threads_;
+    cpu::SceneGeometry geometry_;
+    Vec3 u_, v_, w_;   // camera basis
+    double tanHalfFov_;
+};
+
+}  // namespace eclair

@@ -1,0 +1,11 @@
+# Files in and out: the JSON, NFF and OBJ/MTL scene readers with includes, and image files.
+add_library(eclair_io STATIC
+    image_io.cpp
+    json_reader.cpp
+    nff_reader.cpp
+    obj_reader.cpp
+    scene_loader.cpp
+    text_file.cpp)
+target_link_libraries(eclair_io
+    PUBLIC eclair_scene nlohmann_json::nlohmann_json
+    PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader_double eclair_warnings)

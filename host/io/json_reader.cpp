@@ -1,0 +1,141 @@
+#include "io/json_reader.h"
+
+#include <cmath>
+
+#include "io/text_file.h"
+#include "scene/errors.h"
+
+namespace eclair {
+namespace {
+
+std::string typeName(const nlohmann::json& v) { return v.type_name(); }
+
+}  // namespace
+
+ObjectReader::ObjectReader(const nlohmann::json& value, std::string path, std::string file)
+    : value_(value), path_(std::move(path)), file_(std::move(file)) {
+    if (!value_.is_object()) {
+        throw SceneError(file_ + ": " + (path_.empty() ? "top level" : path_) +
+                         ": expected an object, got " + typeName(value_));
+    }
+}
+
+std::string ObjectReader::keyPath(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+}
+
+void ObjectReader::fail(const std::string& key, const std::string& message) const {
+    throw SceneError(file_ + ": " + keyPath(key) + ": " + message);
+}
+
+bool ObjectReader::has(const std::string& key) const { return value_.contains(key); }
+
+const nlohmann::json& ObjectReader::child(const std::string& key) {
+    if (!has(key)) fail(key, "missing required key");
+    used_.insert(key);
+    return value_.at(key);
+}
+
+double ObjectReader::requiredNumber(const std::string& key) {
+    const nlohmann::json& v = child(key);
+    if (!v.is_number()) fail(key, "expected a number, got " + typeName(v));
+    double d = v.get<double>();
+    if (!std::isfinite(d)) fail(key, "must be finite (got " + formatNumber(d) + ")");
+    return d;
+}
+
+double ObjectReader::number(const std::string& key, double fallback) {
+    return has(key) ? requiredNumber(key) : fallback;
+}
+
+int ObjectReader::integer(const std::string& key, int fallback) {
+    if (!has(key)) return fallback;
+    const nlohmann::json& v = child(key);
+    if (!v.is_number_integer()) fail(key, "expected an integer, got " + typeName(v));
+    auto i = v.get<long long>();
+    if (i < -1'000'000'000LL || i > 1'000'000'000LL) fail(key, "integer out of range");
+    return static_cast<int>(i);
+}
+
+bool ObjectReader::boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const nlohmann::json& v = child(key);
+    if (!v.is_boolean()) fail(key, "expected true or false, got " + typeName(v));
+    return v.get<bool>();
+}
+
+std::string ObjectReader::requiredString(const std::string& key) {
+    const nlohmann::json& v = child(key);
+    if (!v.is_string()) fail(key, "expected a string, got " + typeName(v));
+    return v.get<std::string>();
+}
+
+std::string ObjectReader::string(const std::string& key, const std::string& fallback) {
+    return has(key) ? requiredString(key) : fallback;
+}
+
+glm::dvec3 ObjectReader::requiredVec3(const std::string& key) {
+    const nlohmann::json& v = child(key);
+    if (!v.is_array() || v.size() != 3) {
+        fail(key, "expected an array of 3 numbers, got " +
+                      (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
+    }
+    glm::dvec3 out;
+    for (int i = 0; i < 3; ++i) {
+        const auto& e = v[static_cast<std::size_t>(i)];
+        if (!e.is_number()) {
+            fail(key, "element " + std::to_string(i) + ": expected a number, got " + typeName(e));
+        }
+        out[i] = e.get<double>();
+        if (!std::isfinite(out[i])) fail(key, "element " + std::to_string(i) + " is not finite");
+    }
+    return out;
+}
+
+glm::dvec3 ObjectReader::vec3(const std::string& key, const glm::dvec3& fallback) {
+    return has(key) ? requiredVec3(key) : fallback;
+}
+
+void ObjectReader::finish() const {
+    for (const auto& item : value_.items()) {
+        if (!used_.contains(item.key())) fail(item.key(), "unknown key");
+    }
+}
+
+double requirePositive(ObjectReader& r, const std::string& key, double v) {
+    if (!(v > 0.0)) r.fail(key, "must be > 0 (got " + formatNumber(v) + ")");
+    return v;
+}
+
+double requireNonNegative(ObjectReader& r, const std::string& key, double v) {
+    if (!(v >= 0.0)) r.fail(key, "must be >= 0 (got " + formatNumber(v) + ")");
+    return v;
+}
+
+double requireInRange(ObjectReader& r, const std::string& key, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) {
+        r.fail(key, "must be in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] (got " +
+                        formatNumber(v) + ")");
+    }
+    return v;
+}
+
+glm::dvec3 requireNonNegative(ObjectReader& r, const std::string& key, const glm::dvec3& v) {
+    for (int i = 0; i < 3; ++i) {
+        if (!(v[i] >= 0.0)) {
+            r.fail(key, "element " + std::to_string(i) + " must be >= 0 (got " +
+                            formatNumber(v[i]) + ")");
+        }
+    }
+    return v;
+}
+
+glm::dvec3 requireAttenuation(ObjectReader& r, const std::string& key, const glm::dvec3& v) {
+    requireNonNegative(r, key, v);
+    if (v.x == 0.0 && v.y == 0.0 && v.z == 0.0) {
+        r.fail(key, "attenuation [a0, a1, a2] must not be all zero");
+    }
+    return v;
+}
+
+}  // namespace eclair

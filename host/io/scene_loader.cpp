@@ -1,0 +1,415 @@
+#include "io/scene_loader.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "io/json_reader.h"
+#include "io/nff_reader.h"
+#include "io/obj_reader.h"
+#include "io/text_file.h"
+#include "scene/antialiasing.h"
+#include "scene/errors.h"
+#include "scene/scene_merge.h"
+
+namespace eclair {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr int kMaxIncludeDepth = 8;
+
+// Where a scene is being loaded from: the folder relative paths start in, and the chain of files
+// being included (to refuse cycles).
+struct LoadContext {
+    fs::path directory;
+    std::vector<std::string> chain;  // canonical paths, outermost first
+};
+
+Scene loadSceneFile(const std::string& path, LoadContext context);
+
+constexpr int kMaxDepthLimit = 64;
+constexpr int kMaxAreaSamples = 64;
+
+// Line and column of a byte offset, for messages about malformed JSON.
+std::string lineColumn(std::string_view text, std::size_t offset) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return std::to_string(line) + ":" + std::to_string(column);
+}
+
+std::string indexPath(const std::string& array, std::size_t i) {
+    return array + "[" + std::to_string(i) + "]";
+}
+
+void readCamera(ObjectReader r, Camera& camera) {
+    camera.from = r.vec3("from", camera.from);
+    camera.at = r.vec3("at", camera.at);
+    camera.up = r.vec3("up", camera.up);
+    camera.fov = r.number("fov", camera.fov);
+    if (!(camera.fov > 0.0 && camera.fov < 180.0)) {
+        r.fail("fov", "vertical field of view must be in (0, 180) degrees");
+    }
+    glm::dvec3 view = camera.at - camera.from;
+    if (glm::length(view) == 0.0) r.fail("at", "must differ from camera.from");
+    double upLength = glm::length(camera.up);
+    if (upLength == 0.0) r.fail("up", "must not be the zero vector");
+    if (glm::length(glm::cross(view / glm::length(view), camera.up / upLength)) < 1e-9) {
+        r.fail("up", "must not be parallel to the viewing direction");
+    }
+    r.finish();
+}
+
+void readImage(ObjectReader r, Scene& scene) {
+    scene.width = r.integer("width", scene.width);
+    scene.height = r.integer("height", scene.height);
+    if (scene.width < 1 || scene.width > gpu::kMaxImageSide) {
+        r.fail("width", "must be in [1, " + std::to_string(gpu::kMaxImageSide) + "]");
+    }
+    if (scene.height < 1 || scene.height > gpu::kMaxImageSide) {
+        r.fail("height", "must be in [1, " + std::to_string(gpu::kMaxImageSide) + "]");
+    }
+    r.finish();
+}
+
+void readRender(ObjectReader r, RenderSettings& s) {
+    s.maxDepth = r.integer("max_depth", s.maxDepth);
+    if (s.maxDepth < 0 || s.maxDepth > kMaxDepthLimit) {
+        r.fail("max_depth", "must be in [0, " + std::to_string(kMaxDepthLimit) + "]");
+    }
+    s.minWeight = requireInRange(r, "min_weight", r.number("min_weight", s.minWeight), 0.0, 1.0);
+    s.rayAttenuation =
+        requireAttenuation(r, "ray_attenuation", r.vec3("ray_attenuation", s.rayAttenuation));
+    s.shadows = r.boolean("shadows", s.shadows);
+    if (r.has("aa")) {
+        ObjectReader aa(r.child("aa"), r.keyPath("aa"), r.file());
+        const std::string mode = aa.string("mode", aaModeName(s.aa.mode));
+        if (auto m = aaModeNamed(mode)) {
+            s.aa.mode = *m;
+        } else {
+            aa.fail("mode", "unknown mode \"" + mode + "\" (expected none, uniform or adaptive)");
+        }
+        s.aa.spp = aa.integer("spp", s.aa.spp);
+        s.aa.baseSpp = aa.integer("base_spp", s.aa.baseSpp);
+        s.aa.maxSpp = aa.integer("max_spp", s.aa.maxSpp);
+        s.aa.threshold = aa.number("threshold", s.aa.threshold);
+        s.aa.sweepUps = aa.integer("sweep_ups", s.aa.sweepUps);
+        const int seed = aa.integer("seed", 0);
+        if (seed < 0) aa.fail("seed", "must not be negative");
+        s.aa.seed = static_cast<std::uint32_t>(seed);
+        if (std::string problem = antialiasingProblem(s.aa); !problem.empty()) {
+            aa.fail(problem.substr(0, problem.find(' ')), problem.substr(problem.find(' ') + 1));
+        }
+        aa.finish();
+    }
+    r.finish();
+}
+
+Material readMaterial(ObjectReader r, const std::string& name) {
+    Material m;
+    m.name = name;
+    m.ka = requireNonNegative(r, "ka", r.number("ka", m.ka));
+    m.kd = requireNonNegative(r, "kd", r.number("kd", m.kd));
+    m.ks = requireNonNegative(r, "ks", r.number("ks", m.ks));
+    m.shininess = requireNonNegative(r, "n", r.number("n", m.shininess));
+    m.diffuse = requireNonNegative(r, "diffuse", r.vec3("diffuse", m.diffuse));
+    m.specular = requireNonNegative(r, "specular", r.vec3("specular", m.specular));
+    m.kr = requireInRange(r, "kr", r.number("kr", m.kr), 0.0, 1.0);
+    m.kt = requireInRange(r, "kt", r.number("kt", m.kt), 0.0, 1.0);
+    m.ior = requirePositive(r, "ior", r.number("ior", m.ior));
+    m.fresnel = r.boolean("fresnel", m.fresnel);
+    r.finish();
+    return m;
+}
+
+void readLight(ObjectReader r, Scene& scene) {
+    std::string type = r.requiredString("type");
+    if (type == "point") {
+        PointLight light;
+        light.position = r.requiredVec3("position");
+        light.intensity = requireNonNegative(r, "intensity", r.vec3("intensity", light.intensity));
+        light.attenuation =
+            requireAttenuation(r, "attenuation", r.vec3("attenuation", light.attenuation));
+        scene.pointLights.push_back(light);
+    } else if (type == "area") {
+        AreaLight light;
+        light.corner = r.requiredVec3("corner");
+        light.edgeU = r.requiredVec3("edge_u");
+        light.edgeV = r.requiredVec3("edge_v");
+        if (glm::length(light.edgeU) == 0.0) r.fail("edge_u", "must not be the zero vector");
+        if (glm::length(light.edgeV) == 0.0) r.fail("edge_v", "must not be the zero vector");
+        if (glm::length(glm::cross(glm::normalize(light.edgeU), glm::normalize(light.edgeV))) <
+            1e-9) {
+            r.fail("edge_v", "must not be parallel to edge_u");
+        }
+        if (r.has("samples")) {
+            const json& s = r.child("samples");
+            if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() ||
+                !s[1].is_number_integer()) {
+                r.fail("samples", "expected an array of 2 integers");
+            }
+            light.samplesU = s[0].get<int>();
+            light.samplesV = s[1].get<int>();
+            if (light.samplesU < 1 || light.samplesU > kMaxAreaSamples || light.samplesV < 1 ||
+                light.samplesV > kMaxAreaSamples) {
+                r.fail("samples", "each count must be in [1, " + std::to_string(kMaxAreaSamples) +
+                                      "]");
+            }
+        }
+        light.intensity = requireNonNegative(r, "intensity", r.vec3("intensity", light.intensity));
+        light.attenuation =
+            requireAttenuation(r, "attenuation", r.vec3("attenuation", light.attenuation));
+        scene.areaLights.push_back(light);
+    } else {
+        r.fail("type", "unknown light type \"" + type + "\" (expected \"point\" or \"area\")");
+    }
+    r.finish();
+}
+
+std::uint32_t materialIndex(ObjectReader& r, const std::map<std::string, std::uint32_t>& names) {
+    std::string name = r.requiredString("material");
+    auto it = names.find(name);
+    if (it == names.end()) {
+        std::string known;
+        for (const auto& [n, i] : names) known += (known.empty() ? "" : ", ") + n;
+        r.fail("material", "unknown material \"" + name + "\" (defined: " +
+                               (known.empty() ? "none" : known) + ")");
+    }
+    return it->second;
+}
+
+// An array of three points as an object {"0": p0, "1": p1, "2": p2}, so that errors name
+// "key.1" through an ObjectReader.
+json numberedPoints(ObjectReader& r, const std::string& key) {
+    const json& points = r.child(key);
+    if (!points.is_array() || points.size() != 3) r.fail(key, "expected an array of 3 points");
+    json numbered = json::object();
+    for (std::size_t k = 0; k < 3; ++k) numbered[std::to_string(k)] = points[k];
+    return numbered;
+}
+
+Vec3 requireFiniteDirection(ObjectReader& r, const std::string& key) {
+    Vec3 v = r.requiredVec3(key);
+    if (glm::length(v) == 0.0) r.fail(key, "must not be the zero vector");
+    return v;
+}
+
+// {"scale": s or [sx, sy, sz], "rotate": {"axis": [x, y, z], "degrees": a}, "translate": [..]}:
+// scale first, then rotate, then translate.
+Transform readTransform(ObjectReader r) {
+    Vec3 scale(1.0);
+    if (r.has("scale")) {
+        const json& v = r.child("scale");
+        if (v.is_number()) {
+            scale = Vec3(v.get<double>());
+        } else {
+            scale = r.vec3("scale", scale);
+        }
+        if (scale.x == 0.0 || scale.y == 0.0 || scale.z == 0.0) r.fail("scale", "must not be zero");
+    }
+    Vec3 axis(0.0, 1.0, 0.0);
+    double degrees = 0.0;
+    if (r.has("rotate")) {
+        ObjectReader rotate(r.child("rotate"), r.keyPath("rotate"), r.file());
+        axis = rotate.requiredVec3("axis");
+        degrees = rotate.requiredNumber("degrees");
+        if (glm::length(axis) == 0.0) rotate.fail("axis", "must not be the zero vector");
+        rotate.finish();
+    }
+    Vec3 translate = r.vec3("translate", Vec3(0.0));
+    r.finish();
+    return Transform::placement(scale, axis, degrees, translate);
+}
+
+void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::uint32_t>& names,
+                const LoadContext& context) {
+    std::string type = r.requiredString("type");
+    if (type == "sphere") {
+        Sphere s;
+        s.center = r.requiredVec3("center");
+        s.radius = requirePositive(r, "radius", r.requiredNumber("radius"));
+        s.material = materialIndex(r, names);
+        scene.spheres.push_back(s);
+    } else if (type == "plane") {
+        Plane p;
+        p.point = r.requiredVec3("point");
+        p.normal = glm::normalize(requireFiniteDirection(r, "normal"));
+        p.material = materialIndex(r, names);
+        scene.planes.push_back(p);
+    } else if (type == "triangle") {
+        Triangle t;
+        const json vertices = numberedPoints(r, "vertices");
+        ObjectReader v(vertices, r.keyPath("vertices"), r.file());
+        for (std::size_t k = 0; k < 3; ++k) t.vertex[k] = v.requiredVec3(std::to_string(k));
+        if (glm::length(glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0])) == 0.0) {
+            r.fail("vertices", "degenerate triangle (zero area)");
+        }
+        if (r.has("normals")) {
+            const json normals = numberedPoints(r, "normals");
+            ObjectReader n(normals, r.keyPath("normals"), r.file());
+            for (std::size_t k = 0; k < 3; ++k) {
+                t.normal[k] = glm::normalize(requireFiniteDirection(n, std::to_string(k)));
+            }
+            t.smooth = true;
+        }
+        t.material = materialIndex(r, names);
+        scene.triangles.push_back(t);
+    } else if (type == "cone" || type == "cylinder") {
+        Cone c;
+        c.base = r.requiredVec3("base");
+        c.apex = r.requiredVec3("apex");
+        if (type == "cylinder") {
+            c.baseRadius = c.apexRadius = requirePositive(r, "radius", r.requiredNumber("radius"));
+        } else {
+            c.baseRadius = requireNonNegative(r, "base_radius", r.requiredNumber("base_radius"));
+            c.apexRadius = requireNonNegative(r, "apex_radius", r.requiredNumber("apex_radius"));
+            if (c.baseRadius == 0.0 && c.apexRadius == 0.0) r.fail("apex_radius", "both radii are zero");
+        }
+        if (glm::length(c.apex - c.base) == 0.0) r.fail("apex", "must differ from base");
+        c.material = materialIndex(r, names);
+        scene.cones.push_back(c);
+    } else if (type == "mesh" || type == "include") {
+        const std::string file = r.requiredString("file");
+        const fs::path path = context.directory / file;
+        MergeOptions options;
+        if (r.has("transform")) options.transform = readTransform(ObjectReader(r.child("transform"), r.keyPath("transform"), r.file()));
+        if (r.has("material")) options.material = materialIndex(r, names);
+        Scene part;
+        try {
+            if (type == "mesh") {
+                std::string ext = path.extension().string();
+                if (ext != ".obj" && ext != ".OBJ") r.fail("file", "a mesh must be an .obj file (use \"include\" for scenes)");
+                part = readObj(path.string());
+            } else {
+                options.lights = r.boolean("lights", true);
+                part = loadSceneFile(path.string(), context);
+            }
+        } catch (const SceneError& e) {
+            throw SceneError(r.file() + ": " + r.keyPath("file") + ": in \"" + file + "\": " + e.what());
+        }
+        mergeScene(scene, part, options, r.file() + ": " + r.keyPath("file"));
+        scene.notes.insert(scene.notes.end(), part.notes.begin(), part.notes.end());
+    } else {
+        r.fail("type", "unknown object type \"" + type +
+                           "\" (expected sphere, plane, triangle, cone, cylinder, mesh or include)");
+    }
+    r.finish();
+}
+
+const json& requireArray(ObjectReader& r, const std::string& key) {
+    const json& v = r.child(key);
+    if (!v.is_array()) r.fail(key, std::string("expected an array, got ") + v.type_name());
+    return v;
+}
+
+Scene parseJson(std::string_view text, const std::string& sourceName, const LoadContext& context) {
+    json document;
+    try {
+        document = json::parse(text.begin(), text.end(), nullptr, true, /*ignore_comments=*/true);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        if (auto colon = what.find("syntax error"); colon != std::string::npos) {
+            what = what.substr(colon);
+        }
+        throw SceneError(sourceName + ":" + lineColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
+                         ": malformed JSON: " + what);
+    } catch (const json::exception& e) {
+        // e.g. out_of_range 406 for a number like 1e999 that overflows a double
+        std::string what = e.what();
+        if (auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+        throw SceneError(sourceName + ": malformed JSON: " + what);
+    }
+
+    Scene scene;
+    scene.sourcePath = sourceName;
+    ObjectReader top(document, "", sourceName);
+    top.string("description", "");
+    if (top.has("camera")) readCamera(ObjectReader(top.child("camera"), "camera", sourceName), scene.camera);
+    if (top.has("image")) readImage(ObjectReader(top.child("image"), "image", sourceName), scene);
+    scene.background = requireNonNegative(top, "background", top.vec3("background", scene.background));
+    scene.ambient = requireNonNegative(top, "ambient", top.vec3("ambient", scene.ambient));
+    if (top.has("render")) readRender(ObjectReader(top.child("render"), "render", sourceName), scene.render);
+
+    std::map<std::string, std::uint32_t> names;
+    if (top.has("materials")) {
+        ObjectReader materials(top.child("materials"), "materials", sourceName);
+        for (const auto& item : top.child("materials").items()) {
+            names[item.key()] = static_cast<std::uint32_t>(scene.materials.size());
+            scene.materials.push_back(readMaterial(
+                ObjectReader(materials.child(item.key()), "materials." + item.key(), sourceName),
+                item.key()));
+        }
+    }
+    if (top.has("lights")) {
+        const json& lights = requireArray(top, "lights");
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+            readLight(ObjectReader(lights[i], indexPath("lights", i), sourceName), scene);
+        }
+    }
+    if (top.has("objects")) {
+        const json& objects = requireArray(top, "objects");
+        for (std::size_t i = 0; i < objects.size(); ++i) {
+            readObject(ObjectReader(objects[i], indexPath("objects", i), sourceName), scene, names, context);
+        }
+    }
+    top.finish();
+    return scene;
+}
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+Scene loadSceneFile(const std::string& path, LoadContext context) {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(path, ec);
+    std::string key = ec ? path : canonical.string();
+    for (const std::string& outer : context.chain) {
+        if (outer == key) throw SceneError(path + ": includes itself (an include cycle)");
+    }
+    if (int(context.chain.size()) >= kMaxIncludeDepth) {
+        throw SceneError(path + ": includes nested deeper than " + std::to_string(kMaxIncludeDepth));
+    }
+    context.chain.push_back(key);
+    context.directory = fs::path(path).parent_path();
+
+    const std::string ext = lowerExtension(path);
+    if (ext == ".obj") {
+        Scene scene = readObj(path);
+        frameMeshScene(scene);
+        return scene;
+    }
+    const std::string text = readTextFile(path, "scene file");
+    if (ext == ".nff") return parseNff(text, path);
+    if (ext == ".json") return parseJson(text, path, context);
+    throw SceneError(path + ": unknown scene format \"" + ext + "\" (expected .json, .nff or .obj)");
+}
+
+}  // namespace
+
+Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
+    LoadContext context;
+    context.directory = fs::path(sourceName).parent_path();
+    return parseJson(text, sourceName, context);
+}
+
+Scene loadScene(const std::string& path) { return loadSceneFile(path, LoadContext{}); }
+
+}  // namespace eclair

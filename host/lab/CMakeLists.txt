@@ -1,0 +1,17 @@
+# The lab, apart from the product: benchmarks, the antialiasing report, the stability suite and
+# their plots, built as eclair-lab.
+add_library(eclair_lab STATIC
+    bench.cpp
+    bench_aa.cpp
+    bench_scenes.cpp
+    lab_options.cpp
+    loglog_plot.cpp
+    stability_probes.cpp
+    stability_suite.cpp)
+target_link_libraries(eclair_lab
+    PUBLIC eclair_scene eclair_io eclair_cpu eclair_vulkan
+    PRIVATE CLI11::CLI11 eclair_gpu_layout Threads::Threads eclair_warnings)
+
+add_executable(eclair-lab lab_main.cpp)
+target_link_libraries(eclair-lab PRIVATE eclair_lab eclair_warnings)
+set_target_properties(eclair-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -1,0 +1,320 @@
+#include "lab/bench_aa.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "io/image_io.h"
+#include "io/scene_loader.h"
+#include "io/text_file.h"
+#include "lab/bench_scenes.h"
+#include "lab/best_of.h"
+#include "lab/loglog_plot.h"
+#include "scene/antialiasing.h"
+#include "scene/errors.h"
+#include "vulkan/gpu_renderer.h"
+
+namespace eclair {
+namespace {
+
+namespace fs = std::filesystem;
+
+double srgb(double c) { return linearToSrgb(std::clamp(c, 0.0, 1.0)); }
+
+// Errors of `test` against `reference`: RMSE of the linear values; on sRGB-encoded values, PSNR,
+// the largest channel difference and the share of pixels with a channel off by more than 1/255.
+struct ErrorMetrics {
+    double rmse = 0, psnr = 0, maxError = 0, fractionOver1 = 0;
+};
+
+ErrorMetrics measure(const Image& test, const Image& reference) {
+    ErrorMetrics m;
+    double linear = 0, encoded = 0;
+    long over = 0;
+    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
+        double worst = 0;
+        for (int c = 0; c < 3; ++c) {
+            double d = double(test.pixels[i][c]) - double(reference.pixels[i][c]);
+            linear += d * d;
+            double e = srgb(test.pixels[i][c]) - srgb(reference.pixels[i][c]);
+            encoded += e * e;
+            worst = std::max(worst, std::abs(e));
+        }
+        m.maxError = std::max(m.maxError, worst);
+        over += worst > 1.0 / 255.0;
+    }
+    const double n = 3.0 * double(reference.pixels.size());
+    m.rmse = std::sqrt(linear / n);
+    m.psnr = encoded > 0 ? 10.0 * std::log10(n / encoded) : 999.0;
+    m.fractionOver1 = double(over) / double(reference.pixels.size());
+    return m;
+}
+
+struct Run {
+    std::string mode, setting;
+    Antialiasing aa;
+};
+
+struct Row {
+    Run run;
+    double ms = 0, detectMs = -1, meanSpp = 0;
+    std::uint64_t cameraRays = 0, totalRays = 0;
+    ErrorMetrics error;
+};
+
+Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps) {
+    Antialiasing aa;
+    aa.mode = AaMode::Adaptive;
+    aa.baseSpp = base;
+    aa.threshold = 1.0 / inverse;
+    aa.maxSpp = maxSpp;
+    aa.sweepUps = sweepUps;
+    return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp) +
+                            ", sweep " + std::to_string(sweepUps), aa};
+}
+
+// "BASE:INVERSE:MAX[:SWEEP]" -> an adaptive run; throws SceneError naming the option on a bad value.
+Run parseAdaptiveSetting(const std::string& text) {
+    int base = 0, inverse = 0, maxSpp = 0, sweepUps = Antialiasing{}.sweepUps;
+    char tail = 0;
+    const int fields = std::sscanf(text.c_str(), "%d:%d:%d:%d%c", &base, &inverse, &maxSpp, &sweepUps, &tail);
+    if ((fields != 3 && fields != 4) || inverse < 1) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP], e.g. 2:32:32:2 (threshold 1/32)");
+    }
+    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps);
+    if (const std::string problem = antialiasingProblem(run.aa); !problem.empty()) {
+        throw SceneError("--adaptive \"" + text + "\": " + problem);
+    }
+    return run;
+}
+
+// An adaptive run's family: the settings a threshold sweep keeps ("adaptive b2 m32 s0").
+std::string familyOf(const Run& run) {
+    return "adaptive b" + std::to_string(run.aa.baseSpp) + " m" + std::to_string(run.aa.maxSpp) + " s" +
+           std::to_string(run.aa.sweepUps);
+}
+
+std::vector<Run> sweep(const std::vector<std::string>& adaptive) {
+    std::vector<Run> runs;
+    runs.push_back({"none", "centre", Antialiasing{}});
+    for (int spp : {1, 4, 16, 64}) {
+        Antialiasing aa;
+        aa.mode = AaMode::Uniform;
+        aa.spp = spp;
+        runs.push_back({"uniform", std::to_string(spp) + " spp", aa});
+    }
+    struct Setting {
+        int base, inverse, maxSpp, sweepUps;
+    };
+    if (!adaptive.empty()) {
+        for (const std::string& text : adaptive) runs.push_back(parseAdaptiveSetting(text));
+        return runs;
+    }
+    // Base 2 up to 32 without sweep-ups over thresholds (the cheapest curve), the default (2
+    // sweep-ups) over thresholds, and base 1 and base 4 for comparison.
+    for (Setting s : {Setting{2, 8, 32, 0}, {2, 16, 32, 0}, {2, 24, 32, 0}, {2, 32, 32, 0}, {2, 64, 32, 0}, {2, 16, 32, 2},
+                      {2, 32, 32, 2}, {2, 64, 32, 2}, {1, 32, 32, 2}, {4, 32, 64, 2}}) {
+        runs.push_back(adaptiveRun(s.base, s.inverse, s.maxSpp, s.sweepUps));
+    }
+    return runs;
+}
+
+// The reference: the mean of two independent uniform renders (different sample scrambles);
+// half their RMS difference estimates its own error. Cached by the scene text and settings.
+Image referenceFor(GpuRenderer& gpu, const Scene& scene, const std::string& path, const AaBenchOptions& o,
+                   double& referenceRmse) {
+    const std::string text = readTextFile(path, "scene file");
+    std::ostringstream key;
+    key << std::hex << std::hash<std::string>{}(text) << "-" << std::dec << scene.width << "x" << scene.height << "-"
+        << o.referenceSpp << "spp-v1";
+    const fs::path cacheDir = o.cacheDir.empty() ? fs::path(o.outDir) / "cache" : fs::path(o.cacheDir);
+    fs::create_directories(cacheDir);
+    std::array<Image, 2> halves;
+    for (int k = 0; k < 2; ++k) {
+        const fs::path file = cacheDir / (fs::path(path).stem().string() + "-" + key.str() + "-" + char('a' + k) + ".pfm");
+        if (fs::exists(file)) {
+            halves[std::size_t(k)] = readPfm(file.string());
+            continue;
+        }
+        Scene s = scene;
+        s.render.aa.mode = AaMode::Uniform;
+        s.render.aa.spp = o.referenceSpp;
+        s.render.aa.seed = 1000u + std::uint32_t(k);
+        std::fprintf(stderr, "bench-aa: rendering the reference for %s (%d spp, half %d of 2)\n", path.c_str(),
+                     o.referenceSpp, k + 1);
+        halves[std::size_t(k)] = gpu.render(s).image;
+        writeImage(file.string(), halves[std::size_t(k)]);
+    }
+    Image mean(scene.width, scene.height);
+    for (std::size_t i = 0; i < mean.pixels.size(); ++i) mean.pixels[i] = 0.5f * (halves[0].pixels[i] + halves[1].pixels[i]);
+    referenceRmse = measure(halves[0], halves[1]).rmse / 2.0;  // sqrt(MSE(A, B) / 4)
+    return mean;
+}
+
+// The cost at which the adaptive curve reaches `rmse`: the points sorted by cost, the first
+// segment that crosses it, interpolated log-log; < 0 when no point reaches it.
+double costAtError(std::vector<std::pair<double, double>> costError, double rmse) {
+    std::sort(costError.begin(), costError.end());
+    for (std::size_t i = 0; i < costError.size(); ++i) {
+        if (costError[i].second > rmse) continue;
+        if (i == 0) return costError[0].first;
+        auto [c0, e0] = costError[i - 1];
+        auto [c1, e1] = costError[i];
+        if (!(e0 > e1)) return c1;
+        double f = (std::log(e0) - std::log(rmse)) / (std::log(e0) - std::log(e1));
+        return std::exp(std::log(c0) + f * (std::log(c1) - std::log(c0)));
+    }
+    return -1.0;
+}
+
+std::string fixed(double v, int digits) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", digits, v);
+    return text;
+}
+std::string general(double v) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
+}
+
+}  // namespace
+
+int runAaBench(const AaBenchOptions& o) {
+    const std::vector<Run> runs = sweep(o.adaptive);  // bad settings fail before any rendering
+    VulkanContext context({.device = o.device});
+    GpuRenderer gpu(context);
+    fs::create_directories(o.outDir);
+    std::ofstream csv(fs::path(o.outDir) / "aa-report.csv");
+    csv << "scene,mode,setting,mean_spp,camera_rays,total_rays,ms,detect_ms,rmse,psnr_srgb,max_error_srgb,pct_over_1_255\n";
+    std::ostringstream md;
+    md << "Machine: " << describeMachine() << "; Vulkan device: " << context.info().name << " ("
+       << context.info().driver << "); " << o.width << "x" << o.height << "; times are the best of " << o.repeat
+       << " renders.\n";
+
+    for (const std::string& path : o.scenes) {
+        Scene scene = loadScene(path);
+        scene.width = o.width;
+        scene.height = o.height;
+        double referenceRmse = 0;
+        const Image reference = referenceFor(gpu, scene, path, o, referenceRmse);
+        const std::string name = fs::path(path).stem().string();
+        md << "\n### " << name << "\n\nReference: mean of two uniform " << o.referenceSpp
+           << "-spp renders (" << 2 * o.referenceSpp << " spp); its estimated RMSE " << general(referenceRmse)
+           << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | detect ms | RMSE | PSNR dB | max err | > 1/255 |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        std::vector<Row> rows;
+        for (const Run& run : runs) {
+            Scene s = scene;
+            s.render.aa = run.aa;
+            RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s); });
+            Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3,
+                    double(best.rays.camera) / double(s.width * s.height), best.rays.camera, best.rays.total(),
+                    measure(best.image, reference)};
+            rows.push_back(row);
+            csv << name << "," << run.mode << ",\"" << run.setting << "\"," << row.meanSpp << "," << row.cameraRays << ","
+                << row.totalRays << "," << row.ms << "," << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "") << ","
+                << row.error.rmse << "," << row.error.psnr << "," << row.error.maxError << ","
+                << 100.0 * row.error.fractionOver1 << "\n";
+            md << "| " << run.mode << " | " << run.setting << " | " << fixed(row.meanSpp, 2) << " | " << row.cameraRays
+               << " | " << row.totalRays << " | " << fixed(row.ms, 1) << " | "
+               << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "-") << " | " << general(row.error.rmse) << " | "
+               << fixed(row.error.psnr, 1) << " | " << fixed(row.error.maxError, 3) << " | "
+               << fixed(100.0 * row.error.fractionOver1, 2) << " % |\n";
+            std::fprintf(stderr, "bench-aa: %s %s %s: %.1f ms, RMSE %.3g\n", name.c_str(), run.mode.c_str(),
+                         run.setting.c_str(), row.ms, row.error.rmse);
+        }
+
+        // The targets: adaptive against uniform 16 spp.
+        const Row* u16 = nullptr;
+        for (const Row& r : rows) {
+            if (r.run.mode == "uniform" && r.run.aa.spp == 16) u16 = &r;
+        }
+        const Row* cheapest = nullptr;  // adaptive with RMSE <= uniform 16's, fewest camera rays
+        const Row* defaults = nullptr;  // adaptive at the default settings
+        for (const Row& r : rows) {
+            if (r.run.mode != "adaptive") continue;
+            const Antialiasing d{};
+            if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp &&
+                r.run.aa.sweepUps == d.sweepUps) {
+                defaults = &r;
+            }
+            if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;
+        }
+        md << "\n";
+        // Equal error along each adaptive family's threshold sweep (same base_spp, max_spp and
+        // sweep_ups), interpolated log-log between its points.
+        std::vector<std::string> families;
+        for (const Row& r : rows) {
+            if (r.run.mode == "adaptive" && std::find(families.begin(), families.end(), familyOf(r.run)) == families.end()) {
+                families.push_back(familyOf(r.run));
+            }
+        }
+        for (const std::string& f : families) {
+            std::vector<std::pair<double, double>> raysCurve, timeCurve;
+            for (const Row& r : rows) {
+                if (r.run.mode != "adaptive" || familyOf(r.run) != f) continue;
+                raysCurve.push_back({double(r.cameraRays), r.error.rmse});
+                timeCurve.push_back({r.ms, r.error.rmse});
+            }
+            if (raysCurve.size() < 2) continue;
+            const double raysAt = costAtError(raysCurve, u16->error.rmse), msAt = costAtError(timeCurve, u16->error.rmse);
+            if (raysAt > 0 && msAt > 0) {
+                md << "- Equal error along the " << f << " sweep (interpolated log-log): uniform 16 spp's RMSE with "
+                   << fixed(raysAt / double(u16->cameraRays), 3) << " of its camera rays (target <= 0.333) and "
+                   << fixed(msAt / u16->ms, 3) << " of its time (target <= 0.5).\n";
+            } else {
+                md << "- Equal error along the " << f << " sweep: no point reaches uniform 16 spp's RMSE.\n";
+            }
+        }
+        if (cheapest) {
+            md << "- Cheapest sweep point at or below that error: adaptive " << cheapest->run.setting << " ("
+               << general(cheapest->error.rmse) << " <= " << general(u16->error.rmse) << "), with "
+               << fixed(double(cheapest->cameraRays) / double(u16->cameraRays), 3) << " of its camera rays (target <= 0.333), "
+               << fixed(double(cheapest->totalRays) / double(u16->totalRays), 3) << " of its total rays and "
+               << fixed(cheapest->ms / u16->ms, 3) << " of its time (target <= 0.5).\n";
+        } else {
+            md << "- Equal error: no adaptive setting reached uniform 16 spp's RMSE (" << general(u16->error.rmse) << ").\n";
+        }
+        if (defaults) {
+            md << "- Default adaptive (" << defaults->run.setting << "): max error " << fixed(defaults->error.maxError, 3)
+               << " against uniform 16 spp's " << fixed(u16->error.maxError, 3) << " (target: no worse); detection and lists "
+               << fixed(defaults->detectMs, 2) << " ms of " << fixed(defaults->ms, 1) << " ms = "
+               << fixed(100.0 * defaults->detectMs / defaults->ms, 2) << " % (target <= 10 %).\n";
+        }
+
+        // The plot: error against time and against total rays, one curve per mode, adaptive split
+        // into its families so that each curve is one threshold sweep.
+        auto family = [](const Run& run) { return run.mode == "adaptive" ? familyOf(run) : run.mode; };
+        auto series = [&](const std::string& label, glm::vec3 colour, bool byTime) {
+            PlotSeries s{label, colour, {}};
+            std::vector<const Row*> picked;
+            for (const Row& r : rows) {
+                if (family(r.run) == label) picked.push_back(&r);
+            }
+            std::sort(picked.begin(), picked.end(), [](const Row* a, const Row* b) { return a->totalRays < b->totalRays; });
+            for (const Row* r : picked) s.points.push_back({byTime ? r->ms : double(r->totalRays), r->error.rmse});
+            return s;
+        };
+        std::vector<PlotPanel> panels;
+        for (bool byTime : {true, false}) {
+            PlotPanel p{name + (byTime ? ": RMSE vs time" : ": RMSE vs rays"), byTime ? "render ms" : "total rays", "RMSE", {}};
+            p.series.push_back(series("uniform", {0.12f, 0.38f, 0.75f}, byTime));
+            const glm::vec3 palette[] = {{0.9f, 0.45f, 0.1f}, {0.75f, 0.15f, 0.15f}, {0.2f, 0.6f, 0.25f}, {0.55f, 0.3f, 0.7f}};
+            for (std::size_t i = 0; i < families.size(); ++i) p.series.push_back(series(families[i], palette[i % 4], byTime));
+            p.series.push_back(series("none", {0.4f, 0.4f, 0.4f}, byTime));
+            panels.push_back(p);
+        }
+        writeImage((fs::path(o.outDir) / (name + ".png")).string(), plotLogLog(panels));
+    }
+    std::ofstream(fs::path(o.outDir) / "aa-report.md") << md.str();
+    std::printf("%s", md.str().c_str());
+    std::printf("\nWrote %s/aa-report.csv, aa-report.md and one PNG per scene.\n", o.outDir.c_str());
+    return 0;
+}
+
+}  // namespace eclair

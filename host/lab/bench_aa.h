@@ -1,0 +1,27 @@
+// aa_bench.h — `eclair bench-aa`: what each antialiasing mode buys, measured against a
+// ground-truth reference (docs/antialiasing.md). Writes a CSV, a Markdown table and, per scene,
+// a PNG of error against time and against rays (log-log, one curve per mode).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace eclair {
+
+struct AaBenchOptions {
+    std::vector<std::string> scenes;
+    int width = 160;
+    int height = 120;
+    int referenceSpp = 256;             // per reference render; the reference is two of them
+    std::string cacheDir;               // references are cached here; "" = <outDir>/cache
+    std::string outDir = "aa-report";
+    int repeat = 2;                     // best of N for each timing
+    std::string device;
+    // Adaptive settings to sweep instead of the default ones, each "BASE:INVERSE:MAX[:SWEEP]"
+    // (base_spp, 1 / threshold, max_spp, sweep_ups), e.g. "2:32:32:2"; empty: the default sweep.
+    std::vector<std::string> adaptive;
+};
+
+int runAaBench(const AaBenchOptions& options);
+
+}  // namespace eclair

@@ -1,0 +1,23 @@
+// lab_main.cpp — eclair-lab's entry point: the benchmarks (`bench`, `bench-scenes`, `bench-aa`)
+// and the stability suite (`stability`), apart from the product binary. Exit codes as eclair's.
+#include <exception>
+
+#include "lab/lab_options.h"
+#include "scene/errors.h"
+
+int main(int argc, char** argv) {
+    using namespace eclair;
+    try {
+        LabCommandLine cli;
+        if (auto exitCode = parseLabCommandLine(argc, argv, cli)) return *exitCode;
+        switch (cli.command) {
+            case LabCommand::Bench: return runBench(cli.bench);
+            case LabCommand::SceneBench: return runSceneBench(cli.sceneBench);
+            case LabCommand::AaBench: return runAaBench(cli.aaBench);
+            case LabCommand::Stability: return runStability(cli.stability);
+        }
+        return 4;
+    } catch (const std::exception& e) {
+        return reportError("eclair-lab", e);
+    }
+}

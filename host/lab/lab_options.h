@@ -1,0 +1,28 @@
+// lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
+// `bench`, `bench-scenes`, `bench-aa` and `stability`.
+#pragma once
+
+#include <optional>
+
+#include "lab/bench.h"
+#include "lab/bench_aa.h"
+#include "lab/bench_scenes.h"
+#include "lab/stability_suite.h"
+
+namespace eclair {
+
+enum class LabCommand { Bench, SceneBench, AaBench, Stability };
+
+struct LabCommandLine {
+    LabCommand command = LabCommand::Bench;
+    BenchOptions bench;
+    SceneBenchOptions sceneBench;
+    AaBenchOptions aaBench;
+    StabilityOptions stability;
+};
+
+// Parses argv. Returns the exit code to end with when parsing already finished the work
+// (--help) or failed (usage error, printed to stderr); otherwise fills `out`.
+std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCommandLine& out);
+
+}  // namespace eclair

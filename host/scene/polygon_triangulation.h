@@ -1,0 +1,25 @@
+// polygon_triangulation.h — splits a planar polygon, convex or concave, into triangles by ear
+// clipping (a fan from vertex 0 is wrong for concave polygons such as the SPD gears' 144-gons).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace eclair {
+
+using TriangleIndices = std::array<std::uint32_t, 3>;
+
+// Triangles over indices into `polygon`, each in the polygon's own winding order. Zero-area
+// slivers from collinear vertices are dropped. Empty when the polygon has zero area (fewer than
+// three vertices, all collinear, or coincident). Works in the plane of the polygon's Newell
+// normal; a self-intersecting polygon still yields a covering set of triangles.
+std::vector<TriangleIndices> triangulatePolygon(std::span<const Vec3> polygon);
+
+// The Newell normal: area-weighted, not normalised; zero for a degenerate polygon.
+Vec3 newellNormal(std::span<const Vec3> polygon);
+
+}  // namespace eclair

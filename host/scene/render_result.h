@@ -1,0 +1,63 @@
+// render_result.h — what a backend returns: the image and what it cost.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/bvh_builder.h"
+#include "scene/image.h"
+
+namespace eclair {
+
+struct RayCounts {
+    std::uint64_t camera = 0;
+    std::uint64_t shadow = 0;
+    std::uint64_t reflected = 0;  // includes mirror rays replacing a totally reflected refraction
+    std::uint64_t refracted = 0;
+
+    std::uint64_t total() const { return camera + shadow + reflected + refracted; }
+    RayCounts& operator+=(const RayCounts& o) {
+        camera += o.camera;
+        shadow += o.shadow;
+        reflected += o.reflected;
+        refracted += o.refracted;
+        return *this;
+    }
+};
+
+// Million rays per second; 0 for a zero time.
+inline double mraysPerSecond(std::uint64_t rays, double seconds) {
+    return seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0;
+}
+
+// The two renderers: the Vulkan compute shaders, and the double-precision CPU reference.
+enum class Backend { Vulkan, Cpu };
+
+// What the stability suite reads of a pixel's centre ray instead of its colour (Vulkan, with
+// GpuRenderOptions::probe): the camera ray as the shader built it, the distance and point of its
+// closest hit as the shader found them (float, as the shader computed them), and the ray tree's
+// path signature (shaders/path_signature.h), comparable with CpuRenderer::pixelSignatures.
+struct PixelProbe {
+    glm::vec3 direction{0.0f};   // the camera ray's unit direction (from the camera position)
+    float t = -1.0f;             // closest-hit distance; -1 for a miss
+    glm::vec3 point{0.0f};       // the hit point the shading used (refined for spheres and cones)
+    std::uint32_t signature = 0;
+};
+
+struct RenderResult {
+    Image image;
+    RayCounts rays;
+    std::string device;         // "CPU reference (N threads)" or the Vulkan device name
+    double setupSeconds = 0.0;  // BVH build; Vulkan: also packing, upload, pipeline creation
+    double renderSeconds = 0.0; // tracing, including readback
+    BvhStats bvh;               // the tree the backend traced (build time included)
+    std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
+    double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
+    std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
+    std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
+};
+
+}  // namespace eclair

@@ -1,0 +1,112 @@
+#include "vulkan/compute_pipeline.h"
+
+#include "scene/errors.h"
+#include "vulkan/vulkan_check.h"
+
+namespace eclair {
+
+ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipelineDesc& desc)
+    : device_(context.device()), bufferCount_(desc.storageBufferCount) {
+    // Descriptor set layout: one storage buffer per binding, visible to the compute stage.
+    std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount_);
+    for (std::uint32_t i = 0; i < bufferCount_; ++i) {
+        bindings[i] = {.binding = i,
+                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                       .descriptorCount = 1,
+                       .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT};
+    }
+    VkDescriptorSetLayoutCreateInfo setInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+        .bindingCount = bufferCount_,
+        .pBindings = bindings.data(),
+    };
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout));
+    setLayout_ = DescriptorSetLayoutHandle(device_, setLayout);
+
+    VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT,
+                             .offset = 0,
+                             .size = desc.pushConstantBytes};
+    ensure(desc.pushConstantBytes <= context.limits().maxPushConstantsSize,
+           "push constants exceed maxPushConstantsSize");
+    VkPipelineLayoutCreateInfo layoutInfo{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+        .setLayoutCount = 1,
+        .pSetLayouts = &setLayout,
+        .pushConstantRangeCount = desc.pushConstantBytes ? 1u : 0u,
+        .pPushConstantRanges = &push,
+    };
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device_, &layoutInfo, nullptr, &layout));
+    layout_ = PipelineLayoutHandle(device_, layout);
+
+    VkShaderModuleCreateInfo moduleInfo{
+        .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
+        .codeSize = desc.spirv.size_bytes(),
+        .pCode = desc.spirv.data(),
+    };
+    VkShaderModule module = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateShaderModule(device_, &moduleInfo, nullptr, &module));
+    ShaderModuleHandle shader(device_, module);
+
+    // Specialization: constant_id i reads 4 bytes at offset 4 i (VkBool32 or uint).
+    std::vector<VkSpecializationMapEntry> entries(desc.specialization.size());
+    for (std::uint32_t i = 0; i < entries.size(); ++i) {
+        entries[i] = {.constantID = i, .offset = 4 * i, .size = 4};
+    }
+    VkSpecializationInfo specialization{
+        .mapEntryCount = static_cast<std::uint32_t>(entries.size()),
+        .pMapEntries = entries.data(),
+        .dataSize = desc.specialization.size_bytes(),
+        .pData = desc.specialization.data(),
+    };
+    VkComputePipelineCreateInfo pipelineInfo{
+        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                  .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                  .module = module,
+                  .pName = "main",
+                  .pSpecializationInfo = &specialization},
+        .layout = layout,
+    };
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+    pipeline_ = PipelineHandle(device_, pipeline);
+
+    VkDescriptorPoolSize poolSize{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                  .descriptorCount = bufferCount_};
+    VkDescriptorPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+        .maxSets = 1,
+        .poolSizeCount = 1,
+        .pPoolSizes = &poolSize,
+    };
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device_, &poolInfo, nullptr, &pool));
+    pool_ = DescriptorPoolHandle(device_, pool);
+    VkDescriptorSetAllocateInfo allocInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+        .descriptorPool = pool,
+        .descriptorSetCount = 1,
+        .pSetLayouts = &setLayout,
+    };
+    VK_CHECK(vkAllocateDescriptorSets(device_, &allocInfo, &set_));
+}
+
+void ComputePipeline::bindBuffers(std::span<const VkBuffer> buffers) {
+    ensure(buffers.size() == bufferCount_, "bindBuffers: wrong number of buffers");
+    std::vector<VkDescriptorBufferInfo> infos(buffers.size());
+    std::vector<VkWriteDescriptorSet> writes(buffers.size());
+    for (std::uint32_t i = 0; i < buffers.size(); ++i) {
+        infos[i] = {.buffer = buffers[i], .offset = 0, .range = VK_WHOLE_SIZE};
+        writes[i] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                     .dstSet = set_,
+                     .dstBinding = i,
+                     .descriptorCount = 1,
+                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                     .pBufferInfo = &infos[i]};
+    }
+    vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+}
+
+}  // namespace eclair

@@ -1,0 +1,42 @@
+// compute_pipeline.h — a compute pipeline over one descriptor set of storage buffers, with a
+// push-constant range and specialization constants.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "vulkan/vulkan_context.h"
+#include "vulkan/vulkan_handles.h"
+
+namespace eclair {
+
+struct ComputePipelineDesc {
+    std::span<const std::uint32_t> spirv;
+    std::uint32_t storageBufferCount = 0;           // bindings 0 .. count-1
+    std::uint32_t pushConstantBytes = 0;
+    std::span<const std::uint32_t> specialization;  // value of constant_id i at index i
+};
+
+class ComputePipeline {
+public:
+    ComputePipeline(const VulkanContext& context, const ComputePipelineDesc& desc);
+
+    // Points binding i at buffers[i] (whole range).
+    void bindBuffers(std::span<const VkBuffer> buffers);
+
+    VkPipeline pipeline() const { return pipeline_.get(); }
+    VkPipelineLayout layout() const { return layout_.get(); }
+    VkDescriptorSet descriptorSet() const { return set_; }
+
+private:
+    VkDevice device_;
+    std::uint32_t bufferCount_;
+    DescriptorSetLayoutHandle setLayout_;
+    PipelineLayoutHandle layout_;
+    PipelineHandle pipeline_;
+    DescriptorPoolHandle pool_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with the pool
+};
+
+}  // namespace eclair

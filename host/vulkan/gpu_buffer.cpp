@@ -1,0 +1,90 @@
+#include "vulkan/gpu_buffer.h"
+
+#include <cstring>
+#include <optional>
+
+#include "scene/errors.h"
+#include "vulkan/vulkan_check.h"
+
+namespace eclair {
+
+std::uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& memory,
+                               std::uint32_t typeBits, VkMemoryPropertyFlags required,
+                               VkMemoryPropertyFlags preferred) {
+    std::optional<std::uint32_t> fallback;
+    for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+        if (!(typeBits & (1u << i))) continue;
+        VkMemoryPropertyFlags flags = memory.memoryTypes[i].propertyFlags;
+        if ((flags & required) != required) continue;
+        if ((flags & preferred) == preferred) return i;
+        if (!fallback) fallback = i;
+    }
+    if (!fallback) throw UnsupportedError("no Vulkan memory type has the required properties");
+    return *fallback;
+}
+
+GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                     MemoryUse use)
+    : device_(context.device()), size_(size) {
+    VkBufferCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
+        .size = size,
+        .usage = usage,
+        .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+    };
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer));
+    buffer_ = BufferHandle(device_, buffer);
+
+    VkMemoryRequirements needs{};
+    vkGetBufferMemoryRequirements(device_, buffer, &needs);
+    VkMemoryPropertyFlags required = 0, preferred = 0;
+    switch (use) {
+        case MemoryUse::DeviceLocal: required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+        case MemoryUse::Upload:
+            required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            break;
+        case MemoryUse::Readback:
+            required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+            preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+            break;
+    }
+    std::uint32_t type = chooseMemoryType(context.memory(), needs.memoryTypeBits, required, preferred);
+    coherent_ = context.memory().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+    VkMemoryAllocateInfo alloc{
+        .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+        .allocationSize = needs.size,
+        .memoryTypeIndex = type,
+    };
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory));
+    memory_ = MemoryHandle(device_, memory);
+    VK_CHECK(vkBindBufferMemory(device_, buffer, memory, 0));
+    if (use != MemoryUse::DeviceLocal) {
+        VK_CHECK(vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    }
+}
+
+void GpuBuffer::write(const void* data, std::size_t bytes, std::size_t offset) {
+    ensure(mapped_ != nullptr, "GpuBuffer::write on a buffer that is not host-visible");
+    ensure(offset + bytes <= size_, "GpuBuffer::write past the end");
+    std::memcpy(static_cast<char*>(mapped_) + offset, data, bytes);
+}
+
+void GpuBuffer::read(void* data, std::size_t bytes, std::size_t offset) const {
+    ensure(mapped_ != nullptr, "GpuBuffer::read on a buffer that is not host-visible");
+    ensure(offset + bytes <= size_, "GpuBuffer::read past the end");
+    if (!coherent_) {
+        VkMappedMemoryRange range{
+            .sType = VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE,
+            .memory = memory_.get(),
+            .offset = 0,
+            .size = VK_WHOLE_SIZE,
+        };
+        VK_CHECK(vkInvalidateMappedMemoryRanges(device_, 1, &range));
+    }
+    std::memcpy(data, static_cast<const char*>(mapped_) + offset, bytes);
+}
+
+}  // namespace eclair

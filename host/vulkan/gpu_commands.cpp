@@ -1,0 +1,68 @@
+#include "vulkan/gpu_commands.h"
+
+#include "vulkan/vulkan_check.h"
+
+namespace eclair {
+
+CommandRunner::CommandRunner(const VulkanContext& context) : context_(context) {
+    VkCommandPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+        .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
+        .queueFamilyIndex = context.queueFamily(),
+    };
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateCommandPool(context.device(), &poolInfo, nullptr, &pool));
+    pool_ = CommandPoolHandle(context.device(), pool);
+    VkCommandBufferAllocateInfo alloc{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+        .commandPool = pool,
+        .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+        .commandBufferCount = 1,
+    };
+    VK_CHECK(vkAllocateCommandBuffers(context.device(), &alloc, &commands_));
+    VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateFence(context.device(), &fenceInfo, nullptr, &fence));
+    fence_ = FenceHandle(context.device(), fence);
+}
+
+VkCommandBuffer CommandRunner::begin() {
+    VK_CHECK(vkResetCommandBuffer(commands_, 0));
+    VkCommandBufferBeginInfo info{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+        .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT,
+    };
+    VK_CHECK(vkBeginCommandBuffer(commands_, &info));
+    return commands_;
+}
+
+void CommandRunner::submitAndWait() {
+    VK_CHECK(vkEndCommandBuffer(commands_));
+    VkFence fence = fence_.get();
+    VK_CHECK(vkResetFences(context_.device(), 1, &fence));
+    VkSubmitInfo submit{
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
+        .commandBufferCount = 1,
+        .pCommandBuffers = &commands_,
+    };
+    VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
+    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+}
+
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess,
+                   VkAccessFlags dstAccess, VkPipelineStageFlags srcStage,
+                   VkPipelineStageFlags dstStage) {
+    VkBufferMemoryBarrier barrier{
+        .sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER,
+        .srcAccessMask = srcAccess,
+        .dstAccessMask = dstAccess,
+        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .buffer = buffer,
+        .offset = 0,
+        .size = VK_WHOLE_SIZE,
+    };
+    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+}
+
+}  // namespace eclair

@@ -1,0 +1,27 @@
+// render_limits.h — limits every part of Eclair shares: the scene loaders and the command line
+// check them, the CPU reference honours them, the shaders' records are sized by them. Read by
+// g++ (namespace gpu, as int so that host code compares without casts) and glslangValidator.
+#ifndef ECLAIR_RENDER_LIMITS_H
+#define ECLAIR_RENDER_LIMITS_H
+
+#ifdef __cplusplus
+namespace gpu {
+#define ECLAIR_LIMIT inline constexpr int
+#else
+#define ECLAIR_LIMIT const int
+#endif
+
+// Largest image width or height. Adaptive work lists pack a pixel as y << 16 | x (16 bits each);
+// 2^14 keeps a whole image's adaptive buffers addressable in 32 bits.
+ECLAIR_LIMIT kMaxImageSide = 16384;
+
+// Most adaptive refinement levels (AdaptiveControl::levelPixels): base_spp 1 to max_spp 1024 is
+// 5 levels, plus at most 2 sweep-ups (antialiasing.h).
+ECLAIR_LIMIT kMaxAdaptiveLevels = 8;
+
+#undef ECLAIR_LIMIT
+#ifdef __cplusplus
+}  // namespace gpu
+#endif
+
+#endif  // ECLAIR_RENDER_LIMITS_H
