@@ -10,6 +10,7 @@ add_executable(eclair_tests
     layering_test.cpp
     image_compare_test.cpp
     image_io_test.cpp
+    kernel_specialization_test.cpp
     nff_reader_test.cpp
     obj_reader_test.cpp
     pixel_probe_test.cpp

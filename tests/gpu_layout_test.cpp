@@ -8,6 +8,7 @@
 #include "scene/errors.h"
 #include "test_support.h"
 #include "vulkan/gpu_scene.h"
+#include "vulkan/kernel_specialization.h"
 
 namespace eclair {
 namespace {
@@ -113,11 +114,14 @@ TEST(GpuLayout, PackSceneRefusesABvhDeeperThanTheTraversalStack) {
 }
 
 TEST(GpuLayout, StackSizeFollowsMaxDepthAndIsChecked) {
-    SceneFeatures f;
-    EXPECT_EQ(specializationFor(f, 0)[gpu::kSpecStackSize], 1u);
-    EXPECT_EQ(specializationFor(f, 5)[gpu::kSpecStackSize], 6u);
-    EXPECT_EQ(specializationFor(f, 31)[gpu::kSpecStackSize], gpu::kMaxStackSize);
-    EXPECT_THROW(specializationFor(f, 32), UnsupportedError);
+    auto stackFor = [](int maxDepth) {
+        return specializationFor(SceneFeatures{}, RenderSettings{.maxDepth = maxDepth}, GpuRenderOptions{}, DeviceInfo{},
+                                 gpu::kPassImage)[gpu::kSpecStackSize];
+    };
+    EXPECT_EQ(stackFor(0), 1u);
+    EXPECT_EQ(stackFor(5), 6u);
+    EXPECT_EQ(stackFor(31), gpu::kMaxStackSize);
+    EXPECT_THROW(stackFor(32), UnsupportedError);
 }
 
 }  // namespace

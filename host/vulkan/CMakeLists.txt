@@ -1,11 +1,17 @@
 # The Vulkan backend: instance and device, checked calls, buffers, pipelines, command
-# submission, packing the scene into the std430 records of shaders/gpu_types.h, the renderer.
+# submission, packing the scene into the std430 records of shaders/gpu_types.h, the
+# specialization constants, and the renderer in its steps (frame, tiles, adaptive refinement).
 add_library(eclair_vulkan STATIC
+    adaptive_refinement.cpp
     compute_pipeline.cpp
     gpu_buffer.cpp
     gpu_commands.cpp
+    gpu_frame.cpp
     gpu_renderer.cpp
     gpu_scene.cpp
+    kernel_dispatch.cpp
+    kernel_specialization.cpp
+    tile_tracer.cpp
     vulkan_check.cpp
     vulkan_context.cpp)
 target_link_libraries(eclair_vulkan

@@ -20,9 +20,8 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
         .bindingCount = bufferCount_,
         .pBindings = bindings.data(),
     };
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout));
-    setLayout_ = DescriptorSetLayoutHandle(device_, setLayout);
+    setLayout_ = VK_CREATE(DescriptorSetLayoutHandle, vkCreateDescriptorSetLayout, device_, setInfo);
+    const VkDescriptorSetLayout setLayout = setLayout_.get();
 
     VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT,
                              .offset = 0,
@@ -36,18 +35,14 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
         .pushConstantRangeCount = desc.pushConstantBytes ? 1u : 0u,
         .pPushConstantRanges = &push,
     };
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device_, &layoutInfo, nullptr, &layout));
-    layout_ = PipelineLayoutHandle(device_, layout);
+    layout_ = VK_CREATE(PipelineLayoutHandle, vkCreatePipelineLayout, device_, layoutInfo);
 
     VkShaderModuleCreateInfo moduleInfo{
         .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
         .codeSize = desc.spirv.size_bytes(),
         .pCode = desc.spirv.data(),
     };
-    VkShaderModule module = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateShaderModule(device_, &moduleInfo, nullptr, &module));
-    ShaderModuleHandle shader(device_, module);
+    const ShaderModuleHandle shader = VK_CREATE(ShaderModuleHandle, vkCreateShaderModule, device_, moduleInfo);
 
     // Specialization: constant_id i reads 4 bytes at offset 4 i (VkBool32 or uint).
     std::vector<VkSpecializationMapEntry> entries(desc.specialization.size());
@@ -64,10 +59,10 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
         .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                   .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                  .module = module,
+                  .module = shader.get(),
                   .pName = "main",
                   .pSpecializationInfo = &specialization},
-        .layout = layout,
+        .layout = layout_.get(),
     };
     VkPipeline pipeline = VK_NULL_HANDLE;
     VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
@@ -81,12 +76,10 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
         .poolSizeCount = 1,
         .pPoolSizes = &poolSize,
     };
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device_, &poolInfo, nullptr, &pool));
-    pool_ = DescriptorPoolHandle(device_, pool);
+    pool_ = VK_CREATE(DescriptorPoolHandle, vkCreateDescriptorPool, device_, poolInfo);
     VkDescriptorSetAllocateInfo allocInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-        .descriptorPool = pool,
+        .descriptorPool = pool_.get(),
         .descriptorSetCount = 1,
         .pSetLayouts = &setLayout,
     };

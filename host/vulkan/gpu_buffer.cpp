@@ -32,12 +32,10 @@ GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUs
         .usage = usage,
         .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
     };
-    VkBuffer buffer = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer));
-    buffer_ = BufferHandle(device_, buffer);
+    buffer_ = VK_CREATE(BufferHandle, vkCreateBuffer, device_, info);
 
     VkMemoryRequirements needs{};
-    vkGetBufferMemoryRequirements(device_, buffer, &needs);
+    vkGetBufferMemoryRequirements(device_, buffer_.get(), &needs);
     VkMemoryPropertyFlags required = 0, preferred = 0;
     switch (use) {
         case MemoryUse::DeviceLocal: required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
@@ -57,12 +55,10 @@ GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUs
         .allocationSize = needs.size,
         .memoryTypeIndex = type,
     };
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory));
-    memory_ = MemoryHandle(device_, memory);
-    VK_CHECK(vkBindBufferMemory(device_, buffer, memory, 0));
+    memory_ = VK_CREATE(MemoryHandle, vkAllocateMemory, device_, alloc);
+    VK_CHECK(vkBindBufferMemory(device_, buffer_.get(), memory_.get(), 0));
     if (use != MemoryUse::DeviceLocal) {
-        VK_CHECK(vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, &mapped_));
+        VK_CHECK(vkMapMemory(device_, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));
     }
 }
 

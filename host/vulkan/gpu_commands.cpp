@@ -10,20 +10,16 @@ CommandRunner::CommandRunner(const VulkanContext& context) : context_(context) {
         .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
         .queueFamilyIndex = context.queueFamily(),
     };
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateCommandPool(context.device(), &poolInfo, nullptr, &pool));
-    pool_ = CommandPoolHandle(context.device(), pool);
+    pool_ = VK_CREATE(CommandPoolHandle, vkCreateCommandPool, context.device(), poolInfo);
     VkCommandBufferAllocateInfo alloc{
         .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-        .commandPool = pool,
+        .commandPool = pool_.get(),
         .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
         .commandBufferCount = 1,
     };
     VK_CHECK(vkAllocateCommandBuffers(context.device(), &alloc, &commands_));
     VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFence(context.device(), &fenceInfo, nullptr, &fence));
-    fence_ = FenceHandle(context.device(), fence);
+    fence_ = VK_CREATE(FenceHandle, vkCreateFence, context.device(), fenceInfo);
 }
 
 VkCommandBuffer CommandRunner::begin() {
@@ -63,6 +59,22 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess
         .size = VK_WHOLE_SIZE,
     };
     vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+}
+
+void computeBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
+    bufferBarrier(cmd, buffer, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+}
+
+void readBack(VkCommandBuffer cmd, const GpuBuffer& from, const GpuBuffer& to, VkDeviceSize bytes) {
+    // Barrier to ensure every shader write has landed before the copy.
+    bufferBarrier(cmd, from.handle(), VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = bytes == VK_WHOLE_SIZE ? from.size() : bytes};
+    vkCmdCopyBuffer(cmd, from.handle(), to.handle(), 1, &region);
+    // Barrier to ensure the copy is visible to the host once the fence signals.
+    bufferBarrier(cmd, to.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT);
 }
 
 }  // namespace eclair

@@ -1,5 +1,5 @@
 // gpu_commands.h — small helpers of the Vulkan backend: staged uploads, one-shot command
-// buffers submitted and waited on, and buffer barriers.
+// buffers submitted and waited on, buffer barriers and copies back to the host.
 #pragma once
 
 #include <algorithm>
@@ -54,5 +54,12 @@ private:
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess,
                    VkAccessFlags dstAccess, VkPipelineStageFlags srcStage,
                    VkPipelineStageFlags dstStage);
+
+// Shader writes to `buffer` done before later dispatches read or add to it (compute to compute).
+void computeBarrier(VkCommandBuffer cmd, VkBuffer buffer);
+
+// Copies the first `bytes` of `from` (all of it by default) into the host-visible `to` at the
+// end of `cmd`, after every shader write to `from` and visible to the host once the fence signals.
+void readBack(VkCommandBuffer cmd, const GpuBuffer& from, const GpuBuffer& to, VkDeviceSize bytes = VK_WHOLE_SIZE);
 
 }  // namespace eclair

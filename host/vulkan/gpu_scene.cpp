@@ -13,6 +13,7 @@
 namespace eclair {
 namespace {
 
+float toFloat(double d) { return static_cast<float>(d); }
 gpu::vec3 toFloat(const Vec3& v) { return gpu::vec3(v); }
 gpu::vec4 toFloat4(const Vec3& v) { return gpu::vec4(gpu::vec3(v), 0.0f); }
 
@@ -32,7 +33,7 @@ gpu::vec3 roundUp(const Vec3& v) {
     return f;
 }
 
-gpu::vec4 withW(const Vec3& v, double w) { return gpu::vec4(gpu::vec3(v), static_cast<float>(w)); }
+gpu::vec4 withW(const Vec3& v, double w) { return gpu::vec4(gpu::vec3(v), toFloat(w)); }
 
 gpu::uint tagOf(PrimitiveKind kind, std::uint32_t material, bool smooth) {
     if (material > gpu::kPrimitiveMaterialMask) {
@@ -57,8 +58,6 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
     }
     for (const BvhNode& node : bvh.nodes) data.bvhNodes.push_back(toGpuNode(node));
     data.bvhStats = bvh.stats;
-    data.frame.bvhNodeCount = static_cast<gpu::uint>(data.bvhNodes.size());
-    data.frame.primitiveCount = static_cast<gpu::uint>(refs.size());
 
     const bool smoothScene = std::any_of(scene.triangles.begin(), scene.triangles.end(),
                                          [](const Triangle& t) { return t.smooth; });
@@ -71,7 +70,7 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
         case PrimitiveKind::Sphere: {
             const Sphere& s = scene.spheres[ref.index];
             g.a = toFloat(s.center);
-            g.b = gpu::vec4(static_cast<float>(s.radius), 0.0f, 0.0f, 0.0f);
+            g.b = gpu::vec4(toFloat(s.radius), 0.0f, 0.0f, 0.0f);
             g.tag = tagOf(ref.kind, s.material, false);
             break;
         }
@@ -93,8 +92,7 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
             double length = glm::length(axis);
             g.a = toFloat(c.base);
             g.b = withW(axis / length, length);
-            g.c = gpu::vec4(static_cast<float>(c.baseRadius), static_cast<float>(c.apexRadius),
-                            0.0f, 0.0f);
+            g.c = gpu::vec4(toFloat(c.baseRadius), toFloat(c.apexRadius), 0.0f, 0.0f);
             g.tag = tagOf(ref.kind, c.material, false);
             break;
         }
@@ -104,76 +102,89 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
     }
 }
 
+gpu::Material toGpu(const Material& m) {
+    const double r0 = (m.ior - 1.0) / (m.ior + 1.0);
+    return {.diffuse = toFloat(m.diffuse),
+            .kd = toFloat(m.kd),
+            .specular = toFloat(m.specular),
+            .ks = toFloat(m.ks),
+            .ka = toFloat(m.ka),
+            .shininess = toFloat(m.shininess),
+            .kr = toFloat(m.kr),
+            .kt = toFloat(m.kt),
+            .ior = toFloat(m.ior),
+            .fresnelF0 = toFloat(r0 * r0),
+            .fresnel = m.fresnel ? 1u : 0u};
+}
+
+gpu::Plane toGpu(const Plane& p) {
+    return {.point = toFloat(p.point), .material = p.material, .normal = toFloat(p.normal)};
+}
+
+gpu::PointLight toGpu(const PointLight& l) {
+    return {.position = toFloat(l.position), .intensity = toFloat(l.intensity), .attenuation = toFloat(l.attenuation)};
+}
+
+gpu::AreaLight toGpu(const AreaLight& l) {
+    return {.corner = toFloat(l.corner),
+            .samplesU = static_cast<gpu::uint>(l.samplesU),
+            .edgeU = toFloat(l.edgeU),
+            .samplesV = static_cast<gpu::uint>(l.samplesV),
+            .edgeV = toFloat(l.edgeV),
+            .sampleIntensity = toFloat(l.intensity / double(l.samplesU * l.samplesV)),
+            .attenuation = toFloat(l.attenuation)};
+}
+
+// Each of the scene's records as its std430 record, in order.
+template <typename Record>
+auto packAll(const std::vector<Record>& records) {
+    std::vector<decltype(toGpu(records.front()))> out;
+    out.reserve(records.size());
+    for (const Record& r : records) out.push_back(toGpu(r));
+    return out;
+}
+
 }  // namespace
+
+gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount, gpu::uint bvhNodeCount) {
+    const Camera& c = scene.camera;
+    const Vec3 w = glm::normalize(c.at - c.from);
+    const Vec3 u = glm::normalize(glm::cross(w, c.up));
+    const Vec3 v = glm::cross(u, w);
+    const double tanHalf = std::tan(c.fov * std::numbers::pi / 360.0);
+    const double aspect = double(scene.width) / double(scene.height);
+    const Antialiasing& aa = scene.render.aa;
+    const int samples = aa.mode == AaMode::Uniform ? aa.spp : aa.mode == AaMode::Adaptive ? aa.baseSpp : 1;
+    return {.eye = toFloat4(c.from),
+            .axisU = toFloat4(u * (tanHalf * aspect)),
+            .axisV = toFloat4(v * tanHalf),
+            .axisW = toFloat4(w),
+            .background = toFloat4(scene.background),
+            .ambient = toFloat4(scene.ambient),
+            .rayAttenuation = toFloat(scene.render.rayAttenuation),
+            .minWeight = toFloat(scene.render.minWeight),
+            .width = static_cast<gpu::uint>(scene.width),
+            .height = static_cast<gpu::uint>(scene.height),
+            .maxDepth = static_cast<gpu::uint>(scene.render.maxDepth),
+            .primitiveCount = primitiveCount,
+            .planeCount = static_cast<gpu::uint>(scene.planes.size()),
+            .pointLightCount = static_cast<gpu::uint>(scene.pointLights.size()),
+            .areaLightCount = static_cast<gpu::uint>(scene.areaLights.size()),
+            .bvhNodeCount = bvhNodeCount,
+            .samplesPerPixel = static_cast<gpu::uint>(samples),
+            .sampleSeed = aa.seed,
+            .aaThreshold = toFloat(aa.threshold)};
+}
 
 GpuSceneData packScene(const Scene& scene) {
     GpuSceneData data;
-    const Camera& c = scene.camera;
-    Vec3 w = glm::normalize(c.at - c.from);
-    Vec3 u = glm::normalize(glm::cross(w, c.up));
-    Vec3 v = glm::cross(u, w);
-    double tanHalf = std::tan(c.fov * std::numbers::pi / 360.0);
-    double aspect = double(scene.width) / double(scene.height);
-
-    gpu::FrameUniforms& f = data.frame;
-    f.eye = toFloat4(c.from);
-    f.axisU = toFloat4(u * (tanHalf * aspect));
-    f.axisV = toFloat4(v * tanHalf);
-    f.axisW = toFloat4(w);
-    f.background = toFloat4(scene.background);
-    f.ambient = toFloat4(scene.ambient);
-    f.rayAttenuation = toFloat(scene.render.rayAttenuation);
-    f.minWeight = static_cast<float>(scene.render.minWeight);
-    f.width = static_cast<gpu::uint>(scene.width);
-    f.height = static_cast<gpu::uint>(scene.height);
-    f.maxDepth = static_cast<gpu::uint>(scene.render.maxDepth);
-    f.primitiveCount = 0;  // set below with the BVH
-    f.planeCount = static_cast<gpu::uint>(scene.planes.size());
-    f.pointLightCount = static_cast<gpu::uint>(scene.pointLights.size());
-    f.areaLightCount = static_cast<gpu::uint>(scene.areaLights.size());
-
-    for (const Material& m : scene.materials) {
-        gpu::Material g{};
-        g.diffuse = toFloat(m.diffuse);
-        g.kd = static_cast<float>(m.kd);
-        g.specular = toFloat(m.specular);
-        g.ks = static_cast<float>(m.ks);
-        g.ka = static_cast<float>(m.ka);
-        g.shininess = static_cast<float>(m.shininess);
-        g.kr = static_cast<float>(m.kr);
-        g.kt = static_cast<float>(m.kt);
-        g.ior = static_cast<float>(m.ior);
-        double r0 = (m.ior - 1.0) / (m.ior + 1.0);
-        g.fresnelF0 = static_cast<float>(r0 * r0);
-        g.fresnel = m.fresnel ? 1u : 0u;
-        data.materials.push_back(g);
-    }
+    data.materials = packAll(scene.materials);
     packPrimitives(scene, data);
-    for (const Plane& p : scene.planes) {
-        gpu::Plane g{};
-        g.point = toFloat(p.point);
-        g.normal = toFloat(p.normal);
-        g.material = p.material;
-        data.planes.push_back(g);
-    }
-    for (const PointLight& l : scene.pointLights) {
-        gpu::PointLight g{};
-        g.position = toFloat(l.position);
-        g.intensity = toFloat(l.intensity);
-        g.attenuation = toFloat(l.attenuation);
-        data.pointLights.push_back(g);
-    }
-    for (const AreaLight& l : scene.areaLights) {
-        gpu::AreaLight g{};
-        g.corner = toFloat(l.corner);
-        g.edgeU = toFloat(l.edgeU);
-        g.edgeV = toFloat(l.edgeV);
-        g.samplesU = static_cast<gpu::uint>(l.samplesU);
-        g.samplesV = static_cast<gpu::uint>(l.samplesV);
-        g.sampleIntensity = toFloat(l.intensity / double(l.samplesU * l.samplesV));
-        g.attenuation = toFloat(l.attenuation);
-        data.areaLights.push_back(g);
-    }
+    data.planes = packAll(scene.planes);
+    data.pointLights = packAll(scene.pointLights);
+    data.areaLights = packAll(scene.areaLights);
+    data.frame = frameUniformsFor(scene, static_cast<gpu::uint>(data.primitives.size()),
+                                  static_cast<gpu::uint>(data.bvhNodes.size()));
     return data;
 }
 
@@ -193,35 +204,6 @@ gpu::BvhNode toGpuNode(const BvhNode& node) {
     g.leftRef = node.child[0];
     g.rightRef = node.child[1];
     return g;
-}
-
-std::array<std::uint32_t, gpu::kSpecCount> specializationFor(const SceneFeatures& f, int maxDepth) {
-    unsigned stack = stackSizeFor(maxDepth);
-    if (stack > gpu::kMaxStackSize) {
-        throw UnsupportedError("render.max_depth " + std::to_string(maxDepth) +
-                               " needs a ray stack of " + std::to_string(stack) +
-                               " entries; the Vulkan backend supports at most " +
-                               std::to_string(gpu::kMaxStackSize) + " (max_depth " +
-                               std::to_string(gpu::kMaxStackSize - 1) +
-                               "); use --backend cpu or a smaller --max-depth");
-    }
-    std::array<std::uint32_t, gpu::kSpecCount> values{};
-    values[gpu::kSpecShadows] = f.shadows;
-    values[gpu::kSpecTransparentShadows] = f.transparentShadows;
-    values[gpu::kSpecReflection] = f.reflection;
-    values[gpu::kSpecRefraction] = f.refraction;
-    values[gpu::kSpecPointLights] = f.pointLights;
-    values[gpu::kSpecAreaLights] = f.areaLights;
-    values[gpu::kSpecLightAttenuation] = f.lightAttenuation;
-    values[gpu::kSpecRayAttenuation] = f.rayAttenuation;
-    values[gpu::kSpecFresnel] = f.fresnel;
-    values[gpu::kSpecSpecular] = f.specular;
-    values[gpu::kSpecStackSize] = stack;
-    values[gpu::kSpecSpheres] = f.spheres;
-    values[gpu::kSpecTriangles] = f.triangles;
-    values[gpu::kSpecCones] = f.cones;
-    values[gpu::kSpecSmoothNormals] = f.smoothNormals;
-    return values;
 }
 
 }  // namespace eclair

@@ -2,13 +2,11 @@
 // Vulkan: the packing is testable on any machine.
 #pragma once
 
-#include <array>
 #include <vector>
 
 #include "gpu_types.h"
 #include "scene/bvh_builder.h"
 #include "scene/scene.h"
-#include "scene/scene_features.h"
 
 namespace eclair {
 
@@ -29,12 +27,12 @@ struct GpuSceneData {
 // index does not fit the primitive tag.
 GpuSceneData packScene(const Scene& scene);
 
+// Every field of the frame's uniforms: the pre-scaled camera, the scene's constants and counts,
+// and the antialiasing samples per pixel (uniform: spp; adaptive: base_spp; none: 1), seed and
+// threshold. packScene fills GpuSceneData::frame with it.
+gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount, gpu::uint bvhNodeCount);
+
 // The float32 node of a host node, its boxes rounded outwards so they stay conservative.
 gpu::BvhNode toGpuNode(const BvhNode& node);
-
-// Specialization-constant values, indexed by the kSpec* ids. Throws UnsupportedError when the
-// scene's max_depth needs a deeper pending-ray stack than the shader allows.
-std::array<std::uint32_t, gpu::kSpecCount> specializationFor(const SceneFeatures& features,
-                                                             int maxDepth);
 
 }  // namespace eclair

@@ -1,10 +1,14 @@
-// vulkan_handles.h — move-only owners of device-level Vulkan objects. Declare members in
-// creation order and destruction order is right by construction.
+// vulkan_handles.h — move-only owners of device-level Vulkan objects, and VK_CREATE, which makes
+// one with a checked call. Declare members in creation order and destruction order is right by
+// construction.
 #pragma once
 
+#include <source_location>
 #include <utility>
 
 #include <vulkan/vulkan.h>
+
+#include "vulkan/vulkan_check.h"
 
 namespace eclair {
 
@@ -49,5 +53,17 @@ using PipelineHandle = DeviceHandle<VkPipeline, vkDestroyPipeline>;
 using CommandPoolHandle = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
 using FenceHandle = DeviceHandle<VkFence, vkDestroyFence>;
 using QueryPoolHandle = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
+
+// Creates one device object with `create(device, &info, nullptr, &object)`, checked (a failure
+// names `call` and the caller's line), and hands it to its owner.
+template <typename Owner, typename Info, typename Object>
+Owner createOwned(VkDevice device, VkResult (*create)(VkDevice, const Info*, const VkAllocationCallbacks*, Object*),
+                  const Info& info, const char* call, std::source_location at = std::source_location::current()) {
+    Object object = VK_NULL_HANDLE;
+    checkVulkan(create(device, &info, nullptr, &object), call, at);
+    return Owner(device, object);
+}
+
+#define VK_CREATE(Owner, create, device, info) ::eclair::createOwned<Owner>((device), (create), (info), #create)
 
 }  // namespace eclair

@@ -1,0 +1,135 @@
+#include "vulkan/adaptive_refinement.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "scene/antialiasing.h"
+#include "scene/errors.h"
+#include "vulkan/kernel_dispatch.h"
+#include "vulkan/tile_tracer.h"
+#include "vulkan/vulkan_handles.h"
+
+namespace eclair {
+namespace {
+
+// Timestamps bracketing each detection + list-building step (the refinement's overhead): query
+// 2 i at its start, 2 i + 1 at its end. Records nothing where the device cannot time compute.
+class DetectionTimer {
+public:
+    DetectionTimer(const VulkanContext& context, int levels)
+        : context_(context),
+          timed_(context.limits().timestampComputeAndGraphics && context.limits().timestampPeriod > 0.0f),
+          queries_(2u * std::uint32_t(levels)) {
+        if (!timed_) return;
+        VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                   .queryType = VK_QUERY_TYPE_TIMESTAMP,
+                                   .queryCount = queries_};
+        pool_ = VK_CREATE(QueryPoolHandle, vkCreateQueryPool, context.device(), info);
+    }
+
+    bool timed() const { return timed_; }
+
+    void reset(VkCommandBuffer cmd) const {
+        if (timed_) vkCmdResetQueryPool(cmd, pool_.get(), 0, queries_);
+    }
+
+    void stamp(VkCommandBuffer cmd, std::uint32_t query) const {
+        if (timed_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool_.get(), query);
+    }
+
+    // The bracketed steps' total, once the submit that recorded them is done.
+    double seconds() const {
+        std::vector<std::uint64_t> ticks(queries_);
+        VK_CHECK(vkGetQueryPoolResults(context_.device(), pool_.get(), 0, queries_, ticks.size() * sizeof(std::uint64_t),
+                                       ticks.data(), sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        double sum = 0.0;
+        for (std::uint32_t q = 0; q + 1 < queries_; q += 2) sum += double(ticks[q + 1] - ticks[q]);
+        return sum * double(context_.limits().timestampPeriod) * 1e-9;
+    }
+
+private:
+    const VulkanContext& context_;
+    bool timed_;
+    std::uint32_t queries_;
+    QueryPoolHandle pool_;
+};
+
+// Detection after the base pass, then per level k: the indirect arguments over the list the
+// previous detection built, one refinement dispatch per sample index up to the level's target,
+// and (but for the last level) detection over the refined pixels building the next list.
+void recordRefinement(VkCommandBuffer cmd, const GpuFrame& f, const Antialiasing& aa, int levels,
+                      const DetectionTimer& timer) {
+    timer.reset(cmd);
+    timer.stamp(cmd, 0);
+    for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
+    dispatch(cmd, *f.detector, gpu::TilePush{.level = 0, .mode = gpu::kDetectBase}, groupsFor(f.plan.width),
+             groupsFor(f.plan.height));
+    for (int k = 1; k <= levels; ++k) {
+        const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
+        // Barrier to ensure the list and its count are written before the arguments are made.
+        computeBarrier(cmd, f.workLists.handle());
+        computeBarrier(cmd, f.adaptive.handle());
+        computeBarrier(cmd, f.pixelLevels.handle());
+        dispatch(cmd, *f.arguments, gpu::TilePush{.listIn = built, .level = gpu::uint(k)}, 1, 1);
+        // Barrier to ensure the indirect arguments are written before the dispatches read them.
+        bufferBarrier(cmd, f.adaptive.handle(), VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                      VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
+        gpu::TilePush refine{.listIn = built, .level = gpu::uint(k)};
+        // One dispatch per sample index: a listed pixel traces index s when it has s samples.
+        const int target = adaptiveTarget(aa, k);
+        for (int s = aa.baseSpp; s < target; ++s) {
+            // Barrier to ensure the previous sample's sums are written before this one adds.
+            if (s > aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
+            refine.sampleIndex = gpu::uint(s);
+            dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
+        }
+        if (k == levels) break;
+        // Barrier to ensure the refined samples are written before detection reads them.
+        computeBarrier(cmd, f.pixelSamples.handle());
+        timer.stamp(cmd, 2u * std::uint32_t(k));
+        gpu::TilePush detect = refine;
+        detect.mode = gpu::kDetectPropagate;
+        detect.nextTarget = gpu::uint(adaptiveTarget(aa, k + 1));
+        dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle());
+    }
+}
+
+// Each pixel the mean of its samples, from the read-back pixel samples.
+void readImage(const GpuFrame& f, Image& image) {
+    const std::uint32_t width = f.plan.width, height = f.plan.height;
+    std::vector<gpu::PixelSamples> samples(std::size_t(width) * height);
+    f.pixelsReadback.read(samples.data(), samples.size() * sizeof(gpu::PixelSamples));
+    for (std::uint32_t y = 0; y < height; ++y) {
+        for (std::uint32_t x = 0; x < width; ++x) {
+            const gpu::PixelSamples& p = samples[std::size_t(y) * width + x];
+            image.at(int(x), int(y)) = p.sum / float(std::max(p.count, 1u));
+        }
+    }
+}
+
+}  // namespace
+
+void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const GpuFrame& frame, const Antialiasing& aa,
+                   std::uint32_t baseSamples, RenderResult& result) {
+    traceTiles(runner, frame, {.samples = baseSamples, .output = TileOutput::PixelSamples});
+    const int levels = adaptiveLevels(aa);
+    ensure(levels <= kMaxAdaptiveLevels, "adaptive levels fit AdaptiveControl::levelPixels");
+    const DetectionTimer timer(context, levels);
+    VkCommandBuffer cmd = runner.begin();
+    recordRefinement(cmd, frame, aa, levels, timer);
+    readBack(cmd, frame.pixelSamples, frame.pixelsReadback);
+    readBack(cmd, frame.adaptive, frame.adaptiveReadback);
+    runner.submitAndWait();
+
+    readImage(frame, result.image);
+    gpu::AdaptiveControl control{};
+    frame.adaptiveReadback.read(&control, sizeof control);
+    for (int k = 0; k < levels; ++k) result.adaptiveLevelPixels.push_back(control.levelPixels[k]);
+    if (timer.timed()) result.adaptiveDetectSeconds = timer.seconds();
+}
+
+}  // namespace eclair

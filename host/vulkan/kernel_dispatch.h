@@ -1,0 +1,23 @@
+// kernel_dispatch.h — recording one dispatch of a pipeline: the pipeline, its descriptor set and
+// the TilePush constants bound, then a direct or an indirect dispatch.
+#pragma once
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu_types.h"
+#include "vulkan/compute_pipeline.h"
+
+namespace eclair {
+
+// Workgroups covering n invocations along one axis.
+std::uint32_t groupsFor(std::uint32_t n);
+
+void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, std::uint32_t x,
+              std::uint32_t y);
+
+// Over the work list just built: the arguments adaptive_args.comp wrote into AdaptiveControl.
+void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args);
+
+}  // namespace eclair

@@ -1,0 +1,60 @@
+#include "vulkan/kernel_specialization.h"
+
+#include <string>
+
+#include "scene/errors.h"
+
+namespace eclair {
+
+SceneFeatures kernelFeatures(const Scene& scene, const GpuRenderOptions& options) {
+    return options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
+}
+
+SpecializationValues specializationFor(const SceneFeatures& f, const RenderSettings& render,
+                                       const GpuRenderOptions& options, const DeviceInfo& device, gpu::uint pass) {
+    const unsigned stack = stackSizeFor(render.maxDepth);
+    if (stack > gpu::kMaxStackSize) {
+        throw UnsupportedError("render.max_depth " + std::to_string(render.maxDepth) + " needs a ray stack of " +
+                               std::to_string(stack) + " entries; the Vulkan backend supports at most " +
+                               std::to_string(gpu::kMaxStackSize) + " (max_depth " +
+                               std::to_string(gpu::kMaxStackSize - 1) +
+                               "); use --backend cpu or a smaller --max-depth");
+    }
+    const bool cpuDevice = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    SpecializationValues values{};
+    values[gpu::kSpecShadows] = f.shadows;
+    values[gpu::kSpecTransparentShadows] = f.transparentShadows;
+    values[gpu::kSpecReflection] = f.reflection;
+    values[gpu::kSpecRefraction] = f.refraction;
+    values[gpu::kSpecPointLights] = f.pointLights;
+    values[gpu::kSpecAreaLights] = f.areaLights;
+    values[gpu::kSpecLightAttenuation] = f.lightAttenuation;
+    values[gpu::kSpecRayAttenuation] = f.rayAttenuation;
+    values[gpu::kSpecFresnel] = f.fresnel;
+    values[gpu::kSpecSpecular] = f.specular;
+    values[gpu::kSpecStackSize] = stack;
+    values[gpu::kSpecSpheres] = f.spheres;
+    values[gpu::kSpecTriangles] = f.triangles;
+    values[gpu::kSpecCones] = f.cones;
+    values[gpu::kSpecSmoothNormals] = f.smoothNormals;
+    values[gpu::kSpecSubgroupCounters] = device.subgroupAdd;
+    values[gpu::kSpecSampling] = render.aa.mode != AaMode::None;
+    values[gpu::kSpecPass] = pass;
+    values[gpu::kSpecLoopGuard] = cpuDevice;  // lavapipe cuts loops short past 65,535 iterations
+    values[gpu::kSpecNaive] = options.naive;
+    values[gpu::kSpecCountNodes] = options.countNodes;
+    values[gpu::kSpecProbe] = options.probe;
+    return values;
+}
+
+PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
+                                                const DeviceInfo& device) {
+    const SceneFeatures features = kernelFeatures(scene, options);
+    const bool adaptive = scene.render.aa.mode == AaMode::Adaptive;
+    auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, options, device, pass); };
+    return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
+            .refiner = forPass(gpu::kPassAdaptiveRefine),
+            .lists = forPass(gpu::kPassImage)};
+}
+
+}  // namespace eclair

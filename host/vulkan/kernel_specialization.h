@@ -1,0 +1,38 @@
+// kernel_specialization.h — the specialization constants of the backend's pipelines (the kSpec*
+// ids of shaders/gpu_types.h), all set in one place from the scene's features and settings, the
+// render options, the device and the pass a pipeline runs. No Vulkan calls: testable anywhere.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "gpu_types.h"
+#include "scene/scene.h"
+#include "scene/scene_features.h"
+#include "vulkan/gpu_render_options.h"
+#include "vulkan/vulkan_context.h"
+
+namespace eclair {
+
+// Indexed by the kSpec* ids.
+using SpecializationValues = std::array<std::uint32_t, gpu::kSpecCount>;
+
+// The features the kernel is compiled for: the scene's, or every one without options.specialise.
+SceneFeatures kernelFeatures(const Scene& scene, const GpuRenderOptions& options);
+
+// Every specialization constant of a pipeline running `pass` (kPass*). Throws UnsupportedError
+// when render.maxDepth needs a deeper pending-ray stack than the shader allows.
+SpecializationValues specializationFor(const SceneFeatures& features, const RenderSettings& render,
+                                       const GpuRenderOptions& options, const DeviceInfo& device, gpu::uint pass);
+
+// The values of each pipeline a frame builds.
+struct PipelineSpecializations {
+    SpecializationValues tracer;   // kPassImage, or kPassAdaptiveBase with adaptive antialiasing
+    SpecializationValues refiner;  // kPassAdaptiveRefine (used with adaptive antialiasing only)
+    SpecializationValues lists;    // adaptive_detect.comp and adaptive_args.comp: kPassImage
+};
+
+PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
+                                                const DeviceInfo& device);
+
+}  // namespace eclair

@@ -1,0 +1,86 @@
+#include "vulkan/tile_tracer.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include "vulkan/kernel_dispatch.h"
+
+namespace eclair {
+namespace {
+
+// The buffer a tile's sample indices add into, and the output copied back after it (none for
+// pixel samples) with the size of its records.
+struct TileTarget {
+    VkBuffer accumulated = VK_NULL_HANDLE;
+    const GpuBuffer* output = nullptr;
+    const GpuBuffer* readback = nullptr;
+    VkDeviceSize recordBytes = 0;
+};
+
+TileTarget targetOf(const GpuFrame& f, TileOutput output) {
+    switch (output) {
+    case TileOutput::Radiance: return {f.radiance.handle(), &f.radiance, &f.radianceReadback, sizeof(gpu::vec4)};
+    case TileOutput::Probes: return {f.probes.handle(), &f.probes, &f.probesReadback, sizeof(gpu::PixelProbe)};
+    case TileOutput::PixelSamples: break;
+    }
+    return {f.pixelSamples.handle(), nullptr, nullptr, 0};
+}
+
+// Reads the tile's records from `readback` into `records` (a whole tile's room) and hands each
+// one with its image position to store(x, y, record).
+template <typename Record, typename Store>
+void scatterTile(const GpuBuffer& readback, const gpu::TilePush& push, std::vector<Record>& records, Store&& store) {
+    readback.read(records.data(), std::size_t(push.extent.x) * push.extent.y * sizeof(Record));
+    for (std::uint32_t y = 0; y < push.extent.y; ++y) {
+        for (std::uint32_t x = 0; x < push.extent.x; ++x) {
+            store(push.origin.x + x, push.origin.y + y, records[std::size_t(y) * push.extent.x + x]);
+        }
+    }
+}
+
+}  // namespace
+
+void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& loop,
+                const std::function<void(const gpu::TilePush&)>& done) {
+    const TileTarget target = targetOf(frame, loop.output);
+    const std::uint32_t tile = frame.plan.tile, width = frame.plan.width, height = frame.plan.height;
+    for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
+        for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
+            gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
+            VkCommandBuffer cmd = runner.begin();
+            for (std::uint32_t s = 0; s < loop.samples; ++s) {
+                // Barrier to ensure the previous sample's sums are written before this one adds.
+                if (s > 0) computeBarrier(cmd, target.accumulated);
+                push.sampleIndex = s;
+                dispatch(cmd, *frame.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+            }
+            if (target.output) {
+                readBack(cmd, *target.output, *target.readback,
+                         VkDeviceSize(push.extent.x) * push.extent.y * target.recordBytes);
+            }
+            runner.submitAndWait();
+            if (done) done(push);
+        }
+    }
+}
+
+void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image) {
+    std::vector<gpu::vec4> tilePixels(std::size_t(frame.plan.tile) * frame.plan.tile);
+    traceTiles(runner, frame, {.samples = samples, .output = TileOutput::Radiance}, [&](const gpu::TilePush& push) {
+        scatterTile(frame.radianceReadback, push, tilePixels, [&](std::uint32_t x, std::uint32_t y, const gpu::vec4& p) {
+            image.at(int(x), int(y)) = glm::vec3(p) / p.w;  // (sum, count)
+        });
+    });
+}
+
+void traceProbeTiles(CommandRunner& runner, const GpuFrame& frame, std::vector<PixelProbe>& probes) {
+    probes.resize(std::size_t(frame.plan.width) * frame.plan.height);
+    std::vector<gpu::PixelProbe> tileProbes(std::size_t(frame.plan.tile) * frame.plan.tile);
+    traceTiles(runner, frame, {.samples = 1, .output = TileOutput::Probes}, [&](const gpu::TilePush& push) {
+        scatterTile(frame.probesReadback, push, tileProbes, [&](std::uint32_t x, std::uint32_t y, const gpu::PixelProbe& p) {
+            probes[std::size_t(y) * frame.plan.width + x] = PixelProbe{p.direction, p.t, p.point, p.signature};
+        });
+    });
+}
+
+}  // namespace eclair

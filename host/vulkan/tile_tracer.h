@@ -1,0 +1,40 @@
+// tile_tracer.h — tracing the image tile after tile, one short submit per tile (for desktop
+// watchdogs) holding one dispatch per sample index, and reading each tile's radiance or probes
+// back into the image.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "gpu_types.h"
+#include "scene/image.h"
+#include "scene/render_result.h"
+#include "vulkan/gpu_commands.h"
+#include "vulkan/gpu_frame.h"
+
+namespace eclair {
+
+// What a tile's dispatches write, and so what is copied back after each tile.
+enum class TileOutput {
+    Radiance,      // kPassImage: the tile's (sum, count) per pixel, read back
+    Probes,        // GpuRenderOptions::probe: the tile's PixelProbes, read back
+    PixelSamples,  // kPassAdaptiveBase: the whole image's pixel samples, left on the device
+};
+
+struct TileLoop {
+    std::uint32_t samples = 1;  // dispatches per tile: sample indices 0 .. samples - 1
+    TileOutput output = TileOutput::Radiance;
+};
+
+// Traces every tile of frame.plan with frame.tracer, calling done(push) after each tile's submit.
+void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& loop,
+                const std::function<void(const gpu::TilePush&)>& done = {});
+
+// Without antialiasing or with uniform antialiasing: each pixel the mean of its `samples`.
+void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image);
+
+// GpuRenderOptions::probe: each pixel centre's PixelProbe, row-major.
+void traceProbeTiles(CommandRunner& runner, const GpuFrame& frame, std::vector<PixelProbe>& probes);
+
+}  // namespace eclair

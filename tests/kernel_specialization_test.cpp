@@ -1,0 +1,103 @@
+// kernel_specialization_test.cpp — the per-frame records the renderer sets up before tracing,
+// each filled in one place: FrameUniforms (frameUniformsFor, through packScene) and the
+// specialization constants of every pipeline (specializationFor), for each antialiasing mode and
+// for the render options and device traits they carry.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+#include "vulkan/gpu_scene.h"
+#include "vulkan/kernel_specialization.h"
+
+namespace eclair {
+namespace {
+
+// One sphere under one point light, with `aa` as its render.aa object.
+Scene sphereScene(const std::string& aa) {
+    return test::sceneFromJson(R"({
+      "camera": {"from": [0,0,-4], "at": [0,0,0], "fov": 60},
+      "image": {"width": 40, "height": 30},
+      "render": {"max_depth": 4, "aa": )" + aa + R"(},
+      "materials": {"m": {"kd": 0.5}},
+      "lights": [{"type": "point", "position": [0,4,-4], "intensity": [1,1,1]}],
+      "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "m"}]})");
+}
+
+DeviceInfo gpuDevice() { return DeviceInfo{.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, .subgroupAdd = true}; }
+
+TEST(FrameUniforms, UniformAntialiasingAveragesItsSamplesWithTheScenesSeed) {
+    const Scene s = sphereScene(R"({"mode": "uniform", "spp": 8, "seed": 7})");
+    const GpuSceneData d = packScene(s);
+    EXPECT_EQ(d.frame.samplesPerPixel, 8u);
+    EXPECT_EQ(d.frame.sampleSeed, 7u);
+    EXPECT_FLOAT_EQ(d.frame.aaThreshold, float(s.render.aa.threshold));
+    EXPECT_EQ(d.frame.primitiveCount, 1u);
+    EXPECT_EQ(d.frame.bvhNodeCount, d.bvhNodes.size());
+    EXPECT_EQ(d.frame.pointLightCount, 1u);
+    EXPECT_EQ(d.frame.width, 40u);
+    EXPECT_EQ(d.frame.height, 30u);
+    EXPECT_EQ(d.frame.maxDepth, 4u);
+
+    const PipelineSpecializations p = pipelineSpecializations(s, GpuRenderOptions{}, gpuDevice());
+    EXPECT_EQ(p.tracer[gpu::kSpecPass], gpu::kPassImage);
+    EXPECT_EQ(p.tracer[gpu::kSpecSampling], 1u);
+    EXPECT_EQ(p.tracer[gpu::kSpecStackSize], 5u);
+    EXPECT_EQ(p.tracer[gpu::kSpecSpheres], 1u);
+    EXPECT_EQ(p.tracer[gpu::kSpecTriangles], 0u);
+    EXPECT_EQ(p.tracer[gpu::kSpecPointLights], 1u);
+    EXPECT_EQ(p.tracer[gpu::kSpecShadows], 1u);
+}
+
+TEST(FrameUniforms, AdaptiveAntialiasingStartsFromItsBaseSamples) {
+    const Scene s = sphereScene(R"({"mode": "adaptive", "base_spp": 4, "max_spp": 64, "threshold": 0.125, "seed": 3})");
+    const GpuSceneData d = packScene(s);
+    EXPECT_EQ(d.frame.samplesPerPixel, 4u);
+    EXPECT_EQ(d.frame.sampleSeed, 3u);
+    EXPECT_FLOAT_EQ(d.frame.aaThreshold, 0.125f);
+
+    const PipelineSpecializations p = pipelineSpecializations(s, GpuRenderOptions{}, gpuDevice());
+    EXPECT_EQ(p.tracer[gpu::kSpecPass], gpu::kPassAdaptiveBase);
+    EXPECT_EQ(p.refiner[gpu::kSpecPass], gpu::kPassAdaptiveRefine);
+    EXPECT_EQ(p.lists[gpu::kSpecPass], gpu::kPassImage);
+    for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) {
+        EXPECT_EQ((*v)[gpu::kSpecSampling], 1u);
+        EXPECT_EQ((*v)[gpu::kSpecStackSize], 5u);
+        EXPECT_EQ((*v)[gpu::kSpecSpheres], 1u);
+    }
+}
+
+TEST(FrameUniforms, WithoutAntialiasingEachPixelTracesItsCentreOnce) {
+    const Scene s = sphereScene(R"({"mode": "none"})");
+    EXPECT_EQ(packScene(s).frame.samplesPerPixel, 1u);
+    const PipelineSpecializations p = pipelineSpecializations(s, GpuRenderOptions{}, gpuDevice());
+    EXPECT_EQ(p.tracer[gpu::kSpecPass], gpu::kPassImage);
+    EXPECT_EQ(p.tracer[gpu::kSpecSampling], 0u);
+}
+
+TEST(KernelSpecialization, CarriesTheRenderOptionsAndTheDevicesTraits) {
+    const Scene s = sphereScene(R"({"mode": "none"})");
+    const GpuRenderOptions plain{};
+    const GpuRenderOptions lab{.specialise = false, .naive = gpu::kNaiveSphere | gpu::kNaiveSlab, .countNodes = true,
+                               .probe = true};
+    const SpecializationValues onGpu = specializationFor(kernelFeatures(s, plain), s.render, plain, gpuDevice(), gpu::kPassImage);
+    EXPECT_EQ(onGpu[gpu::kSpecSubgroupCounters], 1u);
+    EXPECT_EQ(onGpu[gpu::kSpecLoopGuard], 0u);
+    EXPECT_EQ(onGpu[gpu::kSpecNaive], 0u);
+    EXPECT_EQ(onGpu[gpu::kSpecCountNodes], 0u);
+    EXPECT_EQ(onGpu[gpu::kSpecProbe], 0u);
+    EXPECT_EQ(onGpu[gpu::kSpecCones], 0u);
+
+    const DeviceInfo lavapipe{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = false};
+    const SpecializationValues onCpu = specializationFor(kernelFeatures(s, lab), s.render, lab, lavapipe, gpu::kPassImage);
+    EXPECT_EQ(onCpu[gpu::kSpecSubgroupCounters], 0u);
+    EXPECT_EQ(onCpu[gpu::kSpecLoopGuard], 1u);
+    EXPECT_EQ(onCpu[gpu::kSpecNaive], gpu::kNaiveSphere | gpu::kNaiveSlab);
+    EXPECT_EQ(onCpu[gpu::kSpecCountNodes], 1u);
+    EXPECT_EQ(onCpu[gpu::kSpecProbe], 1u);
+    EXPECT_EQ(onCpu[gpu::kSpecCones], 1u);  // specialise off: every feature compiled in
+    EXPECT_EQ(onCpu[gpu::kSpecRefraction], 1u);
+}
+
+}  // namespace
+}  // namespace eclair
