@@ -8,6 +8,7 @@
 #include "scene/errors.h"
 #include "vulkan/kernel_dispatch.h"
 #include "vulkan/tile_tracer.h"
+#include "vulkan/vulkan_check.h"
 #include "vulkan/vulkan_handles.h"
 
 namespace eclair {

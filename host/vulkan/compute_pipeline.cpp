@@ -1,5 +1,7 @@
 #include "vulkan/compute_pipeline.h"
 
+#include <vector>
+
 #include "scene/errors.h"
 #include "vulkan/vulkan_check.h"
 

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "vulkan/vulkan_context.h"
 #include "vulkan/vulkan_handles.h"

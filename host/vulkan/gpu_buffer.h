@@ -1,4 +1,4 @@
-// vulkan_buffer.h — a VkBuffer with its own memory. Device-local buffers are filled and read
+// gpu_buffer.h — a VkBuffer with its own memory. Device-local buffers are filled and read
 // through host-visible staging buffers by copy commands, which is right on discrete GPUs and
 // costs one memcpy on lavapipe, where all memory is host-visible.
 #pragma once

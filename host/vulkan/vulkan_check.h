@@ -3,7 +3,6 @@
 #pragma once
 
 #include <source_location>
-#include <stdexcept>
 #include <string>
 
 #include <vulkan/vulkan.h>

@@ -5,7 +5,6 @@
 #include <utility>
 #include <cctype>
 #include <cstdio>
-#include <sstream>
 
 #include "scene/errors.h"
 #include "vulkan/vulkan_check.h"

@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -51,7 +50,6 @@ public:
     static std::vector<DeviceInfo> listDevices();
 
     VkDevice device() const { return device_; }
-    VkPhysicalDevice physicalDevice() const { return physical_; }
     VkQueue queue() const { return queue_; }
     std::uint32_t queueFamily() const { return queueFamily_; }
     const DeviceInfo& info() const { return info_; }
