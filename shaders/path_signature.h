@@ -1,6 +1,6 @@
 // path_signature.h — the ray tree's path signature, computed the same way by the shader (with
 // kSpecProbe) and by the CPU reference, so that the two backends' ray trees can be compared
-// pixel by pixel (robustness catalogue H34, stability S13/S15).
+// pixel by pixel (stability cases S13 and S15, docs/stability.md).
 //
 // Every node of the tree contributes signatureNode(path, surface, shadowBits):
 //   path        the node's place in the tree: 1 for the camera ray, 2p for the mirror child of

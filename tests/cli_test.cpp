@@ -252,7 +252,7 @@ TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
     EXPECT_NE(r.output.find("rays        camera 768,"), std::string::npos) << r.output;  // 16 x 12 x 4
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --max-spp 48");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("antialiasing: max_spp must be a power of 2"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("ok.json with the overrides: render.aa.max_spp: must be a power of 2"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --base-spp 4 --max-spp 16 --sweep-ups 0");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("antialias   adaptive, base 4 spp, up to 16"), std::string::npos) << r.output;

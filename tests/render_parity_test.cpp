@@ -1,7 +1,7 @@
 // render_parity_test.cpp — the Vulkan backend (float32) against the CPU reference (double) on one
-// scene per lecture concept, compared as linear float images with the tolerance of
-// robustness-catalogue §P2: no NaN/Inf, <= 0.1 % of pixels off by more than 1/255 and <= 0.02 %
-// by more than 32/255 (silhouette and TIR-contour path flips).
+// scene per lecture concept, compared as linear float images (scene/image_compare.h): no NaN/Inf,
+// <= 0.1 % of pixels off by more than 1/255 and <= 0.02 % by more than 32/255 (silhouette and
+// TIR-contour path flips).
 #include <filesystem>
 #include <iostream>
 #include <random>

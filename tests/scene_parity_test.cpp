@@ -2,7 +2,7 @@
 // scenes/ (required), and every SPD scene and mesh of ../shared/scenes (skipped with a message
 // when ../shared is absent; $ECLAIR_SHARED_DIR points elsewhere).
 //
-// Gates. The strict §P2 gate (<= 0.1 % of pixels off by > 1/255, <= 0.02 % by > 32/255) holds for
+// Gates. The strict gate (<= 0.1 % of pixels off by > 1/255, <= 0.02 % by > 32/255) holds for
 // every scene at ray-tree depth 1. At the scenes' full depth the sphereflake (balls) and rings
 // chain several reflections between small convex mirrors, which amplify the float32 error in
 // each normal; there the gate is 1 % / 0.05 %, justified by measurement: moving the camera of

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "scene/render_result.h"
+#include "scene/scene_overrides.h"
 
 namespace eclair {
 
@@ -13,18 +14,9 @@ struct RenderOptions {
     std::string outputPath;            // default: <scene stem>.png in the current folder
     Backend backend = Backend::Vulkan;
     std::string device;                // "" = automatic choice
-    std::optional<int> width;
-    std::optional<int> height;
-    std::optional<int> maxDepth;
+    SceneOverrides overrides;          // --width ... --no-shadows, --aa ... --sweep-ups
     unsigned threads = 0;              // CPU backend; 0 = all hardware threads
     unsigned tileSize = 0;             // Vulkan backend: pixels per tile side, one submit each; 0 = automatic
-    bool shadows = true;               // --no-shadows turns shadow rays off
-    std::optional<std::string> aa;     // antialiasing overrides (render.aa)
-    std::optional<int> spp;
-    std::optional<double> threshold;
-    std::optional<int> baseSpp;
-    std::optional<int> maxSpp;
-    std::optional<int> sweepUps;
     bool stats = false;                // print BVH and ray statistics
     bool validation = false;           // Vulkan validation layer; any message is an error
     bool quiet = false;

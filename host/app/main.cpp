@@ -13,8 +13,8 @@
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
 #include "scene/scene_features.h"
+#include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
-#include "vulkan/vulkan_check.h"
 #include "vulkan/vulkan_context.h"
 
 namespace eclair {
@@ -32,20 +32,6 @@ int listDevices() {
     std::size_t chosen = chooseDevice(devices, "");
     std::cout << "Default device: " << chosen << " (" << devices[chosen].name << ")\n";
     return 0;
-}
-
-// --aa, --spp, --threshold, --base-spp, --max-spp, --sweep-ups over the scene's render.aa; a bad combination is a usage
-// error (exit 1) naming the option.
-void applyAntialiasingOverrides(const RenderOptions& o, Antialiasing& aa) {
-    if (o.aa) aa.mode = *aaModeNamed(*o.aa);
-    if (o.spp) aa.spp = *o.spp;
-    if (o.threshold) aa.threshold = *o.threshold;
-    if (o.baseSpp) aa.baseSpp = *o.baseSpp;
-    if (o.maxSpp) aa.maxSpp = *o.maxSpp;
-    if (o.sweepUps) aa.sweepUps = *o.sweepUps;
-    if (std::string problem = antialiasingProblem(aa); !problem.empty()) {
-        throw SceneError("antialiasing: " + problem);
-    }
 }
 
 std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) {
@@ -116,11 +102,7 @@ int render(const RenderOptions& o) {
     if (!o.quiet) {
         for (const std::string& note : scene.notes) std::cerr << "eclair: note: " << note << "\n";
     }
-    if (o.width) scene.width = *o.width;
-    if (o.height) scene.height = *o.height;
-    if (o.maxDepth) scene.render.maxDepth = *o.maxDepth;
-    if (!o.shadows) scene.render.shadows = false;
-    applyAntialiasingOverrides(o, scene.render.aa);
+    applyOverrides(scene, o.overrides);  // the command line's values, checked with the scene
 
     RenderResult result;
     if (o.backend == Backend::Cpu) {

@@ -1,12 +1,10 @@
 #include "cpu/cpu_renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <numbers>
+#include <optional>
 #include <thread>
-#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -44,20 +42,10 @@ std::optional<Vec3> refraction(const Vec3& d, const Vec3& n, double eta) {
 CpuRenderer::CpuRenderer(const Scene& scene, unsigned threads, cpu::PrimitiveSearch search)
     : scene_(scene),
       threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
-      geometry_(scene, search) {
-    const Camera& c = scene.camera;
-    w_ = glm::normalize(c.at - c.from);
-    u_ = glm::normalize(glm::cross(w_, c.up));
-    v_ = glm::cross(u_, w_);
-    tanHalfFov_ = std::tan(c.fov * std::numbers::pi / 360.0);
-}
+      geometry_(scene, search),
+      camera_(cameraBasis(scene.camera, scene.width, scene.height)) {}
 
-Ray CpuRenderer::cameraRay(double fx, double fy) const {
-    double aspect = double(scene_.width) / double(scene_.height);
-    double sx = (2.0 * fx / scene_.width - 1.0) * aspect;
-    double sy = 1.0 - 2.0 * fy / scene_.height;
-    return {scene_.camera.from, glm::normalize(w_ + tanHalfFov_ * (sx * u_ + sy * v_))};
-}
+Ray CpuRenderer::cameraRay(double fx, double fy) const { return {scene_.camera.from, camera_.direction(fx, fy)}; }
 
 Vec3 CpuRenderer::traceSample(double fx, double fy, Tally& tally) const {
     ++tally.counts.camera;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cpu/cpu_geometry.h"
+#include "scene/camera_basis.h"
 #include "scene/render_result.h"
 #include "scene/scene.h"
 
@@ -68,8 +69,7 @@ private:
     const Scene& scene_;
     unsigned threads_;
     cpu::SceneGeometry geometry_;
-    Vec3 u_, v_, w_;   // camera basis
-    double tanHalfFov_;
+    CameraBasis camera_;
 };
 
 }  // namespace eclair

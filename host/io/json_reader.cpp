@@ -102,40 +102,4 @@ void ObjectReader::finish() const {
     }
 }
 
-double requirePositive(ObjectReader& r, const std::string& key, double v) {
-    if (!(v > 0.0)) r.fail(key, "must be > 0 (got " + formatNumber(v) + ")");
-    return v;
-}
-
-double requireNonNegative(ObjectReader& r, const std::string& key, double v) {
-    if (!(v >= 0.0)) r.fail(key, "must be >= 0 (got " + formatNumber(v) + ")");
-    return v;
-}
-
-double requireInRange(ObjectReader& r, const std::string& key, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) {
-        r.fail(key, "must be in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] (got " +
-                        formatNumber(v) + ")");
-    }
-    return v;
-}
-
-glm::dvec3 requireNonNegative(ObjectReader& r, const std::string& key, const glm::dvec3& v) {
-    for (int i = 0; i < 3; ++i) {
-        if (!(v[i] >= 0.0)) {
-            r.fail(key, "element " + std::to_string(i) + " must be >= 0 (got " +
-                            formatNumber(v[i]) + ")");
-        }
-    }
-    return v;
-}
-
-glm::dvec3 requireAttenuation(ObjectReader& r, const std::string& key, const glm::dvec3& v) {
-    requireNonNegative(r, key, v);
-    if (v.x == 0.0 && v.y == 0.0 && v.z == 0.0) {
-        r.fail(key, "attenuation [a0, a1, a2] must not be all zero");
-    }
-    return v;
-}
-
 }  // namespace eclair

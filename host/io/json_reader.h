@@ -1,4 +1,5 @@
 // json_reader.h — typed, path-aware access to a JSON object, so every scene error names its key.
+// Value ranges are the scene model's rules (scene/scene_validation.h), failed here by key.
 //
 //   ObjectReader camera(json["camera"], "camera", file);
 //   scene.camera.fov = camera.number("fov", 40.0);   // "file: camera.fov: expected a number"
@@ -43,12 +44,5 @@ private:
     std::string file_;
     std::set<std::string> used_;
 };
-
-// Range checks that name the key on failure.
-double requirePositive(ObjectReader& r, const std::string& key, double v);
-double requireNonNegative(ObjectReader& r, const std::string& key, double v);
-double requireInRange(ObjectReader& r, const std::string& key, double v, double lo, double hi);
-glm::dvec3 requireNonNegative(ObjectReader& r, const std::string& key, const glm::dvec3& v);
-glm::dvec3 requireAttenuation(ObjectReader& r, const std::string& key, const glm::dvec3& v);
 
 }  // namespace eclair

@@ -1,13 +1,8 @@
 #include "io/scene_loader.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstring>
+#include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <set>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 
@@ -18,6 +13,7 @@
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
 #include "scene/scene_merge.h"
+#include "scene/scene_validation.h"
 
 namespace eclair {
 namespace {
@@ -35,9 +31,6 @@ struct LoadContext {
 };
 
 Scene loadSceneFile(const std::string& path, LoadContext context);
-
-constexpr int kMaxDepthLimit = 64;
-constexpr int kMaxAreaSamples = 64;
 
 // Line and column of a byte offset, for messages about malformed JSON.
 std::string lineColumn(std::string_view text, std::size_t offset) {
@@ -57,44 +50,31 @@ std::string indexPath(const std::string& array, std::size_t i) {
     return array + "[" + std::to_string(i) + "]";
 }
 
+// Fails at the key of `problem` (scene/scene_validation.h's rules for the item `r` holds).
+void failOn(const ObjectReader& r, const SceneProblem& problem) {
+    if (problem) r.fail(problem.key, problem.problem);
+}
+
 void readCamera(ObjectReader r, Camera& camera) {
     camera.from = r.vec3("from", camera.from);
     camera.at = r.vec3("at", camera.at);
     camera.up = r.vec3("up", camera.up);
     camera.fov = r.number("fov", camera.fov);
-    if (!(camera.fov > 0.0 && camera.fov < 180.0)) {
-        r.fail("fov", "vertical field of view must be in (0, 180) degrees");
-    }
-    glm::dvec3 view = camera.at - camera.from;
-    if (glm::length(view) == 0.0) r.fail("at", "must differ from camera.from");
-    double upLength = glm::length(camera.up);
-    if (upLength == 0.0) r.fail("up", "must not be the zero vector");
-    if (glm::length(glm::cross(view / glm::length(view), camera.up / upLength)) < 1e-9) {
-        r.fail("up", "must not be parallel to the viewing direction");
-    }
+    failOn(r, cameraProblem(camera));
     r.finish();
 }
 
 void readImage(ObjectReader r, Scene& scene) {
     scene.width = r.integer("width", scene.width);
     scene.height = r.integer("height", scene.height);
-    if (scene.width < 1 || scene.width > gpu::kMaxImageSide) {
-        r.fail("width", "must be in [1, " + std::to_string(gpu::kMaxImageSide) + "]");
-    }
-    if (scene.height < 1 || scene.height > gpu::kMaxImageSide) {
-        r.fail("height", "must be in [1, " + std::to_string(gpu::kMaxImageSide) + "]");
-    }
+    failOn(r, imageSizeProblem(scene.width, scene.height));
     r.finish();
 }
 
 void readRender(ObjectReader r, RenderSettings& s) {
     s.maxDepth = r.integer("max_depth", s.maxDepth);
-    if (s.maxDepth < 0 || s.maxDepth > kMaxDepthLimit) {
-        r.fail("max_depth", "must be in [0, " + std::to_string(kMaxDepthLimit) + "]");
-    }
-    s.minWeight = requireInRange(r, "min_weight", r.number("min_weight", s.minWeight), 0.0, 1.0);
-    s.rayAttenuation =
-        requireAttenuation(r, "ray_attenuation", r.vec3("ray_attenuation", s.rayAttenuation));
+    s.minWeight = r.number("min_weight", s.minWeight);
+    s.rayAttenuation = r.vec3("ray_attenuation", s.rayAttenuation);
     s.shadows = r.boolean("shadows", s.shadows);
     if (r.has("aa")) {
         ObjectReader aa(r.child("aa"), r.keyPath("aa"), r.file());
@@ -112,27 +92,26 @@ void readRender(ObjectReader r, RenderSettings& s) {
         const int seed = aa.integer("seed", 0);
         if (seed < 0) aa.fail("seed", "must not be negative");
         s.aa.seed = static_cast<std::uint32_t>(seed);
-        if (std::string problem = antialiasingProblem(s.aa); !problem.empty()) {
-            aa.fail(problem.substr(0, problem.find(' ')), problem.substr(problem.find(' ') + 1));
-        }
         aa.finish();
     }
+    failOn(r, renderProblem(s));
     r.finish();
 }
 
 Material readMaterial(ObjectReader r, const std::string& name) {
     Material m;
     m.name = name;
-    m.ka = requireNonNegative(r, "ka", r.number("ka", m.ka));
-    m.kd = requireNonNegative(r, "kd", r.number("kd", m.kd));
-    m.ks = requireNonNegative(r, "ks", r.number("ks", m.ks));
-    m.shininess = requireNonNegative(r, "n", r.number("n", m.shininess));
-    m.diffuse = requireNonNegative(r, "diffuse", r.vec3("diffuse", m.diffuse));
-    m.specular = requireNonNegative(r, "specular", r.vec3("specular", m.specular));
-    m.kr = requireInRange(r, "kr", r.number("kr", m.kr), 0.0, 1.0);
-    m.kt = requireInRange(r, "kt", r.number("kt", m.kt), 0.0, 1.0);
-    m.ior = requirePositive(r, "ior", r.number("ior", m.ior));
+    m.ka = r.number("ka", m.ka);
+    m.kd = r.number("kd", m.kd);
+    m.ks = r.number("ks", m.ks);
+    m.shininess = r.number("n", m.shininess);
+    m.diffuse = r.vec3("diffuse", m.diffuse);
+    m.specular = r.vec3("specular", m.specular);
+    m.kr = r.number("kr", m.kr);
+    m.kt = r.number("kt", m.kt);
+    m.ior = r.number("ior", m.ior);
     m.fresnel = r.boolean("fresnel", m.fresnel);
+    failOn(r, materialProblem(m));
     r.finish();
     return m;
 }
@@ -142,21 +121,15 @@ void readLight(ObjectReader r, Scene& scene) {
     if (type == "point") {
         PointLight light;
         light.position = r.requiredVec3("position");
-        light.intensity = requireNonNegative(r, "intensity", r.vec3("intensity", light.intensity));
-        light.attenuation =
-            requireAttenuation(r, "attenuation", r.vec3("attenuation", light.attenuation));
+        light.intensity = r.vec3("intensity", light.intensity);
+        light.attenuation = r.vec3("attenuation", light.attenuation);
+        failOn(r, pointLightProblem(light));
         scene.pointLights.push_back(light);
     } else if (type == "area") {
         AreaLight light;
         light.corner = r.requiredVec3("corner");
         light.edgeU = r.requiredVec3("edge_u");
         light.edgeV = r.requiredVec3("edge_v");
-        if (glm::length(light.edgeU) == 0.0) r.fail("edge_u", "must not be the zero vector");
-        if (glm::length(light.edgeV) == 0.0) r.fail("edge_v", "must not be the zero vector");
-        if (glm::length(glm::cross(glm::normalize(light.edgeU), glm::normalize(light.edgeV))) <
-            1e-9) {
-            r.fail("edge_v", "must not be parallel to edge_u");
-        }
         if (r.has("samples")) {
             const json& s = r.child("samples");
             if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() ||
@@ -165,15 +138,10 @@ void readLight(ObjectReader r, Scene& scene) {
             }
             light.samplesU = s[0].get<int>();
             light.samplesV = s[1].get<int>();
-            if (light.samplesU < 1 || light.samplesU > kMaxAreaSamples || light.samplesV < 1 ||
-                light.samplesV > kMaxAreaSamples) {
-                r.fail("samples", "each count must be in [1, " + std::to_string(kMaxAreaSamples) +
-                                      "]");
-            }
         }
-        light.intensity = requireNonNegative(r, "intensity", r.vec3("intensity", light.intensity));
-        light.attenuation =
-            requireAttenuation(r, "attenuation", r.vec3("attenuation", light.attenuation));
+        light.intensity = r.vec3("intensity", light.intensity);
+        light.attenuation = r.vec3("attenuation", light.attenuation);
+        failOn(r, areaLightProblem(light));
         scene.areaLights.push_back(light);
     } else {
         r.fail("type", "unknown light type \"" + type + "\" (expected \"point\" or \"area\")");
@@ -203,10 +171,11 @@ json numberedPoints(ObjectReader& r, const std::string& key) {
     return numbered;
 }
 
-Vec3 requireFiniteDirection(ObjectReader& r, const std::string& key) {
+// A direction the model holds normalised: refused when zero, which has no direction.
+Vec3 requiredUnitVector(ObjectReader& r, const std::string& key) {
     Vec3 v = r.requiredVec3(key);
     if (glm::length(v) == 0.0) r.fail(key, "must not be the zero vector");
-    return v;
+    return glm::normalize(v);
 }
 
 // {"scale": s or [sx, sy, sz], "rotate": {"axis": [x, y, z], "degrees": a}, "translate": [..]}:
@@ -242,13 +211,15 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
     if (type == "sphere") {
         Sphere s;
         s.center = r.requiredVec3("center");
-        s.radius = requirePositive(r, "radius", r.requiredNumber("radius"));
+        s.radius = r.requiredNumber("radius");
+        failOn(r, sphereProblem(s));
         s.material = materialIndex(r, names);
         scene.spheres.push_back(s);
     } else if (type == "plane") {
         Plane p;
         p.point = r.requiredVec3("point");
-        p.normal = glm::normalize(requireFiniteDirection(r, "normal"));
+        p.normal = requiredUnitVector(r, "normal");
+        failOn(r, planeProblem(p));
         p.material = materialIndex(r, names);
         scene.planes.push_back(p);
     } else if (type == "triangle") {
@@ -256,17 +227,13 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
         const json vertices = numberedPoints(r, "vertices");
         ObjectReader v(vertices, r.keyPath("vertices"), r.file());
         for (std::size_t k = 0; k < 3; ++k) t.vertex[k] = v.requiredVec3(std::to_string(k));
-        if (glm::length(glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0])) == 0.0) {
-            r.fail("vertices", "degenerate triangle (zero area)");
-        }
         if (r.has("normals")) {
             const json normals = numberedPoints(r, "normals");
             ObjectReader n(normals, r.keyPath("normals"), r.file());
-            for (std::size_t k = 0; k < 3; ++k) {
-                t.normal[k] = glm::normalize(requireFiniteDirection(n, std::to_string(k)));
-            }
+            for (std::size_t k = 0; k < 3; ++k) t.normal[k] = requiredUnitVector(n, std::to_string(k));
             t.smooth = true;
         }
+        failOn(r, triangleProblem(t));
         t.material = materialIndex(r, names);
         scene.triangles.push_back(t);
     } else if (type == "cone" || type == "cylinder") {
@@ -274,13 +241,16 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
         c.base = r.requiredVec3("base");
         c.apex = r.requiredVec3("apex");
         if (type == "cylinder") {
-            c.baseRadius = c.apexRadius = requirePositive(r, "radius", r.requiredNumber("radius"));
+            c.baseRadius = c.apexRadius = r.requiredNumber("radius");
         } else {
-            c.baseRadius = requireNonNegative(r, "base_radius", r.requiredNumber("base_radius"));
-            c.apexRadius = requireNonNegative(r, "apex_radius", r.requiredNumber("apex_radius"));
-            if (c.baseRadius == 0.0 && c.apexRadius == 0.0) r.fail("apex_radius", "both radii are zero");
+            c.baseRadius = r.requiredNumber("base_radius");
+            c.apexRadius = r.requiredNumber("apex_radius");
         }
-        if (glm::length(c.apex - c.base) == 0.0) r.fail("apex", "must differ from base");
+        if (SceneProblem p = coneProblem(c); p && type == "cylinder" && p.key.ends_with("_radius")) {
+            r.fail("radius", "must be > 0 (got " + formatNumber(c.baseRadius) + ")");  // a cylinder's one radius
+        } else {
+            failOn(r, p);
+        }
         c.material = materialIndex(r, names);
         scene.cones.push_back(c);
     } else if (type == "mesh" || type == "include") {
@@ -341,8 +311,10 @@ Scene parseJson(std::string_view text, const std::string& sourceName, const Load
     top.string("description", "");
     if (top.has("camera")) readCamera(ObjectReader(top.child("camera"), "camera", sourceName), scene.camera);
     if (top.has("image")) readImage(ObjectReader(top.child("image"), "image", sourceName), scene);
-    scene.background = requireNonNegative(top, "background", top.vec3("background", scene.background));
-    scene.ambient = requireNonNegative(top, "ambient", top.vec3("ambient", scene.ambient));
+    scene.background = top.vec3("background", scene.background);
+    if (SceneProblem p = colourProblem(scene.background)) top.fail("background", p.problem);
+    scene.ambient = top.vec3("ambient", scene.ambient);
+    if (SceneProblem p = colourProblem(scene.ambient)) top.fail("ambient", p.problem);
     if (top.has("render")) readRender(ObjectReader(top.child("render"), "render", sourceName), scene.render);
 
     std::map<std::string, std::uint32_t> names;
@@ -407,9 +379,15 @@ Scene loadSceneFile(const std::string& path, LoadContext context) {
 Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
     LoadContext context;
     context.directory = fs::path(sourceName).parent_path();
-    return parseJson(text, sourceName, context);
+    Scene scene = parseJson(text, sourceName, context);
+    requireValidScene(scene, sourceName);
+    return scene;
 }
 
-Scene loadScene(const std::string& path) { return loadSceneFile(path, LoadContext{}); }
+Scene loadScene(const std::string& path) {
+    Scene scene = loadSceneFile(path, LoadContext{});
+    requireValidScene(scene, path);
+    return scene;
+}
 
 }  // namespace eclair

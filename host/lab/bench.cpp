@@ -9,11 +9,11 @@
 #include "io/scene_loader.h"
 #include "lab/best_of.h"
 #include "scene/image_compare.h"
+#include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
 
 namespace eclair {
 namespace {
-
 
 double mrays(const RenderResult& r) { return mraysPerSecond(r.rays.total(), r.renderSeconds); }
 
@@ -29,9 +29,7 @@ int runBench(const BenchOptions& o) {
                 "> 1/255 | > 32/255 | max diff |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& path : o.scenes) {
-        Scene scene = loadScene(path);
-        if (o.width) scene.width = *o.width;
-        if (o.height) scene.height = *o.height;
+        const Scene scene = withOverrides(loadScene(path), o.overrides);
         RenderResult fast = bestOf(o.repeat, [&] { return gpu.render(scene); });
         RenderResult general = bestOf(o.repeat, [&] { return gpu.render(scene, {.specialise = false}); });
         RenderResult cpu = bestOf(o.repeat, [&] { return CpuRenderer(scene, threads).render(); });

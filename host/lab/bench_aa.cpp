@@ -16,6 +16,8 @@
 #include "lab/loglog_plot.h"
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
+#include "scene/scene_overrides.h"
+#include "scene/srgb.h"
 #include "vulkan/gpu_renderer.h"
 
 namespace eclair {
@@ -140,10 +142,11 @@ Image referenceFor(GpuRenderer& gpu, const Scene& scene, const std::string& path
             halves[std::size_t(k)] = readPfm(file.string());
             continue;
         }
-        Scene s = scene;
-        s.render.aa.mode = AaMode::Uniform;
-        s.render.aa.spp = o.referenceSpp;
-        s.render.aa.seed = 1000u + std::uint32_t(k);
+        SceneOverrides uniform;
+        uniform.aaMode = AaMode::Uniform;
+        uniform.spp = o.referenceSpp;
+        uniform.seed = 1000u + std::uint32_t(k);
+        const Scene s = withOverrides(scene, uniform);
         std::fprintf(stderr, "bench-aa: rendering the reference for %s (%d spp, half %d of 2)\n", path.c_str(),
                      o.referenceSpp, k + 1);
         halves[std::size_t(k)] = gpu.render(s).image;
@@ -197,9 +200,10 @@ int runAaBench(const AaBenchOptions& o) {
        << " renders.\n";
 
     for (const std::string& path : o.scenes) {
-        Scene scene = loadScene(path);
-        scene.width = o.width;
-        scene.height = o.height;
+        SceneOverrides size;
+        size.width = o.width;
+        size.height = o.height;
+        const Scene scene = withOverrides(loadScene(path), size);
         double referenceRmse = 0;
         const Image reference = referenceFor(gpu, scene, path, o, referenceRmse);
         const std::string name = fs::path(path).stem().string();
@@ -209,8 +213,9 @@ int runAaBench(const AaBenchOptions& o) {
            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::vector<Row> rows;
         for (const Run& run : runs) {
-            Scene s = scene;
-            s.render.aa = run.aa;
+            SceneOverrides antialiasing;
+            antialiasing.setAntialiasing(run.aa);
+            const Scene s = withOverrides(scene, antialiasing);
             RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s); });
             Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3,
                     double(best.rays.camera) / double(s.width * s.height), best.rays.camera, best.rays.total(),

@@ -1,4 +1,4 @@
-// aa_bench.h — `eclair bench-aa`: what each antialiasing mode buys, measured against a
+// bench_aa.h — `eclair-lab bench-aa`: what each antialiasing mode buys, measured against a
 // ground-truth reference (docs/antialiasing.md). Writes a CSV, a Markdown table and, per scene,
 // a PNG of error against time and against rays (log-log, one curve per mode).
 #pragma once

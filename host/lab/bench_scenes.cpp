@@ -11,12 +11,11 @@
 #include "io/scene_loader.h"
 #include "lab/best_of.h"
 #include "scene/image_compare.h"
+#include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
 
 namespace eclair {
 namespace {
-
-
 
 void printRow(const std::string& scene, const std::string& variant, const char* backend,
               const Scene& s, const RenderResult& r, const std::string& error) {
@@ -59,18 +58,17 @@ int runSceneBench(const SceneBenchOptions& o) {
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& path : o.scenes) {
         const auto loadStart = std::chrono::steady_clock::now();
-        Scene base = loadScene(path);
+        const Scene loaded = loadScene(path);
         const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - loadStart).count();
-        if (o.width) base.width = *o.width;
-        if (o.height) base.height = *o.height;
+        const Scene base = withOverrides(loaded, o.overrides);
         const std::string name = std::filesystem::path(path).filename().string() +
                                  " (load " + std::to_string(int(loadMs + 0.5)) + " ms)";
         std::vector<std::pair<std::string, Scene>> variants;
         if (o.cameraOnly) {
-            Scene camera = base;
-            camera.render.maxDepth = 0;
-            camera.render.shadows = false;
-            variants.emplace_back("camera only", std::move(camera));
+            SceneOverrides cameraRays;
+            cameraRays.maxDepth = 0;
+            cameraRays.shadows = false;
+            variants.emplace_back("camera only", withOverrides(base, cameraRays));
         }
         variants.emplace_back("Whitted, depth " + std::to_string(base.render.maxDepth), base);
         for (const auto& [variant, scene] : variants) {

@@ -1,19 +1,19 @@
-// scene_bench.h — `eclair bench-scenes`: the acceleration benchmark. Renders each scene on the
+// bench_scenes.h — `eclair-lab bench-scenes`: the acceleration benchmark. Renders each scene on the
 // Vulkan backend and on the CPU reference (optionally also with camera rays only) and prints one
 // Markdown table: primitives, BVH build ms, render ms, Mrays/s by ray kind, and the GPU-vs-CPU
 // image error, with the machine and the device.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
+
+#include "scene/scene_overrides.h"
 
 namespace eclair {
 
 struct SceneBenchOptions {
     std::vector<std::string> scenes;
-    std::optional<int> width;
-    std::optional<int> height;
+    SceneOverrides overrides;  // --width, --height
     int repeat = 3;            // best of N renders for each timing
     bool cameraOnly = false;   // also a row with max depth 0 and no shadow rays
     bool cpu = true;           // also run the CPU reference

@@ -2,8 +2,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "render_limits.h"
-
 namespace eclair {
 
 std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCommandLine& out) {
@@ -13,8 +11,8 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     BenchOptions& b = out.bench;
     CLI::App* bench = app.add_subcommand("bench", "Time scenes on Vulkan (specialised and not) and on the CPU reference, with the GPU-vs-CPU error");
     bench->add_option("scenes", b.scenes, "Scene files")->required();
-    bench->add_option("--width", b.width, "Image width (overrides the scenes)")->check(CLI::Range(1, gpu::kMaxImageSide));
-    bench->add_option("--height", b.height, "Image height (overrides the scenes)")->check(CLI::Range(1, gpu::kMaxImageSide));
+    bench->add_option("--width", b.overrides.width, "Image width, 1 to 16384 (overrides the scenes)");
+    bench->add_option("--height", b.overrides.height, "Image height, 1 to 16384 (overrides the scenes)");
     bench->add_option("--repeat", b.repeat, "Best of N runs for each timing (default 3)")->check(CLI::Range(1, 100));
     bench->add_option("--device", b.device, "Vulkan device: index or name substring");
     bench->add_option("--threads", b.threads, "CPU reference threads (default: all)")->check(CLI::Range(0u, 1024u));
@@ -22,8 +20,8 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     SceneBenchOptions& sb = out.sceneBench;
     CLI::App* sceneBench = app.add_subcommand("bench-scenes", "Acceleration benchmark: BVH build, render time and Mrays/s by ray kind on Vulkan and the CPU reference");
     sceneBench->add_option("scenes", sb.scenes, "Scene files (.json, .nff, .obj)")->required();
-    sceneBench->add_option("--width", sb.width, "Image width (overrides the scenes)")->check(CLI::Range(1, gpu::kMaxImageSide));
-    sceneBench->add_option("--height", sb.height, "Image height (overrides the scenes)")->check(CLI::Range(1, gpu::kMaxImageSide));
+    sceneBench->add_option("--width", sb.overrides.width, "Image width, 1 to 16384 (overrides the scenes)");
+    sceneBench->add_option("--height", sb.overrides.height, "Image height, 1 to 16384 (overrides the scenes)");
     sceneBench->add_option("--repeat", sb.repeat, "Best of N renders for each timing (default 3)")->check(CLI::Range(1, 100));
     sceneBench->add_flag("--camera-only", sb.cameraOnly, "Also time each scene with camera rays only (max depth 0, no shadows)");
     sceneBench->add_flag("!--no-cpu", sb.cpu, "Skip the CPU reference");

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "cpu/cpu_renderer.h"
+#include "scene/camera_basis.h"
 
 namespace eclair {
 namespace {
@@ -60,13 +61,7 @@ Scene farSphereScene(double distance) {
 }
 
 Vec3 cameraDirection(const Scene& s, int x, int y) {
-    const Vec3 w = glm::normalize(s.camera.at - s.camera.from);
-    const Vec3 u = glm::normalize(glm::cross(w, s.camera.up));
-    const Vec3 v = glm::cross(u, w);
-    const double t = std::tan(s.camera.fov * std::numbers::pi / 360.0);
-    const double sx = (2.0 * (x + 0.5) / s.width - 1.0) * double(s.width) / s.height;
-    const double sy = 1.0 - 2.0 * (y + 0.5) / s.height;
-    return glm::normalize(w + t * (sx * u + sy * v));
+    return cameraBasis(s.camera, s.width, s.height).direction(x + 0.5, y + 0.5);
 }
 
 namespace {
@@ -215,7 +210,7 @@ double nodeFalseMisses(const SceneRender& bvh, const SceneRender& bruteForce, do
     s.render.maxDepth = 0;
     s.render.shadows = false;
     s.materials.push_back(emitting());
-    const double pixelAngle = 2.0 * std::tan(s.camera.fov * std::numbers::pi / 360.0) / s.height;
+    const double pixelAngle = 2.0 * cameraBasis(s.camera, s.width, s.height).tanHalfFov / s.height;
     for (int y = 0; y < s.height; ++y) {
         for (int x = 0; x < s.width; ++x) {
             const double t = depth(rng);

@@ -12,7 +12,11 @@
 
 namespace eclair {
 
-// The camera ray through pixel (x, y)'s centre, exactly as the model defines it, in double.
+// A backend with fixed options, as the cases call it: a scene in, an image and counts out.
+using SceneRender = std::function<RenderResult(const Scene&)>;
+
+// The camera ray through pixel (x, y)'s centre, exactly as the model defines it, in double
+// (CameraBasis::direction, as the CPU reference traces it).
 Vec3 cameraDirection(const Scene& scene, int x, int y);
 
 // Ambient only, Sd = 1: a pixel shows Sd exactly where the surface is hit.
@@ -21,8 +25,8 @@ Material emitting();
 // One emitting sphere, a camera, no lights, depth 0, size x size pixels.
 Scene sphereScene(const Vec3& centre, double radius, const Camera& camera, int size);
 
-// The robustness catalogue's H1 view: a unit sphere at the origin D radii from the camera,
-// filling a 101 x 101 image.
+// The far-sphere view of S1/S2 (docs/stability.md): a unit sphere at the origin D radii from the
+// camera, filling a 101 x 101 image, where a naive quadratic loses the silhouette.
 Scene farSphereScene(double distance);
 
 // A metric on both backends; -1 where a backend did not run.
@@ -31,14 +35,14 @@ struct BackendPair {
     double cpu = -1;
 };
 
-// S2: a scene of one sphere (sphereScene; catalogue H1/H3/H5): the largest relative error of
-// the closest-hit distance over the pixels both the exact answer and the backend hit, each
-// backend against the exact root for the ray it traced (the GPU's float ray from its probe, the
-// reference's double ray). `gpu` null: reference only.
+// S2: a scene of one sphere (sphereScene: the far view, a camera inside, rays from just inside
+// the surface): the largest relative error of the closest-hit distance over the pixels both the
+// exact answer and the backend hit, each backend against the exact root for the ray it traced
+// (the GPU's float ray from its probe, the reference's double ray). `gpu` null: reference only.
 BackendPair sphereDistanceError(GpuRenderer* gpu, const Scene& sphere, const GpuRenderOptions& options = {});
 
 // S3: a ground sphere of radius R with its top at y = 0, a camera 1 above it looking at ground
-// points 0.5, 2, 10 and 100 away (H2): the largest distance of a hit point from the surface, in
+// points 0.5, 2, 10 and 100 away: the largest distance of a hit point from the surface, in
 // float ulps of R.
 BackendPair groundHeightError(GpuRenderer* gpu, double radius, const GpuRenderOptions& options = {});
 
@@ -49,15 +53,14 @@ double signatureFlips(GpuRenderer& gpu, const Scene& scene);
 // reflection, depth 6): % of pixels whose path signature differs from the reference's.
 double glassSignatureFlips(GpuRenderer& gpu);
 
-// S15: the catalogue's H34 scene (diffuse, mirror and two glass spheres, a plane, a point
-// light) translated by `offset`, traced to `maxDepth`: % of pixels whose path signature differs.
+// S15: diffuse, mirror and two glass spheres, a plane and a point light (docs/stability.md)
+// translated by `offset`, traced to `maxDepth`: % of pixels whose path signature differs.
 double pathFlips(GpuRenderer& gpu, double offset, int maxDepth);
 
 // S9: tiny axis-aligned triangles (flat leaf boxes), one per pixel, each pixel's camera ray aimed
 // exactly at a corner or an edge midpoint of its triangle, everything translated by `offset`:
 // % of the pixels the brute-force render hits that the BVH render misses (node-test false
 // misses; both renders use the same primitive test).
-using SceneRender = std::function<RenderResult(const Scene&)>;
 double nodeFalseMisses(const SceneRender& bvh, const SceneRender& bruteForce, double offset);
 
 }  // namespace eclair

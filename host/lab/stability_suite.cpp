@@ -22,8 +22,6 @@
 namespace eclair {
 namespace {
 
-using Render = std::function<RenderResult(const Scene&)>;
-
 // Counts NaN/Inf pixels over every render of the suite (S12).
 struct Finiteness {
     long nonFinite = 0;
@@ -40,9 +38,9 @@ Material matte() {
     return m;
 }
 
-// S1: a unit sphere D radii away filling the view (H1); % of pixels whose hit/miss differs from
+// S1: a unit sphere D radii away filling the view; % of pixels whose hit/miss differs from
 // the exact answer (distance from the centre to the ray's line below 1), silhouette ties left out.
-double farSphereMisclassified(const Render& render, double distance, Finiteness& finite) {
+double farSphereMisclassified(const SceneRender& render, double distance, Finiteness& finite) {
     const Scene s = farSphereScene(distance);
     RenderResult r = render(s);
     finite.check(r.image);
@@ -62,7 +60,7 @@ double farSphereMisclassified(const Render& render, double distance, Finiteness&
 
 // S4: shadow acne on a convex sphere and on a tilted plane, each alone (nothing can shadow a lit
 // point), with everything translated by T: % of lit pixels that change when shadow rays are on.
-double acne(const Render& render, double offset, Finiteness& finite) {
+double acne(const SceneRender& render, double offset, Finiteness& finite) {
     const Vec3 c(offset);
     auto measure = [&](Scene s) {
         s.width = 96;
@@ -130,7 +128,7 @@ Scene vertexAimedMeshScene(const Vec3& centre, std::uint32_t seed) {
 namespace {
 
 // S7: that mesh around `centre`: % of interior pixels that miss it.
-double meshLeaks(const Render& render, const Vec3& centre, Finiteness& finite) {
+double meshLeaks(const SceneRender& render, const Vec3& centre, Finiteness& finite) {
     const Scene s = vertexAimedMeshScene(centre, 1280);
     RenderResult r = render(s);
     finite.check(r.image);
@@ -147,7 +145,7 @@ double meshLeaks(const Render& render, const Vec3& centre, Finiteness& finite) {
 // S6: a receiver plane under an infinite opaque occluder plane g = 4 x the spawn offset above it,
 // seen by a camera inside the gap, lit from above: every receiver point is in shadow, so any lit
 // pixel is light leaking through the occluder (the spawn offset carried the shadow ray past it).
-double occluderLeaks(const Render& render, double offset, Finiteness& finite) {
+double occluderLeaks(const SceneRender& render, double offset, Finiteness& finite) {
     const Vec3 c(offset);
     const double spawn = 1e-4 * (1.0 + std::abs(offset) + 1.0);  // the model's offset near c
     const double gap = 4.0 * spawn;
@@ -169,7 +167,7 @@ double occluderLeaks(const Render& render, double offset, Finiteness& finite) {
 
 // S11: a camera whose rays are all NaN (from = NaN): every pixel must be a deterministic miss
 // (the background), with no NaN and no hang. Returns the % of pixels that are not.
-double invalidRays(const Render& render, double which, Finiteness& finite) {
+double invalidRays(const SceneRender& render, double which, Finiteness& finite) {
     Scene s;
     s.width = s.height = 32;
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
@@ -207,7 +205,7 @@ constexpr const char* kAgreementScene = R"({
               {"type": "sphere", "center": [2.5, -0.2, 0.8], "radius": 0.8, "material": "plastic"}]})";
 
 // S10: BVH nodes visited per camera ray when every ray has an exactly zero x component (a
-// one-pixel-wide image looking down +z), over the same rays turned by 1e-3 rad (H21). A slab
+// one-pixel-wide image looking down +z), over the same rays turned by 1e-3 rad. A slab
 // test that computes 0 * infinity degrades on the first; the ratio must stay <= 2.
 double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite, std::uint32_t naive = 0) {
     auto nodesPerRay = [&](double angle) {
@@ -232,9 +230,9 @@ double axisAlignedCostRatio(GpuRenderer& gpu, Finiteness& finite, std::uint32_t 
     return nodesPerRay(0.0) / nodesPerRay(1e-3);
 }
 
-// S16: a Phong highlight at V.R = 0.5^(1/n), exactly 0.5 in exact arithmetic (H30), on one
+// S16: a Phong highlight at V.R = 0.5^(1/n), exactly 0.5 in exact arithmetic, on one
 // pixel: the relative error in %. Vulkan allows pow a relative error of about 2^(n 2^-21) - 1.
-double highlightError(const Render& render, double n, Finiteness& finite) {
+double highlightError(const SceneRender& render, double n, Finiteness& finite) {
     Scene s;
     s.width = s.height = 1;
     s.camera = {{0, 0, -5}, {0, 0, 0}, {0, 1, 0}, 40.0};
@@ -255,8 +253,8 @@ double highlightError(const Render& render, double n, Finiteness& finite) {
 }
 
 // S8: the GPU's BVH against its own brute force (the same primitive tests, every primitive) on
-// a random field of spheres, cones and triangles with shadows: % of pixels that differ at all
-// (H22), over a normal view and a one-pixel-wide one whose rays all have a zero x component.
+// a random field of spheres, cones and triangles with shadows: % of pixels that differ at all,
+// over a normal view and a one-pixel-wide one whose rays all have a zero x component.
 double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite, std::uint32_t naive = 0) {
     std::mt19937 rng(2222);
     std::uniform_real_distribution<double> position(-4.0, 4.0), size(0.05, 0.5), unit(0.0, 1.0);
@@ -283,7 +281,7 @@ double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite, std::uint32_t 
         s.triangles.push_back(t);
     }
     // Axis-aligned triangles whose boxes start exactly at x = 1, the plane the one-pixel-wide
-    // view's rays travel in (H21: (lo - o) / d is 0 / 0 there without the safe inverse).
+    // view's rays travel in ((lo - o) / d is 0 / 0 there without the safe inverse).
     for (int k = 0; k < 24; ++k) {
         Triangle t;
         const double y = -4.0 + k / 3.0, z = -6.0 + 0.5 * k;
@@ -306,11 +304,11 @@ double bvhAgainstBruteForce(GpuRenderer& gpu, Finiteness& finite, std::uint32_t 
     return 100.0 * double(differing) / double(pixels);
 }
 
-// S13: energy at a glass surface seen from inside (H24/H28): a one-pixel camera in the glass looks
+// S13: energy at a glass surface seen from inside: a one-pixel camera in the glass looks
 // at its boundary plane at angle `degrees`; nothing else is there, so whether the ray refracts
 // out or is totally reflected back in, both children return the background and the pixel must
 // be ((1 - kt) kr + kt) background exactly. Returns the relative deviation.
-double glassEnergyError(const Render& render, double degrees, Finiteness& finite) {
+double glassEnergyError(const SceneRender& render, double degrees, Finiteness& finite) {
     Scene s;
     s.width = s.height = 1;
     const double a = degrees * std::numbers::pi / 180.0;
@@ -334,7 +332,7 @@ double glassEnergyError(const Render& render, double degrees, Finiteness& finite
 Scene agreementScene(double offset);
 
 // S14: that scene on both backends with everything translated by T: % of pixels off by more
-// than 1/255 (catalogue §P2), the float32 GPU against the double reference.
+// than 1/255 (gate 0.1 % at T = 0), the float32 GPU against the double reference.
 double showcaseDisagreement(GpuRenderer& gpu, double offset, Finiteness& finiteGpu, Finiteness& finiteCpu) {
     const Scene s = agreementScene(offset);
     RenderResult g = gpu.render(s), c = CpuRenderer(s).render();
@@ -361,7 +359,8 @@ Scene agreementScene(double offset) {
     return moved;
 }
 
-// The timing scene: the agreement scene plus a tessellated sphere (4,096 triangles).
+// The timing scene: the agreement scene plus a tessellated sphere (3,968 triangles: 32 rings of
+// 64 quads, two triangles each, less the 64 degenerate ones at each pole).
 Scene timingScene() {
     Scene s = agreementScene(0.0);
     s.width = 160;
@@ -406,8 +405,8 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
     std::vector<RobustnessRow> rows;
     Finiteness finite;
     for (auto [name, bits] : variants) {
-        const Render render = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b}); };
-        const Render bruteForce = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b | gpu::kNaiveBruteForce}); };
+        const SceneRender render = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b}); };
+        const SceneRender bruteForce = [&, b = bits](const Scene& s) { return renderer.render(s, {.naive = b | gpu::kNaiveBruteForce}); };
         const GpuRenderOptions options{.naive = bits};
         RobustnessRow row{name, bits};
         for (double d : sweep({100, 400, 4100}, 4100)) row.farSphere = std::max(row.farSphere, farSphereMisclassified(render, d, finite));
@@ -450,13 +449,13 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
 std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     std::unique_ptr<GpuRenderer> gpu;
     if (context) gpu = std::make_unique<GpuRenderer>(*context);
-    const Render vulkan = [&](const Scene& s) { return gpu->render(s); };
-    const Render cpu = [](const Scene& s) { return CpuRenderer(s).render(); };
+    const SceneRender vulkan = [&](const Scene& s) { return gpu->render(s); };
+    const SceneRender cpu = [](const Scene& s) { return CpuRenderer(s).render(); };
     Finiteness finiteGpu, finiteCpu;
     std::vector<StabilityResult> results;
 
     auto worst = [&](const std::string& id, const std::string& what, double gate, const std::vector<double>& params,
-                     const std::function<double(const Render&, double, Finiteness&)>& metric, const char* unit) {
+                     const std::function<double(const SceneRender&, double, Finiteness&)>& metric, const char* unit) {
         StabilityResult r{id, what, -1, -1, gate};
         double worstParam = params.front();
         for (double p : params) {
@@ -501,15 +500,13 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
              groundHeightError(gpuRenderer, radius), 0.5);
     }
     {
-        const SceneRender cpuBvh = [](const Scene& s) { return CpuRenderer(s).render(); };
         const SceneRender cpuBrute = [](const Scene& s) { return CpuRenderer(s, 0, cpu::PrimitiveSearch::BruteForce).render(); };
-        const SceneRender gpuBvh = [&](const Scene& s) { return gpu->render(s); };
         const SceneRender gpuBrute = [&](const Scene& s) { return gpu->render(s, {.naive = gpu::kNaiveBruteForce}); };
         StabilityResult r{"S9", "node tests: % of rays at flat leaf boxes' corners/edges falsely missed, T = 0, 1e2, 1e4, 1e5",
                           gpu ? 0.0 : -1.0, 0.0, 0.0};
         for (double t : {0.0, 1e2, 1e4, 1e5}) {
-            r.cpu = std::max(r.cpu, nodeFalseMisses(cpuBvh, cpuBrute, t));
-            if (gpu) r.vulkan = std::max(r.vulkan, nodeFalseMisses(gpuBvh, gpuBrute, t));
+            r.cpu = std::max(r.cpu, nodeFalseMisses(cpu, cpuBrute, t));
+            if (gpu) r.vulkan = std::max(r.vulkan, nodeFalseMisses(vulkan, gpuBrute, t));
         }
         results.push_back(r);
     }
@@ -517,7 +514,7 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
           {0, 1e2, 1e3, 1e4, 1e5}, acne, "T");
     const std::vector<Vec3> centres = {Vec3(0.0), Vec3(1000, -300, 500), Vec3(148376, 1234, -223423)};
     worst("S7", "watertight mesh: % rays through vertices/edges that leak, 3 centres", 0.0, {0, 1, 2},
-          [&](const Render& r, double k, Finiteness& f) { return meshLeaks(r, centres[std::size_t(k)], f); }, "centre");
+          [&](const SceneRender& r, double k, Finiteness& f) { return meshLeaks(r, centres[std::size_t(k)], f); }, "centre");
     {
         const double critical = std::asin(1.0 / 1.5) * 180.0 / std::numbers::pi;
         std::vector<double> angles = {0.0, 20.0, 40.0, 60.0, 80.0, 89.9};
@@ -584,7 +581,7 @@ int runStability(const StabilityOptions& o) {
     if (context) {
         std::printf("\nRobustness against speed (Vulkan): one robust technique at a time swapped for its naive "
                     "alternative; metrics as above (worst case, %%), Mrays/s on a 160x120 glass/mirror scene with a "
-                    "4,032-triangle sphere (best of 3 rounds, variants interleaved)\n\n");
+                    "3,968-triangle sphere (best of 3 rounds, variants interleaved)\n\n");
         std::printf("| variant | S1 far sphere | S2 t error | S3 ulp(R) | S4 acne | S6 leak | S7 watertight | S9 node misses | "
                     "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");

@@ -1,7 +1,7 @@
-// stability_suite.h — `eclair stability`: the hard numerical cases of docs/robustness-catalogue
-// (§P3, S1-S16) built as scenes, rendered on the Vulkan backend and the CPU reference, each
-// measured against an exact answer and a gate (docs/stability.md lists them). The cases that read
-// hit distances, hit points and path signatures are in stability_probes.h.
+// stability_suite.h — `eclair-lab stability`: the hard numerical cases S1-S16 built as scenes,
+// rendered on the Vulkan backend and the CPU reference, each measured against an exact answer and
+// a gate (docs/stability.md lists them). The cases that read hit distances, hit points and path
+// signatures are in stability_probes.h.
 #pragma once
 
 #include <string>
@@ -22,7 +22,7 @@ struct StabilityResult {
     bool pass() const { return !gated() || ((vulkan < 0 || vulkan <= gate) && (cpu < 0 || cpu <= gate)); }
 };
 
-// The S7 case (robustness catalogue H14): a 65 x 65 image and a height-field mesh, built around
+// The S7 case (watertight meshes): a 65 x 65 image and a height-field mesh, built around
 // `centre`, whose vertices lie on every other pixel's camera ray at random depths (`seed`), so
 // each interior pixel's ray passes exactly (before rounding) through a vertex or an edge. The
 // mesh is grey (ambient only), the background magenta: a background pixel inside is a leak.

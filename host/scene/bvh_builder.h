@@ -1,6 +1,6 @@
 // bvh_builder.h — a binary BVH built on the host with binned SAH (Wald 2007), flattened depth
-// first into the "two child boxes" node of Aila and Laine (see docs: gpu-bvh-notes §4-5):
-// a node holds both children's boxes, and a child that is a leaf is encoded in its reference, so
+// first into the "two child boxes" node of Aila and Laine (2009, "Understanding the efficiency
+// of ray traversal on GPUs"): a node holds both children's boxes, and a child that is a leaf is encoded in its reference, so
 // a leaf never costs a node fetch. Primitives are reordered so each leaf is a contiguous range.
 #pragma once
 

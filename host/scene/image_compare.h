@@ -1,6 +1,5 @@
-// image_compare.h — GPU-vs-CPU image agreement on linear float buffers
-// (docs/robustness-catalogue §P2: |g - c| <= atol + rtol |c| per channel, plus counts of pixels
-// off by more than 1/255 and 32/255, and of NaN/Inf pixels).
+// image_compare.h — GPU-vs-CPU image agreement on linear float buffers: |g - c| <= atol + rtol |c|
+// per channel, plus counts of pixels off by more than 1/255 and 32/255, and of NaN/Inf pixels.
 #pragma once
 
 #include <string>

@@ -21,7 +21,6 @@ struct Transform {
     double determinant() const;
     // The common factor when the linear part is a rotation times a uniform scale; 0 otherwise.
     double uniformScale() const;
-    bool isIdentity() const { return linear == glm::dmat3(1.0) && translation == Vec3(0.0); }
 };
 
 }  // namespace eclair

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene/bounded_primitives.h"
+#include "scene/camera_basis.h"
 #include "scene/errors.h"
 
 namespace eclair {
@@ -108,18 +109,13 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
 
 GpuSceneData packScene(const Scene& scene) {
     GpuSceneData data;
-    const Camera& c = scene.camera;
-    Vec3 w = glm::normalize(c.at - c.from);
-    Vec3 u = glm::normalize(glm::cross(w, c.up));
-    Vec3 v = glm::cross(u, w);
-    double tanHalf = std::tan(c.fov * std::numbers::pi / 360.0);
-    double aspect = double(scene.width) / double(scene.height);
+    const CameraBasis camera = cameraBasis(scene.camera, scene.width, scene.height);
 
     gpu::FrameUniforms& f = data.frame;
-    f.eye = toFloat4(c.from);
-    f.axisU = toFloat4(u * (tanHalf * aspect));
-    f.axisV = toFloat4(v * tanHalf);
-    f.axisW = toFloat4(w);
+    f.eye = toFloat4(scene.camera.from);
+    f.axisU = toFloat4(camera.u * (camera.tanHalfFov * camera.aspect));
+    f.axisV = toFloat4(camera.v * camera.tanHalfFov);
+    f.axisW = toFloat4(camera.w);
     f.background = toFloat4(scene.background);
     f.ambient = toFloat4(scene.ambient);
     f.rayAttenuation = toFloat(scene.render.rayAttenuation);

@@ -1,0 +1,38 @@
+// scene_overrides.h — what the command lines (eclair render, the lab's benchmarks) change in a
+// loaded scene: image size, ray-tree depth, shadow rays, antialiasing. Applied in one place and
+// checked by sceneProblem, so an override can never hand a backend an invalid scene.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "scene/scene.h"
+
+namespace eclair {
+
+struct SceneOverrides {
+    std::optional<int> width;
+    std::optional<int> height;
+    std::optional<int> maxDepth;
+    std::optional<bool> shadows;
+    std::optional<AaMode> aaMode;
+    std::optional<int> spp;
+    std::optional<double> threshold;
+    std::optional<int> baseSpp;
+    std::optional<int> maxSpp;
+    std::optional<int> sweepUps;
+    std::optional<std::uint32_t> seed;
+
+    // Sets every antialiasing field to `aa`'s.
+    void setAntialiasing(const Antialiasing& aa);
+};
+
+// Applies what `overrides` sets, then sceneProblem: throws SceneError "<scene's file> with the
+// overrides: <key>: <problem>" (e.g. "a.json with the overrides: image.width: must be in
+// [1, 16384] (got 0)").
+void applyOverrides(Scene& scene, const SceneOverrides& overrides);
+
+// `scene` with the overrides applied (the same checks).
+Scene withOverrides(Scene scene, const SceneOverrides& overrides);
+
+}  // namespace eclair
