@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(eclair_tests
     antialiasing_test.cpp
     bvh_test.cpp
+    camera_basis_test.cpp
     cli_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
@@ -18,6 +19,7 @@ add_executable(eclair_tests
     render_parity_test.cpp
     scene_features_test.cpp
     scene_parity_test.cpp
+    scene_validation_test.cpp
     stability_test.cpp
     scene_loader_test.cpp
     test_support.cpp

@@ -101,6 +101,36 @@ TEST_F(Cli, BadFlagsAreUsageErrors) {
     EXPECT_NE(run("paint " + scene).exitCode, 0);
 }
 
+TEST_F(Cli, BadOverridesExitOneNamingTheKeyAndWriteNothing) {
+    std::string scene = write("ok.json", kSmallScene);
+    const struct {
+        const char* flags;
+        const char* expected;
+    } cases[] = {
+        {"--width 0", "ok.json with the overrides: image.width: must be in [1, 16384] (got 0)"},
+        {"--height 16385", "ok.json with the overrides: image.height: must be in [1, 16384] (got 16385)"},
+        {"--max-depth 65", "ok.json with the overrides: render.max_depth: must be in [0, 64] (got 65)"},
+        {"--aa uniform --spp 0", "ok.json with the overrides: render.aa.spp: must be in [1, 4096]"},
+    };
+    for (const auto& c : cases) {
+        RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu " + c.flags);
+        EXPECT_EQ(r.exitCode, 1) << c.flags << ": " << r.output;
+        EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.flags << ": " << r.output;
+    }
+    EXPECT_TRUE(folderHoldsOnly(1)) << "no image written";
+}
+
+TEST_F(Cli, LabBenchmarksRefuseBadOverridesNamingTheKey) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    for (const char* command : {"bench", "bench-scenes"}) {
+        RunResult r = runLab(std::string(command) + " " + scene + " --width 0 --repeat 1");
+        EXPECT_EQ(r.exitCode, 1) << command << ": " << r.output;
+        EXPECT_NE(r.output.find("ok.json with the overrides: image.width: must be in [1, 16384] (got 0)"), std::string::npos)
+            << command << ": " << r.output;
+    }
+}
+
 TEST_F(Cli, CpuRenderWritesPfmAndPrintsTheSummary) {
     std::string scene = write("ok.json", kSmallScene);
     RunResult r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --width 8 --height 6");
@@ -259,7 +289,7 @@ TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
     EXPECT_EQ(r.output.find("sweep-up"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --base-spp 3");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("base_spp must be 1, 2 or 4"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("with the overrides: render.aa.base_spp: must be 1, 2 or 4"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --aa blurry");
     EXPECT_NE(r.exitCode, 0) << r.output;
 }

@@ -579,9 +579,11 @@ int runStability(const StabilityOptions& o) {
                     !r.gated() ? "-" : r.pass() ? "pass" : "FAIL");
     }
     if (context) {
+        const Scene timing = timingScene();
         std::printf("\nRobustness against speed (Vulkan): one robust technique at a time swapped for its naive "
-                    "alternative; metrics as above (worst case, %%), Mrays/s on a 160x120 glass/mirror scene with a "
-                    "3,968-triangle sphere (best of 3 rounds, variants interleaved)\n\n");
+                    "alternative; metrics as above (worst case, %%), Mrays/s on a %dx%d glass/mirror scene with a "
+                    "%zu-triangle sphere (best of 3 rounds, variants interleaved)\n\n",
+                    timing.width, timing.height, timing.triangles.size());
         std::printf("| variant | S1 far sphere | S2 t error | S3 ulp(R) | S4 acne | S6 leak | S7 watertight | S9 node misses | "
                     "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
