@@ -11,17 +11,18 @@
 namespace eclair {
 
 struct SceneOverrides {
-    std::optional<int> width;
-    std::optional<int> height;
-    std::optional<int> maxDepth;
-    std::optional<bool> shadows;
-    std::optional<AaMode> aaMode;
-    std::optional<int> spp;
-    std::optional<double> threshold;
-    std::optional<int> baseSpp;
-    std::optional<int> maxSpp;
-    std::optional<int> sweepUps;
-    std::optional<std::uint32_t> seed;
+    // Each overrides the scene key named, where set.
+    std::optional<int> width;             // image.width
+    std::optional<int> height;            // image.height
+    std::optional<int> maxDepth;          // render.max_depth
+    std::optional<bool> shadows;          // render.shadows
+    std::optional<AaMode> aaMode;         // render.aa.mode
+    std::optional<int> spp;               // render.aa.spp
+    std::optional<double> threshold;      // render.aa.threshold
+    std::optional<int> baseSpp;           // render.aa.base_spp
+    std::optional<int> maxSpp;            // render.aa.max_spp
+    std::optional<int> sweepUps;          // render.aa.sweep_ups
+    std::optional<std::uint32_t> seed;    // render.aa.seed
 
     // Sets every antialiasing field to `aa`'s.
     void setAntialiasing(const Antialiasing& aa);
