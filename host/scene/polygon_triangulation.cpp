@@ -1,7 +1,6 @@
 #include "scene/polygon_triangulation.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <numeric>
 

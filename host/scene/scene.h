@@ -1,5 +1,6 @@
 // scene.h — the host-side scene model, shared by both backends. Plain data in double precision;
-// the loader guarantees every value here is valid (finite, in range, references resolved).
+// what a valid value is lies in scene_validation.h (finite, in range, references resolved), and
+// every loaded scene and every command-line override passes it before a backend sees it.
 #pragma once
 
 #include <array>
