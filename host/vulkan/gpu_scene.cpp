@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include <glm/geometric.hpp>
 
 #include "scene/bounded_primitives.h"
+#include "scene/camera_basis.h"
 #include "scene/errors.h"
 
 namespace eclair {
@@ -147,18 +147,13 @@ auto packAll(const std::vector<Record>& records) {
 }  // namespace
 
 gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount, gpu::uint bvhNodeCount) {
-    const Camera& c = scene.camera;
-    const Vec3 w = glm::normalize(c.at - c.from);
-    const Vec3 u = glm::normalize(glm::cross(w, c.up));
-    const Vec3 v = glm::cross(u, w);
-    const double tanHalf = std::tan(c.fov * std::numbers::pi / 360.0);
-    const double aspect = double(scene.width) / double(scene.height);
+    const CameraBasis camera = cameraBasis(scene.camera, scene.width, scene.height);
     const Antialiasing& aa = scene.render.aa;
     const int samples = aa.mode == AaMode::Uniform ? aa.spp : aa.mode == AaMode::Adaptive ? aa.baseSpp : 1;
-    return {.eye = toFloat4(c.from),
-            .axisU = toFloat4(u * (tanHalf * aspect)),
-            .axisV = toFloat4(v * tanHalf),
-            .axisW = toFloat4(w),
+    return {.eye = toFloat4(scene.camera.from),
+            .axisU = toFloat4(camera.u * (camera.tanHalfFov * camera.aspect)),
+            .axisV = toFloat4(camera.v * camera.tanHalfFov),
+            .axisW = toFloat4(camera.w),
             .background = toFloat4(scene.background),
             .ambient = toFloat4(scene.ambient),
             .rayAttenuation = toFloat(scene.render.rayAttenuation),
