@@ -11,6 +11,8 @@
 #ifndef ECLAIR_GPU_TYPES_H
 #define ECLAIR_GPU_TYPES_H
 
+#include "bvh_layout.h"
+#include "path_signature.h"
 #include "render_limits.h"
 
 #ifdef __cplusplus
@@ -57,7 +59,7 @@ ECLAIR_CONST uint kBindingWorkLists = 12u;     // uint[2 * width * height]: two 
 ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indirect arguments)
 // Probes (`eclair stability`; one record unless kSpecProbe):
 ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
-ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: kind << 28 | scene index
+ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: surfaceId (path_signature.h)
 ECLAIR_CONST uint kBindingCount = 16u;
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
@@ -125,11 +127,6 @@ ECLAIR_CONST uint kMaxStackSize = 32u;
 // BVH traversal pushes at most one far child per interior level; the host refuses deeper trees.
 ECLAIR_CONST uint kBvhStackSize = 64u;
 
-// Child references of a BvhNode: bit 31 = leaf, bits 27-30 = primitive count - 1, bits 0-26 =
-// first primitive; kBvhEmptyChild marks an unused slot.
-ECLAIR_CONST uint kBvhLeafBit = 0x80000000u;
-ECLAIR_CONST uint kBvhEmptyChild = 0xFFFFFFFFu;
-
 // Primitive::tag packs the primitive kind (bits 30-31), the smooth-normal flag of a triangle
 // (bit 29) and the material index (bits 0-28).
 ECLAIR_CONST uint kPrimitiveSphere = 0u;
@@ -138,6 +135,10 @@ ECLAIR_CONST uint kPrimitiveCone = 2u;
 ECLAIR_CONST uint kPrimitiveKindShift = 30u;
 ECLAIR_CONST uint kPrimitiveSmoothBit = 0x20000000u;
 ECLAIR_CONST uint kPrimitiveMaterialMask = 0x1FFFFFFFu;
+#ifdef __cplusplus
+static_assert(kPrimitiveSphere < kSurfacePlane && kPrimitiveTriangle < kSurfacePlane &&
+              kPrimitiveCone < kSurfacePlane, "a primitive kind is a surface kind (surfaceId) other than a plane's");
+#endif
 
 // ---- Ray spawning -----------------------------------------------------------------------------
 // A spawned ray starts at P + side * N * kRayEpsilon * (1 + max|P_i|): an offset that scales with
@@ -268,7 +269,7 @@ ECLAIR_CHECK_OFFSET(AreaLight, sampleIntensity, 48)
 ECLAIR_CHECK_OFFSET(AreaLight, attenuation, 64)
 
 // Two-child-box BVH node (Aila and Laine), 64 bytes: the boxes of both children, with leaf
-// ranges packed into the child references so a leaf never costs a node fetch.
+// ranges packed into the child references (bvh_layout.h) so a leaf never costs a node fetch.
 ECLAIR_STRUCT(BvhNode) {
     vec3 leftMin;   //  0
     uint leftRef;   // 12

@@ -6,8 +6,9 @@
 //   path        the node's place in the tree: 1 for the camera ray, 2p for the mirror child of
 //               node p (also when it replaces a totally reflected refraction), 2p + 1 for the
 //               refracted child (kept modulo 2^30: paths beyond depth 29 wrap);
-//   surface     what the ray hit: kind << 28 | index into the scene's list of that kind
-//               (planes: 3 << 28 | index), kSignatureMiss when nothing;
+//   surface     what the ray hit: surfaceId(kind, index into the scene's list of that kind), the
+//               kind a primitive kind (sphere 0, triangle 1, cone 2) or kSurfacePlane;
+//               kSignatureMiss when nothing;
 //   shadowBits  bit i set when the shadow ray to point light i was blocked (0 for a miss).
 // The signature is the sum of the contributions modulo 2^32, so it does not depend on the order
 // in which a backend walks the tree. Read by g++ and glslangValidator alike, like gpu_types.h.
@@ -24,6 +25,13 @@ using uint = std::uint32_t;
 #define ECLAIR_FUNCTION
 #define ECLAIR_CONST const
 #endif
+
+// A surface of the scene as one word: its kind in bits 28-31, its index among the scene's surfaces
+// of that kind in bits 0-27. Primitive kinds are those of Primitive::tag (gpu_types.h).
+ECLAIR_CONST uint kSurfaceKindShift = 28u;
+ECLAIR_CONST uint kSurfaceIndexMask = 0x0FFFFFFFu;
+ECLAIR_CONST uint kSurfacePlane = 3u;
+ECLAIR_FUNCTION uint surfaceId(uint kind, uint index) { return kind << kSurfaceKindShift | index; }
 
 ECLAIR_CONST uint kSignatureMiss = 0xFFFFFFFFu;
 ECLAIR_CONST uint kSignatureRoot = 1u;
@@ -46,6 +54,11 @@ ECLAIR_FUNCTION uint signatureNode(uint path, uint surface, uint shadowBits) {
 ECLAIR_CONST uint kSignaturePathMask = 0x3FFFFFFFu;  // the shader keeps a path in 30 bits
 ECLAIR_FUNCTION uint signatureMirrorChild(uint path) { return (path * 2u) & kSignaturePathMask; }
 ECLAIR_FUNCTION uint signatureRefractedChild(uint path) { return (path * 2u + 1u) & kSignaturePathMask; }
+
+#ifdef __cplusplus
+static_assert(kSurfaceIndexMask == (1u << kSurfaceKindShift) - 1u);
+static_assert(surfaceId(kSurfacePlane, kSurfaceIndexMask) != kSignatureMiss, "a miss is no surface");
+#endif
 
 #undef ECLAIR_FUNCTION
 #undef ECLAIR_CONST

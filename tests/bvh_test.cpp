@@ -57,9 +57,9 @@ void checkInvariants(const Bvh& bvh, std::size_t primitives, const std::vector<A
             std::uint32_t ref = node.child[static_cast<std::size_t>(k)];
             const Aabb& box = node.bounds[static_cast<std::size_t>(k)];
             if (box.empty()) continue;
-            if (BvhRef::isLeaf(ref)) {
-                ASSERT_LE(BvhRef::count(ref), maxLeaf) << "node " << n;
-                for (std::uint32_t i = BvhRef::first(ref); i < BvhRef::first(ref) + BvhRef::count(ref); ++i) {
+            if (gpu::bvhIsLeaf(ref)) {
+                ASSERT_LE(gpu::bvhLeafCount(ref), maxLeaf) << "node " << n;
+                for (std::uint32_t i = gpu::bvhLeafFirst(ref); i < gpu::bvhLeafFirst(ref) + gpu::bvhLeafCount(ref); ++i) {
                     ++covered[i];
                     EXPECT_TRUE(box.contains(boxes[bvh.order[i]])) << "node " << n << " prim " << i;
                 }

@@ -1,7 +1,7 @@
 // layering_test.cpp — the folders of host/ are layers, and every #include respects the table
 // host/CMakeLists.txt links by: scene at the bottom; io, cpu and vulkan on it; app and lab on top.
-// From shaders/, the scene model reads only the shared limits, the CPU reference also the path
-// signature format, and the Vulkan backend and the lab anything.
+// From shaders/, the scene model reads only the shared limits and the BVH node layout, the CPU
+// reference also the path signature format, and the Vulkan backend and the lab anything.
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -27,7 +27,7 @@ struct Layer {
 
 const std::map<std::string, Layer>& layers() {
     static const std::map<std::string, Layer> table{
-        {"scene", {{"scene"}, {"render_limits.h"}, false}},
+        {"scene", {{"scene"}, {"render_limits.h", "bvh_layout.h"}, false}},
         {"io", {{"scene", "io"}, {"render_limits.h"}, false}},
         {"cpu", {{"scene", "cpu"}, {"render_limits.h", "path_signature.h"}, false}},
         {"vulkan", {{"scene", "vulkan"}, {"*"}, true}},

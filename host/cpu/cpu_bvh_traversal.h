@@ -61,14 +61,14 @@ void walkBvhNearestFirst(const Bvh& bvh, const Ray& ray, double& tMax, Visit&& v
         // near one is popped next.
         for (int k : order) {
             std::uint32_t ref = n.child[static_cast<std::size_t>(k)];
-            if (ref == BvhRef::kEmpty) continue;
-            if (t[k] != kMiss && BvhRef::isLeaf(ref) && t[k] <= tMax) {
-                visit(BvhRef::first(ref), BvhRef::count(ref), tMax);
+            if (ref == gpu::kBvhEmptyChild) continue;
+            if (t[k] != kMiss && gpu::bvhIsLeaf(ref) && t[k] <= tMax) {
+                visit(gpu::bvhLeafFirst(ref), gpu::bvhLeafCount(ref), tMax);
             }
         }
         for (int k : {order[1], order[0]}) {
             std::uint32_t ref = n.child[static_cast<std::size_t>(k)];
-            if (ref != BvhRef::kEmpty && t[k] != kMiss && !BvhRef::isLeaf(ref)) stack[size++] = {ref, t[k]};
+            if (ref != gpu::kBvhEmptyChild && t[k] != kMiss && !gpu::bvhIsLeaf(ref)) stack[size++] = {ref, t[k]};
         }
         // Pop the next subtree still in front of the closest hit.
         for (;;) {
@@ -98,10 +98,10 @@ void walkBvhAll(const Bvh& bvh, const Ray& ray, double tMax, Visit&& visit) {
         const BvhNode& n = bvh.nodes[stack[--size]];
         for (std::size_t k = 0; k < 2; ++k) {
             std::uint32_t ref = n.child[k];
-            if (ref == BvhRef::kEmpty || slabEntry(n.bounds[k], ray, tMax) == kMiss) continue;
-            if (!BvhRef::isLeaf(ref)) {
+            if (ref == gpu::kBvhEmptyChild || slabEntry(n.bounds[k], ray, tMax) == kMiss) continue;
+            if (!gpu::bvhIsLeaf(ref)) {
                 stack[size++] = ref;
-            } else if (!visit(BvhRef::first(ref), BvhRef::count(ref))) {
+            } else if (!visit(gpu::bvhLeafFirst(ref), gpu::bvhLeafCount(ref))) {
                 return;
             }
         }

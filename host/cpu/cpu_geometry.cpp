@@ -7,9 +7,13 @@
 #include <glm/geometric.hpp>
 
 #include "cpu/cpu_bvh_traversal.h"
+#include "path_signature.h"
 
 namespace eclair::cpu {
 namespace {
+
+static_assert(gpu::kBvhMaxFirst <= gpu::kSurfaceIndexMask, "every primitive's index fits a surface id");
+static_assert(static_cast<std::uint32_t>(PrimitiveKind::Cone) < gpu::kSurfacePlane, "planes are a kind of their own");
 
 // Ascending solutions of a t^2 + 2 halfB t + c = 0; the root that would cancel is taken from the
 // product of the roots instead. False without real roots.
@@ -208,7 +212,7 @@ SurfaceHit SceneGeometry::surfaceAt(const Candidate& c, const Ray& ray) const {
     hit.t = c.t;
     hit.point = ray.origin + c.t * ray.direction;
     hit.material = materialOf(c.ref);
-    hit.primitive = (static_cast<std::uint32_t>(c.ref.kind) << 28) | c.ref.index;
+    hit.primitive = gpu::surfaceId(static_cast<std::uint32_t>(c.ref.kind), c.ref.index);
     switch (c.ref.kind) {
     case PrimitiveKind::Sphere: {
         const Sphere& s = scene_.spheres[c.ref.index];
@@ -269,7 +273,7 @@ std::optional<SurfaceHit> SceneGeometry::nearestHit(const Ray& ray) const {
         planeHit.outwardNormal = p.normal;
         planeHit.shadingNormal = p.normal;
         planeHit.material = p.material;
-        planeHit.primitive = (3u << 28) | static_cast<std::uint32_t>(i);
+        planeHit.primitive = gpu::surfaceId(gpu::kSurfacePlane, static_cast<std::uint32_t>(i));
         hit = planeHit;
     }
     return hit;

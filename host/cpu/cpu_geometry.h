@@ -19,7 +19,7 @@ struct SurfaceHit {
     Vec3 outwardNormal;  // unit geometric normal, to the outside of the surface
     Vec3 shadingNormal;  // interpolated on smooth triangles, on the side of outwardNormal
     std::uint32_t material = 0;
-    std::uint32_t primitive = 0;  // kind << 28 | index (planes: 3 << 28 | index), for ray-tree hashes
+    std::uint32_t primitive = 0;  // gpu::surfaceId (path_signature.h), for ray-tree hashes
 };
 
 // How the reference finds the primitives a ray meets: through its own walk of a BVH, or by

@@ -35,9 +35,9 @@ public:
         Aabb all = boundsOfRange(0, primitives_.size());
         rootArea_ = std::max(all.area(), 1e-300);
         auto [ref, bounds] = buildRange(0, primitives_.size(), 0);
-        if (BvhRef::isLeaf(ref)) {
+        if (gpu::bvhIsLeaf(ref)) {
             // A one-leaf tree still needs a root node: the leaf and an empty slot.
-            bvh_.nodes.insert(bvh_.nodes.begin(), BvhNode{{bounds, Aabb{}}, {ref, BvhRef::kEmpty}});
+            bvh_.nodes.insert(bvh_.nodes.begin(), BvhNode{{bounds, Aabb{}}, {ref, gpu::kBvhEmptyChild}});
             bvh_.stats.sahCost += settings_.traversalCost;
         }
         bvh_.stats.nodes = bvh_.nodes.size();
@@ -88,7 +88,7 @@ private:
         auto [leftRef, leftBounds] = buildRange(begin, middle, depth + 1);
         auto [rightRef, rightBounds] = buildRange(middle, end, depth + 1);
         bvh_.nodes[index] = BvhNode{{leftBounds, rightBounds}, {leftRef, rightRef}};
-        return {BvhRef::interior(index), bounds};
+        return {index, bounds};
     }
 
     std::uint32_t makeLeaf(std::size_t first, std::size_t count, const Aabb& bounds, int depth) {
@@ -97,7 +97,7 @@ private:
         s.depth = std::max(s.depth, depth);
         s.maxLeafSize = std::max(s.maxLeafSize, static_cast<std::uint32_t>(count));
         s.sahCost += settings_.intersectionCost * double(count) * bounds.area() / rootArea_;
-        return BvhRef::leaf(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(count));
+        return gpu::bvhLeafRef(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(count));
     }
 
     int binOf(double centroid, double lo, double scale) const {
@@ -165,11 +165,12 @@ private:
 }  // namespace
 
 Bvh buildBvh(std::span<const Aabb> primitives, const BvhSettings& settings) {
-    if (primitives.size() > BvhRef::kMaxFirst) {
+    if (primitives.size() > gpu::kBvhMaxFirst) {
         throw UnsupportedError("BVH: " + std::to_string(primitives.size()) +
-                               " primitives exceed the limit of " + std::to_string(BvhRef::kMaxFirst));
+                               " primitives exceed the limit of " + std::to_string(gpu::kBvhMaxFirst));
     }
-    ensure(settings.maxLeafSize >= 1 && settings.maxLeafSize <= BvhRef::kMaxLeafSize,
+    static_assert(gpu::kBvhMaxLeafSize == 16, "the message below names the largest leaf");
+    ensure(settings.maxLeafSize >= 1 && settings.maxLeafSize <= gpu::kBvhMaxLeafSize,
            "BVH max leaf size must be in [1, 16]");
     ensure(settings.bins >= 2, "BVH needs at least 2 bins");
     auto start = std::chrono::steady_clock::now();

@@ -9,28 +9,13 @@
 #include <span>
 #include <vector>
 
+#include "bvh_layout.h"
 #include "scene/aabb.h"
 
 namespace eclair {
 
-// Child reference: bit 31 = leaf; for a leaf, bits 27-30 = primitive count - 1 and bits 0-26 =
-// first primitive (in leaf order); for an interior child, the node index.
-struct BvhRef {
-    static constexpr std::uint32_t kLeafBit = 0x80000000u;
-    static constexpr std::uint32_t kMaxLeafSize = 16;
-    static constexpr std::uint32_t kMaxFirst = (1u << 27) - 1;
-    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;  // an unused child slot
-
-    static std::uint32_t leaf(std::uint32_t first, std::uint32_t count) {
-        return kLeafBit | ((count - 1) << 27) | first;
-    }
-    static std::uint32_t interior(std::uint32_t node) { return node; }
-    static bool isLeaf(std::uint32_t ref) { return (ref & kLeafBit) != 0; }
-    static std::uint32_t first(std::uint32_t ref) { return ref & kMaxFirst; }
-    static std::uint32_t count(std::uint32_t ref) { return ((ref >> 27) & 0xFu) + 1; }
-};
-
-// Host form of one flattened node; an unused child slot has an empty box and BvhRef::kEmpty.
+// Host form of one flattened node: each child is an interior node's index or a leaf, encoded as
+// bvh_layout.h defines (gpu::bvhLeafRef); an unused slot has an empty box and gpu::kBvhEmptyChild.
 struct BvhNode {
     std::array<Aabb, 2> bounds;
     std::array<std::uint32_t, 2> child{};
@@ -38,7 +23,8 @@ struct BvhNode {
 
 struct BvhSettings {
     int bins = 12;
-    std::uint32_t maxLeafSize = 8;  // leaves above this are split even when SAH prefers a leaf
+    std::uint32_t maxLeafSize = 8;  // leaves above this are split even when SAH prefers a leaf;
+                                    // at most gpu::kBvhMaxLeafSize
     double traversalCost = 1.0;     // C_trav
     double intersectionCost = 1.0;  // C_int
 };
@@ -60,7 +46,7 @@ struct Bvh {
 };
 
 // Builds over the primitives' bounds. Throws UnsupportedError for more primitives than a child
-// reference can address.
+// reference can address (gpu::kBvhMaxFirst).
 Bvh buildBvh(std::span<const Aabb> primitives, const BvhSettings& settings = {});
 
 }  // namespace eclair

@@ -100,7 +100,7 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
         }
         }
         data.primitives.push_back(g);
-        data.primitiveIds.push_back(static_cast<gpu::uint>(ref.kind) << 28 | ref.index);
+        data.primitiveIds.push_back(gpu::surfaceId(static_cast<gpu::uint>(ref.kind), ref.index));
     }
 }
 

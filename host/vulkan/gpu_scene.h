@@ -17,7 +17,7 @@ struct GpuSceneData {
     std::vector<gpu::Material> materials;
     std::vector<gpu::Primitive> primitives;        // in BVH leaf order
     std::vector<gpu::VertexNormals> vertexNormals;  // like primitives; empty without smooth triangles
-    std::vector<gpu::uint> primitiveIds;            // like primitives: kind << 28 | scene index
+    std::vector<gpu::uint> primitiveIds;            // like primitives: gpu::surfaceId(kind, scene index)
     std::vector<gpu::BvhNode> bvhNodes;            // over the primitives
     BvhStats bvhStats;
     std::vector<gpu::Plane> planes;
