@@ -11,15 +11,10 @@
 #ifndef ECLAIR_BVH_LAYOUT_H
 #define ECLAIR_BVH_LAYOUT_H
 
+#include "shared_format.h"
+
 #ifdef __cplusplus
-#include <cstdint>
 namespace gpu {
-using uint = std::uint32_t;
-#define ECLAIR_FUNCTION inline constexpr
-#define ECLAIR_CONST inline constexpr
-#else
-#define ECLAIR_FUNCTION
-#define ECLAIR_CONST const
 #endif
 
 ECLAIR_CONST uint kBvhLeafBit = 0x80000000u;
@@ -47,11 +42,6 @@ static_assert(bvhLeafCount(bvhLeafRef(kBvhMaxFirst, kBvhMaxLeafSize)) == kBvhMax
 static_assert(bvhLeafFirst(bvhLeafRef(kBvhMaxFirst, 1u)) == kBvhMaxFirst && bvhIsLeaf(bvhLeafRef(0u, 1u)));
 // The last full leaf of a largest scene is not the empty slot.
 static_assert(bvhLeafRef(kBvhMaxFirst - kBvhMaxLeafSize, kBvhMaxLeafSize) != kBvhEmptyChild);
-#endif
-
-#undef ECLAIR_FUNCTION
-#undef ECLAIR_CONST
-#ifdef __cplusplus
 }  // namespace gpu
 #endif
 

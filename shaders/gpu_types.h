@@ -14,17 +14,15 @@
 #include "bvh_layout.h"
 #include "path_signature.h"
 #include "render_limits.h"
+#include "shared_format.h"
 
 #ifdef __cplusplus
 #include <cstddef>
-#include <cstdint>
 #include <glm/glm.hpp>
 namespace gpu {
-using uint = std::uint32_t;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using uvec2 = glm::uvec2;
-#define ECLAIR_CONST inline constexpr
 #define ECLAIR_STRUCT(name) struct alignas(16) name
 #define ECLAIR_CHECK_SIZE(type, bytes) \
     static_assert(sizeof(type) == (bytes), #type " must be " #bytes " bytes"); \
@@ -32,7 +30,6 @@ using uvec2 = glm::uvec2;
 #define ECLAIR_CHECK_OFFSET(type, field, bytes) \
     static_assert(offsetof(type, field) == (bytes), #type "." #field " must be at byte " #bytes);
 #else
-#define ECLAIR_CONST const
 #define ECLAIR_STRUCT(name) struct name
 #define ECLAIR_CHECK_SIZE(type, bytes)
 #define ECLAIR_CHECK_OFFSET(type, field, bytes)
@@ -360,7 +357,6 @@ ECLAIR_CHECK_SIZE(TilePush, 48)
 }  // namespace gpu
 #endif
 
-#undef ECLAIR_CONST
 #undef ECLAIR_STRUCT
 #undef ECLAIR_CHECK_SIZE
 #undef ECLAIR_CHECK_OFFSET

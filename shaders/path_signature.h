@@ -15,15 +15,10 @@
 #ifndef ECLAIR_PATH_SIGNATURE_H
 #define ECLAIR_PATH_SIGNATURE_H
 
+#include "shared_format.h"
+
 #ifdef __cplusplus
-#include <cstdint>
 namespace gpu {
-using uint = std::uint32_t;
-#define ECLAIR_FUNCTION inline constexpr
-#define ECLAIR_CONST inline constexpr
-#else
-#define ECLAIR_FUNCTION
-#define ECLAIR_CONST const
 #endif
 
 // A surface of the scene as one word: its kind in bits 28-31, its index among the scene's surfaces
@@ -58,11 +53,6 @@ ECLAIR_FUNCTION uint signatureRefractedChild(uint path) { return (path * 2u + 1u
 #ifdef __cplusplus
 static_assert(kSurfaceIndexMask == (1u << kSurfaceKindShift) - 1u);
 static_assert(surfaceId(kSurfacePlane, kSurfaceIndexMask) != kSignatureMiss, "a miss is no surface");
-#endif
-
-#undef ECLAIR_FUNCTION
-#undef ECLAIR_CONST
-#ifdef __cplusplus
 }  // namespace gpu
 #endif
 

@@ -8,7 +8,7 @@
 // Offset of a spawned ray's origin: scales with the magnitude of the point (see gpu_types.h).
 float spawnOffset(vec3 p) {
     vec3 a = abs(p);
-    if ((kNaive & kNaiveOffset) != 0u) return kRayEpsilon;  // fixed, for comparison
+    if (naive(kNaiveOffset)) return kRayEpsilon;  // fixed, for comparison
     return kRayEpsilon * (1.0f + max(a.x, max(a.y, a.z)));
 }
 
@@ -18,31 +18,33 @@ float distanceAttenuation(vec3 a, float d) {
     return denominator <= 1.0f ? 1.0f : 1.0f / denominator;
 }
 
-uint gShadowRays = 0u;
-// Adaptive AA: bit i set when the shadow ray to point light i of the current hit was blocked
-// (hard shadow edges; area-light penumbrae vary smoothly and are left to the colour test).
-uint gShadowHash = 0u;
-bool gBlocked = false;  // the last shadow ray was blocked
+// The shadow rays of one sample's ray tree.
+struct ShadowRays {
+    uint traced;
+    // The latest light sample in front of its point was shadowed. A light at the point itself
+    // leaves it as it was, as in the CPU reference.
+    bool blocked;
+};
 
 // Light arriving at P from one point light, times the Lambert and Phong terms.
 // N faces the viewer (V), so a light behind the surface (N.L <= 0) contributes nothing.
 // Shadow rays start at `shadowOrigin`, P moved off the surface along its geometric normal.
 vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, vec3 lightPos,
-                       vec3 intensity, vec3 attenuation) {
+                       vec3 intensity, vec3 attenuation, inout ShadowRays shadows) {
     vec3 toLight = lightPos - P;
     float distance = length(toLight);
     if (!(distance > 0.0f)) return vec3(0.0f);
     vec3 L = toLight / distance;
     float NdotL = dot(N, L);
-    gBlocked = false;
+    shadows.blocked = false;
     if (NdotL <= 0.0f) return vec3(0.0f);
 
     // Hard shadow: a shadow ray from just above P to the light.
     vec3 visibility = vec3(1.0f);
     if (kShadows) {
-        ++gShadowRays;
+        ++shadows.traced;
         visibility = shadowTransmittance(shadowOrigin, L, length(lightPos - shadowOrigin));
-        gBlocked = visibility == vec3(0.0f);
+        shadows.blocked = visibility == vec3(0.0f);
         if (visibility == vec3(0.0f)) return vec3(0.0f);
     }
 
@@ -64,31 +66,35 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
     return f * intensity * visibility * (diffuse + specular);
 }
 
-// ka Sd Ia + the sum over every light sample. N is the shading normal facing V.
-vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m) {
+// ka Sd Ia + the sum over every light sample. N is the shading normal facing V. Bit i of
+// `blockedLights` is set when the shadow ray to point light i was blocked (adaptive AA: hard
+// shadow edges; area-light penumbrae vary smoothly and are left to the colour test).
+vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout ShadowRays shadows,
+                 out uint blockedLights) {
+    blockedLights = 0u;
     vec3 colour = m.ka * m.diffuse * frame.ambient.rgb;
     if (kPointLights) {
         for (uint i = 0u; i < frame.pointLightCount; ++i) {
-            ECLAIR_LOOP_TICK();
+            countLoopIteration();
             PointLight light = pointLights[i];
             colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,
-                                        light.attenuation);
-            gShadowHash = (gShadowHash << 1u) | uint(gBlocked);
+                                        light.attenuation, shadows);
+            blockedLights = (blockedLights << 1u) | uint(shadows.blocked);
         }
     }
     if (kAreaLights) {
         for (uint i = 0u; i < frame.areaLightCount; ++i) {
-            ECLAIR_LOOP_TICK();
+            countLoopIteration();
             AreaLight light = areaLights[i];
             for (uint v = 0u; v < light.samplesV; ++v) {
-                ECLAIR_LOOP_TICK();
+                countLoopIteration();
                 for (uint u = 0u; u < light.samplesU; ++u) {
-                    ECLAIR_LOOP_TICK();
+                    countLoopIteration();
                     vec3 position = light.corner
                                   + ((float(u) + 0.5f) / float(light.samplesU)) * light.edgeU
                                   + ((float(v) + 0.5f) / float(light.samplesV)) * light.edgeV;
                     colour += lightContribution(P, shadowOrigin, N, V, m, position, light.sampleIntensity,
-                                                light.attenuation);
+                                                light.attenuation, shadows);
                 }
             }
         }

@@ -1,8 +1,10 @@
-// pixel_sampler.glsl — the shader's copy of host/pixel_sampler.cpp: Owen-scrambled,
+// pixel_sampler.glsl — the shader's copy of host/scene/pixel_sampler.cpp: Owen-scrambled,
 // index-shuffled Sobol' (0,2) sample offsets in a pixel (Burley 2020), from (pixel, index, seed)
 // only. Offsets are multiples of 2^-24, exact in float; a test pins this to the host's copy.
 #ifndef ECLAIR_PIXEL_SAMPLER_GLSL
 #define ECLAIR_PIXEL_SAMPLER_GLSL
+
+#include "instruments.glsl"
 
 uint laineKarras(uint x, uint seed) {
     x += seed;
@@ -18,7 +20,7 @@ uint owenScramble(uint x, uint seed) { return bitfieldReverse(laineKarras(bitfie
 uint sobolSecond(uint index) {
     uint result = 0u, v = 0x80000000u;
     for (; index != 0u; index >>= 1u, v ^= v >> 1u) {
-        ECLAIR_LOOP_TICK();
+        countLoopIteration();
         if ((index & 1u) != 0u) result ^= v;
     }
     return result;

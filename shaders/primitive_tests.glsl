@@ -3,6 +3,7 @@
 #ifndef ECLAIR_PRIMITIVE_TESTS_GLSL
 #define ECLAIR_PRIMITIVE_TESTS_GLSL
 
+#include "naive_techniques.glsl"
 #include "scene_buffers.glsl"
 
 const float kInfinity = 3.402823466e38f;
@@ -13,14 +14,7 @@ const float kInfinity = 3.402823466e38f;
 // The discriminant is taken as r^2 - |f - (f.d) d|^2 (Hearn and Baker) so a small sphere far away
 // keeps its precision, and the near root comes from c / q (Press et al.) to avoid cancellation.
 bool sphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0, out float t1) {
-    if ((kNaive & kNaiveSphere) != 0u) {  // the textbook form, for comparison
-        vec3 g = o - centre;
-        float hb = dot(g, d), cc = dot(g, g) - radius * radius, disc = hb * hb - cc;
-        if (disc < 0.0f) return false;
-        t0 = -hb - sqrt(disc);
-        t1 = -hb + sqrt(disc);
-        return true;
-    }
+    if (naive(kNaiveSphere)) return textbookSphereRoots(centre, radius, o, d, t0, t1);
     vec3 f = o - centre;
     float b = dot(f, d);
     vec3 closest = f - b * d;
@@ -46,7 +40,7 @@ bool sphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0, out fl
 // coordinate is the WBW expression itself (a_kx - S_x a_kz, ...), the same for every triangle that
 // shares the vertex.
 struct TriangleRay {
-    vec3 direction;  // for the naive Moller-Trumbore comparison only
+    vec3 direction;  // for the naive Moller-Trumbore test only
     vec3 rowX;  // e_kx - (d_kx / d_kz) e_kz
     vec3 rowY;  // e_ky - (d_ky / d_kz) e_kz
     vec3 rowZ;  // e_kz / d_kz
@@ -79,23 +73,7 @@ TriangleRay triangleRay(vec3 d) {
 // opposite values for it: a ray cannot slip between them.
 bool triangleHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, TriangleRay r, float tMax, out float t,
                  out vec3 weights) {
-    if ((kNaive & kNaiveTriangle) != 0u) {  // Moller-Trumbore, for comparison (not watertight)
-        vec3 e1 = p1 - p0, e2 = p2 - p0, d = r.direction;
-        vec3 pv = cross(d, e2);
-        float det = dot(e1, pv);
-        if (det == 0.0f) return false;
-        float inv = 1.0f / det;
-        vec3 s = o - p0;
-        float u = dot(s, pv) * inv;
-        if (u < 0.0f || u > 1.0f) return false;
-        vec3 qv = cross(s, e1);
-        float v = dot(d, qv) * inv;
-        if (v < 0.0f || u + v > 1.0f) return false;
-        t = dot(e2, qv) * inv;
-        if (!(t > 0.0f && t < tMax)) return false;
-        weights = vec3(1.0f - u - v, u, v);
-        return true;
-    }
+    if (naive(kNaiveTriangle)) return mollerTrumboreHit(p0, p1, p2, o, r.direction, tMax, t, weights);
     vec3 A = p0 - o, B = p1 - o, C = p2 - o;
     float ax = dot(A, r.rowX), ay = dot(A, r.rowY);
     float bx = dot(B, r.rowX), by = dot(B, r.rowY);

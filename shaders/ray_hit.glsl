@@ -4,13 +4,14 @@
 #ifndef ECLAIR_RAY_HIT_GLSL
 #define ECLAIR_RAY_HIT_GLSL
 
+#include "instruments.glsl"
+#include "naive_techniques.glsl"
+#include "path_signature.h"
 #include "primitive_tests.glsl"
-
-const uint kHitPlane = 3u;  // HitRecord.kind of a plane; other kinds are kPrimitive*
 
 struct HitRecord {
     float t;         // distance along the unit direction
-    uint kind;       // kPrimitiveSphere / Triangle / Cone, or kHitPlane
+    uint kind;       // kPrimitiveSphere / Triangle / Cone, or kSurfacePlane (surfaceId's kinds)
     uint index;      // into primitives[] or planes[]
     vec3 weights;    // barycentric weights of a triangle hit
 };
@@ -44,7 +45,7 @@ TraversalRay traversalRay(vec3 o, vec3 d) {
     TraversalRay r;
     r.origin = o;
     r.direction = d;
-    r.invDirection = (kNaive & kNaiveInverse) != 0u ? 1.0f / d : safeInverse(d);
+    r.invDirection = naive(kNaiveInverse) ? 1.0f / d : safeInverse(d);
     if (kTriangles) r.triangle = triangleRay(d);
     return r;
 }
@@ -59,7 +60,7 @@ float slabEntry(vec3 lo, vec3 hi, TraversalRay r, float tMax) {
     vec3 t0 = (lo - r.origin) * r.invDirection;
     vec3 t1 = (hi - r.origin) * r.invDirection;
     vec3 tNear = min(t0, t1);
-    vec3 tFar = max(t0, t1) * ((kNaive & kNaiveSlab) != 0u ? 1.0f : kSlabFarScale);
+    vec3 tFar = max(t0, t1) * (naive(kNaiveSlab) ? 1.0f : kSlabFarScale);
     float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0f));
     float leave = min(min(tFar.x, tFar.y), min(tFar.z, tMax));
     return enter <= leave ? enter : kInfinity;
@@ -69,13 +70,11 @@ float childEntry(uint ref, vec3 lo, vec3 hi, TraversalRay r, float tMax) {
     return ref == kBvhEmptyChild ? kInfinity : slabEntry(lo, hi, r, tMax);
 }
 
-bool isLeaf(uint ref) { return (ref & kBvhLeafBit) != 0u; }
-uint leafFirst(uint ref) { return ref & 0x07FFFFFFu; }
-uint leafCount(uint ref) { return ((ref >> 27) & 0xFu) + 1u; }
-uint leafRef(uint first, uint count) { return kBvhLeafBit | ((count - 1u) << 27u) | first; }
-
-// kNaiveBruteForce: every primitive in leaf order, as leaves of the largest size a ref holds.
-const uint kBruteForceLeaf = 16u;
+// kNaiveBruteForce, the BVH's oracle: every primitive in leaf order, as leaves of the largest size
+// a child reference holds; this is the one starting at `first`.
+uint bruteForceLeaf(uint first) {
+    return bvhLeafRef(first, min(kBvhMaxLeafSize, frame.primitiveCount - first));
+}
 
 uint primitiveKind(Primitive p) { return p.tag >> kPrimitiveKindShift; }
 uint primitiveMaterial(uint tag) { return tag & kPrimitiveMaterialMask; }
@@ -86,9 +85,9 @@ bool isTriangle(uint kind) { return kTriangles && (kind == kPrimitiveTriangle ||
 bool isCone(uint kind) { return kCones && (kind == kPrimitiveCone || (!kSpheres && !kTriangles)); }
 
 void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
-    uint end = leafFirst(ref) + leafCount(ref);
-    for (uint i = leafFirst(ref); i < end; ++i) {
-        ECLAIR_LOOP_TICK();
+    uint end = bvhLeafFirst(ref) + bvhLeafCount(ref);
+    for (uint i = bvhLeafFirst(ref); i < end; ++i) {
+        countLoopIteration();
         Primitive p = primitives[i];
         uint kind = primitiveKind(p);
         if (isSphere(kind)) {
@@ -127,10 +126,10 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
 // children the nearer is visited first and the farther is pushed.
 void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
-    if ((kNaive & kNaiveBruteForce) != 0u) {  // every primitive, in leaf order: the BVH's oracle
-        for (uint first = 0u; first < frame.primitiveCount; first += kBruteForceLeaf) {
-            ECLAIR_LOOP_TICK();
-            hitLeaf(leafRef(first, min(kBruteForceLeaf, frame.primitiveCount - first)), r, hit);
+    if (naive(kNaiveBruteForce)) {
+        for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
+            countLoopIteration();
+            hitLeaf(bruteForceLeaf(first), r, hit);
         }
         return;
     }
@@ -138,16 +137,16 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     uint stackSize = 0u;
     uint node = 0u;
     while (true) {
-        ECLAIR_LOOP_TICK();
+        countLoopIteration();
         BvhNode n = bvhNodes[node];
-        if (kCountNodes) ++gNodeVisits;
+        countNodeVisit();
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
-        if (tLeft < kInfinity && isLeaf(n.leftRef)) {
+        if (tLeft < kInfinity && bvhIsLeaf(n.leftRef)) {
             hitLeaf(n.leftRef, r, hit);
             tLeft = kInfinity;
         }
-        if (tRight < kInfinity && isLeaf(n.rightRef)) {
+        if (tRight < kInfinity && bvhIsLeaf(n.rightRef)) {
             hitLeaf(n.rightRef, r, hit);
             tRight = kInfinity;
         }
@@ -168,16 +167,16 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
 // Closest hit with t > 0 of the unit-direction ray o + t d.
 bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
     hit.t = kInfinity;
-    hit.kind = kHitPlane;
+    hit.kind = kSurfacePlane;
     hit.index = 0u;
     hit.weights = vec3(0.0f);
     closestPrimitiveHit(traversalRay(o, d), hit);
     for (uint i = 0u; i < frame.planeCount; ++i) {
-        ECLAIR_LOOP_TICK();
+        countLoopIteration();
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < hit.t) {
             hit.t = t;
-            hit.kind = kHitPlane;
+            hit.kind = kSurfacePlane;
             hit.index = i;
         }
     }
@@ -187,7 +186,7 @@ bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
 // Normals and material at a hit found by closestHit for the ray o + t d.
 SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     SurfaceHit s;
-    if (hit.kind == kHitPlane) {
+    if (hit.kind == kSurfacePlane) {
         s.point = o + hit.t * d;
         s.normal = normalize(planes[hit.index].normal);
         s.shadingNormal = s.normal;
@@ -203,7 +202,7 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     // A sphere is refined only when o is more than 2 radii from its centre: the residual's own
     // rounding moves P by about ulp(r), which is worse than the root's error when o is close to a
     // large sphere (a ground sphere seen from just above: 0.99 against 0.33 ulp(R), S3).
-    const bool refine = (kNaive & kNaiveRefinement) == 0u;
+    const bool refine = !naive(kNaiveRefinement);
     if (kSpheres && hit.kind == kPrimitiveSphere) {
         vec3 f = P - p.a, fromCentre = o - p.a;
         float slope = dot(f, d);
@@ -241,9 +240,9 @@ vec3 crossingFilter(uint material) {
 
 // Multiplies `transmittance` by the filter of every surface crossed in (0, tMax) in one leaf.
 void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) {
-    uint end = leafFirst(ref) + leafCount(ref);
-    for (uint i = leafFirst(ref); i < end; ++i) {
-        ECLAIR_LOOP_TICK();
+    uint end = bvhLeafFirst(ref) + bvhLeafCount(ref);
+    for (uint i = bvhLeafFirst(ref); i < end; ++i) {
+        countLoopIteration();
         Primitive p = primitives[i];
         uint kind = primitiveKind(p);
         uint crossings = 0u;
@@ -265,7 +264,7 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
             }
         }
         for (uint k = 0u; k < crossings; ++k) {
-            ECLAIR_LOOP_TICK();
+            countLoopIteration();
             transmittance *= crossingFilter(primitiveMaterial(p.tag));
         }
         if (!kTransparentShadows && crossings > 0u) return;
@@ -277,7 +276,7 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
 vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     vec3 transmittance = vec3(1.0f);
     for (uint i = 0u; i < frame.planeCount; ++i) {
-        ECLAIR_LOOP_TICK();
+        countLoopIteration();
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < tMax) {
             transmittance *= crossingFilter(planes[i].material);
@@ -286,10 +285,10 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     }
     if (frame.bvhNodeCount == 0u) return transmittance;
     TraversalRay r = traversalRay(o, d);
-    if ((kNaive & kNaiveBruteForce) != 0u) {
-        for (uint first = 0u; first < frame.primitiveCount; first += kBruteForceLeaf) {
-            ECLAIR_LOOP_TICK();
-            filterLeaf(leafRef(first, min(kBruteForceLeaf, frame.primitiveCount - first)), r, tMax, transmittance);
+    if (naive(kNaiveBruteForce)) {
+        for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
+            countLoopIteration();
+            filterLeaf(bruteForceLeaf(first), r, tMax, transmittance);
             if (transmittance == vec3(0.0f)) return transmittance;
         }
         return transmittance;
@@ -299,11 +298,11 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     uint stackSize = 1u;
     stack[0] = 0u;
     while (stackSize > 0u) {
-        ECLAIR_LOOP_TICK();
+        countLoopIteration();
         BvhNode n = bvhNodes[stack[--stackSize]];
-        if (kCountNodes) ++gNodeVisits;
+        countNodeVisit();
         if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
-            if (isLeaf(n.leftRef)) {
+            if (bvhIsLeaf(n.leftRef)) {
                 filterLeaf(n.leftRef, r, tMax, transmittance);
                 if (transmittance == vec3(0.0f)) return transmittance;
             } else {
@@ -311,7 +310,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
             }
         }
         if (childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax) < kInfinity) {
-            if (isLeaf(n.rightRef)) filterLeaf(n.rightRef, r, tMax, transmittance);
+            if (bvhIsLeaf(n.rightRef)) filterLeaf(n.rightRef, r, tMax, transmittance);
             else stack[stackSize++] = n.rightRef;
         }
         if (transmittance == vec3(0.0f)) return transmittance;

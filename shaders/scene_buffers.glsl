@@ -27,15 +27,6 @@ layout(constant_id = kSpecLoopGuard) const bool kLoopGuard = false;
 layout(constant_id = kSpecNaive) const uint kNaive = 0u;
 layout(constant_id = kSpecCountNodes) const bool kCountNodes = false;
 layout(constant_id = kSpecProbe) const bool kProbe = false;
-uint gNodeVisits = 0u;
-
-// lavapipe (llvmpipe) ends every loop of an invocation once all its loops together have run
-// 65,535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter per invocation), which would
-// silently cut ray trees short. On such devices every loop ticks this counter, and the kernel
-// reports invocations that come near the limit (RayCounters::loopLimit); the host refuses the
-// image. Each invocation traces one camera sample, which keeps heavy scenes far below it.
-uint gLoopIterations = 0u;
-#define ECLAIR_LOOP_TICK() if (kLoopGuard) ++gLoopIterations
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };

@@ -5,11 +5,14 @@
 // Each pending ray carries the factor `coefficient` by which its intensity enters the pixel (the
 // product of the (1 - kt) kr and kt factors and of the child-ray attenuations above it) and the
 // `weight` used for the min_weight cut-off (the same product without the attenuations). A node adds
-// coefficient * (1 - kt) * local and pushes its mirror and refracted children.
+// coefficient * (1 - kt) * local and pushes its mirror and refracted children. What the lab
+// measures beside the image goes through the hooks of instruments.glsl, which compile to nothing
+// unless their specialization constants are on.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
+#include "instruments.glsl"
 #include "path_signature.h"
 #include "phong_shading.glsl"
 #include "pixel_sampler.glsl"
@@ -21,19 +24,21 @@ const uint kKindCamera = 0u;
 const uint kKindReflected = 1u;
 const uint kKindRefracted = 2u;
 
-// With kProbe, `kind` also carries the node's signature path above its two kind bits.
 struct PendingRay {
     vec3 origin;
     float coefficient;
     vec3 direction;
     float weight;
     uint depth;
-    uint kind;
+    uint kind;  // kKind*
+    uint path;  // the node's place in the tree (path_signature.h), for the probe
 };
-uint pendingKind(PendingRay ray) { return kProbe ? ray.kind & 3u : ray.kind; }
-uint pendingPath(PendingRay ray) { return ray.kind >> 2u; }
 
-PendingRay gStack[kStackSize];
+// Rays one sample traced: camera, reflected and refracted rays by kind, and shadow rays.
+struct RayCounts {
+    uvec3 byKind;
+    uint shadow;
+};
 
 // Snell's law for a unit direction d and a unit normal N facing d's origin side (dot(N, d) < 0),
 // eta = n_from / n_to. Returns false on total internal reflection.
@@ -54,28 +59,25 @@ void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
 
-// kProbe: what the stability suite reads instead of the colour (see PixelProbe).
-PixelProbe gProbe = PixelProbe(vec3(0.0f), -1.0f, vec3(0.0f), 0u);
-
 // Radiance along the camera ray through film position `film` (pixels, from the top-left corner).
-// Adds the rays it traces to rayCounts (camera, reflected, refracted) and gShadowRays.
-vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
+// Adds the rays it traces to `counts` and what they saw to `hash`.
+vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
     // Row 0 is the top of the image.
     float sx = 2.0f * film.x / float(frame.width) - 1.0f;
     float sy = 1.0f - 2.0f * film.y / float(frame.height);
     vec3 direction = normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
 
+    PendingRay stack[kStackSize];
     uint stackSize = 1u;
-    gStack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u,
-                           kProbe ? kKindCamera | kSignatureRoot << 2u : kKindCamera);
-    if (kProbe) gProbe.direction = direction;
+    stack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera, kSignatureRoot);
+    probeCameraRay(direction);
+    ShadowRays shadows = ShadowRays(0u, false);
     vec3 colour = vec3(0.0f);
 
     while (stackSize > 0u) {
-        ECLAIR_LOOP_TICK();
-        PendingRay ray = gStack[--stackSize];
-        const uint kind = pendingKind(ray);
-        ++rayCounts[kind];
+        countLoopIteration();
+        PendingRay ray = stack[--stackSize];
+        ++counts.byKind[ray.kind];
 
         HitRecord hit;
         // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
@@ -83,11 +85,11 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         bool hashed = kHashing && ray.weight >= frame.aaThreshold;
         if (!closestHit(ray.origin, ray.direction, hit)) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
-            if (kProbe) gProbe.signature += signatureNode(pendingPath(ray), kSignatureMiss, 0u);
+            probeMiss(ray.path);
             colour += ray.coefficient * frame.background.rgb;
             continue;
         }
-        if (hashed) mixHash(hash, (hit.kind << 28u) ^ hit.index ^ (kind << 26u));
+        if (hashed) mixHash(hash, surfaceId(hit.kind, hit.index) ^ (ray.kind << 26u));
         float coefficient = ray.coefficient;
         if (kRayAttenuation && ray.depth > 0u) {
             coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
@@ -108,17 +110,12 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         float offset = spawnOffset(P);
 
         float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
-        gShadowHash = 0u;
-        colour += coefficient * (1.0f - kt) * localColour(P, P + Ng * offset, N, V, m);
-        if (hashed) mixHash(hash, gShadowHash);
-        if (kProbe) {
-            if (kind == kKindCamera) {
-                gProbe.t = hit.t;
-                gProbe.point = P;
-            }
-            uint surfaceId = hit.kind == kHitPlane ? kHitPlane << 28u | hit.index : primitiveIds[hit.index];
-            gProbe.signature += signatureNode(pendingPath(ray), surfaceId, gShadowHash);
-        }
+        uint blockedLights;
+        colour += coefficient * (1.0f - kt) *
+                  localColour(P, P + Ng * offset, N, V, m, shadows, blockedLights);
+        if (hashed) mixHash(hash, blockedLights);
+        if (ray.kind == kKindCamera) probeCameraHit(hit.t, P);
+        probeHit(ray.path, hit.kind, hit.index, blockedLights);
         if (ray.depth >= frame.maxDepth) continue;
 
         // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
@@ -136,22 +133,37 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
         }
         float refractWeight = ray.weight * refractFactor;
         if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
-            uint childKind = kProbe ? kKindRefracted | signatureRefractedChild(pendingPath(ray)) << 2u
-                                    : kKindRefracted;
-            gStack[stackSize++] = PendingRay(P - Ng * offset, coefficient * refractFactor, refracted,
-                                             refractWeight, ray.depth + 1u, childKind);
+            stack[stackSize++] = PendingRay(P - Ng * offset, coefficient * refractFactor, refracted,
+                                            refractWeight, ray.depth + 1u, kKindRefracted,
+                                            signatureRefractedChild(ray.path));
         }
         float mirrorWeight = ray.weight * mirrorFactor;
         if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
             vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
-            uint childKind = kProbe ? kKindReflected | signatureMirrorChild(pendingPath(ray)) << 2u
-                                    : kKindReflected;
-            gStack[stackSize++] = PendingRay(P + Ng * offset, coefficient * mirrorFactor, mirror,
-                                             mirrorWeight, ray.depth + 1u, childKind);
+            stack[stackSize++] = PendingRay(P + Ng * offset, coefficient * mirrorFactor, mirror,
+                                            mirrorWeight, ray.depth + 1u, kKindReflected,
+                                            signatureMirrorChild(ray.path));
         }
     }
 
+    counts.shadow += shadows.traced;
     return colour;
+}
+
+// Adds one sample's ray counts to RayCounters. Atomics are costly (on lavapipe they were half the
+// time of a miss-only frame), so where the device can, a subgroup sums first and one lane adds;
+// zero counts add nothing.
+void reportRayCounts(RayCounts rays) {
+    uvec4 counts = uvec4(rays.byKind[kKindCamera], rays.shadow, rays.byKind[kKindReflected],
+                         rays.byKind[kKindRefracted]);
+    if (kSubgroupCounters) {
+        counts = subgroupAdd(counts);
+        if (!subgroupElect()) return;
+    }
+    if (counts.x != 0u) atomicAdd(counters.camera, counts.x);
+    if (counts.y != 0u) atomicAdd(counters.shadow, counts.y);
+    if (counts.z != 0u) atomicAdd(counters.reflected, counts.z);
+    if (counts.w != 0u) atomicAdd(counters.refracted, counts.w);
 }
 
 // Which pixel this invocation serves: a pixel of the tile, or an item of the work list.
@@ -183,14 +195,14 @@ void main() {
     if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
     if (kPass == kPassAdaptiveRefine && p.count != s) return;  // not at this sample yet, or done
 
-    uvec3 rayCounts = uvec3(0u);  // camera, reflected, refracted
+    RayCounts rays = RayCounts(uvec3(0u), 0u);
     vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
     uint hash = 0u;
-    vec3 c = traceCameraRay(vec2(pixel) + offset, rayCounts, hash);
+    vec3 c = traceCameraRay(vec2(pixel) + offset, rays, hash);
     if (kSampling) c = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
 
     if (kProbe) {
-        probes[local.y * tile.extent.x + local.x] = gProbe;
+        storeProbe(local.y * tile.extent.x + local.x);
     } else if (kPass == kPassImage) {
         // Tile-local sum of the samples so far; the host divides by their number.
         uint slot = local.y * tile.extent.x + local.x;
@@ -206,27 +218,6 @@ void main() {
         pixelSamples[index] = p;
     }
 
-    // Ray counts: atomics are costly (on lavapipe they were half the time of a miss-only frame),
-    // so where the device can, a subgroup sums first and one lane adds; zero counts add nothing.
-    uvec4 counts = uvec4(rayCounts[kKindCamera], gShadowRays, rayCounts[kKindReflected],
-                         rayCounts[kKindRefracted]);
-    // The loop limiter is shared by the lanes that run in lock step, and a loop iteration runs
-    // when any of them needs it: the sum of the lanes' own counts bounds the shared count from
-    // above (never under-reports; may refuse a render that would just have fitted).
-    uint loops = gLoopIterations;
-    uint nodes = gNodeVisits;
-    if (kSubgroupCounters) {
-        counts = subgroupAdd(counts);
-        if (kLoopGuard) loops = subgroupAdd(loops);
-        if (kCountNodes) nodes = subgroupAdd(nodes);
-        if (!subgroupElect()) return;
-    } else if (kLoopGuard) {
-        loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
-    }
-    if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
-    if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
-    if (counts.x != 0u) atomicAdd(counters.camera, counts.x);
-    if (counts.y != 0u) atomicAdd(counters.shadow, counts.y);
-    if (counts.z != 0u) atomicAdd(counters.reflected, counts.z);
-    if (counts.w != 0u) atomicAdd(counters.refracted, counts.w);
+    reportInstruments();
+    reportRayCounts(rays);
 }

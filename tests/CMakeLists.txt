@@ -20,6 +20,7 @@ add_executable(eclair_tests
     scene_parity_test.cpp
     stability_test.cpp
     scene_loader_test.cpp
+    surface_id_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)
 target_link_libraries(eclair_tests PRIVATE eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout

@@ -1,0 +1,81 @@
+// instruments.glsl — what the kernel records beside the image, behind hooks that compile to
+// nothing unless their specialization constant is on. Their state lives here and is touched only
+// by these hooks; the renderer calls them and reads nothing back.
+//   kLoopGuard   loop iterations, against lavapipe's per-invocation limit (RayCounters::loopLimit)
+//   kCountNodes  BVH nodes visited (RayCounters::nodes)
+//   kProbe       the pixel's PixelProbe, written instead of its colour (`eclair-lab stability`)
+// The includer enables GL_KHR_shader_subgroup_arithmetic (reportInstruments).
+#ifndef ECLAIR_INSTRUMENTS_GLSL
+#define ECLAIR_INSTRUMENTS_GLSL
+
+#include "path_signature.h"
+#include "scene_buffers.glsl"
+
+// lavapipe (llvmpipe) ends every loop of an invocation once all its loops together have run
+// 65,535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS, one counter per invocation), which would
+// silently cut ray trees short. On such devices every loop counts its iterations, and the kernel
+// reports invocations that come near the limit; the host refuses the image. Each invocation
+// traces one camera sample, which keeps heavy scenes far below it.
+uint gLoopIterations = 0u;
+uint gNodeVisits = 0u;
+PixelProbe gProbe = PixelProbe(vec3(0.0f), -1.0f, vec3(0.0f), 0u);
+
+// Called at the top of every loop body.
+void countLoopIteration() {
+    if (kLoopGuard) ++gLoopIterations;
+}
+
+// Called for every BVH node fetched.
+void countNodeVisit() {
+    if (kCountNodes) ++gNodeVisits;
+}
+
+// The camera ray of the pixel, as the shader built it.
+void probeCameraRay(vec3 direction) {
+    if (kProbe) gProbe.direction = direction;
+}
+
+// The camera ray's closest hit: its distance and the point the shading used.
+void probeCameraHit(float t, vec3 point) {
+    if (!kProbe) return;
+    gProbe.t = t;
+    gProbe.point = point;
+}
+
+// A node of the ray tree at signature path `path` whose ray hit nothing.
+void probeMiss(uint path) {
+    if (kProbe) gProbe.signature += signatureNode(path, kSignatureMiss, 0u);
+}
+
+// A node whose ray hit surface `index` of `kind` (as HitRecord holds them: an index into
+// primitives[] or planes[]), with these shadow-ray bits.
+void probeHit(uint path, uint kind, uint index, uint shadowBits) {
+    if (!kProbe) return;
+    uint surface = kind == kSurfacePlane ? surfaceId(kSurfacePlane, index) : primitiveIds[index];
+    gProbe.signature += signatureNode(path, surface, shadowBits);
+}
+
+void storeProbe(uint slot) {
+    probes[slot] = gProbe;
+}
+
+// At the invocation's end: adds the counts to RayCounters, summed per subgroup first where the
+// device can. The loop limiter is shared by the lanes that run in lock step, and a loop iteration
+// runs when any of them needs it: the sum of the lanes' own counts bounds the shared count from
+// above (never under-reports; may refuse a render that would just have fitted).
+void reportInstruments() {
+    if (!kLoopGuard && !kCountNodes) return;
+    uint loops = gLoopIterations;
+    uint nodes = gNodeVisits;
+    if (kSubgroupCounters) {
+        if (kLoopGuard) loops = subgroupAdd(loops);
+        if (kCountNodes) nodes = subgroupAdd(nodes);
+        if (!subgroupElect()) return;
+    } else if (kLoopGuard) {
+        loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
+    }
+    if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
+    if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
+}
+
+#endif
