@@ -13,9 +13,7 @@
 
 #include "shared_format.h"
 
-#ifdef __cplusplus
-namespace gpu {
-#endif
+ECLAIR_FORMAT_BEGIN
 
 ECLAIR_CONST uint kBvhLeafBit = 0x80000000u;
 ECLAIR_CONST uint kBvhCountShift = 27u;
@@ -42,7 +40,7 @@ static_assert(bvhLeafCount(bvhLeafRef(kBvhMaxFirst, kBvhMaxLeafSize)) == kBvhMax
 static_assert(bvhLeafFirst(bvhLeafRef(kBvhMaxFirst, 1u)) == kBvhMaxFirst && bvhIsLeaf(bvhLeafRef(0u, 1u)));
 // The last full leaf of a largest scene is not the empty slot.
 static_assert(bvhLeafRef(kBvhMaxFirst - kBvhMaxLeafSize, kBvhMaxLeafSize) != kBvhEmptyChild);
-}  // namespace gpu
 #endif
+ECLAIR_FORMAT_END
 
 #endif  // ECLAIR_BVH_LAYOUT_H

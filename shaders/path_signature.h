@@ -17,9 +17,7 @@
 
 #include "shared_format.h"
 
-#ifdef __cplusplus
-namespace gpu {
-#endif
+ECLAIR_FORMAT_BEGIN
 
 // A surface of the scene as one word: its kind in bits 28-31, its index among the scene's surfaces
 // of that kind in bits 0-27. Primitive kinds are those of Primitive::tag (gpu_types.h).
@@ -53,7 +51,7 @@ ECLAIR_FUNCTION uint signatureRefractedChild(uint path) { return (path * 2u + 1u
 #ifdef __cplusplus
 static_assert(kSurfaceIndexMask == (1u << kSurfaceKindShift) - 1u);
 static_assert(surfaceId(kSurfacePlane, kSurfaceIndexMask) != kSignatureMiss, "a miss is no surface");
-}  // namespace gpu
 #endif
+ECLAIR_FORMAT_END
 
 #endif
