@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cpu/cpu_renderer.h"
+#include "gpu_types.h"
 #include "path_signature.h"
 #include "scene/errors.h"
 #include "test_support.h"
@@ -39,8 +40,8 @@ TEST(PathSignature, CentrePixelOfAMirrorSphereIsHitThenMatteSphereThenMiss) {
     // traced: two nodes.
     const Scene s = test::sceneFromJson(kMirrorScene);
     using namespace gpu;
-    const uint expected = signatureNode(kSignatureRoot, 0u << 28 | 0u, 0u) +
-                          signatureNode(signatureMirrorChild(kSignatureRoot), 0u << 28 | 1u, 0u);
+    const uint expected = signatureNode(kSignatureRoot, surfaceId(kPrimitiveSphere, 0u), 0u) +
+                          signatureNode(signatureMirrorChild(kSignatureRoot), surfaceId(kPrimitiveSphere, 1u), 0u);
     const CpuRenderer reference(s);
     EXPECT_EQ(reference.pixelSignatures()[4 * 9 + 4], expected);
 
