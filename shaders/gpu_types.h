@@ -42,14 +42,16 @@ ECLAIR_CONST uint kWorkgroupSize = 8u;  // 8x8 invocations: one lavapipe task, t
 
 ECLAIR_CONST uint kBindingFrame = 0u;       // FrameUniforms (one record)
 ECLAIR_CONST uint kBindingMaterials = 1u;   // Material[]
-ECLAIR_CONST uint kBindingPrimitives = 2u;  // Primitive[] in BVH leaf order
+// The four arrays marked [chunkable] hold, in the chunked variant of whitted.comp, the device
+// addresses (uvec2 each) of their chunks instead of their records (scene_buffers.glsl).
+ECLAIR_CONST uint kBindingPrimitives = 2u;  // Primitive[] in BVH leaf order [chunkable]
 ECLAIR_CONST uint kBindingPlanes = 3u;      // Plane[]
 ECLAIR_CONST uint kBindingPointLights = 4u; // PointLight[]
 ECLAIR_CONST uint kBindingAreaLights = 5u;  // AreaLight[]
 ECLAIR_CONST uint kBindingImage = 6u;       // vec4[] linear RGB radiance of one tile, row-major
 ECLAIR_CONST uint kBindingCounters = 7u;    // RayCounters (atomic)
-ECLAIR_CONST uint kBindingBvhNodes = 8u;    // BvhNode[] over the primitives, depth first, root at 0
-ECLAIR_CONST uint kBindingVertexNormals = 9u;  // VertexNormals[], indexed like Primitive[]
+ECLAIR_CONST uint kBindingBvhNodes = 8u;    // BvhNode[] over the primitives, depth first, root at 0 [chunkable]
+ECLAIR_CONST uint kBindingVertexNormals = 9u;  // VertexNormals[], indexed like Primitive[] [chunkable]
 // Adaptive antialiasing, over the whole image (one record when not adaptive):
 ECLAIR_CONST uint kBindingPixelSamples = 10u;  // PixelSamples[width * height], row-major
 ECLAIR_CONST uint kBindingPixelLevels = 11u;   // uint[width * height]: highest level requested
@@ -57,7 +59,7 @@ ECLAIR_CONST uint kBindingWorkLists = 12u;     // uint[2 * width * height]: two 
 ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indirect arguments)
 // Probes (`eclair stability`; one record unless kSpecProbe):
 ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
-ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: kind << 28 | scene index
+ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: kind << 28 | scene index [chunkable]
 ECLAIR_CONST uint kBindingCount = 16u;
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
@@ -168,7 +170,7 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint samplesPerPixel; // 144: kPassImage: samples averaged per pixel; adaptive: base samples
     uint sampleSeed;      // 148: scrambles the sample positions
     float aaThreshold;    // 152: adaptive: sRGB per-channel difference that refines
-    uint pad0;            // 156
+    uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
 };
 ECLAIR_CHECK_SIZE(FrameUniforms, 160)
 ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
@@ -176,6 +178,7 @@ ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)
 ECLAIR_CHECK_OFFSET(FrameUniforms, width, 112)
 ECLAIR_CHECK_OFFSET(FrameUniforms, areaLightCount, 136)
+ECLAIR_CHECK_OFFSET(FrameUniforms, recordChunkShift, 156)
 
 // Phong material with the ray-tree coefficients, 64 bytes.
 ECLAIR_STRUCT(Material) {

@@ -89,7 +89,7 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
     uint end = leafFirst(ref) + leafCount(ref);
     for (uint i = leafFirst(ref); i < end; ++i) {
         ECLAIR_LOOP_TICK();
-        Primitive p = primitives[i];
+        Primitive p = primitiveAt(i);
         uint kind = primitiveKind(p);
         if (isSphere(kind)) {
             float t0, t1;
@@ -139,7 +139,7 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     uint node = 0u;
     while (true) {
         ECLAIR_LOOP_TICK();
-        BvhNode n = bvhNodes[node];
+        BvhNode n = bvhNodeAt(node);
         if (kCountNodes) ++gNodeVisits;
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
@@ -194,7 +194,7 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
         s.material = planes[hit.index].material;
         return s;
     }
-    Primitive p = primitives[hit.index];
+    Primitive p = primitiveAt(hit.index);
     vec3 P = o + hit.t * d;
     s.material = primitiveMaterial(p.tag);
     // For quadrics, one Newton step on the implicit function along d from P itself: the
@@ -219,7 +219,7 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     s.point = P;
     s.shadingNormal = s.normal;
     if (kSmoothNormals && hit.kind == kPrimitiveTriangle && (p.tag & kPrimitiveSmoothBit) != 0u) {
-        VertexNormals n = vertexNormals[hit.index];
+        VertexNormals n = vertexNormalsAt(hit.index);
         vec3 interpolated = hit.weights.x * n.n0.xyz + hit.weights.y * n.n1.xyz +
                             hit.weights.z * n.n2.xyz;
         float length2 = dot(interpolated, interpolated);
@@ -244,7 +244,7 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
     uint end = leafFirst(ref) + leafCount(ref);
     for (uint i = leafFirst(ref); i < end; ++i) {
         ECLAIR_LOOP_TICK();
-        Primitive p = primitives[i];
+        Primitive p = primitiveAt(i);
         uint kind = primitiveKind(p);
         uint crossings = 0u;
         if (isSphere(kind)) {
@@ -300,7 +300,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     stack[0] = 0u;
     while (stackSize > 0u) {
         ECLAIR_LOOP_TICK();
-        BvhNode n = bvhNodes[stack[--stackSize]];
+        BvhNode n = bvhNodeAt(stack[--stackSize]);
         if (kCountNodes) ++gNodeVisits;
         if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
             if (isLeaf(n.leftRef)) {

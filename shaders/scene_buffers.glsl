@@ -39,21 +39,50 @@ uint gLoopIterations = 0u;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
-layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Primitive primitives[]; };
 layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
 layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };
 layout(std430, binding = kBindingAreaLights) readonly buffer AreaLightBlock { AreaLight areaLights[]; };
 layout(std430, binding = kBindingImage) buffer ImageBlock { vec4 radiance[]; };
 layout(std430, binding = kBindingCounters) buffer CounterBlock { RayCounters counters; };
-layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
-layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
 layout(std430, binding = kBindingPixelSamples) buffer PixelSampleBlock { PixelSamples pixelSamples[]; };
 layout(std430, binding = kBindingPixelLevels) buffer PixelLevelBlock { uint pixelLevels[]; };
 layout(std430, binding = kBindingWorkLists) buffer WorkListBlock { uint workLists[]; };
 layout(std430, binding = kBindingAdaptive) buffer AdaptiveBlock { AdaptiveControl adaptive; };
 layout(std430, binding = kBindingProbes) writeonly buffer ProbeBlock { PixelProbe probes[]; };
-layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdBlock { uint primitiveIds[]; };
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
+
+// The record arrays that may exceed one binding (host/vulkan/record_layout.h), read through
+// primitiveAt, vertexNormalsAt, bvhNodeAt and primitiveIdAt. Built with ECLAIR_RECORD_CHUNKS
+// (the chunked variant of whitted.comp), each array is split into chunks of
+// 2^frame.recordChunkShift records, each chunk a buffer of its own reached through its device
+// address, and the array's binding holds those addresses; otherwise the binding holds the records.
+#ifdef ECLAIR_RECORD_CHUNKS
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer PrimitiveChunk { Primitive records[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer VertexNormalChunk { VertexNormals records[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer BvhNodeChunk { BvhNode records[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer PrimitiveIdChunk { uint records[]; };
+layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveChunks { uvec2 primitiveChunks[]; };
+layout(std430, binding = kBindingVertexNormals) readonly buffer VertexNormalChunks { uvec2 vertexNormalChunks[]; };
+layout(std430, binding = kBindingBvhNodes) readonly buffer BvhNodeChunks { uvec2 bvhNodeChunks[]; };
+layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdChunks { uvec2 primitiveIdChunks[]; };
+uint chunkOf(uint i) { return i >> frame.recordChunkShift; }
+uint slotOf(uint i) { return i & ((1u << frame.recordChunkShift) - 1u); }
+Primitive primitiveAt(uint i) { return PrimitiveChunk(primitiveChunks[chunkOf(i)]).records[slotOf(i)]; }
+VertexNormals vertexNormalsAt(uint i) { return VertexNormalChunk(vertexNormalChunks[chunkOf(i)]).records[slotOf(i)]; }
+BvhNode bvhNodeAt(uint i) { return BvhNodeChunk(bvhNodeChunks[chunkOf(i)]).records[slotOf(i)]; }
+uint primitiveIdAt(uint i) { return PrimitiveIdChunk(primitiveIdChunks[chunkOf(i)]).records[slotOf(i)]; }
+#else
+layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Primitive primitives[]; };
+layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
+layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
+layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdBlock { uint primitiveIds[]; };
+Primitive primitiveAt(uint i) { return primitives[i]; }
+VertexNormals vertexNormalsAt(uint i) { return vertexNormals[i]; }
+BvhNode bvhNodeAt(uint i) { return bvhNodes[i]; }
+uint primitiveIdAt(uint i) { return primitiveIds[i]; }
+#endif
 
 #endif

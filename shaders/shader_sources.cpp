@@ -3,12 +3,17 @@
 
 #include "shaders/adaptive_args_spv.h"
 #include "shaders/adaptive_detect_spv.h"
+#include "shaders/whitted_chunked_spv.h"
 #include "shaders/whitted_spv.h"
 
 namespace eclair {
 
 std::span<const std::uint32_t> whittedShaderSpirv() {
     return {whitted_spv, sizeof(whitted_spv) / sizeof(whitted_spv[0])};
+}
+
+std::span<const std::uint32_t> whittedChunkedShaderSpirv() {
+    return {whitted_chunked_spv, sizeof(whitted_chunked_spv) / sizeof(whitted_chunked_spv[0])};
 }
 
 std::span<const std::uint32_t> adaptiveDetectShaderSpirv() {

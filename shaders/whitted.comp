@@ -116,7 +116,7 @@ vec3 traceCameraRay(vec2 film, inout uvec3 rayCounts, inout uint hash) {
                 gProbe.t = hit.t;
                 gProbe.point = P;
             }
-            uint surfaceId = hit.kind == kHitPlane ? kHitPlane << 28u | hit.index : primitiveIds[hit.index];
+            uint surfaceId = hit.kind == kHitPlane ? kHitPlane << 28u | hit.index : primitiveIdAt(hit.index);
             gProbe.signature += signatureNode(pendingPath(ray), surfaceId, gShadowHash);
         }
         if (ray.depth >= frame.maxDepth) continue;

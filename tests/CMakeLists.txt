@@ -5,6 +5,7 @@ add_executable(eclair_tests
     antialiasing_test.cpp
     bvh_test.cpp
     cli_test.cpp
+    frame_footprint_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
     layering_test.cpp
@@ -16,6 +17,7 @@ add_executable(eclair_tests
     pixel_probe_test.cpp
     polygon_triangulation_test.cpp
     primitive_test.cpp
+    record_chunks_test.cpp
     render_parity_test.cpp
     scene_features_test.cpp
     scene_parity_test.cpp

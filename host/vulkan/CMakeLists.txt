@@ -1,9 +1,13 @@
 # The Vulkan backend: instance and device, checked calls, buffers, pipelines, command
 # submission, packing the scene into the std430 records of shaders/gpu_types.h, the
-# specialization constants, and the renderer in its steps (frame, tiles, adaptive refinement).
+# specialization constants, the record layout (whole or chunked) and the frame's footprint
+# checked against the device, and the renderer in its steps (frame, tiles, adaptive refinement).
 add_library(eclair_vulkan STATIC
     adaptive_refinement.cpp
     compute_pipeline.cpp
+    device_memory.cpp
+    frame_footprint.cpp
+    frame_plan.cpp
     gpu_buffer.cpp
     gpu_commands.cpp
     gpu_frame.cpp
@@ -11,6 +15,8 @@ add_library(eclair_vulkan STATIC
     gpu_scene.cpp
     kernel_dispatch.cpp
     kernel_specialization.cpp
+    record_layout.cpp
+    record_upload.cpp
     tile_tracer.cpp
     vulkan_check.cpp
     vulkan_context.cpp)

@@ -23,19 +23,21 @@ std::uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& memory,
     return *fallback;
 }
 
-GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
-                     MemoryUse use)
-    : device_(context.device()), size_(size) {
+namespace {
+
+BufferHandle createBuffer(VkDevice device, VkDeviceSize size, VkBufferUsageFlags usage) {
     VkBufferCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
         .size = size,
         .usage = usage,
         .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
     };
-    buffer_ = VK_CREATE(BufferHandle, vkCreateBuffer, device_, info);
+    return VK_CREATE(BufferHandle, vkCreateBuffer, device, info);
+}
 
-    VkMemoryRequirements needs{};
-    vkGetBufferMemoryRequirements(device_, buffer_.get(), &needs);
+// The memory type for `use` among those `buffer` accepts.
+std::uint32_t memoryTypeOf(const VulkanContext& context, VkBuffer buffer, MemoryUse use, VkMemoryRequirements& needs) {
+    vkGetBufferMemoryRequirements(context.device(), buffer, &needs);
     VkMemoryPropertyFlags required = 0, preferred = 0;
     switch (use) {
         case MemoryUse::DeviceLocal: required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
@@ -47,11 +49,30 @@ GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUs
             preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
             break;
     }
-    std::uint32_t type = chooseMemoryType(context.memory(), needs.memoryTypeBits, required, preferred);
+    return chooseMemoryType(context.memory(), needs.memoryTypeBits, required, preferred);
+}
+
+}  // namespace
+
+std::uint32_t memoryTypeFor(const VulkanContext& context, VkBufferUsageFlags usage, MemoryUse use) {
+    const BufferHandle probe = createBuffer(context.device(), 16, usage);
+    VkMemoryRequirements needs{};
+    return memoryTypeOf(context, probe.get(), use, needs);
+}
+
+GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                     MemoryUse use)
+    : device_(context.device()), size_(size) {
+    buffer_ = createBuffer(device_, size, usage);
+    VkMemoryRequirements needs{};
+    const std::uint32_t type = memoryTypeOf(context, buffer_.get(), use, needs);
     coherent_ = context.memory().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
 
+    VkMemoryAllocateFlagsInfo addressed{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO,
+                                        .flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT};
     VkMemoryAllocateInfo alloc{
         .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+        .pNext = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) ? &addressed : nullptr,
         .allocationSize = needs.size,
         .memoryTypeIndex = type,
     };
@@ -60,6 +81,11 @@ GpuBuffer::GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUs
     if (use != MemoryUse::DeviceLocal) {
         VK_CHECK(vkMapMemory(device_, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));
     }
+}
+
+VkDeviceAddress GpuBuffer::deviceAddress() const {
+    VkBufferDeviceAddressInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO, .buffer = buffer_.get()};
+    return vkGetBufferDeviceAddress(device_, &info);
 }
 
 void GpuBuffer::write(const void* data, std::size_t bytes, std::size_t offset) {

@@ -19,11 +19,15 @@ enum class MemoryUse {
 class GpuBuffer {
 public:
     GpuBuffer() = default;
+    // With VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT in `usage`, the memory is allocated for
+    // device addresses too (the device must have bufferDeviceAddress enabled).
     GpuBuffer(const VulkanContext& context, VkDeviceSize size, VkBufferUsageFlags usage,
               MemoryUse use);
 
     VkBuffer handle() const { return buffer_.get(); }
     VkDeviceSize size() const { return size_; }
+    // The buffer's device address (a buffer made with VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT).
+    VkDeviceAddress deviceAddress() const;
 
     // Host access (Upload / Readback buffers only). read() invalidates non-coherent memory first.
     void write(const void* data, std::size_t bytes, std::size_t offset = 0);
@@ -43,5 +47,9 @@ private:
 std::uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& memory,
                                std::uint32_t typeBits, VkMemoryPropertyFlags required,
                                VkMemoryPropertyFlags preferred);
+
+// The memory type GpuBuffer allocates a buffer of `usage` for `use` from, without allocating:
+// a 16-byte buffer of that usage tells which types it accepts (the same for every size).
+std::uint32_t memoryTypeFor(const VulkanContext& context, VkBufferUsageFlags usage, MemoryUse use);
 
 }  // namespace eclair

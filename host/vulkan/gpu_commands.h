@@ -1,5 +1,5 @@
-// gpu_commands.h — small helpers of the Vulkan backend: staged uploads, one-shot command
-// buffers submitted and waited on, buffer barriers and copies back to the host.
+// gpu_commands.h — small helpers of the Vulkan backend: one-shot command buffers submitted and
+// waited on, buffer barriers and copies back to the host.
 #pragma once
 
 #include <algorithm>
@@ -12,30 +12,6 @@
 #include "vulkan/vulkan_handles.h"
 
 namespace eclair {
-
-// A device-local storage buffer holding `records` (at least one record: Vulkan has no empty
-// buffers), plus the staging buffer its contents are copied from.
-struct StagedBuffer {
-    GpuBuffer device;
-    GpuBuffer staging;
-};
-
-template <typename T>
-StagedBuffer stageRecords(const VulkanContext& context, const std::vector<T>& records) {
-    VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(T), records.size() * sizeof(T));
-    if (bytes > context.limits().maxStorageBufferRange) {
-        throw UnsupportedError("scene buffer of " + std::to_string(bytes) +
-                               " bytes exceeds the device's maxStorageBufferRange");
-    }
-    StagedBuffer b{
-        GpuBuffer(context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                  MemoryUse::DeviceLocal),
-        GpuBuffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload)};
-    // An empty buffer is one zero record (Vulkan has no zero-sized buffers).
-    const T empty{};
-    b.staging.write(records.empty() ? &empty : records.data(), bytes);
-    return b;
-}
 
 // One primary command buffer from its own pool, submitted and waited on with a fence.
 class CommandRunner {

@@ -1,12 +1,14 @@
 #include "vulkan/gpu_frame.h"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <span>
-#include <string>
 
 #include "scene/errors.h"
 #include "shader_sources.h"
 #include "vulkan/kernel_dispatch.h"
+#include "vulkan/record_upload.h"
 
 namespace eclair {
 namespace {
@@ -22,57 +24,83 @@ GpuBuffer readbackBuffer(const VulkanContext& context, VkDeviceSize bytes) {
     return GpuBuffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
 }
 
-// The scene's records, each in a device buffer with its staging copy. The primitive ids only
-// serve probes.
-void stageScene(const VulkanContext& context, const GpuSceneData& data, GpuFrame& f) {
-    auto stage = [&](gpu::uint binding, const auto& records) {
-        f.scene.push_back(stageRecords(context, records));
+constexpr VkBufferUsageFlags kRecordUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+// One copy of host records into a device buffer.
+struct RecordCopy {
+    const void* source;
+    std::uint64_t bytes;
+    const GpuBuffer* target;
+};
+
+// The scene's records in device buffers as the layout places them, uploaded: the frame
+// uniforms (with the layout's chunk shift), then each record array, whole or in chunks.
+void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data, GpuFrame& f) {
+    static constexpr std::array<std::byte, 128> zeros{};  // the one record of an empty array
+    const std::vector<RecordArray> arrays = recordArraysOf(data, f.plan.probe);
+    gpu::FrameUniforms uniforms = data.frame;
+    uniforms.recordChunkShift = f.layout.chunkShift;
+    std::vector<std::vector<gpu::uvec2>> addresses(arrays.size());  // (low, high) of each chunk
+    std::uint64_t chunkCount = 0;
+    for (const RecordArray& a : arrays) chunkCount += f.layout.chunked && a.chunkable ? f.layout.chunksOf(a) : 0;
+    f.scene.reserve(1 + arrays.size());  // the copies point into both vectors
+    f.chunks.reserve(chunkCount);
+    std::vector<RecordCopy> copies;
+    auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
+        f.scene.emplace_back(context, bytes, kRecordUsage, MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);
+        copies.push_back({source, bytes, &f.scene.back()});
     };
-    stage(gpu::kBindingFrame, std::vector<gpu::FrameUniforms>{data.frame});
-    stage(gpu::kBindingMaterials, data.materials);
-    stage(gpu::kBindingPrimitives, data.primitives);
-    stage(gpu::kBindingPlanes, data.planes);
-    stage(gpu::kBindingPointLights, data.pointLights);
-    stage(gpu::kBindingAreaLights, data.areaLights);
-    stage(gpu::kBindingBvhNodes, data.bvhNodes);
-    stage(gpu::kBindingVertexNormals, data.vertexNormals);
-    stage(gpu::kBindingPrimitiveIds, f.plan.probe ? data.primitiveIds : std::vector<gpu::uint>{});
+    bind(gpu::kBindingFrame, &uniforms, sizeof uniforms);
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+        const RecordArray& a = arrays[i];
+        ensure(a.recordBytes <= zeros.size(), "records fit the zero record");
+        const auto* source = static_cast<const std::byte*>(a.count != 0 ? a.records : zeros.data());
+        if (!f.layout.chunked || !a.chunkable) {
+            bind(a.binding, source, a.bytes());
+            continue;
+        }
+        for (std::uint64_t c = 0; c < f.layout.chunksOf(a); ++c) {
+            const std::uint64_t bytes = f.layout.chunkRecords(a, c) * a.recordBytes;
+            f.chunks.emplace_back(context, bytes, kRecordUsage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                                  MemoryUse::DeviceLocal);
+            const VkDeviceAddress address = f.chunks.back().deviceAddress();
+            addresses[i].push_back({gpu::uint(address), gpu::uint(address >> 32)});
+            copies.push_back({source + ((c << f.layout.chunkShift) * a.recordBytes), bytes, &f.chunks.back()});
+        }
+        bind(a.binding, addresses[i].data(), addresses[i].size() * sizeof(gpu::uvec2));
+    }
+    std::uint64_t total = 0;
+    for (const RecordCopy& c : copies) total += c.bytes;
+    RecordUploader uploader(context, runner, total);
+    for (const RecordCopy& c : copies) uploader.upload(c.source, c.bytes, *c.target);
+    uploader.finish();
 }
 
 // The radiance of one tile (no AA, uniform) or the whole image's pixel samples and work lists
 // (adaptive), the probes of one tile, the ray counters, and their readback copies.
 void makeOutputs(const VulkanContext& context, GpuFrame& f) {
-    const FramePlan& plan = f.plan;
-    const VkDeviceSize tilePixels = VkDeviceSize(plan.tile) * plan.tile;
-    const VkDeviceSize tileBytes = plan.adaptive ? 16 : tilePixels * sizeof(gpu::vec4);
-    const VkDeviceSize imagePixels = plan.adaptive ? VkDeviceSize(plan.width) * plan.height : 1;
-    f.radiance = storageBuffer(context, tileBytes);
-    f.radianceReadback = readbackBuffer(context, tileBytes);
-    const VkDeviceSize probeBytes = (plan.probe ? tilePixels : 1) * sizeof(gpu::PixelProbe);
-    f.probes = storageBuffer(context, probeBytes);
-    if (plan.probe) f.probesReadback = readbackBuffer(context, probeBytes);
+    const FrameOutputBytes bytes = outputBytesOf(f.plan);
+    f.radiance = storageBuffer(context, bytes.radiance);
+    f.radianceReadback = readbackBuffer(context, bytes.radiance);
+    f.probes = storageBuffer(context, bytes.probes);
+    if (f.plan.probe) f.probesReadback = readbackBuffer(context, bytes.probes);
     f.counters = storageBuffer(context, sizeof(gpu::RayCounters));
     f.countersReadback = readbackBuffer(context, sizeof(gpu::RayCounters));
-    f.pixelSamples = storageBuffer(context, imagePixels * sizeof(gpu::PixelSamples));
-    f.pixelLevels = storageBuffer(context, imagePixels * sizeof(gpu::uint));
-    f.workLists = storageBuffer(context, 2 * imagePixels * sizeof(gpu::uint));
+    f.pixelSamples = storageBuffer(context, bytes.pixelSamples);
+    f.pixelLevels = storageBuffer(context, bytes.pixelLevels);
+    f.workLists = storageBuffer(context, bytes.workLists);
     f.adaptive = storageBuffer(context, sizeof(gpu::AdaptiveControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    if (plan.adaptive) {
-        f.pixelsReadback = readbackBuffer(context, f.pixelSamples.size());
+    if (f.plan.adaptive) {
+        f.pixelsReadback = readbackBuffer(context, bytes.pixelSamples);
         f.adaptiveReadback = readbackBuffer(context, sizeof(gpu::AdaptiveControl));
-    }
-    if (f.pixelSamples.size() > context.limits().maxStorageBufferRange) {
-        throw UnsupportedError("adaptive antialiasing at " + std::to_string(plan.width) + "x" +
-                               std::to_string(plan.height) +
-                               " needs a pixel buffer beyond the device's maxStorageBufferRange");
     }
 }
 
 // The buffer of every binding, by binding number.
 std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
     std::vector<VkBuffer> bindings(gpu::kBindingCount, VK_NULL_HANDLE);
-    for (std::size_t i = 0; i < f.scene.size(); ++i) bindings[f.sceneBindings[i]] = f.scene[i].device.handle();
+    for (std::size_t i = 0; i < f.scene.size(); ++i) bindings[f.sceneBindings[i]] = f.scene[i].handle();
     bindings[gpu::kBindingImage] = f.radiance.handle();
     bindings[gpu::kBindingCounters] = f.counters.handle();
     bindings[gpu::kBindingPixelSamples] = f.pixelSamples.handle();
@@ -96,9 +124,10 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
         f.pipelines.back()->bindBuffers(bindings);
         return f.pipelines.back().get();
     };
-    f.tracer = pipeline(whittedShaderSpirv(), values.tracer);
+    const std::span<const std::uint32_t> whitted = f.layout.chunked ? whittedChunkedShaderSpirv() : whittedShaderSpirv();
+    f.tracer = pipeline(whitted, values.tracer);
     if (f.plan.adaptive) {
-        f.refiner = pipeline(whittedShaderSpirv(), values.refiner);
+        f.refiner = pipeline(whitted, values.refiner);
         f.detector = pipeline(adaptiveDetectShaderSpirv(), values.lists);
         f.arguments = pipeline(adaptiveArgsShaderSpirv(), values.lists);
     }
@@ -106,37 +135,17 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
 
 }  // namespace
 
-FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device) {
-    const std::uint32_t automaticTile = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 128u : 512u;
-    const FramePlan plan{.width = static_cast<std::uint32_t>(scene.width),
-                         .height = static_cast<std::uint32_t>(scene.height),
-                         .tile = options.tileSize != 0 ? options.tileSize : automaticTile,
-                         .adaptive = scene.render.aa.mode == AaMode::Adaptive,
-                         .probe = options.probe};
-    ensure(plan.tile >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
-    if (plan.probe && scene.render.aa.mode != AaMode::None) {
-        throw UnsupportedError("probing pixels needs render.aa mode \"none\"");
-    }
-    return plan;
-}
-
-GpuFrame::GpuFrame(const VulkanContext& context, const GpuSceneData& data, const FramePlan& framePlan,
+GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data,
+                   const FramePlan& framePlan, const RecordLayout& recordLayout,
                    const PipelineSpecializations& specializations)
-    : plan(framePlan) {
-    stageScene(context, data, *this);
-    makeOutputs(context, *this);
+    : plan(framePlan), layout(recordLayout) {
+    makeOutputs(context, *this);  // first: all the frame's buffers are alive at the scene's upload
+    makeScene(context, runner, data, *this);
     makePipelines(context, specializations, *this);
 }
 
-void uploadFrame(CommandRunner& runner, const GpuFrame& frame) {
+void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {
     VkCommandBuffer cmd = runner.begin();
-    for (const StagedBuffer& b : frame.scene) {
-        VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = b.device.size()};
-        vkCmdCopyBuffer(cmd, b.staging.handle(), b.device.handle(), 1, &region);
-        // Barrier to ensure the copies land before any dispatch reads the scene.
-        bufferBarrier(cmd, b.device.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
-                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    }
     for (const GpuBuffer* b : {&frame.counters, &frame.pixelLevels, &frame.adaptive}) {
         vkCmdFillBuffer(cmd, b->handle(), 0, VK_WHOLE_SIZE, 0);
         // Barrier to ensure the zeros are in place before any shader adds to them.

@@ -1,5 +1,5 @@
 // gpu_render_options.h — what a Vulkan render may change beyond the scene: tile size, feature
-// specialisation, naive techniques, node counting and pixel probes.
+// specialisation, naive techniques, node counting, pixel probes and, for tests, lower limits.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +16,13 @@ struct GpuRenderOptions {
     // Fill RenderResult::probes (each pixel centre's camera ray, hit and path signature) instead
     // of the image; needs render.aa mode none.
     bool probe = false;
+
+    // Tests only, to reach at small sizes what large scenes do:
+    // a record buffer (primitives, vertex normals, BVH nodes, primitive ids) holds at most this
+    // many bytes; larger arrays are split into chunks (record_layout.h). 0: as the device allows.
+    std::uint64_t testRecordBufferBytes = 0;
+    // Each memory heap offers at most this many bytes. 0: what the device reports.
+    std::uint64_t testHeapBytes = 0;
 };
 
 }  // namespace eclair

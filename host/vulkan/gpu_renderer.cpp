@@ -5,10 +5,13 @@
 
 #include "scene/errors.h"
 #include "vulkan/adaptive_refinement.h"
+#include "vulkan/device_memory.h"
+#include "vulkan/frame_footprint.h"
 #include "vulkan/gpu_commands.h"
 #include "vulkan/gpu_frame.h"
 #include "vulkan/gpu_scene.h"
 #include "vulkan/kernel_specialization.h"
+#include "vulkan/record_layout.h"
 #include "vulkan/tile_tracer.h"
 
 namespace eclair {
@@ -43,13 +46,19 @@ void checkLoopLimit(const gpu::RayCounters& counters, const std::string& device)
 
 RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& options) {
     const DeviceInfo& device = context_.info();
-    const FramePlan plan = planFrame(scene, options, device);
+    const DeviceMemory memory = deviceMemoryOf(context_, options);
+    const FramePlan plan = planFrame(scene, options, device, memory.limits.bindingRange);
+    const std::string size = sceneSizeOf(scene);
+    // From the counts alone, before the BVH is built: refuse what the device cannot hold.
+    checkFootprint(frameFootprint(recordArraysOf(scene, plan.probe), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
     const PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
     const GpuSceneData data = packScene(scene);
-    const GpuFrame frame(context_, data, plan, specializations);
+    const FrameFootprint footprint = frameFootprint(recordArraysOf(data, plan.probe), plan, memory.limits);
+    checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     CommandRunner runner(context_);
-    uploadFrame(runner, frame);
+    const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations);
+    clearOutputs(runner, frame);
     warmUpPipelines(runner, frame);
 
     RenderResult result;

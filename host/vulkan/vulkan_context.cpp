@@ -61,8 +61,23 @@ std::optional<std::uint32_t> computeFamily(VkPhysicalDevice device) {
     return std::nullopt;
 }
 
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+    std::uint32_t count = 0;
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
+    std::vector<VkExtensionProperties> extensions(count);
+    VkResult r = vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+    if (r != VK_INCOMPLETE) VK_CHECK(r);
+    return std::any_of(extensions.begin(), extensions.begin() + count,
+                       [&](const VkExtensionProperties& e) { return std::string(e.extensionName) == name; });
+}
+
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
-    VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceMaintenance4Properties maintenance4{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+    VkPhysicalDeviceMaintenance3Properties maintenance3{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES,
+                                                .pNext = &maintenance3};
     VkPhysicalDeviceIDProperties id{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ID_PROPERTIES,
                                     .pNext = &subgroup};
     VkPhysicalDeviceDriverProperties driver{
@@ -74,10 +89,23 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
     info.name = basic.deviceName;
     info.type = basic.deviceType;
     info.apiVersion = basic.apiVersion;
+    info.maxAllocationBytes = basic.limits.maxStorageBufferRange;
+    info.maxBufferBytes = basic.limits.maxStorageBufferRange;
     if (basic.apiVersion >= VK_API_VERSION_1_2) {
+        if (basic.apiVersion >= VK_API_VERSION_1_3) maintenance3.pNext = &maintenance4;
         VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
                                           .pNext = &driver};
         vkGetPhysicalDeviceProperties2(device, &props);
+        info.maxAllocationBytes = maintenance3.maxMemoryAllocationSize;
+        info.maxBufferBytes = basic.apiVersion >= VK_API_VERSION_1_3
+                                  ? std::min(maintenance4.maxBufferSize, info.maxAllocationBytes)
+                                  : info.maxAllocationBytes;
+        VkPhysicalDeviceBufferDeviceAddressFeatures addresses{
+            .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_BUFFER_DEVICE_ADDRESS_FEATURES};
+        VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &addresses};
+        vkGetPhysicalDeviceFeatures2(device, &features);
+        info.deviceAddresses = addresses.bufferDeviceAddress == VK_TRUE;
+        info.memoryBudget = hasDeviceExtension(device, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
         info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
         std::copy(std::begin(id.deviceUUID), std::end(id.deviceUUID), info.uuid.begin());
         const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
@@ -259,10 +287,19 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
             .queueCount = 1,
             .pQueuePriorities = &priority,
         };
+        // Device addresses, where the device has them, let scenes exceed maxStorageBufferRange.
+        VkPhysicalDeviceBufferDeviceAddressFeatures addresses{
+            .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_BUFFER_DEVICE_ADDRESS_FEATURES,
+            .bufferDeviceAddress = VK_TRUE};
+        std::vector<const char*> deviceExtensions;
+        if (info_.memoryBudget) deviceExtensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
         VkDeviceCreateInfo deviceInfo{
             .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+            .pNext = info_.deviceAddresses ? &addresses : nullptr,
             .queueCreateInfoCount = 1,
             .pQueueCreateInfos = &queueInfo,
+            .enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensions.size()),
+            .ppEnabledExtensionNames = deviceExtensions.data(),
         };
         VK_CHECK(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_));
         vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
@@ -285,6 +322,21 @@ void VulkanContext::release() noexcept {
     }
     if (instance_) vkDestroyInstance(instance_, nullptr);
     instance_ = VK_NULL_HANDLE;
+}
+
+std::vector<VkDeviceSize> VulkanContext::heapsAvailable() const {
+    std::vector<VkDeviceSize> available(memory_.memoryHeapCount);
+    for (std::uint32_t i = 0; i < memory_.memoryHeapCount; ++i) available[i] = memory_.memoryHeaps[i].size;
+    if (!info_.memoryBudget) return available;
+    VkPhysicalDeviceMemoryBudgetPropertiesEXT budget{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_BUDGET_PROPERTIES_EXT};
+    VkPhysicalDeviceMemoryProperties2 properties{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PROPERTIES_2,
+                                                 .pNext = &budget};
+    vkGetPhysicalDeviceMemoryProperties2(physical_, &properties);
+    for (std::uint32_t i = 0; i < memory_.memoryHeapCount; ++i) {
+        available[i] = budget.heapBudget[i] > budget.heapUsage[i] ? budget.heapBudget[i] - budget.heapUsage[i] : 0;
+    }
+    return available;
 }
 
 std::vector<std::string> VulkanContext::takeValidationMessages() {

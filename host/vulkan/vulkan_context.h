@@ -25,6 +25,10 @@ struct DeviceInfo {
     std::array<std::uint8_t, VK_UUID_SIZE> uuid{};
     bool compute = false;     // has a queue family with compute
     bool subgroupAdd = false; // subgroupAdd and subgroupElect in compute shaders (Vulkan 1.1)
+    bool deviceAddresses = false;  // bufferDeviceAddress (Vulkan 1.2): records split into chunks
+    bool memoryBudget = false;     // VK_EXT_memory_budget: what each heap has left, not just its size
+    VkDeviceSize maxAllocationBytes = 0;  // maxMemoryAllocationSize (Vulkan 1.1)
+    VkDeviceSize maxBufferBytes = 0;      // maxBufferSize (Vulkan 1.3), else maxAllocationBytes
 
     std::string typeName() const;
     std::string uuidString() const;
@@ -55,6 +59,9 @@ public:
     const DeviceInfo& info() const { return info_; }
     const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
     const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
+    // Bytes each memory heap can still give this process: VK_EXT_memory_budget's budget less its
+    // usage where the device has the extension, else the heap's size.
+    std::vector<VkDeviceSize> heapsAvailable() const;
 
     // Validation-layer warnings and errors since the last call (empty without validation).
     std::vector<std::string> takeValidationMessages();

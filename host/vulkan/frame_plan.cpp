@@ -1,0 +1,62 @@
+#include "vulkan/frame_plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gpu_types.h"
+#include "scene/errors.h"
+
+namespace eclair {
+namespace {
+
+std::uint64_t wholeGroups(std::uint64_t n) {
+    return (n + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize * gpu::kWorkgroupSize;
+}
+
+// The largest multiple of the workgroup size whose square of records fits `bytes`.
+std::uint64_t sideWithin(std::uint64_t bytes, std::uint64_t recordBytes) {
+    auto side = static_cast<std::uint64_t>(std::sqrt(double(bytes / recordBytes)));
+    while (side * side * recordBytes > bytes) --side;
+    while ((side + 1) * (side + 1) * recordBytes <= bytes) ++side;
+    return side / gpu::kWorkgroupSize * gpu::kWorkgroupSize;
+}
+
+}  // namespace
+
+std::uint32_t tileSideFor(std::uint32_t requested, bool cpuDevice, std::uint32_t width, std::uint32_t height,
+                          std::uint64_t recordBytes, std::uint64_t bindingRange) {
+    std::uint64_t side = requested != 0 ? requested : cpuDevice ? 128u : 512u;
+    side = std::min(side, wholeGroups(std::max(width, height)));
+    if (recordBytes != 0) side = std::min(side, sideWithin(bindingRange, recordBytes));
+    return static_cast<std::uint32_t>(std::max<std::uint64_t>(side, gpu::kWorkgroupSize));
+}
+
+FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device,
+                    std::uint64_t bindingRange) {
+    FramePlan plan{.width = static_cast<std::uint32_t>(scene.width),
+                   .height = static_cast<std::uint32_t>(scene.height),
+                   .adaptive = scene.render.aa.mode == AaMode::Adaptive,
+                   .probe = options.probe};
+    ensure(options.tileSize == 0 || options.tileSize >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
+    if (plan.probe && scene.render.aa.mode != AaMode::None) {
+        throw UnsupportedError("probing pixels needs render.aa mode \"none\"");
+    }
+    // What one tile writes: its probes, its radiance, or nothing per tile (adaptive: the whole
+    // image's pixel samples, checked with the frame's other buffers).
+    const std::uint64_t recordBytes = plan.probe ? sizeof(gpu::PixelProbe) : plan.adaptive ? 0 : sizeof(gpu::vec4);
+    plan.tile = tileSideFor(options.tileSize, device.type == VK_PHYSICAL_DEVICE_TYPE_CPU, plan.width, plan.height,
+                            recordBytes, bindingRange);
+    return plan;
+}
+
+FrameOutputBytes outputBytesOf(const FramePlan& plan) {
+    const std::uint64_t tilePixels = std::uint64_t(plan.tile) * plan.tile;
+    const std::uint64_t imagePixels = plan.adaptive ? std::uint64_t(plan.width) * plan.height : 1;
+    return {.radiance = plan.adaptive ? 16 : tilePixels * sizeof(gpu::vec4),
+            .probes = (plan.probe ? tilePixels : 1) * sizeof(gpu::PixelProbe),
+            .pixelSamples = imagePixels * sizeof(gpu::PixelSamples),
+            .pixelLevels = imagePixels * sizeof(gpu::uint),
+            .workLists = 2 * imagePixels * sizeof(gpu::uint)};
+}
+
+}  // namespace eclair

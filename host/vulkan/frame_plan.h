@@ -1,0 +1,44 @@
+// frame_plan.h — the shape of one render: image size, tile side and which outputs the trace mode
+// needs, and the bytes of each output buffer. The tile side is clamped so that a tile's output
+// records fit one binding (maxStorageBufferRange) and no tile is larger than the image.
+#pragma once
+
+#include <cstdint>
+
+#include "scene/scene.h"
+#include "vulkan/gpu_render_options.h"
+#include "vulkan/vulkan_context.h"
+
+namespace eclair {
+
+struct FramePlan {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint32_t tile = 0;  // pixels per tile side, at least one workgroup
+    bool adaptive = false;   // render.aa mode adaptive: whole-image pixel samples and work lists
+    bool probe = false;      // GpuRenderOptions::probe: PixelProbes instead of radiance
+};
+
+// The requested side (0: 128 on a CPU device, 512 on a GPU), made no larger than the image's
+// longer side rounded up to whole workgroups, and no larger than the multiple of the workgroup
+// size whose square of `recordBytes` records (0: none) fits `bindingRange` bytes.
+std::uint32_t tileSideFor(std::uint32_t requested, bool cpuDevice, std::uint32_t width, std::uint32_t height,
+                          std::uint64_t recordBytes, std::uint64_t bindingRange);
+
+// Throws UnsupportedError for probes with antialiasing.
+FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device,
+                    std::uint64_t bindingRange);
+
+// Bytes of each output buffer; an output the plan does not use is one minimal record (every
+// binding needs a buffer).
+struct FrameOutputBytes {
+    std::uint64_t radiance = 0;      // kPassImage: one tile of (sum, count)
+    std::uint64_t probes = 0;        // probe: one tile of PixelProbes
+    std::uint64_t pixelSamples = 0;  // adaptive: the whole image's PixelSamples
+    std::uint64_t pixelLevels = 0;
+    std::uint64_t workLists = 0;
+};
+
+FrameOutputBytes outputBytesOf(const FramePlan& plan);
+
+}  // namespace eclair

@@ -1,0 +1,189 @@
+// frame_footprint_test.cpp — the Vulkan frame's buffers computed from record counts and checked
+// against a device before any long work: record layouts (whole or chunked), the refusals for a
+// heap, a binding or a buffer too small (fake devices), and tile sides clamped to the device.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "scene/errors.h"
+#include "test_support.h"
+#include "vulkan/device_memory.h"
+#include "vulkan/frame_footprint.h"
+#include "vulkan/frame_plan.h"
+#include "vulkan/gpu_renderer.h"
+#include "vulkan/gpu_scene.h"
+#include "vulkan/record_layout.h"
+
+namespace eclair {
+namespace {
+
+constexpr std::uint64_t kMiB = std::uint64_t(1) << 20;
+
+// One heap for every memory use, lavapipe's limits.
+DeviceMemory fakeDevice(std::uint64_t heapBytes, bool deviceAddresses = true) {
+    return {.device = "fake device",
+            .limits = {.bindingRange = 128 * kMiB, .bufferBytes = 2048 * kMiB, .chunkBytes = 2048 * kMiB,
+                       .deviceAddresses = deviceAddresses},
+            .heapBytes = {heapBytes},
+            .heapAvailable = {heapBytes},
+            .heapOf = {0, 0, 0}};
+}
+
+Scene sphereField(int count, int width = 48, int height = 40) {
+    Scene s;
+    s.width = width;
+    s.height = height;
+    s.materials.resize(1);
+    for (int i = 0; i < count; ++i) s.spheres.push_back({Vec3(i % 100, i / 100, 10.0), 0.4, 0});
+    return s;
+}
+
+FramePlan planOf(const Scene& s) { return {.width = std::uint32_t(s.width), .height = std::uint32_t(s.height), .tile = 48}; }
+
+std::uint64_t totalBytes(const FrameFootprint& f) {
+    std::uint64_t total = 0;
+    for (const BufferNeed& b : f.buffers) total += b.bytes;
+    return total;
+}
+
+std::string refusal(const FrameFootprint& f, const DeviceMemory& m, const Scene& s) {
+    try {
+        checkFootprint(f, m, sceneSizeOf(s));
+    } catch (const UnsupportedError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(FrameFootprint, CountsBeforeTheBvhNeverExceedThePackedRecords) {
+    Scene s = sphereField(5000);
+    s.triangles.push_back({.vertex = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, .smooth = true});
+    const std::vector<RecordArray> counted = recordArraysOf(s, true);
+    const GpuSceneData data = packScene(s);
+    const std::vector<RecordArray> packed = recordArraysOf(data, true);
+    ASSERT_EQ(counted.size(), packed.size());
+    for (std::size_t i = 0; i < counted.size(); ++i) {
+        EXPECT_EQ(counted[i].binding, packed[i].binding);
+        EXPECT_EQ(counted[i].recordBytes, packed[i].recordBytes) << counted[i].name;
+        if (counted[i].atLeast) {
+            EXPECT_LE(counted[i].count, packed[i].count) << counted[i].name;
+        } else {
+            EXPECT_EQ(counted[i].count, packed[i].count) << counted[i].name;
+        }
+    }
+    EXPECT_EQ(packed[1].count, 5001u);  // primitives
+    EXPECT_EQ(packed[6].count, 5001u);  // vertex normals: the scene has a smooth triangle
+}
+
+TEST(FrameFootprint, RefusesFromCountsWhatTheHeapCannotHold) {
+    const Scene s = sphereField(100000);  // 4.6 MiB of primitives alone; no BVH is built here
+    const FrameFootprint f = frameFootprint(recordArraysOf(s, false), planOf(s), fakeDevice(4 * kMiB).limits);
+    const std::string message = refusal(f, fakeDevice(4 * kMiB), s);
+    EXPECT_NE(message.find("scene of 100,000 spheres, 0 triangles, 0 cones, 0 planes at 48x40 needs at least"),
+              std::string::npos) << message;
+    EXPECT_NE(message.find("primitives 4.6 MiB (4,800,000 bytes)"), std::string::npos) << message;
+    EXPECT_NE(message.find("fake device's heap 0 has 4.0 MiB"), std::string::npos) << message;
+    // The whole footprint fits a heap of exactly its size, and not one byte less.
+    EXPECT_EQ(refusal(f, fakeDevice(totalBytes(f)), s), "");
+    EXPECT_NE(refusal(f, fakeDevice(totalBytes(f) - 1), s), "");
+}
+
+TEST(FrameFootprint, CountsStagingAndReadbackInTheirOwnHeap) {
+    const Scene s = sphereField(1000);
+    DeviceMemory m = fakeDevice(64 * kMiB);
+    m.heapBytes.push_back(1024);  // a tiny host-visible heap for staging and readback
+    m.heapAvailable.push_back(1024);
+    m.heapOf[std::size_t(MemoryUse::Upload)] = 1;
+    m.heapOf[std::size_t(MemoryUse::Readback)] = 1;
+    const FrameFootprint f = frameFootprint(recordArraysOf(s, false), planOf(s), m.limits);
+    const std::string message = refusal(f, m, s);
+    EXPECT_NE(message.find("of memory heap 1 (upload staging"), std::string::npos) << message;
+}
+
+TEST(RecordLayout, SplitsArraysBeyondABindingIntoChunksWithDeviceAddresses) {
+    // 3 M spheres: 137 MiB of primitives, beyond a 128 MiB binding.
+    const Scene s = sphereField(3000000);
+    const DeviceMemory m = fakeDevice(2048 * kMiB);
+    const std::vector<RecordArray> arrays = recordArraysOf(s, false);
+    const FrameFootprint f = frameFootprint(arrays, planOf(s), m.limits);
+    EXPECT_TRUE(f.layout.chunked);
+    EXPECT_EQ(f.layout.chunkShift, 25u);  // 2^25 BVH nodes of 64 bytes fill a 2 GiB buffer
+    EXPECT_EQ(refusal(f, m, s), "");
+    // The chunks of each array hold its records once, each within the chunk limit.
+    for (const RecordArray& a : arrays) {
+        std::uint64_t records = 0;
+        for (std::uint64_t c = 0; c < f.layout.chunksOf(a); ++c) {
+            records += f.layout.chunkRecords(a, c);
+            EXPECT_LE(f.layout.chunkRecords(a, c) * a.recordBytes, m.limits.chunkBytes);
+        }
+        EXPECT_EQ(records, std::max<std::uint64_t>(1, a.count)) << a.name;
+    }
+}
+
+TEST(RecordLayout, ChunksOfALoweredLimitHoldAPowerOfTwoRecords) {
+    const Scene s = sphereField(3000);
+    BufferLimits limits = fakeDevice(64 * kMiB).limits;
+    limits.chunkBytes = 64 * 1024;
+    const std::vector<RecordArray> arrays = recordArraysOf(s, false);
+    const RecordLayout layout = layoutRecords(arrays, limits);
+    ASSERT_TRUE(layout.chunked);
+    EXPECT_EQ(layout.chunkShift, 10u);  // 1024 BVH nodes of 64 bytes in 64 KiB
+    const RecordArray& primitives = arrays[1];
+    EXPECT_EQ(layout.chunksOf(primitives), 3u);
+    EXPECT_EQ(layout.chunkRecords(primitives, 2), 3000u - 2048u);
+    limits.chunkBytes = 2048 * kMiB;
+    EXPECT_FALSE(layoutRecords(arrays, limits).chunked);
+}
+
+TEST(FrameFootprint, RefusesABindingBeyondTheRangeWithoutDeviceAddresses) {
+    const Scene s = sphereField(3000000);
+    const DeviceMemory m = fakeDevice(2048 * kMiB, false);
+    const FrameFootprint f = frameFootprint(recordArraysOf(s, false), planOf(s), m.limits);
+    EXPECT_FALSE(f.layout.chunked);
+    const std::string message = refusal(f, m, s);
+    EXPECT_NE(message.find("the primitives buffer needs 137.3 MiB (144,000,000 bytes), beyond fake device's "
+                           "maxStorageBufferRange of 128.0 MiB"), std::string::npos) << message;
+    EXPECT_NE(message.find("lacks bufferDeviceAddress"), std::string::npos) << message;
+}
+
+TEST(FrameFootprint, RefusesAdaptivePixelSamplesBeyondTheRange) {
+    const Scene s = sphereField(1, 16384, 16384);
+    const FramePlan plan{.width = 16384, .height = 16384, .tile = 128, .adaptive = true};
+    const DeviceMemory m = fakeDevice(64 * 1024 * kMiB);
+    const std::string message = refusal(frameFootprint(recordArraysOf(s, false), plan, m.limits), m, s);
+    EXPECT_NE(message.find("the adaptive pixel samples buffer needs 12.0 GiB"), std::string::npos) << message;
+}
+
+TEST(FramePlan, TileSideFitsTheImageAndTheBindingRange) {
+    const std::uint64_t range = 128 * kMiB, radiance = 16, probe = 32;
+    EXPECT_EQ(tileSideFor(4096, true, 48, 40, radiance, range), 48u);
+    EXPECT_EQ(tileSideFor(4096, true, 45, 40, radiance, range), 48u);  // whole workgroups
+    EXPECT_EQ(tileSideFor(0, true, 48, 40, radiance, range), 48u);
+    EXPECT_EQ(tileSideFor(0, true, 4000, 3000, radiance, range), 128u);
+    EXPECT_EQ(tileSideFor(0, false, 4000, 3000, radiance, range), 512u);
+    EXPECT_EQ(tileSideFor(16, true, 4000, 3000, radiance, range), 16u);
+    // 2896^2 vec4 records fit 128 MiB (2896 = 8 * 362, 2904^2 * 16 > 2^27); probes are 32 bytes.
+    EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, radiance, range), 2896u);
+    EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, probe, range), 2048u);
+    EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, 0, range), 4096u);  // adaptive: nothing per tile
+}
+
+TEST(GpuRenderer, RefusesAScenePastTheHeapBeforeBuildingItsBvh) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    // A BVH too deep for the shader's stack is refused while packing (GpuLayout test): the
+    // memory refusal comes first, from the counts.
+    Scene s = sphereField(0);
+    for (int k = 0; k < 300; ++k) s.spheres.push_back({Vec3(std::ldexp(1.0, -k), 0, 0), std::ldexp(0.1, -k), 0});
+    GpuRenderer gpu(*test::vulkanContext());
+    try {
+        gpu.render(s, {.testHeapBytes = 4096});
+        FAIL() << "no error";
+    } catch (const UnsupportedError& e) {
+        EXPECT_NE(std::string(e.what()).find("scene of 300 spheres, 0 triangles, 0 cones, 0 planes at 48x40 needs at least"),
+                  std::string::npos) << e.what();
+    }
+    EXPECT_THROW(gpu.render(s), UnsupportedError);  // the stack depth, without the lowered heap
+}
+
+}  // namespace
+}  // namespace eclair
