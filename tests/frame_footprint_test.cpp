@@ -10,8 +10,11 @@
 #include "vulkan/device_memory.h"
 #include "vulkan/frame_footprint.h"
 #include "vulkan/frame_plan.h"
+#include "vulkan/gpu_commands.h"
+#include "vulkan/gpu_frame.h"
 #include "vulkan/gpu_renderer.h"
 #include "vulkan/gpu_scene.h"
+#include "vulkan/kernel_specialization.h"
 #include "vulkan/record_layout.h"
 
 namespace eclair {
@@ -166,6 +169,43 @@ TEST(FramePlan, TileSideFitsTheImageAndTheBindingRange) {
     EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, radiance, range), 2896u);
     EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, probe, range), 2048u);
     EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, 0, range), 4096u);  // adaptive: nothing per tile
+}
+
+// The bytes of every buffer a GpuFrame allocates, by its members.
+std::uint64_t allocatedBytes(const GpuFrame& f) {
+    std::uint64_t total = 0;
+    for (const std::vector<GpuBuffer>* list : {&f.scene, &f.chunks}) {
+        for (const GpuBuffer& b : *list) total += b.size();
+    }
+    for (const GpuBuffer* b : {&f.radiance, &f.radianceReadback, &f.probes, &f.probesReadback, &f.counters,
+                               &f.countersReadback, &f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive,
+                               &f.pixelsReadback, &f.adaptiveReadback}) {
+        total += b->size();
+    }
+    return total;
+}
+
+TEST(FrameFootprint, CountsEveryBufferTheFrameAllocates) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    VulkanContext& context = *test::vulkanContext();
+    for (const bool probe : {false, true}) {
+        Scene s = sphereField(3000);
+        s.triangles.push_back({.vertex = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, .smooth = true});
+        if (!probe) s.render.aa.mode = AaMode::Adaptive;
+        const GpuRenderOptions options{.probe = probe, .testRecordBufferBytes = 64 * 1024};
+        const DeviceMemory memory = deviceMemoryOf(context, options);
+        const FramePlan plan = planFrame(s, options, context.info(), memory.limits.bindingRange);
+        const GpuSceneData data = packScene(s);
+        const FrameFootprint footprint = frameFootprint(recordArraysOf(data, probe), plan, memory.limits);
+        ASSERT_TRUE(footprint.layout.chunked);
+        CommandRunner runner(context);
+        const GpuFrame frame(context, runner, data, plan, footprint.layout, pipelineSpecializations(s, options, context.info()));
+        std::uint64_t staging = 0;  // freed once the records are uploaded
+        for (const BufferNeed& b : footprint.buffers) staging += b.use == MemoryUse::Upload ? b.bytes : 0;
+        EXPECT_EQ(allocatedBytes(frame) + staging, totalBytes(footprint)) << (probe ? "probe" : "adaptive");
+        EXPECT_EQ(staging, footprint.uploadBytes);  // a small scene stages all of it at once
+    }
+    for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
 }
 
 TEST(GpuRenderer, RefusesAScenePastTheHeapBeforeBuildingItsBvh) {

@@ -56,12 +56,14 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
                                " exceeds the shader's traversal stack of " +
                                std::to_string(gpu::kBvhStackSize));
     }
+    data.bvhNodes.reserve(bvh.nodes.size());
     for (const BvhNode& node : bvh.nodes) data.bvhNodes.push_back(toGpuNode(node));
     data.bvhStats = bvh.stats;
 
     const bool smoothScene = std::any_of(scene.triangles.begin(), scene.triangles.end(),
                                          [](const Triangle& t) { return t.smooth; });
     data.primitives.reserve(refs.size());
+    data.primitiveIds.reserve(refs.size());
     if (smoothScene) data.vertexNormals.resize(refs.size());
     for (std::uint32_t slot = 0; slot < bvh.order.size(); ++slot) {
         PrimitiveRef ref = refs[bvh.order[slot]];
