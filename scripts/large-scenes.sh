@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # large-scenes.sh — writes the two scenes whose records exceed one Vulkan binding on lavapipe
 # (maxStorageBufferRange 128 MiB), for the by-hand runs of docs/large-scenes.md:
-#   spheres-1e7.nff   10,000,000 spheres (a 250 x 200 x 200 grid) under one light, 344 MB;
+#   spheres-1e7.nff   10,000,000 spheres (a 250 x 200 x 200 grid) under one light, 175 MB;
 #   terrain-5m.obj    a smooth height field of 4,992,800 triangles (1,581^2 vertices with
-#                     vertex normals), framed automatically, 292 MB.
+#                     vertex normals), framed automatically, 390 MB.
 # Usage: scripts/large-scenes.sh [FOLDER]   (default /tmp/eclair-large)
 set -euo pipefail
 out="${1:-/tmp/eclair-large}"
