@@ -41,6 +41,16 @@ Scene sphereField(int count, int width = 48, int height = 40) {
     return s;
 }
 
+// The record arrays of `n` spheres as counted before the BVH is built, without making them.
+std::vector<RecordArray> sphereArrays(std::uint64_t n) {
+    std::vector<RecordArray> arrays = recordArraysOf(sphereField(1), false);
+    for (RecordArray& a : arrays) {
+        if (a.binding == gpu::kBindingPrimitives) a.count = n;
+        if (a.binding == gpu::kBindingBvhNodes) a.count = n / 8;
+    }
+    return arrays;
+}
+
 FramePlan planOf(const Scene& s) { return {.width = std::uint32_t(s.width), .height = std::uint32_t(s.height), .tile = 48}; }
 
 std::uint64_t totalBytes(const FrameFootprint& f) {
@@ -105,9 +115,9 @@ TEST(FrameFootprint, CountsStagingAndReadbackInTheirOwnHeap) {
 
 TEST(RecordLayout, SplitsArraysBeyondABindingIntoChunksWithDeviceAddresses) {
     // 3 M spheres: 137 MiB of primitives, beyond a 128 MiB binding.
-    const Scene s = sphereField(3000000);
+    const Scene s = sphereField(1);
     const DeviceMemory m = fakeDevice(2048 * kMiB);
-    const std::vector<RecordArray> arrays = recordArraysOf(s, false);
+    const std::vector<RecordArray> arrays = sphereArrays(3000000);
     const FrameFootprint f = frameFootprint(arrays, planOf(s), m.limits);
     EXPECT_TRUE(f.layout.chunked);
     EXPECT_EQ(f.layout.chunkShift, 25u);  // 2^25 BVH nodes of 64 bytes fill a 2 GiB buffer
@@ -139,9 +149,9 @@ TEST(RecordLayout, ChunksOfALoweredLimitHoldAPowerOfTwoRecords) {
 }
 
 TEST(FrameFootprint, RefusesABindingBeyondTheRangeWithoutDeviceAddresses) {
-    const Scene s = sphereField(3000000);
+    const Scene s = sphereField(1);
     const DeviceMemory m = fakeDevice(2048 * kMiB, false);
-    const FrameFootprint f = frameFootprint(recordArraysOf(s, false), planOf(s), m.limits);
+    const FrameFootprint f = frameFootprint(sphereArrays(3000000), planOf(s), m.limits);
     EXPECT_FALSE(f.layout.chunked);
     const std::string message = refusal(f, m, s);
     EXPECT_NE(message.find("the primitives buffer needs 137.3 MiB (144,000,000 bytes), beyond fake device's "

@@ -29,7 +29,8 @@ GpuSceneData packScene(const Scene& scene);
 
 // Every field of the frame's uniforms: the pre-scaled camera, the scene's constants and counts,
 // and the antialiasing samples per pixel (uniform: spp; adaptive: base_spp; none: 1), seed and
-// threshold. packScene fills GpuSceneData::frame with it.
+// threshold; recordChunkShift 0 (GpuFrame sets it from the record layout). packScene fills
+// GpuSceneData::frame with it.
 gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount, gpu::uint bvhNodeCount);
 
 // The float32 node of a host node, its boxes rounded outwards so they stay conservative.
