@@ -1,9 +1,9 @@
 # eclair_compile_shader(TARGET target SOURCE file.comp NAME symbol [DEFINES NAME...])
 #
 # Compiles a GLSL compute shader to SPIR-V at build time with glslangValidator and embeds it as a
-# C array `const uint32_t <symbol>[]` in the header <build>/shaders/<symbol>.h. DEFINES are
-# preprocessor names defined for this variant (-DNAME). Every #include'd
-# file is tracked through a depfile, so editing gpu_types.h recompiles exactly the shaders using it.
+# C array `const uint32_t <symbol>[]` in the header <build>/shaders/<symbol>.h; DEFINES names the
+# preprocessor symbols of this variant (-DNAME). Every #include'd file is tracked through a
+# depfile, so editing gpu_types.h recompiles exactly the shaders using it.
 cmake_policy(SET CMP0116 NEW)
 
 function(eclair_compile_shader)
