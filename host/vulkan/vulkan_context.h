@@ -28,7 +28,7 @@ struct DeviceInfo {
     bool deviceAddresses = false;  // bufferDeviceAddress (Vulkan 1.2): records split into chunks
     bool memoryBudget = false;     // VK_EXT_memory_budget: what each heap has left, not just its size
     VkDeviceSize maxAllocationBytes = 0;  // maxMemoryAllocationSize (Vulkan 1.1)
-    VkDeviceSize maxBufferBytes = 0;      // maxBufferSize (Vulkan 1.3), else maxAllocationBytes
+    VkDeviceSize maxBufferBytes = 0;      // the lesser of maxBufferSize (Vulkan 1.3) and maxAllocationBytes
 
     std::string typeName() const;
     std::string uuidString() const;
