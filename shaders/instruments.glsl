@@ -51,7 +51,7 @@ void probeMiss(uint path) {
 // primitives[] or planes[]), with these shadow-ray bits.
 void probeHit(uint path, uint kind, uint index, uint shadowBits) {
     if (!kProbe) return;
-    uint surface = kind == kSurfacePlane ? surfaceId(kSurfacePlane, index) : primitiveIds[index];
+    uint surface = kind == kSurfacePlane ? surfaceId(kSurfacePlane, index) : primitiveIdAt(index);
     gProbe.signature += signatureNode(path, surface, shadowBits);
 }
 
