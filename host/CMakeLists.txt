@@ -1,9 +1,11 @@
 # One static library per folder; a target lists only the layers it may use, so the dependency
-# direction is the build's:  scene <- io, cpu, vulkan <- lab;  scene, io, cpu, vulkan <- app.
+# direction is the build's:  scene <- io, cpu, vulkan, cli;  all of them <- app and lab (cli: what
+# the two executables' command lines share).
 # (tests/layering_test.cpp checks that every #include respects the same table.)
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(cpu)
 add_subdirectory(vulkan)
+add_subdirectory(cli)
 add_subdirectory(app)
 add_subdirectory(lab)

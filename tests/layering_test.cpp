@@ -1,5 +1,6 @@
 // layering_test.cpp — the folders of host/ are layers, and every #include respects the table
-// host/CMakeLists.txt links by: scene at the bottom; io, cpu and vulkan on it; app and lab on top.
+// host/CMakeLists.txt links by: scene at the bottom; io, cpu, vulkan and cli (the executables'
+// shared command-line parts) on it; app and lab on top.
 // From shaders/, the scene model reads only the shared limits, the CPU reference also the path
 // signature format, and the Vulkan backend and the lab anything.
 #include <filesystem>
@@ -31,8 +32,9 @@ const std::map<std::string, Layer>& layers() {
         {"io", {{"scene", "io"}, {"render_limits.h"}, false}},
         {"cpu", {{"scene", "cpu"}, {"render_limits.h", "path_signature.h"}, false}},
         {"vulkan", {{"scene", "vulkan"}, {"*"}, true}},
-        {"app", {{"scene", "io", "cpu", "vulkan", "app"}, {"render_limits.h"}, true}},
-        {"lab", {{"scene", "io", "cpu", "vulkan", "lab"}, {"*"}, true}},
+        {"cli", {{"scene", "cli"}, {"render_limits.h"}, false}},
+        {"app", {{"scene", "io", "cpu", "vulkan", "cli", "app"}, {"render_limits.h"}, true}},
+        {"lab", {{"scene", "io", "cpu", "vulkan", "cli", "lab"}, {"*"}, true}},
     };
     return table;
 }

@@ -1,7 +1,15 @@
-# The product: `eclair render` and `eclair devices`.
-add_library(eclair_app STATIC cli_options.cpp)
-target_link_libraries(eclair_app PUBLIC eclair_scene PRIVATE CLI11::CLI11 eclair_warnings)
+# The product: `eclair render`, `eclair compare` and `eclair devices`.
+add_library(eclair_app STATIC
+    cli_options.cpp
+    compare_command.cpp
+    progress_bar.cpp
+    render_command.cpp
+    render_stats_json.cpp
+    render_summary.cpp)
+target_link_libraries(eclair_app
+    PUBLIC eclair_scene eclair_io eclair_cpu eclair_vulkan
+    PRIVATE eclair_cli nlohmann_json::nlohmann_json eclair_warnings)
 
 add_executable(eclair main.cpp)
-target_link_libraries(eclair PRIVATE eclair_app eclair_io eclair_cpu eclair_vulkan eclair_warnings)
+target_link_libraries(eclair PRIVATE eclair_app eclair_warnings)
 set_target_properties(eclair PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

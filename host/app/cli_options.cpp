@@ -1,57 +1,151 @@
 #include "app/cli_options.h"
 
+#include <cmath>
 #include <filesystem>
-#include <map>
+#include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "cli/program_command_line.h"
 #include "scene/antialiasing.h"
+#include "vulkan/device_description.h"
 
 namespace eclair {
+namespace {
+
+// What the sampling flags given say about the antialiasing mode: "" when they agree with the
+// mode (set from them when --aa is absent), else why they are refused.
+std::string resolveSamplingFlags(SceneOverrides& s) {
+    std::vector<std::string> adaptiveFlags;
+    if (s.threshold) adaptiveFlags.push_back("--threshold");
+    if (s.baseSpp) adaptiveFlags.push_back("--base-spp");
+    if (s.maxSpp) adaptiveFlags.push_back("--max-spp");
+    if (s.sweepUps) adaptiveFlags.push_back("--sweep-ups");
+    const bool uniformFlag = s.spp.has_value();
+    const std::string adaptiveFlag = adaptiveFlags.empty() ? "" : adaptiveFlags.front();
+    if (!s.aaMode) {
+        if (uniformFlag && !adaptiveFlags.empty()) {
+            return "--spp (uniform antialiasing) and " + adaptiveFlag +
+                   " (adaptive) contradict each other; choose a mode with --aa";
+        }
+        if (uniformFlag) s.aaMode = AaMode::Uniform;
+        if (!adaptiveFlags.empty()) s.aaMode = AaMode::Adaptive;
+        return "";
+    }
+    switch (*s.aaMode) {
+    case AaMode::None:
+        if (uniformFlag || !adaptiveFlags.empty() || s.seed) {
+            const std::string flag = uniformFlag ? "--spp" : !adaptiveFlags.empty() ? adaptiveFlag : "--seed";
+            return "--aa none traces one ray through each pixel centre: " + flag + " would be ignored";
+        }
+        break;
+    case AaMode::Uniform:
+        if (!adaptiveFlags.empty()) return "--aa uniform does not use " + adaptiveFlag + " (an adaptive setting)";
+        break;
+    case AaMode::Adaptive:
+        if (uniformFlag) return "--aa adaptive does not use --spp (uniform); set --base-spp and --max-spp";
+        break;
+    }
+    return "";
+}
+
+// The first of the device-specific flags given for the other backend, with why: "" when none.
+std::string backendMismatch(const CLI::App& render, const RenderOptions& r) {
+    if (r.backend == Backend::Cpu) {
+        for (const char* flag : {"--device", "--tile", "--validation"}) {
+            if (render.count(flag)) return std::string(flag) + " applies to the Vulkan backend, not to --backend cpu";
+        }
+    } else if (render.count("--threads")) {
+        return "--threads applies to --backend cpu (the Vulkan backend runs on its device)";
+    }
+    return "";
+}
+
+}  // namespace
+
+int scaledSize(int size, double scale) {
+    const double scaled = std::round(double(size) * scale);
+    return scaled < 1.0 ? 1 : scaled > 1e9 ? 1000000000 : int(scaled);
+}
 
 std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLine& out) {
-    CLI::App app{"Eclair: a Whitted ray tracer on Vulkan compute, with a CPU reference", "eclair"};
-    app.require_subcommand(1);
+    ProgramCommandLine cli("eclair", "Eclair: a Whitted ray tracer on Vulkan compute, with a CPU reference",
+                           describeDefaultDevice);
 
     RenderOptions& r = out.render;
-    CLI::App* render = app.add_subcommand("render", "Render a scene to PNG (sRGB, 8-bit) or PFM (linear float)");
-    render->add_option("scene", r.scenePath, "Scene file: .json, .nff (SPD/NFF) or .obj (Wavefront, framed automatically)")->required();
-    render->add_option("-o,--output", r.outputPath, "Output image, .png or .pfm (default: <scene>.png)");
-    std::map<std::string, Backend> backends{{"vulkan", Backend::Vulkan}, {"cpu", Backend::Cpu}};
-    render->add_option("--backend", r.backend, "vulkan (default) or cpu (the double-precision reference)")
-        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case));
-    render->add_option("--device", r.device, "Vulkan device: index from `eclair devices` or a name substring");
+    CLI::App* render = cli.addCommand("render", "Render a scene to PNG (sRGB, 8-bit) or PFM (linear float)");
+    render->add_option("SCENE", r.scenePath, "Scene file: .json, .nff (SPD/NFF) or .obj (Wavefront, framed automatically)")
+        ->required();
+    render->add_option("-o,--output", r.outputPath, "Output image, .png or .pfm (default: <scene name>.png in the current folder)")
+        ->option_text("PATH");
+    addChoiceOption(render, "--backend", {"vulkan", "cpu"},
+                    [&r](const std::string& name) { r.backend = name == "cpu" ? Backend::Cpu : Backend::Vulkan; },
+                    "vulkan: the compute shaders (default); cpu: the double-precision reference");
+    addDeviceOption(render, r.device);
     // The overrides are checked with the scene they change (sceneProblem): a bad value exits 1.
     SceneOverrides& s = r.overrides;
-    render->add_option("--width", s.width, "Image width in pixels, 1 to 16384 (overrides image.width)");
-    render->add_option("--height", s.height, "Image height in pixels, 1 to 16384 (overrides image.height)");
-    render->add_option("--max-depth", s.maxDepth, "Maximum ray-tree depth, 0 to 64 (overrides render.max_depth)");
-    render->add_option("--threads", r.threads, "CPU backend threads (default: all)")->check(CLI::Range(0u, 1024u));
-    render->add_option("--tile", r.tileSize, "Vulkan tile side in pixels, one submit per tile (default: 128 on CPU devices, 512 on GPUs)")->check(CLI::Range(8u, 4096u));
-    render->add_option_function<std::string>("--aa", [&s](const std::string& mode) { s.aaMode = aaModeNamed(mode); },
-                                             "Antialiasing: none (pixel centres), uniform or adaptive (overrides render.aa.mode)")
-        ->check(CLI::IsMember({"none", "uniform", "adaptive"}));
-    render->add_option("--spp", s.spp, "Uniform: samples per pixel (overrides render.aa.spp)");
-    render->add_option("--threshold", s.threshold, "Adaptive: sRGB difference that refines, in (0, 1] (overrides render.aa.threshold)");
-    render->add_option("--base-spp", s.baseSpp, "Adaptive: samples of the first pass, 1, 2 or 4 (overrides render.aa.base_spp)");
-    render->add_option("--sweep-ups", s.sweepUps, "Adaptive: levels at max_spp for what propagation finds late, 0 to 2 (overrides render.aa.sweep_ups)");
-    render->add_option("--max-spp", s.maxSpp, "Adaptive: most samples per pixel, a power of 2 (overrides render.aa.max_spp)");
-    render->add_flag_callback("--no-shadows", [&s] { s.shadows = false; }, "Trace no shadow rays (overrides render.shadows)");
-    render->add_flag("--stats", r.stats, "Print BVH statistics (build time, nodes, depth, leaf sizes, SAH cost) and rays per second by kind");
-    render->add_flag("--validation", r.validation, "Enable the Vulkan validation layer; any message fails the render");
-    render->add_flag("-q,--quiet", r.quiet, "Print nothing but errors");
+    addImageSizeOptions(render, s, "the scene");
+    render->add_option("--scale", r.scale,
+                       "Multiply width and height by F, rounded to the nearest pixel (halves away from zero), at "
+                       "least 1: a quick preview with 0.25 (default 1)")
+        ->check(CLI::Range(1e-4, 16.0).description(""))
+        ->option_text("F");
+    render->add_option("--max-depth", s.maxDepth, "Maximum ray-tree depth, 0 to 64 (default: the scene's render.max_depth)")
+        ->option_text("D");
+    render->add_flag_callback("--no-shadows", [&s] { s.shadows = false; }, "Trace no shadow rays (default: the scene's render.shadows)");
+    addChoiceOption(render, "--aa", {"none", "uniform", "adaptive"},
+                    [&s](const std::string& mode) { s.aaMode = aaModeNamed(mode); },
+                    "Antialiasing: none (pixel centres), uniform or adaptive (default: the scene's render.aa.mode; "
+                    "--spp implies uniform, the adaptive settings imply adaptive)");
+    render->add_option("--spp", s.spp, "Uniform: samples per pixel, 1 to 4096 (default: the scene's render.aa.spp, else 16)")->option_text("N");
+    render->add_option("--threshold", s.threshold,
+                       "Adaptive: sRGB difference that refines, in (0, 1] (default: the scene's render.aa.threshold, else 1/32)")
+        ->option_text("T");
+    render->add_option("--base-spp", s.baseSpp, "Adaptive: samples of the first pass, 1, 2 or 4 (default: the scene's render.aa.base_spp, else 2)")
+        ->option_text("B");
+    render->add_option("--max-spp", s.maxSpp, "Adaptive: most samples per pixel, a power of 2 (default: the scene's render.aa.max_spp, else 32)")
+        ->option_text("M");
+    render->add_option("--sweep-ups", s.sweepUps,
+                       "Adaptive: levels at max_spp for what propagation finds late, 0 to 2 (default: the scene's render.aa.sweep_ups, else 2)")
+        ->option_text("S");
+    render->add_option("--seed", s.seed, "Sample pattern seed for uniform and adaptive antialiasing (default: the scene's render.aa.seed, else 0)")
+        ->option_text("N");
+    addThreadsOption(render, r.threads, "CPU backend: threads");
+    render->add_option("--tile", r.tileSize,
+                       "Vulkan backend: tile side in pixels, 8 to 4096, one submit per tile (default: 128 on CPU devices, "
+                       "512 on GPUs)")
+        ->check(CLI::Range(8u, 4096u).description(""))
+        ->option_text("N");
+    render->add_flag("--validation", r.validation, "Vulkan backend: enable the validation layer; any message fails the render");
+    render->add_flag("--stats", r.stats, "Also print the BVH (build time, nodes, depth, leaf sizes, SAH cost) and Mrays/s by ray kind");
+    render->add_option("--stats-json", r.statsJsonPath,
+                       "Write the render's statistics as JSON (docs/stats-schema.md) to PATH, '-' for stdout")
+        ->option_text("PATH");
+    render->add_flag("-q,--quiet", r.quiet, "No progress, header or summary; errors, --stats and --stats-json still print");
 
-    CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices and the automatic choice");
+    CompareOptions& c = out.compare;
+    CLI::App* compare = cli.addCommand("compare", "Compare two images (.png or .pfm): RMSE, PSNR, largest difference, pixels off by > 1/255");
+    compare->add_option("A", c.testedPath, "The image tested")->required();
+    compare->add_option("B", c.referencePath, "The reference, of the same size")->required();
+    compare->add_option("--diff", c.diffPath, "Write a heat map of the difference to PATH (.png or .pfm): black equal, white the largest")
+        ->option_text("PATH");
+    compare->add_option("--max-rmse", c.maxRmse, "Exit with status 1 when the RMSE is above X (for scripts and CI)")
+        ->check(CLI::NonNegativeNumber.description(""))
+        ->option_text("X");
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+    CLI::App* devices = cli.addCommand("devices", "List the Vulkan devices and the automatic choice");
+
+    if (auto exitCode = cli.parse(argc, argv)) return exitCode;
+    if (devices->parsed()) {
+        out.command = Command::Devices;
+        return std::nullopt;
     }
-    out.command = devices->parsed() ? Command::Devices : Command::Render;
-    if (out.command == Command::Render && r.outputPath.empty()) {
-        r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";
+    if (compare->parsed()) {
+        out.command = Command::Compare;
+        return std::nullopt;
     }
+    out.command = Command::Render;
+    if (std::string problem = backendMismatch(*render, r); !problem.empty()) return cli.usageError(problem, render);
+    if (std::string problem = resolveSamplingFlags(s); !problem.empty()) return cli.usageError(problem, render);
+    if (r.outputPath.empty()) r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";
     return std::nullopt;
 }
 

@@ -1,4 +1,5 @@
-// cli_options.h — the command line: `eclair render SCENE [options]` and `eclair devices`.
+// cli_options.h — eclair's command line: `eclair render SCENE [options]`, `eclair compare A B`
+// and `eclair devices`.
 #pragma once
 
 #include <optional>
@@ -14,23 +15,40 @@ struct RenderOptions {
     std::string outputPath;            // default: <scene stem>.png in the current folder
     Backend backend = Backend::Vulkan;
     std::string device;                // "" = automatic choice
-    SceneOverrides overrides;          // --width ... --no-shadows, --aa ... --sweep-ups
+    SceneOverrides overrides;          // --width ... --no-shadows, --aa ... --sweep-ups, --seed
+    std::optional<double> scale;       // --scale: width and height times this, rounded
     unsigned threads = 0;              // CPU backend; 0 = all hardware threads
     unsigned tileSize = 0;             // Vulkan backend: pixels per tile side, one submit each; 0 = automatic
     bool stats = false;                // print BVH and ray statistics
+    std::string statsJsonPath;         // write the statistics as JSON here ("-": stdout); "" = none
     bool validation = false;           // Vulkan validation layer; any message is an error
-    bool quiet = false;
+    bool quiet = false;                // no progress, header or summary
 };
 
-enum class Command { Render, Devices };
+struct CompareOptions {
+    std::string testedPath;            // A
+    std::string referencePath;         // B
+    std::string diffPath;              // heat map of |A - B|; "" = none
+    std::optional<double> maxRmse;     // exit status 1 when the RMSE is above it
+};
+
+enum class Command { Render, Compare, Devices };
 
 struct CommandLine {
     Command command = Command::Render;
     RenderOptions render;
+    CompareOptions compare;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work
-// (--help) or failed (usage error, printed to stderr); otherwise fills `out`.
+// (--help, --version) or failed (usage error, printed to stderr: status 1); otherwise fills
+// `out`. Sampling flags imply their mode (--spp: uniform; --threshold, --base-spp, --max-spp,
+// --sweep-ups: adaptive) and contradictions are refused, as are device flags with --backend cpu
+// and --threads with vulkan: never ignored.
 std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLine& out);
+
+// The width or height `size` times --scale: rounded to the nearest integer (halves away from
+// zero), at least 1.
+int scaledSize(int size, double scale);
 
 }  // namespace eclair

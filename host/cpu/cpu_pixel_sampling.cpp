@@ -3,7 +3,10 @@
 // shaders (the same rules, its own code, double precision).
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -34,23 +37,58 @@ struct PixelState {
 }  // namespace
 
 template <typename Body>
-void CpuRenderer::forEachIndex(std::size_t count, RayCounts& rays, Body&& body) const {
+void CpuRenderer::forEachIndex(std::size_t count, RayCounts& rays, Body&& body, const Pass& pass) const {
     std::atomic<std::size_t> next{0};
     std::vector<Tally> perThread(threads_);
+    const bool reporting = pass.progress && *pass.progress;
+    // With a progress callback: indices done and rays traced, published by the workers after
+    // each index, read by this thread while it waits for them.
+    std::atomic<std::size_t> done{0};
+    std::atomic<std::uint64_t> camera{0}, traced{0};
+    std::mutex mutex;
+    std::condition_variable finished;
+    unsigned running = threads_;
     auto worker = [&](unsigned id) {
-        for (std::size_t i = next++; i < count; i = next++) body(i, perThread[id]);
+        Tally& tally = perThread[id];
+        for (std::size_t i = next++; i < count; i = next++) {
+            const RayCounts before = tally.counts;
+            body(i, tally);
+            if (reporting) {
+                camera += tally.counts.camera - before.camera;
+                traced += tally.counts.total() - before.total();
+                ++done;
+            }
+        }
+        std::lock_guard lock(mutex);
+        if (--running == 0) finished.notify_one();
+    };
+    auto report = [&](double passFraction) {
+        (*pass.progress)(RenderProgress{.pass = pass.index,
+                                        .passes = pass.count,
+                                        .passFraction = passFraction,
+                                        .samples = rays.camera + camera.load(),
+                                        .rays = rays.total() + traced.load()});
     };
     std::vector<std::jthread> pool;
     for (unsigned i = 0; i < threads_; ++i) pool.emplace_back(worker, i);
+    if (reporting) {
+        for (;;) {
+            std::unique_lock lock(mutex);
+            if (finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) break;
+            lock.unlock();
+            report(count ? double(done.load()) / double(count) : 1.0);
+        }
+        report(1.0);
+    }
     pool.clear();  // joins
     for (const Tally& t : perThread) rays += t.counts;
 }
 
-void CpuRenderer::renderCentres(RenderResult& result) const {
+void CpuRenderer::renderCentres(RenderResult& result, const RenderProgressCallback& progress) const {
     forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
         const int y = int(row);
         for (int x = 0; x < scene_.width; ++x) result.image.at(x, y) = glm::vec3(tracePixel(x, y, tally));
-    });
+    }, {&progress});
 }
 
 std::vector<std::uint32_t> CpuRenderer::pixelSignatures() const {
@@ -66,7 +104,7 @@ std::vector<std::uint32_t> CpuRenderer::pixelSignatures() const {
     return signatures;
 }
 
-void CpuRenderer::renderUniform(RenderResult& result) const {
+void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallback& progress) const {
     const Antialiasing& aa = scene_.render.aa;
     forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
         const int y = int(row);
@@ -78,7 +116,7 @@ void CpuRenderer::renderUniform(RenderResult& result) const {
             }
             result.image.at(x, y) = glm::vec3(sum / double(aa.spp));
         }
-    });
+    }, {&progress});
 }
 
 // Breadth-first refinement (docs/antialiasing.md): a base pass, then levels that bring listed
@@ -89,7 +127,7 @@ void CpuRenderer::renderUniform(RenderResult& result) const {
 // its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain (and
 // below the next target), and so are the neighbours it now disagrees with that were never
 // refined, or, when its samples' hashes differ, were refined at an earlier level.
-void CpuRenderer::renderAdaptive(RenderResult& result) const {
+void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
     std::vector<PixelState> pixels(std::size_t(w) * std::size_t(h));
@@ -132,10 +170,11 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
         }
     };
 
+    const int levels = adaptiveLevels(aa);
     forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
         const int y = int(row);
         for (int x = 0; x < w; ++x) addSamples(x, y, aa.baseSpp, tally);
-    });
+    }, {&progress, 0, levels + 1});
 
     // Lists hold pixels in the order they were found; each pixel's result depends only on its
     // own samples, so the order does not matter.
@@ -155,13 +194,12 @@ void CpuRenderer::renderAdaptive(RenderResult& result) const {
             if (refine) enlist(x, y, 1, list);
         }
     }
-    const int levels = adaptiveLevels(aa);
     for (int k = 1; k <= levels; ++k) {
         result.adaptiveLevelPixels.push_back(list.size());
         const int target = adaptiveTarget(aa, k);
         forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
             addSamples(list[i].first, list[i].second, target, tally);
-        });
+        }, {&progress, k, levels + 1});
         if (k == levels) break;
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {

@@ -54,16 +54,18 @@ Vec3 CpuRenderer::traceSample(double fx, double fy, Tally& tally) const {
 
 Vec3 CpuRenderer::tracePixel(int x, int y, Tally& tally) const { return traceSample(x + 0.5, y + 0.5, tally); }
 
-RenderResult CpuRenderer::render() const {
+std::string CpuRenderer::deviceName() const { return "CPU reference (" + std::to_string(threads_) + " threads, double)"; }
+
+RenderResult CpuRenderer::render(const RenderProgressCallback& progress) const {
     auto start = std::chrono::steady_clock::now();
     RenderResult result;
     result.image = Image(scene_.width, scene_.height);
     switch (scene_.render.aa.mode) {
-    case AaMode::None: renderCentres(result); break;
-    case AaMode::Uniform: renderUniform(result); break;
-    case AaMode::Adaptive: renderAdaptive(result); break;
+    case AaMode::None: renderCentres(result, progress); break;
+    case AaMode::Uniform: renderUniform(result, progress); break;
+    case AaMode::Adaptive: renderAdaptive(result, progress); break;
     }
-    result.device = "CPU reference (" + std::to_string(threads_) + " threads, double)";
+    result.device = deviceName();
     result.bvh = geometry_.bvhStats();
     result.setupSeconds = result.bvh.buildMilliseconds * 1e-3;
     result.renderSeconds =

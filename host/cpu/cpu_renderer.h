@@ -4,6 +4,7 @@
 
 #include "cpu/cpu_geometry.h"
 #include "scene/camera_basis.h"
+#include "scene/render_progress.h"
 #include "scene/render_result.h"
 #include "scene/scene.h"
 
@@ -26,13 +27,17 @@ public:
     explicit CpuRenderer(const Scene& scene, unsigned threads = 0,
                          cpu::PrimitiveSearch search = cpu::PrimitiveSearch::Bvh);
 
-    RenderResult render() const;
+    // `progress`, when set, is called from this thread about every 0.1 s and after each pass.
+    RenderResult render(const RenderProgressCallback& progress = {}) const;
 
     // The path signature (Tally::signature) of every pixel centre's ray tree, row-major: what the
     // shader's probes report as PixelProbe::signature.
     std::vector<std::uint32_t> pixelSignatures() const;
 
     const cpu::SceneGeometry& geometry() const { return geometry_; }
+    // "CPU reference (N threads, double)": RenderResult::device.
+    std::string deviceName() const;
+    unsigned threads() const { return threads_; }
 
     // The radiance of one camera ray through pixel (x, y)'s centre (for tests).
     Vec3 tracePixel(int x, int y, Tally& tally) const;
@@ -56,15 +61,21 @@ private:
                      const Vec3& position, const Vec3& intensity, const Vec3& attenuation,
                      Tally& tally) const;
     cpu::Ray cameraRay(double fx, double fy) const;
+    // One pass over rows or a work list, and whom to tell how far it is.
+    struct Pass {
+        const RenderProgressCallback* progress = nullptr;
+        int index = 0;
+        int count = 1;
+    };
     // The antialiasing modes (cpu_pixel_sampling.cpp): one sample at each pixel centre, N
     // uniform samples, adaptive refinement. Each fills result.image and result.rays.
-    void renderCentres(RenderResult& result) const;
-    void renderUniform(RenderResult& result) const;
-    void renderAdaptive(RenderResult& result) const;
+    void renderCentres(RenderResult& result, const RenderProgressCallback& progress) const;
+    void renderUniform(RenderResult& result, const RenderProgressCallback& progress) const;
+    void renderAdaptive(RenderResult& result, const RenderProgressCallback& progress) const;
     // Runs body(i, tally) for every i in [0, count) on threads_ threads (rows, or the pixels of
-    // a work list) and adds the tallies to `rays`.
+    // a work list) and adds the tallies to `rays`, reporting the pass's progress meanwhile.
     template <typename Body>
-    void forEachIndex(std::size_t count, RayCounts& rays, Body&& body) const;
+    void forEachIndex(std::size_t count, RayCounts& rays, Body&& body, const Pass& pass = {}) const;
 
     const Scene& scene_;
     unsigned threads_;

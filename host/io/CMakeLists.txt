@@ -1,6 +1,8 @@
-# Files in and out: the JSON, NFF and OBJ/MTL scene readers with includes, and image files.
+# Files in and out: the JSON, NFF and OBJ/MTL scene readers with includes, and image files
+# (written by image_io, read back by image_reader).
 add_library(eclair_io STATIC
     image_io.cpp
+    image_reader.cpp
     json_reader.cpp
     nff_reader.cpp
     obj_reader.cpp

@@ -10,7 +10,7 @@ add_library(eclair_lab STATIC
     stability_suite.cpp)
 target_link_libraries(eclair_lab
     PUBLIC eclair_scene eclair_io eclair_cpu eclair_vulkan
-    PRIVATE CLI11::CLI11 eclair_gpu_layout Threads::Threads eclair_warnings)
+    PRIVATE eclair_cli eclair_gpu_layout Threads::Threads eclair_warnings)
 
 add_executable(eclair-lab lab_main.cpp)
 target_link_libraries(eclair-lab PRIVATE eclair_lab eclair_warnings)

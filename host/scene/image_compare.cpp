@@ -21,7 +21,7 @@ std::string ImageComparison::summary() const {
     return out.str();
 }
 
-ImageComparison compareImages(const Image& tested, const Image& reference) {
+ImageComparison compareImages(const Image& tested, const Image& reference, const DifferenceLevels& levels) {
     if (tested.width != reference.width || tested.height != reference.height) {
         throw std::invalid_argument("compareImages: images differ in size");
     }
@@ -49,8 +49,8 @@ ImageComparison compareImages(const Image& tested, const Image& reference) {
             continue;
         }
         c.outsideTolerance += outside;
-        c.over1 += worst > 1.0 / 255.0;
-        c.over32 += worst > 32.0 / 255.0;
+        c.over1 += worst > levels.small;
+        c.over32 += worst > levels.large;
         c.maxAbsDiff = std::max(c.maxAbsDiff, worst);
     }
     c.rmse = c.pixels ? std::sqrt(sumSquares / (3.0 * double(c.pixels))) : 0.0;

@@ -18,8 +18,8 @@ struct ImageTolerance {
 struct ImageComparison {
     long pixels = 0;
     long outsideTolerance = 0;  // |g - c| > atol + rtol |c| in some channel
-    long over1 = 0;             // > 1/255
-    long over32 = 0;            // > 32/255
+    long over1 = 0;             // > 1/255 (DifferenceLevels::small)
+    long over32 = 0;            // > 32/255 (DifferenceLevels::large)
     long nonFinite = 0;         // NaN or Inf in the tested image
     double maxAbsDiff = 0.0;
     double rmse = 0.0;
@@ -30,7 +30,13 @@ struct ImageComparison {
     std::string summary() const;
 };
 
+// The channel differences ImageComparison::over1 and over32 count pixels above.
+struct DifferenceLevels {
+    double small = 1.0 / 255.0;
+    double large = 32.0 / 255.0;
+};
+
 // Compares `tested` against `reference`; both must have the same size.
-ImageComparison compareImages(const Image& tested, const Image& reference);
+ImageComparison compareImages(const Image& tested, const Image& reference, const DifferenceLevels& levels = {});
 
 }  // namespace eclair

@@ -4,6 +4,7 @@
 add_library(eclair_vulkan STATIC
     adaptive_refinement.cpp
     compute_pipeline.cpp
+    device_description.cpp
     gpu_buffer.cpp
     gpu_commands.cpp
     gpu_frame.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "scene/antialiasing.h"
@@ -58,9 +59,10 @@ private:
 
 // Detection after the base pass, then per level k: the indirect arguments over the list the
 // previous detection built, one refinement dispatch per sample index up to the level's target,
-// and (but for the last level) detection over the refined pixels building the next list.
-void recordRefinement(VkCommandBuffer cmd, const GpuFrame& f, const Antialiasing& aa, int levels,
-                      const DetectionTimer& timer) {
+// and (but for the last level) detection over the refined pixels building the next list, then
+// levelDone(k) (which may submit `cmd` and begin another).
+void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasing& aa, int levels,
+                      const DetectionTimer& timer, const std::function<void(int)>& levelDone) {
     timer.reset(cmd);
     timer.stamp(cmd, 0);
     for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
@@ -96,6 +98,7 @@ void recordRefinement(VkCommandBuffer cmd, const GpuFrame& f, const Antialiasing
         detect.mode = gpu::kDetectPropagate;
         detect.nextTarget = gpu::uint(adaptiveTarget(aa, k + 1));
         dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle());
+        levelDone(k);
     }
 }
 
@@ -115,16 +118,26 @@ void readImage(const GpuFrame& f, Image& image) {
 }  // namespace
 
 void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const GpuFrame& frame, const Antialiasing& aa,
-                   std::uint32_t baseSamples, RenderResult& result) {
-    traceTiles(runner, frame, {.samples = baseSamples, .output = TileOutput::PixelSamples});
+                   std::uint32_t baseSamples, RenderResult& result, const RenderProgressCallback* progress) {
     const int levels = adaptiveLevels(aa);
     ensure(levels <= kMaxAdaptiveLevels, "adaptive levels fit AdaptiveControl::levelPixels");
+    traceTiles(runner, frame,
+               {.samples = baseSamples, .output = TileOutput::PixelSamples, .progress = progress, .passes = levels + 1});
     const DetectionTimer timer(context, levels);
     VkCommandBuffer cmd = runner.begin();
-    recordRefinement(cmd, frame, aa, levels, timer);
+    // Without progress reports every level goes into one submit; with them, each into its own.
+    recordRefinement(cmd, frame, aa, levels, timer, [&](int k) {
+        if (!progress || !*progress) return;
+        recordProgressCounters(cmd, frame, progress);
+        runner.submitAndWait();
+        reportProgress(frame, progress, k, levels + 1, 1.0);
+        cmd = runner.begin();
+    });
     readBack(cmd, frame.pixelSamples, frame.pixelsReadback);
     readBack(cmd, frame.adaptive, frame.adaptiveReadback);
+    recordProgressCounters(cmd, frame, progress);
     runner.submitAndWait();
+    reportProgress(frame, progress, levels, levels + 1, 1.0);
 
     readImage(frame, result.image);
     gpu::AdaptiveControl control{};

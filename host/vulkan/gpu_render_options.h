@@ -1,8 +1,10 @@
 // gpu_render_options.h — what a Vulkan render may change beyond the scene: tile size, feature
-// specialisation, naive techniques, node counting and pixel probes.
+// specialisation, naive techniques, node counting, pixel probes and progress reports.
 #pragma once
 
 #include <cstdint>
+
+#include "scene/render_progress.h"
 
 namespace eclair {
 
@@ -16,6 +18,9 @@ struct GpuRenderOptions {
     // Fill RenderResult::probes (each pixel centre's camera ray, hit and path signature) instead
     // of the image; needs render.aa mode none.
     bool probe = false;
+    // Called after every tile's submit and every adaptive level's (which then gets a submit of
+    // its own), with the ray counters read back alongside.
+    RenderProgressCallback progress;
 };
 
 }  // namespace eclair

@@ -61,9 +61,9 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     if (plan.probe) {
         traceProbeTiles(runner, frame, result.probes);
     } else if (plan.adaptive) {
-        traceAdaptive(runner, context_, frame, scene.render.aa, data.frame.samplesPerPixel, result);
+        traceAdaptive(runner, context_, frame, scene.render.aa, data.frame.samplesPerPixel, result, &options.progress);
     } else {
-        traceRadianceTiles(runner, frame, data.frame.samplesPerPixel, result.image);
+        traceRadianceTiles(runner, frame, data.frame.samplesPerPixel, result.image, &options.progress);
     }
     const gpu::RayCounters counters = readCounters(runner, frame);
     result.rays = RayCounts{counters.camera, counters.shadow, counters.reflected, counters.refracted};

@@ -40,10 +40,26 @@ void scatterTile(const GpuBuffer& readback, const gpu::TilePush& push, std::vect
 
 }  // namespace
 
+void recordProgressCounters(VkCommandBuffer cmd, const GpuFrame& frame, const RenderProgressCallback* progress) {
+    if (progress && *progress) readBack(cmd, frame.counters, frame.countersReadback);
+}
+
+void reportProgress(const GpuFrame& frame, const RenderProgressCallback* progress, int pass, int passes, double passFraction) {
+    if (!progress || !*progress) return;
+    gpu::RayCounters counters{};
+    frame.countersReadback.read(&counters, sizeof counters);
+    (*progress)(RenderProgress{.pass = pass,
+                               .passes = passes,
+                               .passFraction = passFraction,
+                               .samples = counters.camera,
+                               .rays = std::uint64_t(counters.camera) + counters.shadow + counters.reflected + counters.refracted});
+}
+
 void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& loop,
                 const std::function<void(const gpu::TilePush&)>& done) {
     const TileTarget target = targetOf(frame, loop.output);
     const std::uint32_t tile = frame.plan.tile, width = frame.plan.width, height = frame.plan.height;
+    std::uint64_t pixelsDone = 0;
     for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
         for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
             gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
@@ -58,15 +74,20 @@ void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& lo
                 readBack(cmd, *target.output, *target.readback,
                          VkDeviceSize(push.extent.x) * push.extent.y * target.recordBytes);
             }
+            recordProgressCounters(cmd, frame, loop.progress);
             runner.submitAndWait();
             if (done) done(push);
+            pixelsDone += std::uint64_t(push.extent.x) * push.extent.y;
+            reportProgress(frame, loop.progress, 0, loop.passes, double(pixelsDone) / (double(width) * height));
         }
     }
 }
 
-void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image) {
+void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image,
+                        const RenderProgressCallback* progress) {
     std::vector<gpu::vec4> tilePixels(std::size_t(frame.plan.tile) * frame.plan.tile);
-    traceTiles(runner, frame, {.samples = samples, .output = TileOutput::Radiance}, [&](const gpu::TilePush& push) {
+    traceTiles(runner, frame, {.samples = samples, .output = TileOutput::Radiance, .progress = progress},
+               [&](const gpu::TilePush& push) {
         scatterTile(frame.radianceReadback, push, tilePixels, [&](std::uint32_t x, std::uint32_t y, const gpu::vec4& p) {
             image.at(int(x), int(y)) = glm::vec3(p) / p.w;  // (sum, count)
         });

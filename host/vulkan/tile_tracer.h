@@ -9,6 +9,7 @@
 
 #include "gpu_types.h"
 #include "scene/image.h"
+#include "scene/render_progress.h"
 #include "scene/render_result.h"
 #include "vulkan/gpu_commands.h"
 #include "vulkan/gpu_frame.h"
@@ -25,14 +26,23 @@ enum class TileOutput {
 struct TileLoop {
     std::uint32_t samples = 1;  // dispatches per tile: sample indices 0 .. samples - 1
     TileOutput output = TileOutput::Radiance;
+    // Reports after each tile as pass 0 of `passes` (the ray counters read back with the tile).
+    const RenderProgressCallback* progress = nullptr;
+    int passes = 1;
 };
+
+// Copies the ray counters back at the end of `cmd` when progress is reported, and reports the
+// pass's progress once the submit is done.
+void recordProgressCounters(VkCommandBuffer cmd, const GpuFrame& frame, const RenderProgressCallback* progress);
+void reportProgress(const GpuFrame& frame, const RenderProgressCallback* progress, int pass, int passes, double passFraction);
 
 // Traces every tile of frame.plan with frame.tracer, calling done(push) after each tile's submit.
 void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& loop,
                 const std::function<void(const gpu::TilePush&)>& done = {});
 
 // Without antialiasing or with uniform antialiasing: each pixel the mean of its `samples`.
-void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image);
+void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image,
+                        const RenderProgressCallback* progress = nullptr);
 
 // GpuRenderOptions::probe: each pixel centre's PixelProbe, row-major.
 void traceProbeTiles(CommandRunner& runner, const GpuFrame& frame, std::vector<PixelProbe>& probes);

@@ -1,0 +1,102 @@
+#include "app/compare_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "io/image_io.h"
+#include "scene/errors.h"
+#include "scene/srgb.h"
+
+namespace eclair {
+namespace {
+
+// The image in the display domain: clamped to [0, 1] and sRGB-encoded, unquantised.
+Image displayEncoded(const ImageFile& file) {
+    if (file.encoding == PixelEncoding::Display) return file.image;
+    Image out = file.image;
+    for (glm::vec3& p : out.pixels) {
+        for (int c = 0; c < 3; ++c) p[c] = std::isfinite(p[c]) ? linearToSrgb(std::clamp(p[c], 0.0f, 1.0f)) : p[c];
+    }
+    return out;
+}
+
+std::string describeFile(const ImageFile& f) {
+    const std::string encoding = f.encoding == PixelEncoding::Display ? "sRGB" : "linear float";
+    return f.format + " " + std::to_string(f.bitsPerChannel) + "-bit " + encoding;
+}
+
+// The count levels for integer images of `bits` per channel: halfway between the steps.
+DifferenceLevels levelsBetweenSteps(int bits) {
+    const double maximum = std::ldexp(1.0, bits) - 1.0;
+    const double per255 = std::floor(maximum / 255.0);  // steps in 1/255: 1 (8-bit), 257 (16-bit)
+    return {.small = (per255 + 0.5) / maximum, .large = (32.0 * per255 + 0.5) / maximum};
+}
+
+}  // namespace
+
+ImageDifference differenceOf(const ImageFile& a, const ImageFile& b, const std::string& aName, const std::string& bName) {
+    if (a.image.width != b.image.width || a.image.height != b.image.height) {
+        throw SceneError(aName + " is " + std::to_string(a.image.width) + "x" + std::to_string(a.image.height) + " but " +
+                         bName + " is " + std::to_string(b.image.width) + "x" + std::to_string(b.image.height) +
+                         ": images must have the same size");
+    }
+    ImageDifference d;
+    const bool alike = a.encoding == b.encoding;
+    const bool steps = alike && a.encoding == PixelEncoding::Display && a.bitsPerChannel == b.bitsPerChannel;
+    const DifferenceLevels levels = steps ? levelsBetweenSteps(a.bitsPerChannel) : DifferenceLevels{};
+    if (alike) {
+        d.comparison = compareImages(a.image, b.image, levels);
+        d.domain = a.encoding == PixelEncoding::Display ? "as stored (sRGB-encoded values)" : "as stored (linear values)";
+    } else {
+        d.comparison = compareImages(displayEncoded(a), displayEncoded(b), levels);
+        d.domain = "sRGB-encoded (the linear image clamped and encoded, not quantised)";
+    }
+    const double rmse = d.comparison.rmse;
+    d.psnr = rmse > 0.0 ? 20.0 * std::log10(1.0 / rmse) : std::numeric_limits<double>::infinity();
+    if (std::isnan(rmse)) d.psnr = rmse;
+    return d;
+}
+
+Image differenceHeatMap(const ImageFile& a, const ImageFile& b, double largest) {
+    const bool alike = a.encoding == b.encoding;
+    const Image first = alike ? a.image : displayEncoded(a);
+    const Image second = alike ? b.image : displayEncoded(b);
+    Image map(first.width, first.height);
+    for (std::size_t i = 0; i < map.pixels.size(); ++i) {
+        const glm::vec3 difference = glm::abs(first.pixels[i] - second.pixels[i]);
+        const float worst = std::max({difference.x, difference.y, difference.z});
+        // Not a number: drawn as the largest difference.
+        const double t = !std::isfinite(worst) ? 1.0 : largest > 0.0 ? std::min(1.0, double(worst) / largest) : 0.0;
+        map.pixels[i] = glm::vec3(float(std::min(1.0, 3.0 * t)), float(std::clamp(3.0 * t - 1.0, 0.0, 1.0)),
+                                  float(std::clamp(3.0 * t - 2.0, 0.0, 1.0)));
+    }
+    return map;
+}
+
+int runCompare(const CompareOptions& o) {
+    if (!o.diffPath.empty()) imageFormatFor(o.diffPath);  // refuse an unknown extension before reading
+    const ImageFile a = readImageFile(o.testedPath);
+    const ImageFile b = readImageFile(o.referencePath);
+    const ImageDifference d = differenceOf(a, b, o.testedPath, o.referencePath);
+    const ImageComparison& c = d.comparison;
+    std::printf("eclair: compare %s with %s\n", o.testedPath.c_str(), o.referencePath.c_str());
+    std::printf("  images      %dx%d, %s vs %s, compared %s\n", a.image.width, a.image.height, describeFile(a).c_str(),
+                describeFile(b).c_str(), d.domain.c_str());
+    std::printf("  rmse        %.6g\n", c.rmse);
+    std::printf("  psnr        %.6g dB (peak 1)\n", d.psnr);
+    std::printf("  max error   %.6g (%.4g/255)\n", c.maxAbsDiff, c.maxAbsDiff * 255.0);
+    std::printf("  > 1/255     %.4f %% of pixels (%ld of %ld)\n", 100.0 * c.fractionOver1(), c.over1, c.pixels);
+    std::printf("  > 32/255    %.4f %% of pixels (%ld of %ld)\n", 100.0 * c.fractionOver32(), c.over32, c.pixels);
+    if (c.nonFinite) std::printf("  non-finite  %ld pixels of %s hold NaN or Inf\n", c.nonFinite, o.testedPath.c_str());
+    if (!o.diffPath.empty()) {
+        writeImage(o.diffPath, differenceHeatMap(a, b, c.maxAbsDiff));
+        std::printf("  heat map    %s (black: equal, white: %.6g)\n", o.diffPath.c_str(), c.maxAbsDiff);
+    }
+    if (!o.maxRmse) return 0;
+    const bool within = c.rmse <= *o.maxRmse;  // false for NaN
+    std::printf("  verdict     RMSE %.6g %s --max-rmse %.6g\n", c.rmse, within ? "<=" : "is above", *o.maxRmse);
+    return within ? 0 : 1;
+}
+
+}  // namespace eclair
