@@ -13,6 +13,7 @@ option(ECLAIR_BUILD_TESTS "Build the GoogleTest suite" ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CompilerWarnings)
 include(CompileShaders)
+include(HelpPages)
 
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(Threads REQUIRED)

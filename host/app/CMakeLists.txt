@@ -13,3 +13,4 @@ target_link_libraries(eclair_app
 add_executable(eclair main.cpp)
 target_link_libraries(eclair PRIVATE eclair_app eclair_warnings)
 set_target_properties(eclair PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+eclair_help_pages(eclair)

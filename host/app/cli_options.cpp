@@ -11,6 +11,12 @@
 namespace eclair {
 namespace {
 
+const char* const kExitStatus =
+    "Exit status: 0 success; 1 bad input (scene file, output name, command-line value, images that cannot be\n"
+    "compared) or an RMSE above compare's --max-rmse; 2 a Vulkan call failed; 3 an unsupported request (unknown\n"
+    "device, no Vulkan device, a ray tree or BVH too deep for the shader's stacks, validation messages); 4 an\n"
+    "internal error.";
+
 // What the sampling flags given say about the antialiasing mode: "" when they agree with the
 // mode (set from them when --aa is absent), else why they are refused.
 std::string resolveSamplingFlags(SceneOverrides& s) {
@@ -76,7 +82,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
         ->required();
     render->add_option("-o,--output", r.outputPath, "Output image, .png or .pfm (default: <scene name>.png in the current folder)")
         ->option_text("PATH");
-    addChoiceOption(render, "--backend", {"vulkan", "cpu"},
+    cli.addChoiceOption(render, "--backend", {"vulkan", "cpu"},
                     [&r](const std::string& name) { r.backend = name == "cpu" ? Backend::Cpu : Backend::Vulkan; },
                     "vulkan: the compute shaders (default); cpu: the double-precision reference");
     addDeviceOption(render, r.device);
@@ -91,7 +97,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--max-depth", s.maxDepth, "Maximum ray-tree depth, 0 to 64 (default: the scene's render.max_depth)")
         ->option_text("D");
     render->add_flag_callback("--no-shadows", [&s] { s.shadows = false; }, "Trace no shadow rays (default: the scene's render.shadows)");
-    addChoiceOption(render, "--aa", {"none", "uniform", "adaptive"},
+    cli.addChoiceOption(render, "--aa", {"none", "uniform", "adaptive"},
                     [&s](const std::string& mode) { s.aaMode = aaModeNamed(mode); },
                     "Antialiasing: none (pixel centres), uniform or adaptive (default: the scene's render.aa.mode; "
                     "--spp implies uniform, the adaptive settings imply adaptive)");
@@ -132,6 +138,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
         ->option_text("X");
 
     CLI::App* devices = cli.addCommand("devices", "List the Vulkan devices and the automatic choice");
+    cli.setExitStatus(kExitStatus);
 
     if (auto exitCode = cli.parse(argc, argv)) return exitCode;
     if (devices->parsed()) {

@@ -11,6 +11,7 @@ add_custom_target(eclair_build_version
 
 add_library(eclair_cli STATIC
     help_formatter.cpp
+    help_pages.cpp
     name_suggestion.cpp
     program_command_line.cpp
     ${ECLAIR_BUILD_VERSION_CPP})

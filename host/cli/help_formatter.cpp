@@ -45,7 +45,7 @@ std::string twoColumns(const std::string& name, const std::string& description) 
 }  // namespace
 
 std::string HelpFormatter::make_option_opts(const CLI::Option* option) const {
-    if (option->get_type_size() == 0) return "";  // a flag
+    if (option->get_expected_max() == 0) return "";  // a flag
     if (!option->get_option_text().empty()) return " " + option->get_option_text();
     // CLI11 appends validator descriptions after ':' ("INT:INT in [1 - 100]"); keep the type.
     const std::string type = option->get_type_name();

@@ -7,6 +7,7 @@
 
 #include "cli/build_version.h"
 #include "cli/help_formatter.h"
+#include "cli/help_pages.h"
 #include "cli/name_suggestion.h"
 
 namespace eclair {
@@ -79,6 +80,11 @@ CLI::App* ProgramCommandLine::addCommand(const std::string& name, const std::str
     return command;
 }
 
+void ProgramCommandLine::setExitStatus(const std::string& text) {
+    exitStatus_ = text;
+    app_.footer(text);
+}
+
 const CLI::App* ProgramCommandLine::command() const {
     for (const CLI::App* c : commands_) {
         if (c->parsed()) return c;
@@ -109,6 +115,14 @@ std::optional<int> ProgramCommandLine::parse(int argc, const char* const* argv) 
     const std::vector<std::string> names = commandNames(commands_);
     if (argc < 2) return usageError("no command given; expected one of " + joined(names, ", "), nullptr);
     const std::string first = argv[1];
+    if (argc == 2 && first == "--man-page") {
+        std::cout << manPage({app_, program_, versionLine(program_), exitStatus_, choices_});
+        return 0;
+    }
+    if (argc == 2 && first == "--bash-completion") {
+        std::cout << bashCompletion({app_, program_, versionLine(program_), exitStatus_, choices_});
+        return 0;
+    }
     if (first.empty() || first[0] != '-') {
         if (std::find(names.begin(), names.end(), first) == names.end()) {
             return usageError("unknown command '" + first + "'" + didYouMean(first, names), nullptr);
@@ -134,8 +148,9 @@ std::optional<int> ProgramCommandLine::parse(int argc, const char* const* argv) 
     return std::nullopt;
 }
 
-CLI::Option* addChoiceOption(CLI::App* command, const std::string& name, const std::vector<std::string>& choices,
-                             std::function<void(const std::string&)> set, const std::string& description) {
+CLI::Option* ProgramCommandLine::addChoiceOption(CLI::App* command, const std::string& name,
+                                                 const std::vector<std::string>& choices,
+                                                 std::function<void(const std::string&)> set, const std::string& description) {
     CLI::Option* option = command->add_option_function<std::string>(name, std::move(set), description);
     option->check(CLI::Validator(
         [choices](std::string& value) -> std::string {
@@ -145,6 +160,7 @@ CLI::Option* addChoiceOption(CLI::App* command, const std::string& name, const s
         },
         ""));
     option->option_text(joined(choices, "|"));
+    choices_[option] = choices;
     return option;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,8 +23,18 @@ public:
     // A subcommand, printed in the help in the order added.
     CLI::App* addCommand(const std::string& name, const std::string& description);
 
-    // Parses argv. Returns the exit status when parsing finished the work (0 after --help or
-    // --version) or failed (1, the error printed to stderr); std::nullopt to go on.
+    // The text closing --help and the man page's EXIT STATUS.
+    void setExitStatus(const std::string& text);
+
+    // An option taking one of `choices` (case-insensitive) and handing it to `set`; a value
+    // outside them is refused with a did-you-mean. The help shows them as "a|b|c", the shell
+    // completion offers them.
+    CLI::Option* addChoiceOption(CLI::App* command, const std::string& name, const std::vector<std::string>& choices,
+                                 std::function<void(const std::string&)> set, const std::string& description);
+
+    // Parses argv. Returns the exit status when parsing finished the work (0 after --help,
+    // --version, or --man-page and --bash-completion, which print what the install ships:
+    // help_pages.h) or failed (1, the error printed to stderr); std::nullopt to go on.
     std::optional<int> parse(int argc, const char* const* argv);
 
     // The parsed subcommand (nullptr before parse).
@@ -42,15 +53,12 @@ private:
     std::string program_;
     CLI::App app_;
     std::vector<CLI::App*> commands_;
+    std::map<const CLI::Option*, std::vector<std::string>> choices_;
+    std::string exitStatus_;
 };
 
 // "eclair 0.1.0 (git 1a2b3c4d5e6f)": the project version and the revision it was built from.
 std::string versionLine(const std::string& program);
-
-// An option taking one of `choices` (case-insensitive) and handing it to `set`; a value outside
-// them is refused with a did-you-mean. Its help shows the choices as "a|b|c".
-CLI::Option* addChoiceOption(CLI::App* command, const std::string& name, const std::vector<std::string>& choices,
-                             std::function<void(const std::string&)> set, const std::string& description);
 
 // --device, --threads, --width and --height, as both programs take them.
 CLI::Option* addDeviceOption(CLI::App* command, std::string& device);

@@ -15,3 +15,4 @@ target_link_libraries(eclair_lab
 add_executable(eclair-lab lab_main.cpp)
 target_link_libraries(eclair-lab PRIVATE eclair_lab eclair_warnings)
 set_target_properties(eclair-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+eclair_help_pages(eclair-lab)

@@ -55,6 +55,9 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     addDeviceOption(stability, out.stability.device);
     stability->add_flag("--cpu-only", out.stability.cpuOnly, "Run the CPU reference only (no Vulkan device needed)");
 
+    cli.setExitStatus(
+        "Exit status: 0 success; 1 bad input (scene file, command-line value) or a failed stability gate; 2 a\n"
+        "Vulkan call failed; 3 an unsupported request (unknown device, no Vulkan device); 4 an internal error.");
     if (auto exitCode = cli.parse(argc, argv)) return exitCode;
     out.command = bench->parsed() ? LabCommand::Bench
                   : sceneBench->parsed() ? LabCommand::SceneBench

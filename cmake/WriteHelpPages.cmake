@@ -1,0 +1,16 @@
+# WriteHelpPages.cmake — runs PROGRAM --man-page into MAN and PROGRAM --bash-completion into
+# COMPLETION (cmake -DPROGRAM=... -DMAN=... -DCOMPLETION=... -P WriteHelpPages.cmake).
+foreach(page IN ITEMS man-page bash-completion)
+    if(page STREQUAL "man-page")
+        set(output "${MAN}")
+    else()
+        set(output "${COMPLETION}")
+    endif()
+    get_filename_component(folder "${output}" DIRECTORY)
+    file(MAKE_DIRECTORY "${folder}")
+    execute_process(COMMAND "${PROGRAM}" --${page} OUTPUT_FILE "${output}" RESULT_VARIABLE failed)
+    if(failed)
+        file(REMOVE "${output}")
+        message(FATAL_ERROR "${PROGRAM} --${page} failed: ${failed}")
+    endif()
+endforeach()
