@@ -3,35 +3,45 @@ include(GoogleTest)
 
 add_executable(eclair_tests
     antialiasing_test.cpp
+    binary_runner.cpp
     bvh_test.cpp
     camera_basis_test.cpp
     cli_test.cpp
+    command_line_test.cpp
+    compare_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
     layering_test.cpp
     image_compare_test.cpp
     image_io_test.cpp
+    install_test.cpp
     kernel_specialization_test.cpp
+    name_suggestion_test.cpp
     nff_reader_test.cpp
     obj_reader_test.cpp
     pixel_probe_test.cpp
     polygon_triangulation_test.cpp
     primitive_test.cpp
     render_parity_test.cpp
+    render_progress_test.cpp
     scene_features_test.cpp
     scene_parity_test.cpp
     scene_validation_test.cpp
     stability_test.cpp
+    stats_json_test.cpp
     scene_loader_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)
-target_link_libraries(eclair_tests PRIVATE eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout
+target_link_libraries(eclair_tests PRIVATE eclair_app eclair_cli eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout
                                            GTest::gtest_main eclair_warnings)
 target_compile_definitions(eclair_tests PRIVATE
     ECLAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ECLAIR_BINARY="$<TARGET_FILE:eclair>"
-    ECLAIR_LAB_BINARY="$<TARGET_FILE:eclair-lab>")
-add_dependencies(eclair_tests eclair eclair-lab)
+    ECLAIR_LAB_BINARY="$<TARGET_FILE:eclair-lab>"
+    ECLAIR_BUILD_DIR="${PROJECT_BINARY_DIR}"
+    ECLAIR_VERSION="${PROJECT_VERSION}"
+    CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(eclair_tests eclair eclair-lab eclair_help_pages eclair-lab_help_pages)
 
 # Each TEST is its own CTest entry. GPU tests run on lavapipe unless ECLAIR_TEST_DEVICE says
 # otherwise; ECLAIR_REQUIRE_VULKAN=1 (set by .ci/run) turns "no Vulkan device" from a skip

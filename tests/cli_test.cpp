@@ -1,11 +1,9 @@
 // cli_test.cpp — the eclair binary end to end: exit codes, messages, and no partial output.
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
+#include "binary_runner.h"
 #include "io/image_io.h"
 #include "test_support.h"
 
@@ -14,50 +12,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr
-};
-
-RunResult runBinary(const char* binary, const std::string& arguments, const std::string& environment) {
-    std::string command = environment + " " + std::string(binary) + " " + arguments + " 2>&1";
-    RunResult r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
-    int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-// The product, eclair.
-RunResult run(const std::string& arguments, const std::string& environment = "") {
-    return runBinary(ECLAIR_BINARY, arguments, environment);
-}
-
-// The lab, eclair-lab: benchmarks and the stability suite.
-RunResult runLab(const std::string& arguments) { return runBinary(ECLAIR_LAB_BINARY, arguments, ""); }
-
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("eclair_cli_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-    std::string write(const std::string& name, const std::string& text) const {
-        std::ofstream(path(name)) << text;
-        return path(name);
-    }
-    bool folderHoldsOnly(std::size_t count) const {
-        return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()) == long(count);
-    }
-    fs::path dir_;
-};
+using test::run;
+using test::runBinary;
+using test::runLab;
+using test::RunResult;
+using Cli = test::ScratchFolderTest;
 
 const char* kSmallScene = R"({"image": {"width": 16, "height": 12}, "materials": {"m": {}},
   "lights": [{"type": "point", "position": [0, 4, -4]}],
@@ -94,11 +53,32 @@ TEST_F(Cli, UnsupportedOutputFormatIsRefusedBeforeRendering) {
     EXPECT_NE(r.output.find("unsupported output format \".jpg\""), std::string::npos) << r.output;
 }
 
-TEST_F(Cli, BadFlagsAreUsageErrors) {
+TEST_F(Cli, BadFlagsAreUsageErrorsExitingOne) {
     std::string scene = write("ok.json", kSmallScene);
-    EXPECT_NE(run("render " + scene + " --backend metal").exitCode, 0);
-    EXPECT_NE(run("render " + scene + " --width 0").exitCode, 0);
-    EXPECT_NE(run("paint " + scene).exitCode, 0);
+    RunResult r = run("render " + scene + " --backend metal");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: --backend: 'metal' is not one of vulkan, cpu"), std::string::npos) << r.output;
+    EXPECT_EQ(run("render " + scene + " --width 0").exitCode, 1);
+    r = run("render " + scene + " --width wide");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--width"), std::string::npos) << r.output;
+    r = run("paint " + scene);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: unknown command 'paint'"), std::string::npos) << r.output;
+    r = run("render");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: SCENE is required"), std::string::npos) << r.output;
+    r = run("");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: no command given; expected one of render, compare, devices"), std::string::npos)
+        << r.output;
+    r = run("render " + scene + " " + scene);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("unexpected argument"), std::string::npos) << r.output;
+    r = runLab("bench " + scene + " --repeat 0");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("eclair-lab: error: --repeat"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, BadOverridesExitOneNamingTheKeyAndWriteNothing) {

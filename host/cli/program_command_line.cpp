@@ -40,12 +40,13 @@ std::string joined(const std::vector<std::string>& names, const std::string& sep
     return out;
 }
 
-// CLI11's messages start with a capital ("Could not convert ..."); ours do not.
+// CLI11's messages start with a capitalised word ("Could not convert ..."); ours do not. Names
+// ("SCENE is required", "B is required") stay as they are.
 std::string uncapitalised(std::string message) {
-    if (message.size() > 1 && std::isupper(static_cast<unsigned char>(message[0])) &&
-        !std::isupper(static_cast<unsigned char>(message[1]))) {
-        message[0] = char(std::tolower(static_cast<unsigned char>(message[0])));
-    }
+    const std::string word = message.substr(0, message.find(' '));
+    const bool capitalised = word.size() > 1 && std::isupper(static_cast<unsigned char>(word[0])) &&
+                             std::all_of(word.begin() + 1, word.end(), [](unsigned char c) { return std::islower(c); });
+    if (capitalised) message[0] = char(std::tolower(static_cast<unsigned char>(message[0])));
     return message;
 }
 
@@ -69,6 +70,7 @@ ProgramCommandLine::ProgramCommandLine(std::string program, const std::string& d
         return text;
     }, "Print the version, the git revision and the Vulkan device, and exit");
     app_.require_subcommand(0, 1);
+    app_.allow_extras();  // an unknown option before the command is reported by parse, with a suggestion
 }
 
 CLI::App* ProgramCommandLine::addCommand(const std::string& name, const std::string& description) {
