@@ -163,21 +163,22 @@ TEST_F(Compare, MaxRmseDecidesTheExitStatus) {
     EXPECT_TRUE(contains(r.output, "non-finite  1 pixels")) << r.output;
 }
 
-TEST_F(Compare, HeatMapRunsFromBlackToWhite) {
-    Image a = flat(3, 1, glm::vec3(0.2f));
+TEST_F(Compare, HeatMapRunsFromBlackThroughRedAndYellowToWhite) {
+    Image a = flat(4, 1, glm::vec3(0.2f));
     Image b = a;
-    b.at(1, 0) = glm::vec3(0.3f);  // the largest difference: white
-    b.at(2, 0).r = 0.2f + 0.1f / 3.0f;  // a third of it: full red
+    b.at(1, 0).r = 0.2f + 0.3f / 3.0f;         // a third of the largest difference: red
+    b.at(2, 0).g = 0.2f + 0.3f * 2.0f / 3.0f;  // two thirds: yellow
+    b.at(3, 0) = glm::vec3(0.5f);              // the largest: white
     writeImage(path("a.pfm"), a);
     writeImage(path("b.pfm"), b);
     RunResult r = run("compare " + path("a.pfm") + " " + path("b.pfm") + " --diff " + path("diff.png"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "heat map    " + path("diff.png"))) << r.output;
     const ImageFile map = readImageFile(path("diff.png"));
-    EXPECT_EQ(map.image.at(0, 0), glm::vec3(0.0f));
-    EXPECT_EQ(map.image.at(1, 0), glm::vec3(1.0f));
-    EXPECT_NEAR(map.image.at(2, 0).r, 1.0f, 1.0f / 255.0f);
-    EXPECT_EQ(map.image.at(2, 0).g, 0.0f);
-    EXPECT_EQ(map.image.at(2, 0).b, 0.0f);
+    const glm::vec3 expected[] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}};
+    for (int x = 0; x < 4; ++x) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(map.image.at(x, 0)[c], expected[x][c], 1.5f / 255.0f) << "pixel " << x << " channel " << c;
+    }
 }
 
 TEST_F(Compare, RefusesMismatchedUnreadableAndUnknownImages) {

@@ -46,10 +46,8 @@ std::string twoColumns(const std::string& name, const std::string& description) 
 
 std::string HelpFormatter::make_option_opts(const CLI::Option* option) const {
     if (option->get_expected_max() == 0) return "";  // a flag
-    if (!option->get_option_text().empty()) return " " + option->get_option_text();
-    // CLI11 appends validator descriptions after ':' ("INT:INT in [1 - 100]"); keep the type.
-    const std::string type = option->get_type_name();
-    return " " + type.substr(0, type.find(':'));
+    // Options name their value (N, PATH, a|b); CLI11's type names ("INT:INT in [1 - 100]") never show.
+    return " " + (option->get_option_text().empty() ? std::string("VALUE") : option->get_option_text());
 }
 
 std::string HelpFormatter::make_option(const CLI::Option* option, bool positional) const {

@@ -37,9 +37,7 @@ std::vector<std::string> spellings(const CLI::Option& option) {
 
 std::string valueName(const CLI::Option& option) {
     if (option.get_expected_max() == 0) return "";  // a flag
-    if (!option.get_option_text().empty()) return option.get_option_text();
-    const std::string type = option.get_type_name();
-    return type.substr(0, type.find(':'));
+    return option.get_option_text().empty() ? "VALUE" : option.get_option_text();
 }
 
 // "render [OPTIONS] SCENE": the command and its positional arguments.
