@@ -5,6 +5,7 @@
 add_library(eclair_vulkan STATIC
     adaptive_refinement.cpp
     compute_pipeline.cpp
+    device_description.cpp
     device_memory.cpp
     frame_footprint.cpp
     frame_plan.cpp

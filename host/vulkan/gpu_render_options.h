@@ -1,8 +1,11 @@
 // gpu_render_options.h — what a Vulkan render may change beyond the scene: tile size, feature
-// specialisation, naive techniques, node counting, pixel probes and, for tests, lower limits.
+// specialisation, naive techniques, node counting, pixel probes, progress reports and, for tests,
+// lower limits.
 #pragma once
 
 #include <cstdint>
+
+#include "scene/render_progress.h"
 
 namespace eclair {
 
@@ -23,6 +26,9 @@ struct GpuRenderOptions {
     std::uint64_t testRecordBufferBytes = 0;
     // Each memory heap offers at most this many bytes. 0: what the device reports.
     std::uint64_t testHeapBytes = 0;
+    // Called after every tile's submit and every adaptive level's (which then gets a submit of
+    // its own), with the ray counters read back alongside.
+    RenderProgressCallback progress;
 };
 
 }  // namespace eclair
