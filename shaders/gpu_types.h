@@ -95,6 +95,7 @@ ECLAIR_CONST uint kNaiveRefinement = 8u;    // no Newton step on sphere and cone
 ECLAIR_CONST uint kNaiveTriangle = 16u;     // Moller-Trumbore triangles instead of watertight WBW
 ECLAIR_CONST uint kNaiveBruteForce = 32u;   // test every primitive, no BVH (the oracle for S8)
 ECLAIR_CONST uint kNaiveInverse = 64u;      // plain 1 / d in the slab test (IEEE infinities, 0 * inf)
+ECLAIR_CONST uint kNaiveCone = 128u;        // cone quadratic about the ray origin (|o - base|^2 - r^2)
 
 // A subgroup whose lanes' loop iterations add up to this many is reported: lavapipe ends all
 // loops of the lanes it runs in lock step once their shared count reaches 65,535, and the sum

@@ -95,28 +95,41 @@ bool triangleHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, TriangleRay r, float tMax, o
 
 // Radius r(h) = rb + k h along the unit axis from the base (k = (ra - rb) / length). Points of the
 // infinite surface solve |radial(o + t d)|^2 = r(h(t))^2, a quadratic in t; only roots with
-// 0 <= h <= length belong to the open cone. Returns the roots in ascending order with their
-// validity.
+// 0 <= h <= length belong to the open cone. The quadratic is solved about the ray's point nearest
+// the axis (clamped to the slab 0 <= h <= length), so its terms are of the size of r^2 and not of
+// |o - base|^2, which cancels to nothing for a thin cone far away (kNaiveCone keeps that form).
+// Returns the roots in ascending order with their validity.
 bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec2 valid) {
+    if (naive(kNaiveCone)) return textbookConeRoots(p, o, d, t0, t1, valid);
     vec3 axis = p.b.xyz;
     float len = p.b.w, rb = p.c.x;
     float k = (p.c.y - rb) / len;
     vec3 f = o - p.a;
     float fA = dot(f, axis), dA = dot(d, axis);
     vec3 fR = f - fA * axis, dR = d - dA * axis;
-    float r0 = rb + k * fA;
-    float a = dot(dR, dR) - k * k * dA * dA;
-    float halfB = dot(fR, dR) - k * dA * r0;
-    float c = dot(fR, fR) - r0 * r0;
+    float dR2 = dot(dR, dR);
+    float tc = dR2 > 0.0f ? -dot(fR, dR) / dR2 : 0.0f;  // closest approach to the axis
+    if (dA != 0.0f) {
+        float tBase = -fA / dA, tEnd = (len - fA) / dA;
+        tc = clamp(tc, min(tBase, tEnd), max(tBase, tEnd));
+    }
+    vec3 g = f + tc * d;  // the new origin, relative to the base: no longer than the cone
+    float gA = dot(g, axis);
+    vec3 gR = g - gA * axis;
+    float r0 = rb + k * gA;
+    float a = dR2 - k * k * dA * dA;
+    float halfB = dot(gR, dR) - k * dA * r0;
+    float c = dot(gR, gR) - r0 * r0;
     float discriminant = halfB * halfB - a * c;
-    if (discriminant < 0.0f) return false;
+    if (!(discriminant >= 0.0f)) return false;  // also rejects NaN
     float q = -halfB - (halfB >= 0.0f ? 1.0f : -1.0f) * sqrt(discriminant);
     if (q == 0.0f) return false;
-    float ta = c / q;
-    float tb = a != 0.0f ? q / a : ta;  // a = 0: the ray is parallel to a generator, one root
-    t0 = min(ta, tb);
-    t1 = max(ta, tb);
-    float h0 = fA + t0 * dA, h1 = fA + t1 * dA;
+    float sa = c / q;
+    float sb = a != 0.0f ? q / a : sa;  // a = 0: the ray is parallel to a generator, one root
+    float s0 = min(sa, sb), s1 = max(sa, sb);
+    t0 = tc + s0;
+    t1 = tc + s1;
+    float h0 = gA + s0 * dA, h1 = gA + s1 * dA;
     valid = bvec2(h0 >= 0.0f && h0 <= len, h1 >= 0.0f && h1 <= len);
     return true;
 }

@@ -2,10 +2,12 @@
 // scene per lecture concept, compared as linear float images (scene/image_compare.h): no NaN/Inf,
 // <= 0.1 % of pixels off by more than 1/255 and <= 0.02 % by more than 32/255 (silhouette and
 // TIR-contour path flips).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <random>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "io/scene_loader.h"
@@ -90,6 +92,53 @@ TEST(RenderParity, SphereBvhMatchesBruteForceOnAFieldOfRandomSpheres) {
     RenderResult cpu = test::renderWith(Backend::Cpu, scene);
     ImageComparison c = compareImages(gpu.image, cpu.image);
     std::cout << "[ parity   ] 400 random spheres: " << c.summary() << "\n";
+    EXPECT_TRUE(c.passes({})) << c.summary();
+    EXPECT_EQ(gpu.rays.camera, cpu.rays.camera);
+}
+
+// A procedural tree after SPD's tree-sf11: a trunk that forks three ways at every level, each twig
+// 0.7 as long and 0.6 as thick as its parent, joints as spheres, twigs down to 1e-5 of the
+// camera distance in radius (a telephoto camera 60 away), lit by one point light, depth 0.
+void growTwigs(Scene& scene, const Vec3& base, const Vec3& direction, double length, double radius, int levels,
+               std::mt19937& rng) {
+    const Vec3 tip = base + length * direction;
+    scene.cones.push_back({base, radius, tip, 0.6 * radius, 0});
+    scene.spheres.push_back({tip, 0.6 * radius, 0});
+    if (levels == 0) return;
+    std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+    const Vec3 side = glm::normalize(glm::cross(direction, std::abs(direction.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+    const Vec3 other = glm::cross(direction, side);
+    for (int k = 0; k < 3; ++k) {
+        const double turn = 2.0943951 * k + jitter(rng);
+        const Vec3 out = std::cos(turn) * side + std::sin(turn) * other;
+        const Vec3 child = glm::normalize(direction + (0.9 + jitter(rng)) * out);
+        growTwigs(scene, tip, child, 0.7 * length, 0.6 * radius, levels - 1, rng);
+    }
+}
+
+TEST(RenderParity, ThinTwigsOfAProceduralTreeMatchTheCpuReference) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene scene = test::sceneFromJson(R"({
+      "camera": {"from": [40, 45, 2], "at": [0, 0, 1.6], "up": [0, 0, 1], "fov": 3.0},
+      "image": {"width": 192, "height": 192},
+      "ambient": [0.2, 0.2, 0.2], "background": [0.1, 0.2, 0.4],
+      "render": {"max_depth": 0},
+      "materials": {"bark": {"diffuse": [0.55, 0.4, 0.25], "ks": 0.2, "n": 20}},
+      "lights": [{"type": "point", "position": [30, 20, 40], "intensity": [0.9, 0.9, 0.9]}],
+      "objects": []})");
+    std::mt19937 rng(1111);
+    growTwigs(scene, Vec3(0, 0, 0), Vec3(0, 0, 1), 1.0, 0.08, 7, rng);
+    RenderResult gpu = test::renderWith(Backend::Vulkan, scene);
+    RenderResult cpu = test::renderWith(Backend::Cpu, scene);
+    ImageComparison c = compareImages(gpu.image, cpu.image);
+    long gpuHits = 0, cpuHits = 0;
+    for (std::size_t i = 0; i < gpu.image.pixels.size(); ++i) {
+        gpuHits += gpu.image.pixels[i] != glm::vec3(scene.background);
+        cpuHits += cpu.image.pixels[i] != glm::vec3(scene.background);
+    }
+    std::cout << "[ parity   ] tree of " << scene.cones.size() << " twigs: " << c.summary() << "; tree pixels GPU "
+              << gpuHits << ", CPU " << cpuHits << "\n";
+    EXPECT_EQ(c.nonFinite, 0);
     EXPECT_TRUE(c.passes({})) << c.summary();
     EXPECT_EQ(gpu.rays.camera, cpu.rays.camera);
 }

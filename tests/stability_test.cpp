@@ -25,8 +25,8 @@ TEST(StabilitySuite, EveryGatePassesOnBothBackends) {
 
 TEST(StabilitySuite, CpuReferenceAloneRunsEveryCase) {
     auto results = runStabilitySuite(nullptr);
-    // S1, S2 (8 cases), S3 (4 radii), S9, S4, S7, S13, S6, S11, S16 (4 exponents), S12.
-    ASSERT_EQ(results.size(), 24u);
+    // S1, S2 (8 cases), S3 (4 radii), S17, S9, S4, S7, S13, S6, S11, S16 (4 exponents), S12.
+    ASSERT_EQ(results.size(), 25u);
     for (const StabilityResult& r : results) {
         EXPECT_LT(r.vulkan, 0.0);
         EXPECT_TRUE(r.pass()) << r.id << ": CPU " << r.cpu;
@@ -43,7 +43,7 @@ namespace {
 TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     std::vector<RobustnessRow> rows = measureRobustness(*test::vulkanContext(), {.repeat = 0, .quick = true});
-    ASSERT_EQ(rows.size(), 7u);
+    ASSERT_EQ(rows.size(), 8u);
     auto row = [&](std::uint32_t bits) {
         for (const RobustnessRow& r : rows) {
             if (r.naive == bits) return r;
@@ -53,7 +53,7 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     for (const RobustnessRow& r : rows) {
         std::cout << "[ naive    ] " << r.variant << ": S1 " << r.farSphere << " %, S2 " << r.sphereDistance << ", S3 "
                   << r.groundHeight << " ulp, S9 " << r.nodeMisses << " %, S8 " << r.bruteForceMismatch << " %, S4 " << r.acne << " %, S6 " << r.leak
-                  << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, "
+                  << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, S17 " << r.thinCone << " %, "
                   << r.mraysPerSecond << " Mrays/s\n";
     }
     const RobustnessRow robust = row(0);
@@ -67,6 +67,8 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     EXPECT_GT(row(gpu::kNaiveSlab).nodeMisses, 0.5) << "the plain slab test misses flat boxes at their edges";
     EXPECT_EQ(robust.bruteForceMismatch, 0.0);
     EXPECT_GT(row(gpu::kNaiveInverse).bruteForceMismatch, 0.1) << "0 * inf in the slab test loses boxes";
+    EXPECT_EQ(robust.thinCone, 0.0);
+    EXPECT_GT(row(gpu::kNaiveCone).thinCone, 1.0) << "the cone quadratic about the ray origin loses thin cones";
     EXPECT_GT(row(gpu::kNaiveSphere).sphereDistance, 1e-5) << "the textbook quadratic loses far spheres' distance";
     EXPECT_GT(row(gpu::kNaiveSphere).groundHeight, 0.5) << "and places a ground sphere's points worse";
     test::vulkanContext()->takeValidationMessages();

@@ -33,6 +33,57 @@ Real exactSphereDistance(const Vec3& origin, const Vec3& direction, const Vec3& 
     return t0 > 0 ? t0 : t1 > 0 ? t1 : -1;
 }
 
+// An open cone as the exact tests read it: unit axis from the base, length, radii.
+struct RealCone {
+    RealVec base, axis;
+    Real length, baseRadius, apexRadius;
+};
+
+RealCone realCone(const Cone& c) {
+    const RealVec axis = real(c.apex) - real(c.base);
+    const Real length = glm::length(axis);
+    return {real(c.base), axis / length, length, Real(c.baseRadius), Real(c.apexRadius)};
+}
+
+// As the GPU holds a cone (gpu_scene.cpp): base, unit axis, length and radii rounded to float.
+RealCone floatCone(const Cone& c) {
+    const Vec3 axis = c.apex - c.base;
+    const double length = glm::length(axis);
+    return {real(asFloat(c.base)), real(asFloat(axis / length)), Real(float(length)), Real(float(c.baseRadius)),
+            Real(float(c.apexRadius))};
+}
+
+// Whether o + t d, t > 0, meets the open cone: the roots of the surface's quadratic in t (with
+// d as given), each kept when its height along the axis lies on the cone.
+bool exactConeHit(const RealVec& o, const RealVec& d, const RealCone& cone) {
+    const Real slope = (cone.apexRadius - cone.baseRadius) / cone.length;
+    const RealVec rel = o - cone.base;
+    const Real h0 = glm::dot(rel, cone.axis), dh = glm::dot(d, cone.axis);
+    const RealVec across = rel - h0 * cone.axis, dAcross = d - dh * cone.axis;
+    const Real radius0 = cone.baseRadius + slope * h0;
+    const Real qa = glm::dot(dAcross, dAcross) - slope * slope * dh * dh;
+    const Real qb = 2 * (glm::dot(across, dAcross) - slope * dh * radius0);
+    const Real qc = glm::dot(across, across) - radius0 * radius0;
+    const Real disc = qb * qb - 4 * qa * qc;
+    if (disc < 0 || qa == 0) return false;
+    for (Real root : {(-qb - std::sqrt(disc)) / (2 * qa), (-qb + std::sqrt(disc)) / (2 * qa)}) {
+        const Real h = h0 + root * dh;
+        if (root > 0 && h >= 0 && h <= cone.length) return true;
+    }
+    return false;
+}
+
+// The exact answer for one ray: +1 hit, 0 miss, -1 a tie (the answer changes when the origin
+// moves by `tie` across the ray in either of two directions).
+int exactConeClass(const RealVec& o, const RealVec& d, const RealCone& cone, double tie) {
+    const RealVec across = glm::normalize(glm::cross(d, cone.axis)), up = glm::normalize(glm::cross(d, across));
+    const bool hit = exactConeHit(o, d, cone);
+    for (const RealVec& e : {across, -across, up, -up}) {
+        if (exactConeHit(o + Real(tie) * e, d, cone) != hit) return -1;
+    }
+    return hit ? 1 : 0;
+}
+
 }  // namespace
 
 Material emitting() {
@@ -94,6 +145,50 @@ BackendPair sphereDistanceError(GpuRenderer* gpu, const Scene& s, const GpuRende
         const Real exact = exactSphereDistance(asFloat(from), Vec3(p.direction), asFloat(centre), double(float(radius)));
         if (exact > 0) e.vulkan = std::max(e.vulkan, double(std::abs(Real(p.t) - exact) / exact));
     }
+    return e;
+}
+
+Scene thinConeScene(double ratio, const Vec3& centre, bool tapered) {
+    const double r = 1.0, distance = ratio * r;
+    const Vec3 axis = glm::normalize(Vec3(1.0, 0.35, 0.25));
+    const double fov = 2.0 * std::atan(1.6 * r / distance) * 180.0 / std::numbers::pi;
+    Scene s = sphereScene(centre, r, Camera{centre + Vec3(0.1 * r, 0.2 * r, -distance), centre, {0, 1, 0}, fov}, 101);
+    s.spheres.clear();
+    s.cones.push_back({centre - 4.0 * r * axis, tapered ? 1.3 * r : r, centre + 4.0 * r * axis, tapered ? 0.4 * r : r, 0});
+    return s;
+}
+
+BackendPair thinConeMisclassified(GpuRenderer* gpu, const Scene& s, const GpuRenderOptions& options) {
+    const Cone& cone = s.cones.front();
+    const double tie = 1e-5 * std::min(cone.baseRadius, cone.apexRadius);
+    BackendPair e;
+    auto percent = [](long wrong, long counted) { return counted ? 100.0 * double(wrong) / double(counted) : 0.0; };
+    {
+        const CpuRenderer reference(s);
+        const RealCone exact = realCone(cone);
+        long wrong = 0, counted = 0;
+        for (int y = 0; y < s.height; ++y) {
+            for (int x = 0; x < s.width; ++x) {
+                const Vec3 d = cameraDirection(s, x, y);
+                const int truth = exactConeClass(real(s.camera.from), real(d), exact, tie);
+                if (truth < 0) continue;
+                ++counted;
+                wrong += (truth == 1) != reference.geometry().nearestHit({s.camera.from, d}).has_value();
+            }
+        }
+        e.cpu = percent(wrong, counted);
+    }
+    if (!gpu) return e;
+    const RealCone exact = floatCone(cone);
+    const RealVec origin = real(asFloat(s.camera.from));
+    long wrong = 0, counted = 0;
+    for (const PixelProbe& p : probed(*gpu, s, options).probes) {
+        const int truth = exactConeClass(origin, real(Vec3(p.direction)), exact, tie);
+        if (truth < 0) continue;
+        ++counted;
+        wrong += (truth == 1) != (p.t >= 0.0f);
+    }
+    e.vulkan = percent(wrong, counted);
     return e;
 }
 

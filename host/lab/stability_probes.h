@@ -35,6 +35,16 @@ struct BackendPair {
     double cpu = -1;
 };
 
+// S17's view: one emitting open cone (`tapered`: radii 1.3 r and 0.4 r, else a cylinder of radius
+// r) along 8 r of a tilted axis through `centre`, seen side-on from D = ratio x r away by a
+// 101 x 101 camera 3.2 r wide, so the rims lie outside the view; r = 1.
+Scene thinConeScene(double ratio, const Vec3& centre, bool tapered);
+
+// S17: % of pixels whose hit/miss on that scene's cone differs from the exact (long double)
+// answer for the ray the backend traced (the GPU's float ray and float cone from its probe, the
+// reference's double ray), pixels within 1e-5 r of a silhouette or rim left out.
+BackendPair thinConeMisclassified(GpuRenderer* gpu, const Scene& cone, const GpuRenderOptions& options = {});
+
 // S2: a scene of one sphere (sphereScene: the far view, a camera inside, rays from just inside
 // the surface): the largest relative error of the closest-hit distance over the pixels both the
 // exact answer and the backend hit, each backend against the exact root for the ray it traced

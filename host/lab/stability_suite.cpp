@@ -328,6 +328,21 @@ double glassEnergyError(const SceneRender& render, double degrees, Finiteness& f
     return std::abs(double(r.image.at(0, 0).x) - expected) / expected;
 }
 
+// S17's cases: every radius ratio and offset, cylinders and cones.
+struct ThinCone {
+    double ratio, offset;
+    bool tapered;
+};
+std::vector<ThinCone> thinConeCases() {
+    std::vector<ThinCone> cases;
+    for (double ratio : {1e3, 3e3, 1e4}) {
+        for (double offset : {0.0, 1e4}) {
+            for (bool tapered : {false, true}) cases.push_back({ratio, offset, tapered});
+        }
+    }
+    return cases;
+}
+
 // The agreement scene with everything translated by `offset` in every axis.
 Scene agreementScene(double offset);
 
@@ -396,6 +411,7 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         {"no Newton step on quadrics", gpu::kNaiveRefinement},
         {"Moller-Trumbore triangles", gpu::kNaiveTriangle},
         {"plain 1/d in the slab test", gpu::kNaiveInverse},
+        {"cone quadratic about the ray origin", gpu::kNaiveCone},
     };
     // Quick: only each metric's worst case of the full sweep.
     auto sweep = [&](std::initializer_list<double> all, double worst) {
@@ -418,6 +434,11 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         for (double t : sweep({0, 1e3, 1e4}, 1e4)) row.leak = std::max(row.leak, occluderLeaks(render, t, finite));
         for (double k : sweep({0, 1, 2}, 0)) row.watertight = std::max(row.watertight, meshLeaks(render, meshCentres[std::size_t(k)], finite));
         for (double t : sweep({0, 1e2, 1e4, 1e5}, 0)) row.nodeMisses = std::max(row.nodeMisses, nodeFalseMisses(render, bruteForce, t));
+        for (const ThinCone& c : thinConeCases()) {
+            if (o.quick && !(c.ratio == 1e4 && c.offset == 0.0)) continue;
+            const Scene cone = thinConeScene(c.ratio, Vec3(c.offset), c.tapered);
+            row.thinCone = std::max(row.thinCone, thinConeMisclassified(&renderer, cone, options).vulkan);
+        }
         row.axisCost = axisAlignedCostRatio(renderer, finite, bits);
         row.bruteForceMismatch = bvhAgainstBruteForce(renderer, finite, bits);
         for (double k : {0.0, 1.0}) row.invalidRays = std::max(row.invalidRays, invalidRays(render, k, finite));
@@ -498,6 +519,16 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
     for (double radius : {1e3, 1e4, 1e5, 1e6}) {
         pair("S3", "ground sphere R = " + formatNumber(radius) + ", camera 1 above: hit height error in ulp(R)",
              groundHeightError(gpuRenderer, radius), 0.5);
+    }
+    {
+        StabilityResult r{"S17", "thin cones and cylinders, r = D / 1e3, D / 3e3, D / 1e4, at T = 0 and 1e4: % pixels misclassified",
+                          gpu ? 0.0 : -1.0, 0.0, 0.0};
+        for (const ThinCone& c : thinConeCases()) {
+            const BackendPair v = thinConeMisclassified(gpuRenderer, thinConeScene(c.ratio, Vec3(c.offset), c.tapered));
+            r.cpu = std::max(r.cpu, v.cpu);
+            if (gpu) r.vulkan = std::max(r.vulkan, v.vulkan);
+        }
+        results.push_back(r);
     }
     {
         const SceneRender cpuBrute = [](const Scene& s) { return CpuRenderer(s, 0, cpu::PrimitiveSearch::BruteForce).render(); };
@@ -585,13 +616,13 @@ int runStability(const StabilityOptions& o) {
                     "%zu-triangle sphere (best of 3 rounds, variants interleaved)\n\n",
                     timing.width, timing.height, timing.triangles.size());
         std::printf("| variant | S1 far sphere | S2 t error | S3 ulp(R) | S4 acne | S6 leak | S7 watertight | S9 node misses | "
-                    "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | Mrays/s | speed vs robust |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                    "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | S17 thin cones | Mrays/s | speed vs robust |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         std::vector<RobustnessRow> rows = measureRobustness(*context, {});
         for (const RobustnessRow& r : rows) {
-            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.3g | %.4g | %.4g | %.4g | %.2f | %.3f |\n",
+            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.3g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n",
                         r.variant.c_str(), r.farSphere, r.sphereDistance, r.groundHeight, r.acne, r.leak, r.watertight,
-                        r.nodeMisses, r.bruteForceMismatch, r.axisCost, r.invalidRays, r.agreement, r.agreementFar, r.mraysPerSecond,
+                        r.nodeMisses, r.bruteForceMismatch, r.axisCost, r.invalidRays, r.agreement, r.agreementFar, r.thinCone, r.mraysPerSecond,
                         r.mraysPerSecond / rows.front().mraysPerSecond);
         }
     }

@@ -1,4 +1,4 @@
-// stability_suite.h — `eclair-lab stability`: the hard numerical cases S1-S16 built as scenes,
+// stability_suite.h — `eclair-lab stability`: the hard numerical cases S1-S17 built as scenes,
 // rendered on the Vulkan backend and the CPU reference, each measured against an exact answer and
 // a gate (docs/stability.md lists them). The cases that read hit distances, hit points and path
 // signatures are in stability_probes.h.
@@ -43,6 +43,7 @@ struct RobustnessRow {
     double bruteForceMismatch = 0;  // S8, %
     double axisCost = 0;        // S10, ratio
     double invalidRays = 0;     // S11, %
+    double thinCone = 0;        // S17, %
     double mraysPerSecond = 0;
 };
 struct RobustnessOptions {
