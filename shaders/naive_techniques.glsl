@@ -18,32 +18,6 @@ bool textbookSphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0
     return true;
 }
 
-// kNaiveCone: the former cone quadratic, about the ray's own origin: c = |radial|^2 - r^2 subtracts
-// two squares of the size of |o - base|^2 and keeps nothing of r^2 for a thin cone far away.
-bool textbookConeRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec2 valid) {
-    vec3 axis = p.b.xyz;
-    float len = p.b.w, rb = p.c.x;
-    float k = (p.c.y - rb) / len;
-    vec3 f = o - p.a;
-    float fA = dot(f, axis), dA = dot(d, axis);
-    vec3 fR = f - fA * axis, dR = d - dA * axis;
-    float r0 = rb + k * fA;
-    float a = dot(dR, dR) - k * k * dA * dA;
-    float halfB = dot(fR, dR) - k * dA * r0;
-    float c = dot(fR, fR) - r0 * r0;
-    float discriminant = halfB * halfB - a * c;
-    if (discriminant < 0.0f) return false;
-    float q = -halfB - (halfB >= 0.0f ? 1.0f : -1.0f) * sqrt(discriminant);
-    if (q == 0.0f) return false;
-    float ta = c / q;
-    float tb = a != 0.0f ? q / a : ta;
-    t0 = min(ta, tb);
-    t1 = max(ta, tb);
-    float h0 = fA + t0 * dA, h1 = fA + t1 * dA;
-    valid = bvec2(h0 >= 0.0f && h0 <= len, h1 >= 0.0f && h1 <= len);
-    return true;
-}
-
 // kNaiveTriangle: Moller-Trumbore, not watertight; a two-sided hit in (0, tMax).
 bool mollerTrumboreHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, vec3 d, float tMax, out float t,
                        out vec3 weights) {

@@ -97,10 +97,10 @@ bool triangleHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, TriangleRay r, float tMax, o
 // infinite surface solve |radial(o + t d)|^2 = r(h(t))^2, a quadratic in t; only roots with
 // 0 <= h <= length belong to the open cone. The quadratic is solved about the ray's point nearest
 // the axis (clamped to the slab 0 <= h <= length), so its terms are of the size of r^2 and not of
-// |o - base|^2, which cancels to nothing for a thin cone far away (kNaiveCone keeps that form).
-// Returns the roots in ascending order with their validity.
+// |o - base|^2, which cancels to nothing for a thin cone far away (kNaiveCone: the former
+// quadratic, solved about the ray's own origin). Returns the roots in ascending order with their
+// validity.
 bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec2 valid) {
-    if (naive(kNaiveCone)) return textbookConeRoots(p, o, d, t0, t1, valid);
     vec3 axis = p.b.xyz;
     float len = p.b.w, rb = p.c.x;
     float k = (p.c.y - rb) / len;
@@ -109,11 +109,13 @@ bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec
     vec3 fR = f - fA * axis, dR = d - dA * axis;
     float dR2 = dot(dR, dR);
     float tc = dR2 > 0.0f ? -dot(fR, dR) / dR2 : 0.0f;  // closest approach to the axis
-    if (dA != 0.0f) {
+    if (naive(kNaiveCone)) {
+        tc = 0.0f;
+    } else if (dA != 0.0f) {
         float tBase = -fA / dA, tEnd = (len - fA) / dA;
         tc = clamp(tc, min(tBase, tEnd), max(tBase, tEnd));
     }
-    vec3 g = f + tc * d;  // the new origin, relative to the base: no longer than the cone
+    vec3 g = f + tc * d;  // the new origin, relative to the base, in the cone's slab
     float gA = dot(g, axis);
     vec3 gR = g - gA * axis;
     float r0 = rb + k * gA;
