@@ -143,6 +143,7 @@ TEST(TileSize, ClampedToTheImageARequestBeyondTheBindingRangeRenders) {
     Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
     s.width = 48;
     s.height = 40;
+    s.render.aa.mode = AaMode::None;  // tile-sized radiance and probe records (the showcase is adaptive)
     const RenderResult large = gpu.render(s, {.tileSize = 4096});
     expectNoValidationMessages();
     EXPECT_TRUE(large.image.pixels == gpu.render(s, {.tileSize = 16}).image.pixels);
