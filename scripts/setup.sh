@@ -10,7 +10,7 @@ packages=(
     libvulkan-dev glslang-tools spirv-tools    # Vulkan loader and headers, GLSL -> SPIR-V
     mesa-vulkan-drivers                        # lavapipe, the CPU Vulkan device
     vulkan-validationlayers vulkan-tools       # validation in tests, vulkaninfo
-    libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libgtest-dev libtinyobjloader-dev
+    libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libgtest-dev
 )
 
 missing=()

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(eclair_tests
     antialiasing_test.cpp
+    bvh_invariants.cpp
     bvh_test.cpp
     cli_test.cpp
     gpu_layout_test.cpp
@@ -19,6 +20,7 @@ add_executable(eclair_tests
     scene_features_test.cpp
     scene_parity_test.cpp
     stability_test.cpp
+    text_file_test.cpp
     scene_loader_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)
@@ -37,3 +39,7 @@ gtest_discover_tests(eclair_tests
     DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
     DISCOVERY_TIMEOUT 30)
+
+if(ECLAIR_FUZZ)
+    add_subdirectory(fuzz)
+endif()

@@ -2,11 +2,11 @@
 // (axis-aligned and box-grazing ones included).
 #include <iostream>
 #include <random>
-#include <set>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "bvh_invariants.h"
 #include "cpu/cpu_bvh_traversal.h"
 #include "cpu/cpu_geometry.h"
 #include "scene/bvh_builder.h"
@@ -43,36 +43,6 @@ double sphereT(const Sphere& s, const cpu::Ray& ray) {
     return std::numeric_limits<double>::infinity();
 }
 
-void checkInvariants(const Bvh& bvh, std::size_t primitives, const std::vector<Aabb>& boxes,
-                     std::uint32_t maxLeaf) {
-    std::multiset<std::uint32_t> seen(bvh.order.begin(), bvh.order.end());
-    ASSERT_EQ(seen.size(), primitives);
-    for (std::uint32_t i = 0; i < primitives; ++i) ASSERT_EQ(seen.count(i), 1u) << "primitive " << i;
-
-    // Every leaf range is covered exactly once and lies inside its box; children nest.
-    std::vector<int> covered(primitives, 0);
-    for (std::size_t n = 0; n < bvh.nodes.size(); ++n) {
-        const BvhNode& node = bvh.nodes[n];
-        for (int k = 0; k < 2; ++k) {
-            std::uint32_t ref = node.child[static_cast<std::size_t>(k)];
-            const Aabb& box = node.bounds[static_cast<std::size_t>(k)];
-            if (box.empty()) continue;
-            if (BvhRef::isLeaf(ref)) {
-                ASSERT_LE(BvhRef::count(ref), maxLeaf) << "node " << n;
-                for (std::uint32_t i = BvhRef::first(ref); i < BvhRef::first(ref) + BvhRef::count(ref); ++i) {
-                    ++covered[i];
-                    EXPECT_TRUE(box.contains(boxes[bvh.order[i]])) << "node " << n << " prim " << i;
-                }
-            } else {
-                ASSERT_GT(ref, n) << "depth-first order: children follow their parent";
-                const BvhNode& child = bvh.nodes[ref];
-                EXPECT_TRUE(box.contains(child.bounds[0]) && box.contains(child.bounds[1])) << "node " << n;
-            }
-        }
-    }
-    for (std::size_t i = 0; i < primitives; ++i) EXPECT_EQ(covered[i], 1) << "leaf slot " << i;
-}
-
 TEST(BvhBuilder, EveryPrimitiveOnceChildrenInsideParentsLeavesBounded) {
     const unsigned seed = 20261214;
     std::cout << "[ seed     ] " << seed << "\n";
@@ -82,7 +52,7 @@ TEST(BvhBuilder, EveryPrimitiveOnceChildrenInsideParentsLeavesBounded) {
         auto spheres = randomSpheres(rng, count);
         auto boxes = boundsOf(spheres);
         Bvh bvh = buildBvh(boxes, {.maxLeafSize = 4});
-        checkInvariants(bvh, boxes.size(), boxes, 4);
+        EXPECT_EQ(test::bvhProblem(bvh, boxes, 4), "");
         EXPECT_EQ(bvh.stats.nodes, bvh.nodes.size());
         EXPECT_GE(bvh.stats.sahCost, 1.0);
     }
@@ -91,7 +61,7 @@ TEST(BvhBuilder, EveryPrimitiveOnceChildrenInsideParentsLeavesBounded) {
 TEST(BvhBuilder, CoincidentCentroidsStillSplitToBoundedLeaves) {
     std::vector<Aabb> boxes(100, Aabb{Vec3(-1.0), Vec3(1.0)});
     Bvh bvh = buildBvh(boxes, {.maxLeafSize = 8});
-    checkInvariants(bvh, boxes.size(), boxes, 8);
+    EXPECT_EQ(test::bvhProblem(bvh, boxes, 8), "");
     EXPECT_LE(bvh.stats.depth, 5);
 }
 

@@ -1,9 +1,13 @@
 // image_io_test.cpp — PFM and PNG encoding, and atomic writes.
 #include <algorithm>
+#include <csignal>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +85,54 @@ TEST(ImageIo, UnwritableFolderIsAClearError) {
     } catch (const SceneError& e) {
         EXPECT_NE(std::string(e.what()).find("/no/such/folder/out.png: cannot create output file"),
                   std::string::npos) << e.what();
+    }
+}
+
+// Ends a forked child with `signal` while writeFileAtomically has half of 1 MB in its temporary
+// file; the folder must then hold nothing.
+void expectSignalLeavesNoTemporaryFile(int signal) {
+    fs::path dir = scratchFolder("signal" + std::to_string(signal));
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        writeFileAtomically((dir / "out.pfm").string(), std::vector<std::uint8_t>(1 << 20, 7),
+                            [signal] { ::raise(signal); });
+        ::_exit(0);  // not reached: the signal ends the child
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << "status " << status;
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+    EXPECT_TRUE(left.empty()) << "left behind: " << left.front();
+    fs::remove_all(dir);
+}
+
+TEST(ImageIo, SigintOrSigtermDuringAWriteRemovesTheTemporaryFile) {
+    expectSignalLeavesNoTemporaryFile(SIGINT);
+    expectSignalLeavesNoTemporaryFile(SIGTERM);
+}
+
+TEST(ImageIo, SignalHandlersAreRestoredAfterTheWrite) {
+    fs::path dir = scratchFolder("handlers");
+    struct sigaction before {};
+    ::sigaction(SIGTERM, nullptr, &before);
+    writeFileAtomically((dir / "a.pfm").string(), {1, 2, 3});
+    struct sigaction after {};
+    ::sigaction(SIGTERM, nullptr, &after);
+    EXPECT_EQ(before.sa_handler, after.sa_handler);
+    fs::remove_all(dir);
+}
+
+TEST(ImageIo, PfmHeaderWithAHugeSizeIsTruncatedNotAnAllocation) {
+    const std::string header = "PF\n2147483647 2147483647\n-1.0\n";
+    std::vector<std::uint8_t> bytes(header.begin(), header.end());
+    bytes.resize(bytes.size() + 48);
+    try {
+        decodePfm(bytes, "big.pfm");
+        FAIL() << "expected SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_STREQ(e.what(), "big.pfm: truncated PFM data");
     }
 }
 

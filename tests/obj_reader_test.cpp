@@ -1,5 +1,6 @@
 // obj_reader_test.cpp — OBJ/MTL meshes load with the documented material mapping and normals, and
 // bad OBJ input names the file and line.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -122,6 +123,94 @@ TEST_F(ObjReader, MissingFileNamesThePath) {
     } catch (const SceneError& e) {
         EXPECT_NE(std::string(e.what()).find("nope.obj: cannot open OBJ file"), std::string::npos) << e.what();
     }
+}
+
+// The reproductions of the hostile-input report: wherever a line ends, the check and the read
+// see the same line, so an index out of range is an error and never a read past the vertices.
+TEST_F(ObjReader, LoneCarriageReturnEndsALineForTheCheckAndTheRead) {
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nv 0 1 0\n#\rf 1 2 900000\n"),
+              "bad.obj:5: face refers to vertex 900000 but 3 are defined so far");
+    EXPECT_EQ(errorFor("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r"), "bad.obj:4: face refers to vertex 4 but 3 are defined so far");
+    EXPECT_EQ(errorFor("v 0 0 0\r\nv 1 0 0\r\n# note\rf 1 2 -3\r\n"),
+              "bad.obj:4: face refers to vertex -3 but 2 are defined so far");
+    Scene mac = readObj(write("mac.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\r# comment\rf 1 2 3\r"));
+    ASSERT_EQ(mac.triangles.size(), 1u);
+    EXPECT_EQ(mac.triangles[0].vertex[1], Vec3(1, 0, 0));
+}
+
+TEST_F(ObjReader, FormFeedAndVerticalTabSeparateWordsLikeSpaces) {
+    Scene s = readObj(write("ff.obj", "v\f0 0 1\nv\v1 0 1\nv 0\f1\t1\nf\f1 2 3\n"));
+    ASSERT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.triangles[0].vertex[0], Vec3(0, 0, 1));
+    EXPECT_EQ(s.triangles[0].vertex[2], Vec3(0, 1, 1));
+}
+
+// A regular n-gon of radius 1 in the z = 0 plane, as OBJ text, then a triangle after it.
+std::string ngonThenTriangle(int n) {
+    std::string text;
+    for (int k = 0; k < n; ++k) {
+        const double a = 2.0 * M_PI * k / n;
+        text += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+    }
+    text += "v 5 5 1\nv 6 5 1\nv 5 6 1\nf";
+    for (int k = 1; k <= n; ++k) (text += ' ') += std::to_string(k);
+    text += "\nf " + std::to_string(n + 1) + " " + std::to_string(n + 2) + " " + std::to_string(n + 3) + "\n";
+    return text;
+}
+
+TEST_F(ObjReader, FacesOfMoreThan255VerticesAreTriangulatedWhole) {
+    const int n = 300;
+    Scene s = readObj(write("ngon.obj", ngonThenTriangle(n)));
+    ASSERT_EQ(s.triangles.size(), std::size_t(n - 2 + 1));
+    double area = 0.0;
+    for (std::size_t i = 0; i + 1 < s.triangles.size(); ++i) {
+        const Triangle& t = s.triangles[i];
+        const Vec3 normal = glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0]);
+        EXPECT_GT(normal.z, 0.0) << "triangle " << i << " keeps the face's winding";
+        area += 0.5 * normal.z;
+    }
+    EXPECT_NEAR(area, 0.5 * n * std::sin(2.0 * M_PI / n), 1e-4) << "the whole 300-gon, not a sliver of it";
+    const Triangle& last = s.triangles.back();
+    EXPECT_EQ(last.vertex[0], Vec3(5, 5, 1)) << "the face after the 300-gon is still in step";
+    EXPECT_EQ(last.vertex[2], Vec3(5, 6, 1));
+}
+
+TEST_F(ObjReader, FaceOverTheVertexLimitIsAnError) {
+    std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+    for (std::size_t k = 0; k <= kMaxFaceVertices; ++k) (text += ' ') += std::to_string(k % 3 + 1);
+    EXPECT_EQ(errorFor(text), "bad.obj:4: a face of 65537 vertices is more than the limit of 65536");
+}
+
+TEST_F(ObjReader, MtlErrorsNameTheObjLineAndTheMaterialFileLine) {
+    const std::string obj = "mtllib m.mtl\n" + std::string(kQuad) + "f 1 2 3\n";
+    const std::string prefix = "bad.obj:1: mtllib: " + (dir_ / "m.mtl").string();
+    write("m.mtl", "newmtl a\nKd 1 1\n");
+    EXPECT_EQ(errorFor(obj), prefix + ":2: Kd needs 1 or 3 numbers, got 2");
+    write("m.mtl", "Kd 1 1 1\n");
+    EXPECT_EQ(errorFor(obj), prefix + ":1: Kd before any newmtl");
+    write("m.mtl", "newmtl a\nillum 12\n");
+    EXPECT_EQ(errorFor(obj), prefix + ":1: material \"a\": illum 12 is not supported (0-9 are)");
+    write("m.mtl", "newmtl a\nNs inf\n");
+    EXPECT_EQ(errorFor(obj), prefix + ":2: not a finite number: \"inf\"");
+}
+
+TEST_F(ObjReader, MtllibThatIsADirectoryIsAnError) {
+    fs::create_directories(dir_ / "lib.mtl");
+    EXPECT_EQ(errorFor("mtllib lib.mtl\n" + std::string(kQuad) + "f 1 2 3\n"),
+              "bad.obj:1: mtllib: " + (dir_ / "lib.mtl").string() + ": cannot read material file: is a directory");
+}
+
+TEST_F(ObjReader, DissolveWinsOverTrAndAGreyColourNeedsOneNumber) {
+    write("m.mtl", "newmtl a\nillum 4\nd 0.25\nTr 0.9\nKd 0.5\nnewmtl b\nillum 4\nTr 0.125\n");
+    Scene s = readObj(write("m.obj", "mtllib m.mtl\n" + std::string(kQuad) + "usemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n"));
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.materials[0].kt, 0.75);
+    EXPECT_EQ(s.materials[0].diffuse, Vec3(0.5));
+    EXPECT_DOUBLE_EQ(s.materials[1].kt, 0.125);
+}
+
+TEST_F(ObjReader, NulBytesInAnObjAreEscapedInTheMessage) {
+    EXPECT_EQ(errorFor(std::string("v 0 0 0\nv 1 \0 0\n", 16)), "bad.obj:2: expected a number, got \"\\x00\"");
 }
 
 }  // namespace

@@ -2,10 +2,11 @@
 add_library(eclair_io STATIC
     image_io.cpp
     json_reader.cpp
+    mtl_reader.cpp
     nff_reader.cpp
     obj_reader.cpp
     scene_loader.cpp
     text_file.cpp)
 target_link_libraries(eclair_io
     PUBLIC eclair_scene nlohmann_json::nlohmann_json
-    PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader_double eclair_warnings)
+    PRIVATE PkgConfig::STB eclair_warnings)

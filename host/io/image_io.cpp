@@ -7,14 +7,19 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <mutex>
+#include <optional>
 #include <sstream>
 
+#include <climits>
+#include <csignal>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <stb_image_write.h>
 
+#include "io/text_file.h"
 #include "scene/errors.h"
 
 namespace eclair {
@@ -44,6 +49,71 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
     }
     return png;
 }
+
+// The temporary file writeFileAtomically is filling, for the SIGINT/SIGTERM handler: a fixed
+// buffer, set and cleared with both signals blocked, so the handler only reads it.
+char pendingPath[PATH_MAX];
+volatile std::sig_atomic_t pending = 0;
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM};
+struct sigaction previousAction[2];
+
+void removePendingFile(int signal) {
+    if (pending) ::unlink(pendingPath);
+    pending = 0;
+    // Then terminate as the signal would have: the earlier disposition, raised again (delivered
+    // when this handler returns).
+    for (int k = 0; k < 2; ++k) {
+        if (kCleanupSignals[k] == signal) ::sigaction(signal, &previousAction[k], nullptr);
+    }
+    ::raise(signal);
+}
+
+// SIGINT and SIGTERM held back in this thread for the object's lifetime.
+class SignalsBlocked {
+public:
+    SignalsBlocked() {
+        sigset_t set;
+        sigemptyset(&set);
+        for (int s : kCleanupSignals) sigaddset(&set, s);
+        ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+    }
+    ~SignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+    SignalsBlocked(const SignalsBlocked&) = delete;
+    SignalsBlocked& operator=(const SignalsBlocked&) = delete;
+
+private:
+    sigset_t old_;
+};
+
+// While alive, SIGINT and SIGTERM remove `temporary` before ending the process (a signal that
+// was ignored stays ignored). Made with both signals blocked; one at a time.
+class TemporaryFileGuard {
+public:
+    explicit TemporaryFileGuard(const char* temporary) {
+        std::snprintf(pendingPath, sizeof pendingPath, "%s", temporary);
+        pending = 1;
+        struct sigaction action {};
+        action.sa_handler = removePendingFile;
+        sigemptyset(&action.sa_mask);
+        for (int k = 0; k < 2; ++k) {
+            ::sigaction(kCleanupSignals[k], nullptr, &previousAction[k]);
+            installed_[k] = previousAction[k].sa_handler != SIG_IGN;
+            if (installed_[k]) ::sigaction(kCleanupSignals[k], &action, nullptr);
+        }
+    }
+    ~TemporaryFileGuard() {
+        SignalsBlocked blocked;
+        pending = 0;
+        for (int k = 0; k < 2; ++k) {
+            if (installed_[k]) ::sigaction(kCleanupSignals[k], &previousAction[k], nullptr);
+        }
+    }
+    TemporaryFileGuard(const TemporaryFileGuard&) = delete;
+    TemporaryFileGuard& operator=(const TemporaryFileGuard&) = delete;
+
+private:
+    bool installed_[2] = {false, false};
+};
 
 }  // namespace
 
@@ -85,9 +155,13 @@ Image decodePfm(const std::vector<std::uint8_t>& bytes, const std::string& sourc
     if (!in || magic != "PF" || width <= 0 || height <= 0 || scale >= 0.0) {
         throw SceneError(sourceName + ": not a little-endian colour PFM file");
     }
-    auto dataStart = static_cast<std::size_t>(in.tellg()) + 1;  // one whitespace byte
-    std::size_t need = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 12;
-    if (bytes.size() < dataStart + need) throw SceneError(sourceName + ": truncated PFM data");
+    const std::streamoff headerEnd = in.tellg();
+    const std::size_t dataStart = headerEnd < 0 ? bytes.size() : static_cast<std::size_t>(headerEnd) + 1;  // one whitespace byte
+    // Compared as a pixel count, so that no width x height overflows the byte count.
+    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+    if (dataStart > bytes.size() || pixels > (bytes.size() - dataStart) / 12) {
+        throw SceneError(sourceName + ": truncated PFM data");
+    }
     Image image(width, height);
     for (int y = 0; y < height; ++y) {
         std::size_t rowStart = dataStart + static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) * 12;
@@ -97,14 +171,15 @@ Image decodePfm(const std::vector<std::uint8_t>& bytes, const std::string& sourc
 }
 
 Image readPfm(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path + ": cannot open: " + std::strerror(errno));
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return decodePfm(bytes, path);
+    const std::string text = readTextFile(path, "PFM file");
+    return decodePfm(std::vector<std::uint8_t>(text.begin(), text.end()), path);
 }
 
-void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes,
+                         const std::function<void()>& midWrite) {
     namespace fs = std::filesystem;
+    static std::mutex oneAtATime;  // the signal handler knows one temporary file
+    const std::lock_guard lock(oneAtATime);
     fs::path target(path);
     fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     std::string hidden = ".";
@@ -113,34 +188,42 @@ void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t
     std::string pattern = (folder / hidden).string();
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
-    int fd = mkstemp(name.data());
-    if (fd < 0) throw SceneError(path + ": cannot create output file: " + std::strerror(errno));
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            int error = errno;
-            ::close(fd);
-            ::unlink(name.data());
-            throw SceneError(path + ": write failed: " + std::strerror(error));
-        }
-        written += static_cast<std::size_t>(n);
+    if (name.size() > sizeof pendingPath) throw SceneError(path + ": cannot create output file: path too long");
+    // The file is registered for removal before any signal can see it exist.
+    std::optional<TemporaryFileGuard> guard;
+    int fd = -1, createError = 0;
+    {
+        SignalsBlocked blocked;
+        fd = mkstemp(name.data());
+        createError = errno;
+        if (fd >= 0) guard.emplace(name.data());
     }
+    if (fd < 0) throw SceneError(path + ": cannot create output file: " + std::strerror(createError));
+    auto fail = [&](const std::string& what, int error) {
+        if (fd >= 0) ::close(fd);
+        ::unlink(name.data());
+        throw SceneError(path + ": " + what + ": " + std::strerror(error));
+    };
+    auto writeAll = [&](std::size_t from, std::size_t to) {
+        while (from < to) {
+            ssize_t n = ::write(fd, bytes.data() + from, to - from);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) fail("write failed", errno);
+            from += static_cast<std::size_t>(n);
+        }
+    };
+    writeAll(0, bytes.size() / 2);
+    if (midWrite) midWrite();
+    writeAll(bytes.size() / 2, bytes.size());
     // Readable like a file made with the usual umask (mkstemp creates 0600).
     mode_t mask = ::umask(0);
     ::umask(mask);
     ::fchmod(fd, 0666 & ~mask);
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        int error = errno;
-        ::unlink(name.data());
-        throw SceneError(path + ": write failed: " + std::strerror(error));
-    }
-    if (std::rename(name.data(), path.c_str()) != 0) {
-        int error = errno;
-        ::unlink(name.data());
-        throw SceneError(path + ": cannot rename output into place: " + std::strerror(error));
-    }
+    if (::fsync(fd) != 0) fail("write failed", errno);
+    const int closed = ::close(fd);
+    fd = -1;
+    if (closed != 0) fail("write failed", errno);
+    if (std::rename(name.data(), path.c_str()) != 0) fail("cannot rename output into place", errno);
 }
 
 void writeImage(const std::string& path, const Image& image) {

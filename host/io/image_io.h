@@ -1,9 +1,10 @@
 // image_io.h — writing images by extension (.png: clamp, sRGB, 8-bit; .pfm: linear float32) and
 // reading PFM back. Files are written to a temporary name in the same folder and renamed into
-// place, so a failed or interrupted write never leaves a partial file.
+// place, so a failed or interrupted write (SIGINT, SIGTERM) never leaves a partial file.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,10 @@ std::vector<std::uint8_t> encodePfm(const Image& image);
 Image decodePfm(const std::vector<std::uint8_t>& bytes, const std::string& sourceName);
 Image readPfm(const std::string& path);
 
-// Writes `bytes` to `path` atomically (temporary file + rename).
-void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+// Writes `bytes` to `path` atomically (a hidden temporary file in the same folder, then rename).
+// SIGINT or SIGTERM during the write removes the temporary file, then ends the process as the
+// signal would have. `midWrite` (for tests) runs once half the bytes are in the temporary file.
+void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes,
+                         const std::function<void()>& midWrite = {});
 
 }  // namespace eclair

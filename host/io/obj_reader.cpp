@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <limits>
+#include <map>
 #include <numbers>
-#include <sstream>
+#include <set>
 
 #include <glm/geometric.hpp>
-#include <tiny_obj_loader.h>
 
+#include "io/mtl_reader.h"
 #include "io/text_file.h"
 #include "scene/aabb.h"
 #include "scene/errors.h"
@@ -24,243 +23,209 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string_view> splitWords(std::string_view line) {
-    std::vector<std::string_view> words;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        std::size_t start = i;
-        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        if (i > start) words.push_back(line.substr(start, i - start));
-    }
-    return words;
-}
-
-bool parseIndex(std::string_view w, long& value) {
-    auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    return ec == std::errc() && end == w.data() + w.size();
-}
-
-// A line-numbered check of what tinyobjloader accepts silently: numbers (finite, well formed),
-// face sizes and index ranges. Returns the .mtl files named by `mtllib`, with their lines.
-struct MtlReference {
-    std::string name;
-    int line;
-};
-
-std::vector<MtlReference> validateObj(const std::string& text, const std::string& source) {
-    std::vector<MtlReference> mtllibs;
-    long vertices = 0, texcoords = 0, normals = 0;
-    int lineNumber = 0;
-    std::size_t pos = 0;
-    auto fail = [&](const std::string& message) -> void {
-        throw SceneError(source + ":" + std::to_string(lineNumber) + ": " + message);
-    };
-    auto checkIndex = [&](std::string_view w, long count, const char* kind) {
-        long index = 0;
-        if (!parseIndex(w, index) || index == 0) fail(std::string("bad ") + kind + " index \"" + std::string(w) + "\"");
-        long resolved = index > 0 ? index : count + index + 1;
-        if (resolved < 1 || resolved > count) {
-            fail(std::string("face refers to ") + kind + " " + std::to_string(index) + " but " +
-                 std::to_string(count) + " are defined so far");
-        }
-    };
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        std::string_view line(text.data() + pos, end - pos);
-        pos = end + 1;
-        ++lineNumber;
-        if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-        std::vector<std::string_view> w = splitWords(line);
-        if (w.empty()) continue;
-        if (w[0] == "v" || w[0] == "vn" || w[0] == "vt") {
-            std::size_t need = w[0] == "vt" ? 1 : 3;
-            if (w.size() < need + 1) fail(std::string(w[0]) + " needs " + std::to_string(need) + " numbers");
-            for (std::size_t i = 1; i < w.size(); ++i) {
-                double v;
-                if (!parseNumber(w[i], v)) fail("expected a number, got \"" + std::string(w[i]) + "\"");
-                if (!std::isfinite(v)) fail("not a finite number: \"" + std::string(w[i]) + "\"");
-            }
-            (w[0] == "v" ? vertices : w[0] == "vn" ? normals : texcoords)++;
-        } else if (w[0] == "f") {
-            if (w.size() < 4) fail("a face needs at least 3 vertices, got " + std::to_string(w.size() - 1));
-            for (std::size_t i = 1; i < w.size(); ++i) {
-                std::string_view corner = w[i];
-                std::size_t s1 = corner.find('/');
-                checkIndex(corner.substr(0, s1), vertices, "vertex");
-                if (s1 == std::string_view::npos) continue;
-                std::size_t s2 = corner.find('/', s1 + 1);
-                std::string_view vt = corner.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
-                if (!vt.empty()) checkIndex(vt, texcoords, "texture coordinate");
-                if (s2 != std::string_view::npos) checkIndex(corner.substr(s2 + 1), normals, "normal");
-            }
-        } else if (w[0] == "mtllib") {
-            if (w.size() < 2) fail("mtllib names no file");
-            // A file name may contain spaces: take the rest of the line.
-            std::string_view rest = line.substr(line.find("mtllib") + 6);
-            std::string name(rest);
-            name.erase(0, name.find_first_not_of(" \t"));
-            name.erase(name.find_last_not_of(" \t\r") + 1);
-            mtllibs.push_back({name, lineNumber});
-        }
-    }
-    return mtllibs;
-}
+// Triangles of faces without a usable material until the default material's index is known.
+constexpr std::uint32_t kDefaultMaterial = std::numeric_limits<std::uint32_t>::max();
 
 // The .mtl next to the OBJ; files made on case-insensitive systems often differ in case only.
-fs::path findMtl(const fs::path& directory, const MtlReference& ref, const std::string& source) {
-    fs::path exact = directory / ref.name;
-    if (fs::exists(exact)) return exact;
-    std::string lower = ref.name;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+fs::path findMtl(const fs::path& directory, const std::string& name) {
+    const fs::path folder = directory.empty() ? fs::path(".") : directory;
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(directory.empty() ? fs::path(".") : directory, ec)) {
-        std::string candidate = entry.path().filename().string();
-        std::transform(candidate.begin(), candidate.end(), candidate.begin(),
-                       [](unsigned char c) { return char(std::tolower(c)); });
-        if (candidate == lower) return entry.path();
+    if (fs::path exact = directory / name; fs::exists(exact, ec)) return exact;
+    auto lower = [](std::string s) {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        return s;
+    };
+    const std::string wanted = lower(name);
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+        if (lower(entry.path().filename().string()) == wanted) return entry.path();
     }
-    throw SceneError(source + ":" + std::to_string(ref.line) + ": mtllib: material file \"" +
-                     ref.name + "\" not found in " + (directory.empty() ? fs::path(".") : directory).string());
+    throw SceneError("material file \"" + name + "\" not found in " + folder.string());
 }
 
-double largest(const tinyobj::real_t v[3]) { return std::max({double(v[0]), double(v[1]), double(v[2])}); }
-
-Vec3 colour(const tinyobj::real_t v[3]) { return {double(v[0]), double(v[1]), double(v[2])}; }
-
-Material fromMtl(const tinyobj::material_t& mtl, const std::string& source) {
-    Material m;
-    m.name = mtl.name;
-    m.diffuse = glm::max(colour(mtl.diffuse), Vec3(0.0));
-    m.kd = 1.0;
-    m.specular = glm::max(colour(mtl.specular), Vec3(0.0));
-    m.ks = 1.0;
-    m.shininess = std::max(0.0, double(mtl.shininess));
-    m.ka = std::clamp(largest(mtl.ambient), 0.0, 1.0);
-    m.ior = mtl.ior > 0 ? double(mtl.ior) : 1.0;
-    const double reflectivity = std::clamp(largest(mtl.specular), 0.0, 1.0);
-    const double transparency = std::clamp(1.0 - double(mtl.dissolve), 0.0, 1.0);  // d, or 1 - Tr
-    switch (mtl.illum) {
-    case 0:  // colour on, ambient off: Eclair has no emission, shaded as illum 1
-    case 1: m.ks = 0.0; break;
-    case 2: break;
-    case 3: m.kr = reflectivity; break;                                   // reflection, ray traced
-    case 4: case 6: case 9: m.kr = reflectivity; m.kt = transparency; break;  // glass
-    case 5: m.kr = reflectivity; m.fresnel = true; break;                  // Fresnel mirror
-    case 7: m.kr = reflectivity; m.kt = transparency; m.fresnel = true; break;
-    case 8: m.kr = reflectivity; break;                                    // reflection, no ray trace
-    default:
-        throw SceneError(source + ": material \"" + mtl.name + "\": illum " +
-                         std::to_string(mtl.illum) + " is not supported (0-9 are)");
+// The OBJ's state while its lines are read: what has been defined so far.
+class ObjParser {
+public:
+    ObjParser(const std::string& source, const MtlLibraryReader& readMtl) : source_(source), readMtl_(readMtl) {
+        scene_.sourcePath = source;
     }
-    return m;
-}
+
+    void line(std::string_view text, int lineNumber) {
+        lineNumber_ = lineNumber;
+        if (auto hash = text.find('#'); hash != std::string_view::npos) text = text.substr(0, hash);
+        const std::vector<std::string_view> w = splitWords(text);
+        if (w.empty()) return;
+        if (w[0] == "v" || w[0] == "vn") {
+            // "v x y z [w]" and "vn x y z": only x, y, z are used, every number is checked.
+            if (w.size() < 4) fail(std::string(w[0]) + " needs 3 numbers");
+            Vec3 p;
+            for (std::size_t i = 1; i < w.size(); ++i) {
+                const double v = number(w[i]);
+                if (i <= 3) p[int(i - 1)] = v;
+            }
+            (w[0] == "v" ? positions_ : normals_).push_back(p);
+        } else if (w[0] == "vt") {
+            if (w.size() < 2) fail("vt needs 1 number");
+            for (std::size_t i = 1; i < w.size(); ++i) number(w[i]);
+            ++texcoords_;
+        } else if (w[0] == "f") {
+            face(w);
+        } else if (w[0] == "usemtl") {
+            const std::string name(trimmed(text.substr(text.find("usemtl") + 6)));
+            auto it = materialNames_.find(name);
+            material_ = it == materialNames_.end() ? kDefaultMaterial : it->second;
+        } else if (w[0] == "mtllib") {
+            // A file name may contain spaces: the rest of the line.
+            const std::string name(trimmed(text.substr(text.find("mtllib") + 6)));
+            if (name.empty()) fail("mtllib names no file");
+            if (!mtllibs_.insert(name).second) return;
+            std::vector<Material> materials;
+            try {
+                const MtlLibrary library = readMtl_(name);
+                materials = parseMtl(library.text, library.source);
+            } catch (const SceneError& e) {
+                fail(std::string("mtllib: ") + e.what());
+            }
+            for (Material& m : materials) {
+                // The first definition of a name is the one usemtl finds.
+                materialNames_.try_emplace(m.name, static_cast<std::uint32_t>(scene_.materials.size()));
+                scene_.materials.push_back(std::move(m));
+            }
+        }
+        // o, g, s, l, p and the rest name groups or non-face elements: nothing to render.
+    }
+
+    Scene finish() {
+        const auto defaultIndex = static_cast<std::uint32_t>(scene_.materials.size());
+        bool usedDefault = false;
+        for (Triangle& t : scene_.triangles) {
+            if (t.material != kDefaultMaterial) continue;
+            t.material = defaultIndex;
+            usedDefault = true;
+        }
+        if (usedDefault) {
+            Material m;
+            m.name = "default";
+            m.ka = 0.1;
+            m.kd = 0.7;
+            m.ks = 0.2;
+            m.shininess = 32.0;
+            m.diffuse = Vec3(0.8);
+            scene_.materials.push_back(m);
+        }
+        if (scene_.triangles.empty()) throw SceneError(source_ + ": the OBJ file has no faces with area");
+        if (dropped_ > 0) scene_.notes.push_back(source_ + ": dropped " + std::to_string(dropped_) + " zero-area face(s)");
+        return std::move(scene_);
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& message) const {
+        throw SceneError(source_ + ":" + std::to_string(lineNumber_) + ": " + message);
+    }
+
+    double number(std::string_view w) const {
+        double v = 0.0;
+        if (!parseNumber(w, v)) fail("expected a number, got \"" + std::string(w) + "\"");
+        if (!std::isfinite(v)) fail("not a finite number: \"" + std::string(w) + "\"");
+        return v;
+    }
+
+    // A 1-based index, or a negative one counting back from the last defined, into `count`
+    // elements defined so far; returns it 0-based.
+    std::size_t index(std::string_view w, std::size_t count, const char* kind) const {
+        long long value = 0;
+        auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+        if (ec != std::errc() || end != w.data() + w.size() || value == 0) {
+            fail(std::string("bad ") + kind + " index \"" + std::string(w) + "\"");
+        }
+        const long long n = static_cast<long long>(count);
+        const long long resolved = value > 0 ? value : n + value + 1;
+        if (resolved < 1 || resolved > n) {
+            fail(std::string("face refers to ") + kind + " " + std::to_string(value) + " but " + std::to_string(count) +
+                 " are defined so far");
+        }
+        return static_cast<std::size_t>(resolved - 1);
+    }
+
+    // "f v v v ...", each corner "v", "v/vt", "v//vn" or "v/vt/vn".
+    void face(const std::vector<std::string_view>& w) {
+        const std::size_t corners = w.size() - 1;
+        if (corners < 3) fail("a face needs at least 3 vertices, got " + std::to_string(corners));
+        if (corners > kMaxFaceVertices) {
+            fail("a face of " + std::to_string(corners) + " vertices is more than the limit of " +
+                 std::to_string(kMaxFaceVertices));
+        }
+        points_.clear();
+        faceNormals_.clear();
+        bool smooth = true;
+        for (std::size_t i = 1; i < w.size(); ++i) {
+            const std::string_view corner = w[i];
+            const std::size_t s1 = corner.find('/');
+            points_.push_back(positions_[index(corner.substr(0, s1), positions_.size(), "vertex")]);
+            std::size_t s2 = std::string_view::npos;
+            if (s1 != std::string_view::npos) {
+                s2 = corner.find('/', s1 + 1);
+                const std::string_view vt = corner.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
+                if (!vt.empty()) index(vt, texcoords_, "texture coordinate");
+            }
+            if (s2 == std::string_view::npos) {
+                smooth = false;
+                continue;
+            }
+            const Vec3 n = normals_[index(corner.substr(s2 + 1), normals_.size(), "normal")];
+            const double length = glm::length(n);
+            if (!(length > 0.0)) smooth = false;
+            faceNormals_.push_back(length > 0.0 ? n / length : n);
+        }
+        const std::vector<TriangleIndices> triangles = triangulatePolygon(points_);
+        if (triangles.empty()) {
+            ++dropped_;
+            return;
+        }
+        for (const TriangleIndices& t : triangles) {
+            Triangle tri;
+            for (std::size_t k = 0; k < 3; ++k) {
+                tri.vertex[k] = points_[t[k]];
+                if (smooth) tri.normal[k] = faceNormals_[t[k]];
+            }
+            // A sliver of a polygon can still be degenerate on its own.
+            if (glm::length(glm::cross(tri.vertex[1] - tri.vertex[0], tri.vertex[2] - tri.vertex[0])) == 0.0) {
+                ++dropped_;
+                continue;
+            }
+            tri.smooth = smooth;
+            tri.material = material_;
+            scene_.triangles.push_back(tri);
+        }
+    }
+
+    const std::string& source_;
+    const MtlLibraryReader& readMtl_;
+    Scene scene_;
+    int lineNumber_ = 0;
+    std::vector<Vec3> positions_, normals_;
+    std::size_t texcoords_ = 0;
+    std::map<std::string, std::uint32_t> materialNames_;
+    std::set<std::string> mtllibs_;  // each library is read once
+    std::uint32_t material_ = kDefaultMaterial;
+    std::size_t dropped_ = 0;
+    std::vector<Vec3> points_, faceNormals_;  // the current face's corners
+};
 
 }  // namespace
 
+Scene parseObj(std::string_view text, const std::string& sourceName, const MtlLibraryReader& readMtl) {
+    ObjParser parser(sourceName, readMtl);
+    forEachLine(text, [&](std::string_view line, int number) { parser.line(line, number); });
+    return parser.finish();
+}
+
 Scene readObj(const std::string& path) {
-    const fs::path file(path);
     const std::string text = readTextFile(path, "OBJ file");
-    const std::vector<MtlReference> mtllibs = validateObj(text, path);
-    std::string mtlText;
-    for (const MtlReference& ref : mtllibs) {
-        fs::path mtl = findMtl(file.parent_path(), ref, path);
-        mtlText += readTextFile(mtl.string(), "material file") + "\n";
-    }
-
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = false;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(text, mtlText, config) || !reader.Error().empty()) {
-        std::string error = reader.Error();
-        while (!error.empty() && (error.back() == '\n' || error.back() == '\r')) error.pop_back();
-        throw SceneError(path + ": " + (error.empty() ? "cannot parse OBJ" : error));
-    }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
-
-    Scene scene;
-    scene.sourcePath = path;
-    for (const tinyobj::material_t& m : reader.GetMaterials()) scene.materials.push_back(fromMtl(m, path));
-    const std::uint32_t defaultMaterial = static_cast<std::uint32_t>(scene.materials.size());
-    bool usedDefault = false;
-
-    auto position = [&](int i) {
-        std::size_t k = 3 * static_cast<std::size_t>(i);
-        return Vec3(attrib.vertices[k], attrib.vertices[k + 1], attrib.vertices[k + 2]);
-    };
-    auto normalAt = [&](int i) {
-        std::size_t k = 3 * static_cast<std::size_t>(i);
-        return Vec3(attrib.normals[k], attrib.normals[k + 1], attrib.normals[k + 2]);
-    };
-    std::size_t triangleCount = 0;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        for (unsigned char n : shape.mesh.num_face_vertices) triangleCount += n >= 3 ? n - 2u : 0u;
-    }
-    scene.triangles.reserve(triangleCount);
-    std::size_t dropped = 0;
-    std::vector<Vec3> points, normals;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        std::size_t offset = 0;
-        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-            const std::size_t count = shape.mesh.num_face_vertices[f];
-            points.clear();
-            normals.clear();
-            bool smooth = true;
-            for (std::size_t k = 0; k < count; ++k) {
-                const tinyobj::index_t& index = shape.mesh.indices[offset + k];
-                points.push_back(position(index.vertex_index));
-                if (index.normal_index < 0) {
-                    smooth = false;
-                } else {
-                    Vec3 n = normalAt(index.normal_index);
-                    double length = glm::length(n);
-                    if (!(length > 0.0)) smooth = false;
-                    normals.push_back(length > 0.0 ? n / length : n);
-                }
-            }
-            offset += count;
-            int materialId = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
-            std::uint32_t material = materialId >= 0 && std::size_t(materialId) < scene.materials.size()
-                                         ? static_cast<std::uint32_t>(materialId)
-                                         : defaultMaterial;
-            usedDefault |= material == defaultMaterial;
-            std::vector<TriangleIndices> triangles = triangulatePolygon(points);
-            if (triangles.empty()) {
-                ++dropped;
-                continue;
-            }
-            for (const TriangleIndices& t : triangles) {
-                Triangle tri;
-                for (std::size_t k = 0; k < 3; ++k) {
-                    tri.vertex[k] = points[t[k]];
-                    if (smooth) tri.normal[k] = normals[t[k]];
-                }
-                // A sliver of a polygon can still be degenerate on its own.
-                if (glm::length(glm::cross(tri.vertex[1] - tri.vertex[0], tri.vertex[2] - tri.vertex[0])) == 0.0) {
-                    ++dropped;
-                    continue;
-                }
-                tri.smooth = smooth;
-                tri.material = material;
-                scene.triangles.push_back(tri);
-            }
-        }
-    }
-    if (usedDefault) {
-        Material m;
-        m.name = "default";
-        m.ka = 0.1;
-        m.kd = 0.7;
-        m.ks = 0.2;
-        m.shininess = 32.0;
-        m.diffuse = Vec3(0.8);
-        scene.materials.push_back(m);
-    }
-    if (scene.triangles.empty()) throw SceneError(path + ": the OBJ file has no faces with area");
-    if (dropped > 0) scene.notes.push_back(path + ": dropped " + std::to_string(dropped) + " zero-area face(s)");
-    return scene;
+    const fs::path directory = fs::path(path).parent_path();
+    return parseObj(text, path, [&](const std::string& name) {
+        const fs::path mtl = findMtl(directory, name);
+        return MtlLibrary{mtl.string(), readTextFile(mtl.string(), "material file")};
+    });
 }
 
 void frameMeshScene(Scene& scene) {

@@ -1,19 +1,36 @@
-// obj_reader.h — Wavefront OBJ + MTL meshes (through tinyobjloader) into a Scene's triangles and
-// materials. Polygons are ear-clipped; faces whose vertices all carry normals are smooth, others
-// faceted; zero-area faces are dropped (and counted in Scene::notes). MTL mapping (illum table in
-// docs/scene-format.md): Kd -> Sd with kd 1, Ks -> Ss with ks 1, Ns -> n, Ka's largest component
-// -> ka, Ni -> ior; transparency d/Tr -> kt and Ks -> kr only where illum asks for ray tracing.
+// obj_reader.h — Wavefront OBJ meshes (with MTL materials, io/mtl_reader.h) into a Scene's
+// triangles and materials. One pass over the lines both checks and reads them, so errors name the
+// line the data came from. Polygons of any size are ear-clipped; faces whose vertices all carry
+// normals are smooth, others faceted; zero-area faces are dropped (and counted in Scene::notes).
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "scene/scene.h"
 
 namespace eclair {
 
+// The most vertices one face may have (docs/scene-format.md, "Limits").
+inline constexpr std::size_t kMaxFaceVertices = 65536;
+
 // Geometry and materials only (no camera or lights). Throws SceneError naming the file and line
-// for malformed input (bad numbers, NaN, face indices out of range, short faces, missing .mtl).
+// for malformed input (bad numbers, NaN, face indices out of range, short or oversized faces,
+// missing .mtl).
 Scene readObj(const std::string& path);
+
+// A material library an OBJ names: where it was found (for messages) and its text.
+struct MtlLibrary {
+    std::string source;
+    std::string text;
+};
+// Finds and reads the library an OBJ names with "mtllib name"; throws SceneError when it cannot.
+using MtlLibraryReader = std::function<MtlLibrary(const std::string& name)>;
+
+// readObj on text already in memory; `sourceName` is used in messages and as Scene::sourcePath,
+// `readMtl` supplies each mtllib (readObj reads them next to the OBJ file).
+Scene parseObj(std::string_view text, const std::string& sourceName, const MtlLibraryReader& readMtl);
 
 // Gives a bare mesh scene a camera that frames its bounds, a light near the camera and a little
 // ambient light, so `eclair render mesh.obj` shows something sensible.

@@ -1,24 +1,96 @@
 #include "io/text_file.h"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "scene/errors.h"
 
 namespace eclair {
+namespace {
+
+// Closes the descriptor on every way out of readTextFile.
+struct FileDescriptor {
+    int fd;
+    ~FileDescriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+}  // namespace
 
 std::string readTextFile(const std::string& path, const std::string& what) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) throw SceneError(path + ": cannot open " + what + ": " + std::strerror(errno));
-    const std::streamoff size = in.tellg();
-    if (size < 0) throw SceneError(path + ": cannot read " + what + ": not a regular file");
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.seekg(0);
-    in.read(text.data(), size);  // one copy, straight into the string
-    if (in.gcount() != size) throw SceneError(path + ": read error: " + std::strerror(errno));
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
+    FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+    if (file.fd < 0) throw SceneError(path + ": cannot open " + what + ": " + std::strerror(errno));
+    struct stat info {};
+    if (::fstat(file.fd, &info) != 0) throw SceneError(path + ": cannot read " + what + ": " + std::strerror(errno));
+    if (S_ISDIR(info.st_mode)) throw SceneError(path + ": cannot read " + what + ": is a directory");
+    if (!S_ISREG(info.st_mode)) throw SceneError(path + ": cannot read " + what + ": is not a regular file");
+    const auto tooLarge = [&] {
+        return SceneError(path + ": " + what + " is larger than the limit of " + std::to_string(kMaxInputFileBytes) +
+                          " bytes (1 GiB)");
+    };
+    if (std::uint64_t(info.st_size) > kMaxInputFileBytes) throw tooLarge();
+    std::string text(static_cast<std::size_t>(info.st_size), '\0');
+    std::size_t size = 0;
+    char more[65536];
+    for (;;) {
+        // Past the size fstat reported (files under /proc report 0), read on in chunks up to the
+        // limit: the file may have grown.
+        const bool within = size < text.size();
+        char* into = within ? text.data() + size : more;
+        const ssize_t n = ::read(file.fd, into, within ? text.size() - size : sizeof more);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw SceneError(path + ": read error in " + what + ": " + std::strerror(errno));
+        if (n == 0) break;
+        if (!within) {
+            if (size + std::size_t(n) > kMaxInputFileBytes) throw tooLarge();
+            text.append(more, std::size_t(n));
+        }
+        size += static_cast<std::size_t>(n);
+    }
+    text.resize(size);
+    return text;
+}
+
+void forEachLine(std::string_view text, const std::function<void(std::string_view, int)>& line) {
+    int number = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find_first_of("\r\n", pos);
+        if (end == std::string_view::npos) end = text.size();
+        line(text.substr(pos, end - pos), ++number);
+        pos = end + 1;
+        if (end < text.size() && text[end] == '\r' && pos < text.size() && text[pos] == '\n') ++pos;
+    }
+}
+
+namespace {
+bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+}  // namespace
+
+std::vector<std::string_view> splitWords(std::string_view line) {
+    std::vector<std::string_view> words;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && isSpace(line[i])) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !isSpace(line[i])) ++i;
+        if (i > start) words.push_back(line.substr(start, i - start));
+    }
+    return words;
+}
+
+std::string_view trimmed(std::string_view text) {
+    while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
+    while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
     return text;
 }
 

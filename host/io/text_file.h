@@ -1,13 +1,34 @@
-// text_file.h — reads a whole file for the scene readers, with errors that name it.
+// text_file.h — reads a whole input file for the scene readers, with errors that name it, and
+// the line splitting and number parsing the text readers share.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace eclair {
 
-// The file's bytes. Throws SceneError "path: cannot open <what>: reason" or "path: read error".
+// The largest file any reader opens (docs/scene-format.md, "Limits"): 1 GiB.
+inline constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t(1) << 30;
+
+// The bytes of the regular file at `path` ("scene file", "material file" as `what` in messages).
+// Throws SceneError naming the path when it cannot be opened, is a directory, is not a regular
+// file (a FIFO, a device: never opened for reading, so never waited on), is larger than
+// kMaxInputFileBytes (checked before reading), or fails to read.
 std::string readTextFile(const std::string& path, const std::string& what);
+
+// Calls `line(text, number)` for each line of `text`, numbered from 1, without its terminator.
+// A line ends at "\n", "\r\n" or a lone "\r" (old Mac files), so every reader that uses this
+// agrees on what a line is.
+void forEachLine(std::string_view text, const std::function<void(std::string_view, int)>& line);
+
+// The words of `line`, split at whitespace (std::isspace in the C locale: space, \t, \v, \f).
+std::vector<std::string_view> splitWords(std::string_view line);
+
+// `text` without leading and trailing whitespace.
+std::string_view trimmed(std::string_view text);
 
 // The whole of `token` as a decimal number (a leading '+' allowed; "nan" and "inf" parse, so
 // callers check finiteness); false when any character is left over.

@@ -137,8 +137,27 @@ Image referenceFor(GpuRenderer& gpu, const Scene& scene, const std::string& path
     for (int k = 0; k < 2; ++k) {
         const fs::path file = cacheDir / (fs::path(path).stem().string() + "-" + key.str() + "-" + char('a' + k) + ".pfm");
         if (fs::exists(file)) {
-            halves[std::size_t(k)] = readPfm(file.string());
-            continue;
+            // Trusted only when it is a readable PFM of the scene's size with finite pixels.
+            std::string problem;
+            try {
+                Image cached = readPfm(file.string());
+                const bool finite = std::all_of(cached.pixels.begin(), cached.pixels.end(), [](const auto& p) {
+                    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+                });
+                if (cached.width != scene.width || cached.height != scene.height) {
+                    problem = std::to_string(cached.width) + "x" + std::to_string(cached.height) + " instead of " +
+                              std::to_string(scene.width) + "x" + std::to_string(scene.height);
+                } else if (!finite) {
+                    problem = "pixels that are not finite";
+                } else {
+                    halves[std::size_t(k)] = std::move(cached);
+                    continue;
+                }
+            } catch (const SceneError& e) {
+                problem = e.what();
+            }
+            std::fprintf(stderr, "bench-aa: note: ignoring the cached reference %s (%s); rendering it again\n",
+                         file.string().c_str(), problem.c_str());
         }
         Scene s = scene;
         s.render.aa.mode = AaMode::Uniform;

@@ -7,10 +7,30 @@
 
 namespace eclair {
 
+// `text` with each control byte (below 0x20, and 0x7f) written as \xNN: a message that quotes file
+// content is then never cut short at a NUL nor broken by a carriage return. Idempotent.
+inline std::string escapeControlBytes(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte != 0x7f) {
+            out += c;
+            continue;
+        }
+        const char* hex = "0123456789abcdef";
+        out += "\\x";
+        out += hex[byte >> 4];
+        out += hex[byte & 15];
+    }
+    return out;
+}
+
 // Bad user input: a scene file, a key in it, or a command-line value. The message names the
 // file and the JSON path or line, e.g. "scenes/a.json: objects[2].radius: must be > 0 (got -1)".
+// Control bytes in the message are escaped (escapeControlBytes).
 struct SceneError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    explicit SceneError(const std::string& message) : std::runtime_error(escapeControlBytes(message)) {}
 };
 
 // A request that cannot be met on this machine: an unknown device, a tree deeper than the

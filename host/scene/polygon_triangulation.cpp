@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <numeric>
+#include <queue>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 
@@ -24,6 +24,117 @@ bool insideOrOn(const Point2& p, const Point2& a, const Point2& b, const Point2&
     return orient(a, b, p) >= 0.0 && orient(b, c, p) >= 0.0 && orient(c, a, p) >= 0.0;
 }
 
+bool samePoint(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
+
+// The polygon's remaining vertices as a doubly linked ring, and the corners that are not strictly
+// convex: only those can lie inside an ear of a simple polygon, so an ear test looks at them alone
+// and costs O(concave) instead of O(n).
+class EarClipper {
+public:
+    explicit EarClipper(std::vector<Point2> points) : p_(std::move(points)), n_(p_.size()), prev_(n_), next_(n_),
+                                                      alive_(n_, true), listed_(n_, false) {
+        for (std::size_t i = 0; i < n_; ++i) {
+            prev_[i] = std::uint32_t((i + n_ - 1) % n_);
+            next_[i] = std::uint32_t((i + 1) % n_);
+        }
+        for (std::uint32_t i = 0; i < n_; ++i) noteCorner(i);
+    }
+
+    std::vector<TriangleIndices> run() {
+        std::size_t remaining = n_;
+        std::uint32_t here = 0;
+        std::size_t misses = 0;  // ear tests failed since the last clip
+        while (remaining > 3 && misses <= remaining) {
+            const double area = corner(here);
+            if (area == 0.0) {  // collinear: drop the vertex, no sliver
+                here = remove(here, false);
+                --remaining;
+                misses = 0;
+            } else if (area > 0.0 && isEar(here)) {
+                here = remove(here, true);
+                --remaining;
+                misses = 0;
+            } else {
+                here = next_[here];
+                ++misses;
+            }
+        }
+        // No ear in a whole turn: self-intersecting or numerically knotted. Clip the most convex
+        // corner, repeatedly (a heap keeps this O(n log n)).
+        if (remaining > 3) {
+            for (std::uint32_t i = here, k = 0; k < remaining; ++k, i = next_[i]) heap_.push({corner(i), i});
+            while (remaining > 3) {
+                auto [area, i] = heap_.top();
+                heap_.pop();
+                if (!alive_[i] || area != corner(i)) continue;  // stale entry
+                const std::uint32_t a = prev_[i], b = next_[i];
+                here = remove(i, true);
+                --remaining;
+                heap_.push({corner(a), a});
+                heap_.push({corner(b), b});
+            }
+        }
+        if (remaining == 3) {
+            const std::uint32_t a = here, b = next_[a], c = next_[b];
+            if (orient(p_[a], p_[b], p_[c]) != 0.0) triangles_.push_back({a, b, c});
+        }
+        return std::move(triangles_);
+    }
+
+private:
+    double corner(std::uint32_t i) const { return orient(p_[prev_[i]], p_[i], p_[next_[i]]); }
+
+    void noteCorner(std::uint32_t i) {
+        if (corner(i) <= 0.0 && !listed_[i]) {
+            listed_[i] = true;
+            concave_.push_back(i);
+        }
+    }
+
+    bool isEar(std::uint32_t i) const {
+        const std::uint32_t a = prev_[i], c = next_[i];
+        const Point2 &pa = p_[a], &pb = p_[i], &pc = p_[c];
+        for (const std::uint32_t k : concave_) {
+            if (!alive_[k] || k == a || k == i || k == c || corner(k) > 0.0) continue;
+            const Point2& q = p_[k];
+            if (samePoint(q, pa) || samePoint(q, pb) || samePoint(q, pc)) continue;
+            if (insideOrOn(q, pa, pb, pc)) return false;
+        }
+        return true;
+    }
+
+    // Unlinks i (emitting the triangle it closes when `emit`) and returns its successor.
+    std::uint32_t remove(std::uint32_t i, bool emit) {
+        const std::uint32_t a = prev_[i], c = next_[i];
+        if (emit) triangles_.push_back({a, i, c});
+        next_[a] = c;
+        prev_[c] = a;
+        alive_[i] = false;
+        noteCorner(a);
+        noteCorner(c);
+        if (++removed_ % 64 == 0) compact();
+        return c;
+    }
+
+    // Drops list entries for removed or now convex corners.
+    void compact() {
+        std::erase_if(concave_, [&](std::uint32_t k) {
+            const bool stale = !alive_[k] || corner(k) > 0.0;
+            if (stale) listed_[k] = false;
+            return stale;
+        });
+    }
+
+    std::vector<Point2> p_;
+    std::size_t n_;
+    std::vector<std::uint32_t> prev_, next_;
+    std::vector<bool> alive_, listed_;
+    std::vector<std::uint32_t> concave_;
+    std::size_t removed_ = 0;
+    std::priority_queue<std::tuple<double, std::uint32_t>> heap_;
+    std::vector<TriangleIndices> triangles_;
+};
+
 }  // namespace
 
 Vec3 newellNormal(std::span<const Vec3> polygon) {
@@ -39,11 +150,11 @@ Vec3 newellNormal(std::span<const Vec3> polygon) {
 }
 
 std::vector<TriangleIndices> triangulatePolygon(std::span<const Vec3> polygon) {
-    std::vector<TriangleIndices> triangles;
-    if (polygon.size() < 3) return triangles;
+    if (polygon.size() < 3) return {};
     const Vec3 normal = newellNormal(polygon);
     const Vec3 a = glm::abs(normal);
-    if (!(std::max({a.x, a.y, a.z}) > 0.0)) return triangles;
+    if (!(std::max({a.x, a.y, a.z}) > 0.0)) return {};
+    if (polygon.size() == 3) return {{0, 1, 2}};
 
     // Project onto the plane of the two axes other than the normal's dominant one, keeping the
     // polygon counter-clockwise in 2D.
@@ -53,67 +164,7 @@ std::vector<TriangleIndices> triangulatePolygon(std::span<const Vec3> polygon) {
     std::vector<Point2> points;
     points.reserve(polygon.size());
     for (const Vec3& p : polygon) points.push_back({p[u], flip ? -p[v] : p[v]});
-
-    if (polygon.size() == 3) {
-        triangles.push_back({0, 1, 2});
-        return triangles;
-    }
-    std::vector<std::uint32_t> ring(polygon.size());
-    std::iota(ring.begin(), ring.end(), 0u);
-    auto isEar = [&](std::size_t i) {
-        const std::size_t n = ring.size();
-        const Point2& prev = points[ring[(i + n - 1) % n]];
-        const Point2& here = points[ring[i]];
-        const Point2& next = points[ring[(i + 1) % n]];
-        if (orient(prev, here, next) <= 0.0) return false;  // reflex or collinear corner
-        for (std::size_t k = 0; k < n; ++k) {
-            if (k == i || k == (i + 1) % n || k == (i + n - 1) % n) continue;
-            const Point2& p = points[ring[k]];
-            bool coincident = (p.x == prev.x && p.y == prev.y) || (p.x == here.x && p.y == here.y) ||
-                              (p.x == next.x && p.y == next.y);
-            if (!coincident && insideOrOn(p, prev, here, next)) return false;
-        }
-        return true;
-    };
-    auto clip = [&](std::size_t i, bool emit) {
-        const std::size_t n = ring.size();
-        if (emit) triangles.push_back({ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]});
-        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-    };
-    while (ring.size() > 3) {
-        bool clipped = false;
-        for (std::size_t i = 0; i < ring.size(); ++i) {
-            const std::size_t n = ring.size();
-            const Point2& prev = points[ring[(i + n - 1) % n]];
-            const Point2& next = points[ring[(i + 1) % n]];
-            if (orient(prev, points[ring[i]], next) == 0.0) {  // collinear: drop the vertex
-                clip(i, false);
-                clipped = true;
-                break;
-            }
-            if (isEar(i)) {
-                clip(i, true);
-                clipped = true;
-                break;
-            }
-        }
-        if (!clipped) {
-            // Self-intersecting or numerically knotted: take the most convex corner.
-            std::size_t best = 0;
-            double bestArea = -std::numeric_limits<double>::infinity();
-            for (std::size_t i = 0; i < ring.size(); ++i) {
-                const std::size_t n = ring.size();
-                double area = orient(points[ring[(i + n - 1) % n]], points[ring[i]],
-                                     points[ring[(i + 1) % n]]);
-                if (area > bestArea) bestArea = area, best = i;
-            }
-            clip(best, true);
-        }
-    }
-    if (orient(points[ring[0]], points[ring[1]], points[ring[2]]) != 0.0) {
-        triangles.push_back({ring[0], ring[1], ring[2]});
-    }
-    return triangles;
+    return EarClipper(std::move(points)).run();
 }
 
 }  // namespace eclair
