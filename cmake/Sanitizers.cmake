@@ -1,8 +1,11 @@
-# ECLAIR_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer (aborting on the first report)
-# on every target of this tree. ECLAIR_FUZZ: Clang only; also libFuzzer's coverage on every target
-# and the fuzz targets of tests/fuzz, with bounded runs as CTest tests labelled `fuzz`.
+# ECLAIR_SANITIZE (GCC or Clang): AddressSanitizer and UndefinedBehaviorSanitizer, aborting on the
+# first report, on every target of this tree; scripts/sanitize.sh runs the whole suite so built.
+# ECLAIR_FUZZ (Clang): a fuzz tree: sanitizers plus libFuzzer's coverage on the readers, the scene
+# model and the CPU reference, and the fuzz targets of tests/fuzz with bounded runs as CTest tests
+# labelled `fuzz`. (The Vulkan backend, the executables and the GoogleTest suite are not built
+# there: Debian's Clang 14 lacks std::source_location, which the backend uses.)
 option(ECLAIR_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
-option(ECLAIR_FUZZ "Build the libFuzzer targets (needs Clang; turns ECLAIR_SANITIZE on)" OFF)
+option(ECLAIR_FUZZ "Build the libFuzzer targets only (needs Clang; turns ECLAIR_SANITIZE on)" OFF)
 
 if(ECLAIR_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -4,6 +4,9 @@
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(cpu)
-add_subdirectory(vulkan)
-add_subdirectory(app)
-add_subdirectory(lab)
+# A fuzz tree (ECLAIR_FUZZ, Clang) needs only the readers, the scene model and the CPU reference.
+if(NOT ECLAIR_FUZZ)
+    add_subdirectory(vulkan)
+    add_subdirectory(app)
+    add_subdirectory(lab)
+endif()

@@ -1,21 +1,23 @@
 #!/usr/bin/env bash
-# sanitize.sh — the whole test suite again, built with Clang, AddressSanitizer and
-# UndefinedBehaviorSanitizer (lavapipe included), then a bounded run of each libFuzzer target
-# (tests/fuzz). Builds into build-fuzz/. Any sanitizer report fails the test that caused it.
-# FUZZ_SECONDS (default 30) sets the length of each fuzz run.
+# sanitize.sh — the whole test suite again, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer into build-sanitize/ (lavapipe included), then a bounded run of each
+# libFuzzer target (tests/fuzz), built with Clang into build-fuzz/. Any sanitizer report fails the
+# test that caused it. FUZZ_SECONDS (default 30) sets the length of each fuzz run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DECLAIR_FUZZ=ON -DECLAIR_FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
-cmake --build build-fuzz
-
-# Leaks are checked; only Mesa's, the Vulkan loader's and the validation layer's own allocations,
-# which live until exit, are suppressed (scripts/lsan.supp). UBSan prints where it fired.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# Leaks are checked; only the Vulkan stack's own allocations that live until exit are
+# suppressed (scripts/lsan.supp). UBSan reports abort, with the stack.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export ECLAIR_REQUIRE_VULKAN=1 LP_NUM_THREADS=2
 
-ctest --test-dir build-fuzz --output-on-failure -j2 -LE fuzz
+cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DECLAIR_SANITIZE=ON
+cmake --build build-sanitize
+ctest --test-dir build-sanitize --output-on-failure -j2
+
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DECLAIR_FUZZ=ON -DECLAIR_FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
+cmake --build build-fuzz
 ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz

@@ -39,7 +39,3 @@ gtest_discover_tests(eclair_tests
     DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
     DISCOVERY_TIMEOUT 30)
-
-if(ECLAIR_FUZZ)
-    add_subdirectory(fuzz)
-endif()

@@ -65,6 +65,19 @@ TEST(BvhBuilder, CoincidentCentroidsStillSplitToBoundedLeaves) {
     EXPECT_LE(bvh.stats.depth, 5);
 }
 
+// Found by fuzz_scene (tests/fuzz/corpus/scene/regression-bvh-nan-bin): boxes near the largest
+// double made a bin index NaN before its conversion to int (undefined; UBSan's report).
+TEST(BvhBuilder, BoundsNearTheLargestDoubleStillBuildAValidTree) {
+    const double big = std::numeric_limits<double>::max();
+    std::vector<Aabb> boxes;
+    for (double x : {-big, -1e308, -1e300, -1.0, 0.0, 1.0, 1e19, 1e300, 1e308, big}) {
+        boxes.push_back(Aabb{Vec3(x, -1.0, 0.0), Vec3(x, 1.0, 1e300)});
+        boxes.push_back(Aabb{Vec3(-big, x, -big), Vec3(big, x, big)});
+    }
+    Bvh bvh = buildBvh(boxes, {.maxLeafSize = 2});
+    EXPECT_EQ(test::bvhProblem(bvh, boxes, 2), "");
+}
+
 TEST(BvhBuilder, EmptyInputGivesAnEmptyTree) {
     Bvh bvh = buildBvh({});
     EXPECT_TRUE(bvh.nodes.empty());

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
@@ -242,6 +243,31 @@ TEST_F(Cli, BenchAaKeepsItsCacheUnderTheOutputFolder) {
     std::size_t entries = 0;
     for (const auto& e : fs::directory_iterator(dir_)) entries += e.path().filename() != "ok.json";
     EXPECT_EQ(entries, 1u) << "only report/ was written beside the scene";
+}
+
+// A cached reference is a file anyone can replace: a valid PFM of the wrong size once made
+// bench-aa read past the image (a heap overflow); it must be noticed and rendered again.
+TEST_F(Cli, BenchAaRendersAgainACachedReferenceOfTheWrongSize) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    const std::string arguments = "bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") +
+                                  " --width 8 --height 8 --reference-spp 16 --repeat 1 --adaptive 1:4:4:0";
+    RunResult first = runLab(arguments);
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    std::vector<fs::path> cached;
+    for (const auto& e : fs::directory_iterator(path("cache"))) cached.push_back(e.path());
+    ASSERT_EQ(cached.size(), 2u);
+    writeImage(cached[0].string(), Image(2, 2));  // valid PFM, wrong size
+    Image poisoned(8, 8);
+    poisoned.at(3, 3).y = std::numeric_limits<float>::infinity();
+    writeImage(cached[1].string(), poisoned);
+    RunResult second = runLab(arguments);
+    ASSERT_EQ(second.exitCode, 0) << second.output;
+    EXPECT_NE(second.output.find("ignoring the cached reference " + cached[0].string() + " (2x2 instead of 8x8)"),
+              std::string::npos) << second.output;
+    EXPECT_NE(second.output.find("ignoring the cached reference " + cached[1].string() + " (pixels that are not finite)"),
+              std::string::npos) << second.output;
+    EXPECT_EQ(readPfm(cached[0].string()).width, 8) << "rendered again and cached";
 }
 
 TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {

@@ -100,8 +100,12 @@ private:
         return BvhRef::leaf(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(count));
     }
 
+    // Clamped before the conversion: bounds near the largest double make (centroid - lo) * scale
+    // infinite or NaN, and converting those to int is undefined. NaN goes to bin 0.
     int binOf(double centroid, double lo, double scale) const {
-        return std::clamp(static_cast<int>((centroid - lo) * scale), 0, settings_.bins - 1);
+        const double bin = (centroid - lo) * scale;
+        if (!(bin > 0.0)) return 0;
+        return bin < double(settings_.bins - 1) ? static_cast<int>(bin) : settings_.bins - 1;
     }
 
     // The cheapest binned split over the three axes (axis -1 when no axis has extent).

@@ -16,8 +16,8 @@ using TriangleIndices = std::array<std::uint32_t, 3>;
 // Triangles over indices into `polygon`, each in the polygon's own winding order. Zero-area
 // slivers from collinear vertices are dropped. Empty when the polygon has zero area (fewer than
 // three vertices, all collinear, or coincident). Works in the plane of the polygon's Newell
-// normal; a self-intersecting polygon still yields a covering set of triangles. O(n r) for n
-// vertices of which r are reflex, O(n log n) more for a self-intersecting one.
+// normal; a self-intersecting polygon still yields a covering set of triangles. Ear tests look
+// only at reflex corners near the ear (a grid), so a 65536-vertex star takes milliseconds.
 std::vector<TriangleIndices> triangulatePolygon(std::span<const Vec3> polygon);
 
 // The Newell normal: area-weighted, not normalised; zero for a degenerate polygon.

@@ -20,12 +20,21 @@ namespace {
     std::abort();
 }
 
+bool environmentSays(const char* name) {
+    const char* value = std::getenv(name);
+    return value && std::string(value) == "1";
+}
+
 bool nonFiniteAllowed() {
-    static const bool allowed = [] {
-        const char* value = std::getenv("ECLAIR_FUZZ_ALLOW_NONFINITE");
-        return value && std::string(value) == "1";
-    }();
+    static const bool allowed = environmentSays("ECLAIR_FUZZ_ALLOW_NONFINITE");
     return allowed;
+}
+
+// ECLAIR_FUZZ_VERBOSE=1: one line per input saying whether it was accepted, or why not (to see
+// what a corpus reaches).
+void tell(const std::string& verdict) {
+    static const bool verbose = environmentSays("ECLAIR_FUZZ_VERBOSE");
+    if (verbose) std::fprintf(stderr, "fuzz input: %s\n", verdict.c_str());
 }
 
 }  // namespace
@@ -60,16 +69,20 @@ int runTarget(const std::uint8_t* data, std::size_t size, const std::function<Sc
     Scene scene;
     try {
         scene = load(std::string_view(reinterpret_cast<const char*>(data), size));
-    } catch (const SceneError&) {
+    } catch (const SceneError& e) {
+        tell(std::string("rejected: ") + e.what());
         return 0;
-    } catch (const UnsupportedError&) {
+    } catch (const UnsupportedError& e) {
+        tell(std::string("unsupported: ") + e.what());
         return 0;
     } catch (const std::exception& e) {
         defect(std::string("the reader threw something other than SceneError: ") + e.what());
     }
+    tell("accepted");
     try {
         checkAcceptedScene(scene);
-    } catch (const UnsupportedError&) {
+    } catch (const UnsupportedError& e) {
+        tell(std::string("unsupported at render: ") + e.what());
         return 0;  // e.g. more primitives than a BVH reference addresses
     } catch (const std::exception& e) {
         defect(std::string("an accepted scene failed to render: ") + e.what());

@@ -4,6 +4,9 @@
 // byte-level mutation of JSON text rarely reaches. The loader validates it; an accepted scene
 // goes through the oracle of fuzz_oracle.h (BVH invariants, a finite 4 x 4 CPU render).
 #include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <fuzzer/FuzzedDataProvider.h>
@@ -20,22 +23,31 @@ using nlohmann::json;
 double number(FuzzedDataProvider& in) {
     static constexpr double kEdges[] = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, -1e-300, 4.9e-324, 1e-12, 1e12,
                                         1e19, -1e19, 1e154, 1e300, -1e300, DBL_MAX, -DBL_MAX, 180.0, 1e-9};
-    switch (in.ConsumeIntegralInRange(0, 3)) {
+    switch (in.ConsumeIntegralInRange(0, 7)) {
     case 0: return in.PickValueInArray(kEdges);
     case 1: return in.ConsumeFloatingPoint<double>();
     default: return in.ConsumeFloatingPointInRange(-20.0, 20.0);
     }
 }
 
+// Values the loader requires to be >= 0 or in [0, 1]: mostly valid, so that scenes get past
+// validation to the BVH and the render, sometimes anything.
+double nonNegative(FuzzedDataProvider& in) { return in.ConsumeIntegralInRange(0, 7) == 0 ? number(in) : std::abs(number(in)); }
+double fraction(FuzzedDataProvider& in) { return in.ConsumeIntegralInRange(0, 7) == 0 ? number(in) : in.ConsumeProbability<double>(); }
+
 json vec3(FuzzedDataProvider& in) { return json::array({number(in), number(in), number(in)}); }
+json colour(FuzzedDataProvider& in) { return json::array({nonNegative(in), nonNegative(in), nonNegative(in)}); }
 
 json material(FuzzedDataProvider& in) {
     json m = json::object();
-    for (const char* key : {"ka", "kd", "ks", "n", "kr", "kt", "ior"}) {
-        if (in.ConsumeBool()) m[key] = number(in);
+    for (const char* key : {"ka", "kd", "ks", "n", "ior"}) {
+        if (in.ConsumeBool()) m[key] = nonNegative(in);
+    }
+    for (const char* key : {"kr", "kt"}) {
+        if (in.ConsumeBool()) m[key] = fraction(in);
     }
     for (const char* key : {"diffuse", "specular"}) {
-        if (in.ConsumeBool()) m[key] = vec3(in);
+        if (in.ConsumeBool()) m[key] = colour(in);
     }
     if (in.ConsumeBool()) m["fresnel"] = in.ConsumeBool();
     return m;
@@ -53,8 +65,8 @@ json light(FuzzedDataProvider& in) {
         l["edge_v"] = vec3(in);
         l["samples"] = json::array({in.ConsumeIntegralInRange(0, 5), in.ConsumeIntegralInRange(0, 5)});
     }
-    if (in.ConsumeBool()) l["intensity"] = vec3(in);
-    if (in.ConsumeBool()) l["attenuation"] = vec3(in);
+    if (in.ConsumeBool()) l["intensity"] = colour(in);
+    if (in.ConsumeBool()) l["attenuation"] = colour(in);
     return l;
 }
 
@@ -62,17 +74,17 @@ json object(FuzzedDataProvider& in, int materials) {
     json o = json::object();
     const std::string name = "m" + std::to_string(in.ConsumeIntegralInRange(0, materials - 1));
     switch (in.ConsumeIntegralInRange(0, 6)) {
-    case 0: o = {{"type", "sphere"}, {"center", vec3(in)}, {"radius", number(in)}}; break;
+    case 0: o = {{"type", "sphere"}, {"center", vec3(in)}, {"radius", nonNegative(in)}}; break;
     case 1: o = {{"type", "plane"}, {"point", vec3(in)}, {"normal", vec3(in)}}; break;
     case 2:
         o = {{"type", "triangle"}, {"vertices", json::array({vec3(in), vec3(in), vec3(in)})}};
         if (in.ConsumeBool()) o["normals"] = json::array({vec3(in), vec3(in), vec3(in)});
         break;
     case 3:
-        o = {{"type", "cone"}, {"base", vec3(in)}, {"apex", vec3(in)}, {"base_radius", number(in)},
-             {"apex_radius", number(in)}};
+        o = {{"type", "cone"}, {"base", vec3(in)}, {"apex", vec3(in)}, {"base_radius", nonNegative(in)},
+             {"apex_radius", nonNegative(in)}};
         break;
-    case 4: o = {{"type", "cylinder"}, {"base", vec3(in)}, {"apex", vec3(in)}, {"radius", number(in)}}; break;
+    case 4: o = {{"type", "cylinder"}, {"base", vec3(in)}, {"apex", vec3(in)}, {"radius", nonNegative(in)}}; break;
     default: {
         o = {{"type", in.ConsumeBool() ? "mesh" : "include"},
              {"file", in.ConsumeBool() ? "meshes/l_prism.obj" : "meshes/icosphere.obj"}};
@@ -90,19 +102,20 @@ json object(FuzzedDataProvider& in, int materials) {
 }
 
 json scene(FuzzedDataProvider& in) {
+    // Each camera key a quarter of the time: a random camera is mostly an invalid one.
     json s = json::object();
     json camera = json::object();
-    if (in.ConsumeBool()) camera["from"] = vec3(in);
-    if (in.ConsumeBool()) camera["at"] = vec3(in);
-    if (in.ConsumeBool()) camera["up"] = vec3(in);
-    if (in.ConsumeBool()) camera["fov"] = number(in);
+    for (const char* key : {"from", "at", "up"}) {
+        if (in.ConsumeIntegralInRange(0, 3) == 0) camera[key] = vec3(in);
+    }
+    if (in.ConsumeIntegralInRange(0, 3) == 0) camera["fov"] = in.ConsumeBool() ? number(in) : in.ConsumeFloatingPointInRange(0.0, 180.0);
     s["camera"] = camera;
-    if (in.ConsumeBool()) s["background"] = vec3(in);
-    if (in.ConsumeBool()) s["ambient"] = vec3(in);
+    if (in.ConsumeBool()) s["background"] = colour(in);
+    if (in.ConsumeBool()) s["ambient"] = colour(in);
     json render = json::object();
     if (in.ConsumeBool()) render["max_depth"] = in.ConsumeIntegralInRange(0, 3);
-    if (in.ConsumeBool()) render["min_weight"] = number(in);
-    if (in.ConsumeBool()) render["ray_attenuation"] = vec3(in);
+    if (in.ConsumeBool()) render["min_weight"] = fraction(in);
+    if (in.ConsumeBool()) render["ray_attenuation"] = colour(in);
     if (in.ConsumeBool()) render["shadows"] = in.ConsumeBool();
     s["render"] = render;
     const int materials = in.ConsumeIntegralInRange(1, 3);
@@ -120,5 +133,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const std::string source = std::string(eclair::fuzz::scenesFolder()) + "/fuzz-scene.json";
     FuzzedDataProvider input(data, size);
     const std::string text = scene(input).dump();
+    static const bool verbose = std::getenv("ECLAIR_FUZZ_VERBOSE") != nullptr;
+    if (verbose) std::fprintf(stderr, "fuzz scene: %s\n", text.c_str());
     return eclair::fuzz::runTarget(data, size, [&](std::string_view) { return eclair::parseSceneJson(text, source); });
 }
