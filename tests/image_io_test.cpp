@@ -125,9 +125,11 @@ TEST(ImageIo, SignalHandlersAreRestoredAfterTheWrite) {
 }
 
 TEST(ImageIo, PfmHeaderWithAHugeSizeIsTruncatedNotAnAllocation) {
-    const std::string header = "PF\n2147483647 2147483647\n-1.0\n";
+    // 12 * 2147380029 * 715862424 bytes wrap around 2^64 to 11936: a size check in bytes would
+    // pass these 12000 bytes and allocate the image.
+    const std::string header = "PF\n2147380029 715862424\n-1.0\n";
     std::vector<std::uint8_t> bytes(header.begin(), header.end());
-    bytes.resize(bytes.size() + 48);
+    bytes.resize(bytes.size() + 12000);
     try {
         decodePfm(bytes, "big.pfm");
         FAIL() << "expected SceneError";
