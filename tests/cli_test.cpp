@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
@@ -181,6 +182,30 @@ TEST_F(Cli, BadNffExitsOneWithFileAndLine) {
     RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("bad.nff:9: negative sphere radius"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+// The hostile-input report's reproduction: exit 139 (a read past the vertices) before.
+TEST_F(Cli, ObjFaceHiddenBehindALoneCarriageReturnExitsOne) {
+    std::string scene = write("cr.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n#\rf 1 2 900000\n");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("cr.obj:5: face refers to vertex 900000 but 3 are defined so far"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+// A directory as an include was "internal error: std::bad_alloc" (exit 4); a FIFO hung.
+TEST_F(Cli, DirectoryOrFifoAsASceneOrIncludeExitsOne) {
+    fs::create_directories(path("part.json"));
+    ASSERT_EQ(::mkfifo(path("pipe.nff").c_str(), 0600), 0);
+    std::string scene = write("with.json", R"({"objects": [{"type": "include", "file": "part.json"}]})");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("part.json: cannot read scene file: is a directory"), std::string::npos) << r.output;
+    r = run("render " + path("pipe.nff") + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("pipe.nff: cannot read scene file: is not a regular file"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
 }
 
