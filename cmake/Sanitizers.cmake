@@ -15,9 +15,12 @@ if(ECLAIR_FUZZ)
     set(ECLAIR_SANITIZE ON CACHE BOOL "Build everything with -fsanitize=address,undefined" FORCE)
 endif()
 
+# float-cast-overflow (a double out of an integer's range, NaN included, converted to it) is
+# undefined behaviour that GCC's -fsanitize=undefined leaves out; it is named explicitly.
 if(ECLAIR_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-    add_link_options(-fsanitize=address,undefined)
+    add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer -g)
+    add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(ECLAIR_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)

@@ -58,6 +58,7 @@ constexpr int kCleanupSignals[] = {SIGINT, SIGTERM};
 struct sigaction previousAction[2];
 
 void removePendingFile(int signal) {
+    const int savedErrno = errno;
     if (pending) ::unlink(pendingPath);
     pending = 0;
     // Then terminate as the signal would have: the earlier disposition, raised again (delivered
@@ -66,6 +67,7 @@ void removePendingFile(int signal) {
         if (kCleanupSignals[k] == signal) ::sigaction(signal, &previousAction[k], nullptr);
     }
     ::raise(signal);
+    errno = savedErrno;
 }
 
 // SIGINT and SIGTERM held back in this thread for the object's lifetime.
