@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(eclair_tests
     antialiasing_test.cpp
     binary_runner.cpp
+    bvh_invariants.cpp
     bvh_test.cpp
     camera_basis_test.cpp
     cli_test.cpp
@@ -31,6 +32,7 @@ add_executable(eclair_tests
     scene_validation_test.cpp
     stability_test.cpp
     stats_json_test.cpp
+    text_file_test.cpp
     scene_loader_test.cpp
     surface_id_test.cpp
     test_support.cpp

@@ -1,5 +1,9 @@
 // cli_test.cpp — the eclair binary end to end: exit codes, messages, and no partial output.
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
@@ -193,6 +197,30 @@ TEST_F(Cli, BadNffExitsOneWithFileAndLine) {
     EXPECT_FALSE(fs::exists(path("out.png")));
 }
 
+// The hostile-input report's reproduction: exit 139 (a read past the vertices) before.
+TEST_F(Cli, ObjFaceHiddenBehindALoneCarriageReturnExitsOne) {
+    std::string scene = write("cr.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n#\rf 1 2 900000\n");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("cr.obj:5: face refers to vertex 900000 but 3 are defined so far"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+// A directory as an include was "internal error: std::bad_alloc" (exit 4); a FIFO hung.
+TEST_F(Cli, DirectoryOrFifoAsASceneOrIncludeExitsOne) {
+    fs::create_directories(path("part.json"));
+    ASSERT_EQ(::mkfifo(path("pipe.nff").c_str(), 0600), 0);
+    std::string scene = write("with.json", R"({"objects": [{"type": "include", "file": "part.json"}]})");
+    RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("part.json: cannot read scene file: is a directory"), std::string::npos) << r.output;
+    r = run("render " + path("pipe.nff") + " -o " + path("out.png") + " --backend cpu");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("pipe.nff: cannot read scene file: is not a regular file"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
 TEST_F(Cli, NoShadowsFlagTracesNoShadowRays) {
     RunResult r = run("render " + test::sourcePath("scenes/spd/tetra-sf3.nff") + " -o " + path("out.pfm") +
                       " --backend cpu --width 16 --height 16 --no-shadows");
@@ -252,6 +280,31 @@ TEST_F(Cli, BenchAaKeepsItsCacheUnderTheOutputFolder) {
     std::size_t entries = 0;
     for (const auto& e : fs::directory_iterator(dir_)) entries += e.path().filename() != "ok.json";
     EXPECT_EQ(entries, 1u) << "only report/ was written beside the scene";
+}
+
+// A cached reference is a file anyone can replace: a valid PFM of the wrong size once made
+// bench-aa read past the image (a heap overflow); it must be noticed and rendered again.
+TEST_F(Cli, BenchAaRendersAgainACachedReferenceOfTheWrongSize) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    const std::string arguments = "bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") +
+                                  " --width 8 --height 8 --reference-spp 16 --repeat 1 --adaptive 1:4:4:0";
+    RunResult first = runLab(arguments);
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    std::vector<fs::path> cached;
+    for (const auto& e : fs::directory_iterator(path("cache"))) cached.push_back(e.path());
+    ASSERT_EQ(cached.size(), 2u);
+    writeImage(cached[0].string(), Image(2, 2));  // valid PFM, wrong size
+    Image poisoned(8, 8);
+    poisoned.at(3, 3).y = std::numeric_limits<float>::infinity();
+    writeImage(cached[1].string(), poisoned);
+    RunResult second = runLab(arguments);
+    ASSERT_EQ(second.exitCode, 0) << second.output;
+    EXPECT_NE(second.output.find("ignoring the cached reference " + cached[0].string() + " (2x2 instead of 8x8)"),
+              std::string::npos) << second.output;
+    EXPECT_NE(second.output.find("ignoring the cached reference " + cached[1].string() + " (pixels that are not finite)"),
+              std::string::npos) << second.output;
+    EXPECT_EQ(readPfm(cached[0].string()).width, 8) << "rendered again and cached";
 }
 
 TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
