@@ -11,6 +11,7 @@ packages=(
     mesa-vulkan-drivers                        # lavapipe, the CPU Vulkan device
     vulkan-validationlayers vulkan-tools       # validation in tests, vulkaninfo
     libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libgtest-dev libtinyobjloader-dev
+    man-db                                     # the install test renders the generated man pages
 )
 
 missing=()

@@ -40,7 +40,8 @@ TEST_F(CommandLine, MisspeltCommandsOptionsAndChoicesGetASuggestion) {
         {false, "render " + scene + " --aa unifrom", "eclair: error: --aa: 'unifrom' is not one of none, uniform, adaptive; did you mean 'uniform'?"},
         {false, "render " + scene + " --backend vulkn", "did you mean 'vulkan'?"},
         {false, "compare a.png b.png --max-rsme 1", "unknown option '--max-rsme' for 'eclair compare'; did you mean '--max-rmse'?"},
-        {false, "--verison", "eclair: error: unknown option '--verison'; did you mean '--version'?"},
+        {false, "--verison", "eclair: error: unknown option '--verison' for 'eclair'; did you mean '--version'?"},
+        {false, "--quiet render " + scene, "eclair: error: unknown option '--quiet' for 'eclair'"},
         {true, "stabilty", "eclair-lab: error: unknown command 'stabilty'; did you mean 'stability'?"},
         {true, "stability --cpu-onyl", "eclair-lab: error: unknown option '--cpu-onyl' for 'eclair-lab stability'; did you mean '--cpu-only'?"},
     };

@@ -138,14 +138,13 @@ std::optional<int> ProgramCommandLine::parse(int argc, const char* const* argv) 
         for (const CLI::App* c : commands_) where = c->parsed() ? c : where;
         return usageError(uncapitalised(e.what()), where);
     }
-    const CLI::App* parsed = command();
-    if (!parsed) {
-        if (!app_.remaining().empty()) {
-            const std::string option = app_.remaining().front();
-            return usageError("unknown option '" + option + "'" + didYouMean(option, optionSpellings(app_)), nullptr);
-        }
-        return usageError("no command given; expected one of " + joined(names, ", "), nullptr);
+    if (!app_.remaining().empty()) {  // before the command: only --help and --version belong there
+        const std::string option = app_.remaining().front();
+        return usageError("unknown option '" + option + "' for '" + program_ + "'" + didYouMean(option, optionSpellings(app_)),
+                          nullptr);
     }
+    const CLI::App* parsed = command();
+    if (!parsed) return usageError("no command given; expected one of " + joined(names, ", "), nullptr);
     if (std::string problem = leftoverProblem(*parsed); !problem.empty()) return usageError(problem, parsed);
     return std::nullopt;
 }
