@@ -50,6 +50,17 @@ json raysJson(const RayCounts& c) {
             {"total", c.total()}};
 }
 
+json bvhJson(const BvhStats& b) {
+    return {{"build_ms", b.buildMilliseconds}, {"nodes", b.nodes}, {"leaves", b.leaves}, {"depth", b.depth},
+            {"mean_leaf_size", b.meanLeafSize}, {"max_leaf_size", b.maxLeafSize}, {"sah_cost", b.sahCost}};
+}
+
+json timesJson(const RenderTimes& t, const RenderResult& r) {
+    const json detection = r.adaptiveDetectSeconds >= 0.0 ? json(r.adaptiveDetectSeconds) : json(nullptr);
+    return {{"load", t.load},   {"setup", t.setup}, {"render", t.render},
+            {"write", t.write}, {"total", t.total}, {"adaptive_detection", detection}};
+}
+
 json mraysJson(const RayCounts& c, double seconds) {
     return {{"camera", mraysPerSecond(c.camera, seconds)},
             {"shadow", mraysPerSecond(c.shadow, seconds)},
@@ -65,7 +76,6 @@ json renderStatsJson(const RenderReport& report) {
     const RenderResult& r = report.result;
     const RenderDevice& d = report.device;
     const RenderTimes& t = report.times;
-    const BvhStats& b = r.bvh;
     json device{{"backend", d.backend == Backend::Vulkan ? "vulkan" : "cpu"},
                 {"name", d.name},
                 {"type", d.type},
@@ -98,21 +108,8 @@ json renderStatsJson(const RenderReport& report) {
           {"shadows", scene.render.shadows},
           {"antialiasing", antialiasingJson(scene.render.aa, r)},
           {"samples", r.rays.camera}}},
-        {"bvh",
-         {{"build_ms", b.buildMilliseconds},
-          {"nodes", b.nodes},
-          {"leaves", b.leaves},
-          {"depth", b.depth},
-          {"mean_leaf_size", b.meanLeafSize},
-          {"max_leaf_size", b.maxLeafSize},
-          {"sah_cost", b.sahCost}}},
-        {"times_seconds",
-         {{"load", t.load},
-          {"setup", t.setup},
-          {"render", t.render},
-          {"write", t.write},
-          {"total", t.total},
-          {"adaptive_detection", r.adaptiveDetectSeconds >= 0.0 ? json(r.adaptiveDetectSeconds) : json(nullptr)}}},
+        {"bvh", bvhJson(r.bvh)},
+        {"times_seconds", timesJson(t, r)},
         {"rays", raysJson(r.rays)},
         {"mrays_per_second", mraysJson(r.rays, t.render)},
     };
