@@ -12,6 +12,7 @@ packages=(
     vulkan-validationlayers vulkan-tools       # validation in tests, vulkaninfo
     libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libgtest-dev
     clang libclang-rt-dev                      # libFuzzer and sanitizer runtimes (scripts/sanitize.sh)
+    man-db                                     # the install test renders the generated man pages
 )
 
 missing=()
