@@ -17,6 +17,10 @@ endif()
 
 # float-cast-overflow (a double out of an integer's range, NaN included, converted to it) is
 # undefined behaviour that GCC's -fsanitize=undefined leaves out; it is named explicitly.
+# The build type scripts/sanitize.sh uses for the suite: -O1 (what ASan recommends) and line
+# tables only, which halves the compile time of -O2 -g.
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "C++ flags of the Sanitize build type")
+
 if(ECLAIR_SANITIZE)
     add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                         -fno-omit-frame-pointer -g)

@@ -13,7 +13,7 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export ECLAIR_REQUIRE_VULKAN=1 LP_NUM_THREADS=2
 
-cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DECLAIR_SANITIZE=ON
+cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DECLAIR_SANITIZE=ON
 cmake --build build-sanitize
 ctest --test-dir build-sanitize --output-on-failure -j2
 
