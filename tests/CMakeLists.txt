@@ -18,6 +18,7 @@ add_executable(eclair_tests
     primitive_test.cpp
     render_parity_test.cpp
     scene_features_test.cpp
+    scene_merge_test.cpp
     scene_parity_test.cpp
     stability_test.cpp
     text_file_test.cpp

@@ -1,5 +1,6 @@
 #include "scene/scene_merge.h"
 
+#include <algorithm>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -33,7 +34,11 @@ void mergeScene(Scene& target, const Scene& part, const MergeOptions& o, const s
         c.material = material(c.material);
         target.cones.push_back(c);
     }
-    target.triangles.reserve(target.triangles.size() + part.triangles.size());
+    // Grown geometrically: an exact reserve on each of N merged meshes would copy every earlier
+    // triangle again each time (quadratic in N).
+    if (const std::size_t need = target.triangles.size() + part.triangles.size(); need > target.triangles.capacity()) {
+        target.triangles.reserve(std::max(need, 2 * target.triangles.capacity()));
+    }
     for (Triangle tri : part.triangles) {
         for (Vec3& v : tri.vertex) v = t.point(v);
         for (Vec3& n : tri.normal) n = t.normal(n);
