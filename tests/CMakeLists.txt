@@ -28,6 +28,7 @@ add_executable(eclair_tests
     render_parity_test.cpp
     render_progress_test.cpp
     scene_features_test.cpp
+    scene_merge_test.cpp
     scene_parity_test.cpp
     scene_validation_test.cpp
     stability_test.cpp
