@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # fuzz-seeds.sh — (re)writes the seed inputs (seed-*) of tests/fuzz/corpus/ from scenes/; the
-# other inputs there (regression-*, known-nonfinite-*) are kept. The result is checked in.
+# other inputs there (regression-*) are kept. The result is checked in.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 corpus=tests/fuzz/corpus

@@ -1,6 +1,7 @@
 #include "io/json_reader.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "io/text_file.h"
 #include "scene/errors.h"
@@ -11,6 +12,18 @@ namespace {
 std::string typeName(const nlohmann::json& v) { return v.type_name(); }
 
 }  // namespace
+
+std::optional<long long> integerWithin(const nlohmann::json& v, long long lo, long long hi) {
+    if (v.is_number_unsigned()) {  // 0 to 2^64 - 1: compared unsigned, so 2^63 and above stay large
+        const auto u = v.get<std::uint64_t>();
+        if (hi < 0 || u > static_cast<std::uint64_t>(hi) || (lo > 0 && u < static_cast<std::uint64_t>(lo))) return std::nullopt;
+        return static_cast<long long>(u);
+    }
+    if (!v.is_number_integer()) return std::nullopt;
+    const auto i = v.get<std::int64_t>();
+    if (i < lo || i > hi) return std::nullopt;
+    return static_cast<long long>(i);
+}
 
 ObjectReader::ObjectReader(const nlohmann::json& value, std::string path, std::string file)
     : value_(value), path_(std::move(path)), file_(std::move(file)) {
@@ -52,9 +65,9 @@ int ObjectReader::integer(const std::string& key, int fallback) {
     if (!has(key)) return fallback;
     const nlohmann::json& v = child(key);
     if (!v.is_number_integer()) fail(key, "expected an integer, got " + typeName(v));
-    auto i = v.get<long long>();
-    if (i < -1'000'000'000LL || i > 1'000'000'000LL) fail(key, "integer out of range");
-    return static_cast<int>(i);
+    const std::optional<long long> i = integerWithin(v, -1'000'000'000LL, 1'000'000'000LL);
+    if (!i) fail(key, "integer out of range (" + v.dump() + " is outside [-1000000000, 1000000000])");
+    return static_cast<int>(*i);
 }
 
 bool ObjectReader::boolean(const std::string& key, bool fallback) {

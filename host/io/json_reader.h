@@ -6,6 +6,7 @@
 //   camera.finish();                                 // "file: camera.foo: unknown key"
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
 
@@ -13,6 +14,10 @@
 #include <nlohmann/json.hpp>
 
 namespace eclair {
+
+// The value of `v` when it is a JSON integer in [lo, hi]; nullopt for any other value, including
+// integers beyond 64 bits' range (never wrapped into it).
+std::optional<long long> integerWithin(const nlohmann::json& v, long long lo, long long hi);
 
 class ObjectReader {
 public:

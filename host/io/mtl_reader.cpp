@@ -9,6 +9,7 @@
 
 #include "io/text_file.h"
 #include "scene/errors.h"
+#include "scene/scene_validation.h"
 
 namespace eclair {
 namespace {
@@ -50,6 +51,8 @@ Material toMaterial(const MtlEntry& e, const std::string& where) {
         throw SceneError(where + ": material \"" + e.name + "\": illum " + std::to_string(e.illum) +
                          " is not supported (0-9 are)");
     }
+    // What the values above make together (kt times Kd, say) is checked as the model's rule.
+    if (SceneProblem p = materialProblem(m)) throw SceneError(where + ": material \"" + e.name + "\": " + p.message());
     return m;
 }
 
@@ -69,6 +72,10 @@ std::vector<Material> parseMtl(std::string_view text, const std::string& source)
             double v = 0.0;
             if (!parseNumber(w[i], v)) fail("expected a number, got \"" + std::string(w[i]) + "\"");
             if (!std::isfinite(v)) fail("not a finite number: \"" + std::string(w[i]) + "\"");
+            // Colours, exponents and indices alike (docs/scene-format.md, "Limits").
+            if (!(std::abs(v) <= kMaxColour)) {
+                fail(std::string(w[0]) + ": \"" + std::string(w[i]) + "\" is out of range (at most " + formatNumber(kMaxColour) + ")");
+            }
             return v;
         };
         auto one = [&] {
@@ -99,7 +106,12 @@ std::vector<Material> parseMtl(std::string_view text, const std::string& source)
         else if (w[0] == "Kd") e.kd = colour();
         else if (w[0] == "Ks") e.ks = colour();
         else if (w[0] == "Ns") e.ns = one();
-        else if (w[0] == "Ni") e.ni = one();
+        else if (w[0] == "Ni") {
+            e.ni = one();
+            if (e.ni > 0.0 && !(e.ni >= kMinIor && e.ni <= kMaxIor)) {  // 0 or less reads as 1
+                fail("Ni must be in [" + formatNumber(kMinIor) + ", " + formatNumber(kMaxIor) + "] (got " + formatNumber(e.ni) + ")");
+            }
+        }
         else if (w[0] == "d") e.dissolve = one(), e.hasD = true;
         else if (w[0] == "Tr") {
             const double tr = one();

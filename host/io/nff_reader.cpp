@@ -9,11 +9,10 @@
 #include "render_limits.h"
 #include "scene/errors.h"
 #include "scene/polygon_triangulation.h"
+#include "scene/scene_validation.h"
 
 namespace eclair {
 namespace {
-
-constexpr int kMaxPolygonVertices = 1 << 20;
 
 // Whitespace-separated tokens with their line numbers; `#` comments run to the end of a line.
 class Tokens {
@@ -55,7 +54,9 @@ public:
 
     int integer(const char* what) {
         double v = number(what);
-        if (v != std::floor(v) || std::abs(v) > 1e9) fail(std::string(what) + " must be an integer");
+        if (v != std::floor(v) || std::abs(v) > 1e9) {
+            fail(std::string(what) + " must be an integer in [-1000000000, 1000000000]");
+        }
         return static_cast<int>(v);
     }
 
@@ -109,6 +110,19 @@ struct NffReader {
     bool haveMaterial = false;
     std::vector<int> lightLines;  // lights are scaled to 1/sqrt(N) at the end
 
+    // Fails on the model's rule for the item just read (scene/scene_validation.h), naming the
+    // directive: "s: radius: must be in [1e-06, 1e+06] (got 1e+19)".
+    void require(const char* directive, const SceneProblem& problem) {
+        if (problem) in.fail(std::string(directive) + ": " + (problem.key.empty() ? problem.problem : problem.message()));
+    }
+
+    // Refuses the primitives past kMaxScenePrimitives before they are stored.
+    void makeRoom(std::size_t more) {
+        if (primitiveCount(scene) + more > kMaxScenePrimitives) {
+            in.fail("the file holds more than the limit of " + std::to_string(kMaxScenePrimitives) + " primitives");
+        }
+    }
+
     void readView() {
         int line = in.line();
         in.expect("from");
@@ -134,6 +148,7 @@ struct NffReader {
             glm::length(glm::cross(glm::normalize(view), glm::normalize(scene.camera.up))) < 1e-9) {
             in.failAt(line, "view: up is zero or parallel to the viewing direction");
         }
+        if (SceneProblem p = cameraProblem(scene.camera)) in.failAt(line, "view: " + p.message());
         haveView = true;
     }
 
@@ -150,6 +165,7 @@ struct NffReader {
                 in.fail("light colour must not be negative");
             }
         }
+        require("l", pointLightProblem(light));
         scene.pointLights.push_back(light);
     }
 
@@ -181,6 +197,7 @@ struct NffReader {
         m.kr = ks;
         m.ka = 0.0;
         m.specular = Vec3(1.0);
+        require("f", materialProblem(m));
         scene.materials.push_back(m);
         haveMaterial = true;
     }
@@ -198,6 +215,8 @@ struct NffReader {
         s.radius = in.number("sphere radius");
         if (s.radius < 0.0) in.fail("negative sphere radius (NFF's inside-only spheres) is not supported");
         if (s.radius == 0.0) in.fail("sphere radius must be positive");
+        require("s", sphereProblem(s));
+        makeRoom(1);
         s.material = material;
         scene.spheres.push_back(s);
     }
@@ -214,6 +233,8 @@ struct NffReader {
         }
         if (c.baseRadius == 0.0 && c.apexRadius == 0.0) in.fail("cone has two zero radii");
         if (glm::length(c.apex - c.base) == 0.0) in.fail("cone base and apex coincide");
+        require("c", coneProblem(c));
+        makeRoom(1);
         c.material = material;
         scene.cones.push_back(c);
     }
@@ -224,11 +245,15 @@ struct NffReader {
         std::uint32_t material = currentMaterial(directive);
         int count = in.integer("vertex count");
         if (count < 3) in.fail(std::string(directive) + ": a polygon needs at least 3 vertices, got " + std::to_string(count));
-        if (count > kMaxPolygonVertices) in.fail(std::string(directive) + ": too many vertices");
+        if (std::size_t(count) > kMaxPolygonVertices) {
+            in.fail(std::string(directive) + ": a polygon of " + std::to_string(count) + " vertices is more than the limit of " +
+                    std::to_string(kMaxPolygonVertices));
+        }
         std::vector<Vec3> points, normals;
         points.reserve(static_cast<std::size_t>(count));
         for (int i = 0; i < count; ++i) {
             points.push_back(in.vec3("vertex coordinate"));
+            require(directive, coordinateProblem(points.back()));
             if (patch) {
                 Vec3 n = in.vec3("vertex normal");
                 if (glm::length(n) == 0.0) in.fail("pp: zero vertex normal");
@@ -239,6 +264,7 @@ struct NffReader {
         if (triangles.empty()) {
             in.failAt(line, std::string(directive) + ": degenerate polygon (zero area)");
         }
+        makeRoom(triangles.size());
         for (const TriangleIndices& t : triangles) {
             Triangle tri;
             for (int k = 0; k < 3; ++k) {
@@ -260,6 +286,7 @@ struct NffReader {
                 if (scene.background.x < 0 || scene.background.y < 0 || scene.background.z < 0) {
                     in.fail("background colour must not be negative");
                 }
+                require("b", colourProblem(scene.background));
             } else if (directive == "l") readLight();
             else if (directive == "f") readMaterial();
             else if (directive == "s") readSphere();

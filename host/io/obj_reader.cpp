@@ -17,6 +17,7 @@
 #include "scene/aabb.h"
 #include "scene/errors.h"
 #include "scene/polygon_triangulation.h"
+#include "scene/scene_validation.h"
 
 namespace eclair {
 namespace {
@@ -126,6 +127,9 @@ private:
         double v = 0.0;
         if (!parseNumber(w, v)) fail("expected a number, got \"" + std::string(w) + "\"");
         if (!std::isfinite(v)) fail("not a finite number: \"" + std::string(w) + "\"");
+        if (!(std::abs(v) <= kMaxCoordinate)) {
+            fail("\"" + std::string(w) + "\" is out of range (coordinates must be within +-" + formatNumber(kMaxCoordinate) + ")");
+        }
         return v;
     }
 
@@ -180,6 +184,9 @@ private:
         if (triangles.empty()) {
             ++dropped_;
             return;
+        }
+        if (scene_.triangles.size() + triangles.size() > kMaxScenePrimitives) {
+            fail("the file holds more than the limit of " + std::to_string(kMaxScenePrimitives) + " primitives");
         }
         for (const TriangleIndices& t : triangles) {
             Triangle tri;

@@ -8,12 +8,13 @@
 #include <string>
 #include <string_view>
 
+#include "scene/polygon_triangulation.h"
 #include "scene/scene.h"
 
 namespace eclair {
 
-// The most vertices one face may have (docs/scene-format.md, "Limits").
-inline constexpr std::size_t kMaxFaceVertices = 65536;
+// The most vertices one face may have (docs/scene-format.md, "Limits"): any polygon's limit.
+inline constexpr std::size_t kMaxFaceVertices = kMaxPolygonVertices;
 
 // Geometry and materials only (no camera or lights). Throws SceneError naming the file and line
 // for malformed input (bad numbers, NaN, face indices out of range, short or oversized faces,

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
@@ -21,14 +22,21 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr int kMaxIncludeDepth = 8;
-
-// Where a scene is being loaded from: the folder relative paths start in, and the chain of files
-// being included (to refuse cycles).
+// Where a scene is being loaded from: the folder relative paths start in, the chain of files
+// being included (to refuse cycles), and how many files the whole load has read so far.
 struct LoadContext {
     fs::path directory;
     std::vector<std::string> chain;  // canonical paths, outermost first
+    std::shared_ptr<std::size_t> filesRead = std::make_shared<std::size_t>(0);
 };
+
+// Counts one more file (scene, include or mesh) read by this load; refuses the one past the limit.
+void countFile(const LoadContext& context, const std::string& path) {
+    if (++*context.filesRead > kMaxSceneFiles) {
+        throw SceneError(path + ": the scene reads more than " + std::to_string(kMaxSceneFiles) +
+                         " files (every include and mesh counts each time it is read)");
+    }
+}
 
 Scene loadSceneFile(const std::string& path, LoadContext context);
 
@@ -131,13 +139,20 @@ void readLight(ObjectReader r, Scene& scene) {
         light.edgeU = r.requiredVec3("edge_u");
         light.edgeV = r.requiredVec3("edge_v");
         if (r.has("samples")) {
+            // Exact integers in range: a count read through a narrower type would wrap
+            // (2^32 + 1 read as 1).
             const json& s = r.child("samples");
-            if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() ||
-                !s[1].is_number_integer()) {
+            if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer()) {
                 r.fail("samples", "expected an array of 2 integers");
             }
-            light.samplesU = s[0].get<int>();
-            light.samplesV = s[1].get<int>();
+            const std::optional<long long> u = integerWithin(s[0], 1, kMaxAreaLightSamples);
+            const std::optional<long long> v = integerWithin(s[1], 1, kMaxAreaLightSamples);
+            if (!u || !v) {
+                r.fail("samples", "each count must be in [1, " + std::to_string(kMaxAreaLightSamples) + "] (got " + s[0].dump() +
+                                      " x " + s[1].dump() + ")");
+            }
+            light.samplesU = static_cast<int>(*u);
+            light.samplesV = static_cast<int>(*v);
         }
         light.intensity = r.vec3("intensity", light.intensity);
         light.attenuation = r.vec3("attenuation", light.attenuation);
@@ -264,6 +279,7 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
             if (type == "mesh") {
                 std::string ext = path.extension().string();
                 if (ext != ".obj" && ext != ".OBJ") r.fail("file", "a mesh must be an .obj file (use \"include\" for scenes)");
+                countFile(context, path.string());
                 part = readObj(path.string());
             } else {
                 options.lights = r.boolean("lights", true);
@@ -359,6 +375,7 @@ Scene loadSceneFile(const std::string& path, LoadContext context) {
     if (int(context.chain.size()) >= kMaxIncludeDepth) {
         throw SceneError(path + ": includes nested deeper than " + std::to_string(kMaxIncludeDepth));
     }
+    countFile(context, path);
     context.chain.push_back(key);
     context.directory = fs::path(path).parent_path();
 

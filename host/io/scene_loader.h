@@ -1,12 +1,20 @@
 // scene_loader.h — reads a scene file (docs/scene-format.md) into a validated Scene.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
 #include "scene/scene.h"
 
 namespace eclair {
+
+// Limits of one load (docs/scene-format.md, "Limits"): how deep includes nest, and how many files
+// (the scene, its includes and meshes, each counted every time it is read) one load reads, so that
+// files including each other several times cannot multiply the work (8 files each including the
+// next 10 times would otherwise read 10^8 files).
+inline constexpr int kMaxIncludeDepth = 8;
+inline constexpr std::size_t kMaxSceneFiles = 1024;
 
 // Loads the scene file at `path` (.json, .nff or .obj) and validates the model it makes
 // (sceneProblem, scene/scene_validation.h). Throws SceneError naming the file and the JSON path

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -12,6 +13,10 @@
 namespace eclair {
 
 using TriangleIndices = std::array<std::uint32_t, 3>;
+
+// The most vertices one polygon (an OBJ face, an NFF "p" or "pp") may have (docs/scene-format.md,
+// "Limits"): ear clipping one that large takes milliseconds for ordinary polygons.
+inline constexpr std::size_t kMaxPolygonVertices = 65536;
 
 // Triangles over indices into `polygon`, each in the polygon's own winding order. Zero-area
 // slivers from collinear vertices are dropped. Empty when the polygon has zero area (fewer than

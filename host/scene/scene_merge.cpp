@@ -10,6 +10,11 @@
 namespace eclair {
 
 void mergeScene(Scene& target, const Scene& part, const MergeOptions& o, const std::string& where) {
+    // Checked before anything is copied: includes that repeat each other multiply primitives.
+    if (const std::size_t total = primitiveCount(target) + primitiveCount(part); total > o.maxPrimitives) {
+        throw SceneError(where + ": the scene would hold " + std::to_string(total) + " primitives, more than the limit of " +
+                         std::to_string(o.maxPrimitives));
+    }
     const Transform& t = o.transform;
     const std::uint32_t materialBase = static_cast<std::uint32_t>(target.materials.size());
     auto material = [&](std::uint32_t m) { return o.material ? *o.material : materialBase + m; };

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "bvh_layout.h"
 #include "render_limits.h"
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
@@ -14,11 +15,18 @@ namespace eclair {
 namespace {
 
 constexpr double kUnitLengthTolerance = 1e-6;
+static_assert(kMaxScenePrimitives <= gpu::kBvhMaxFirst, "every scene the loader accepts has a BVH the shader addresses");
 
 // " (got v)", v as printf's %g shows it (a stream's default format).
 std::string got(double v) {
     std::ostringstream text;
     text << " (got " << v << ")";
+    return text.str();
+}
+
+std::string formatted(double v) {
+    std::ostringstream text;
+    text << v;
     return text.str();
 }
 
@@ -40,9 +48,10 @@ SceneProblem positive(const std::string& key, double v) {
     return {};
 }
 
-SceneProblem nonNegative(const std::string& key, double v) {
+SceneProblem nonNegative(const std::string& key, double v, double hi) {
     if (SceneProblem p = finite(key, v)) return p;
     if (!(v >= 0.0)) return {key, "must be >= 0" + got(v)};
+    if (!(v <= hi)) return {key, "must be <= " + formatted(hi) + got(v)};
     return {};
 }
 
@@ -62,24 +71,30 @@ SceneProblem inRange(const std::string& key, int v, int lo, int hi) {
     return {};
 }
 
+// Finite, each component within +-kMaxCoordinate.
 SceneProblem finiteVector(const std::string& key, const Vec3& v) {
     for (int i = 0; i < 3; ++i) {
         if (!std::isfinite(v[i])) return {key, "element " + std::to_string(i) + " is not finite" + got(v[i])};
+        if (!(std::abs(v[i]) <= kMaxCoordinate)) {
+            return {key, "element " + std::to_string(i) + " must be in [-" + formatted(kMaxCoordinate) + ", " +
+                             formatted(kMaxCoordinate) + "]" + got(v[i])};
+        }
     }
     return {};
 }
 
-SceneProblem nonNegativeVector(const std::string& key, const Vec3& v) {
-    if (SceneProblem p = finiteVector(key, v)) return p;
+SceneProblem nonNegativeVector(const std::string& key, const Vec3& v, double hi) {
     for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(v[i])) return {key, "element " + std::to_string(i) + " is not finite" + got(v[i])};
         if (!(v[i] >= 0.0)) return {key, "element " + std::to_string(i) + " must be >= 0" + got(v[i])};
+        if (!(v[i] <= hi)) return {key, "element " + std::to_string(i) + " must be <= " + formatted(hi) + got(v[i])};
     }
     return {};
 }
 
-// f(d) = 1 / (a0 + a1 d + a2 d^2): coefficients >= 0, not all zero.
+// f(d) = 1 / (a0 + a1 d + a2 d^2): coefficients in [0, kMaxAttenuation], not all zero.
 SceneProblem attenuation(const std::string& key, const Vec3& a) {
-    if (SceneProblem p = nonNegativeVector(key, a)) return p;
+    if (SceneProblem p = nonNegativeVector(key, a, kMaxAttenuation)) return p;
     if (a == Vec3(0.0)) return {key, "attenuation [a0, a1, a2] must not be all zero"};
     return {};
 }
@@ -133,7 +148,11 @@ SceneProblem lightsProblem(const char* list, const std::vector<Light>& lights, S
 
 }  // namespace
 
-SceneProblem colourProblem(const Vec3& colour) { return nonNegativeVector("", colour); }
+SceneProblem colourProblem(const Vec3& colour) { return nonNegativeVector("", colour, kMaxColour); }
+
+SceneProblem coordinateProblem(const Vec3& point) { return finiteVector("", point); }
+
+std::size_t primitiveCount(const Scene& s) { return s.spheres.size() + s.triangles.size() + s.cones.size() + s.planes.size(); }
 
 SceneProblem cameraProblem(const Camera& c) {
     if (SceneProblem p = firstOf({finiteVector("from", c.from), finiteVector("at", c.at), finiteVector("up", c.up)})) return p;
@@ -168,13 +187,26 @@ SceneProblem renderProblem(const RenderSettings& s) {
 }
 
 SceneProblem materialProblem(const Material& m) {
-    return firstOf({nonNegative("ka", m.ka), nonNegative("kd", m.kd), nonNegative("ks", m.ks), nonNegative("n", m.shininess),
-                    nonNegativeVector("diffuse", m.diffuse), nonNegativeVector("specular", m.specular),
-                    inRange("kr", m.kr, 0.0, 1.0), inRange("kt", m.kt, 0.0, 1.0), positive("ior", m.ior)});
+    if (SceneProblem p = firstOf({nonNegative("ka", m.ka, kMaxCoefficient), nonNegative("kd", m.kd, kMaxCoefficient),
+                                  nonNegative("ks", m.ks, kMaxCoefficient), nonNegative("n", m.shininess, kMaxExponent),
+                                  nonNegativeVector("diffuse", m.diffuse, kMaxColour),
+                                  nonNegativeVector("specular", m.specular, kMaxColour), inRange("kr", m.kr, 0.0, 1.0),
+                                  inRange("kt", m.kt, 0.0, 1.0), positive("ior", m.ior), inRange("ior", m.ior, kMinIor, kMaxIor)})) {
+        return p;
+    }
+    // A shadow ray crossing this surface is filtered by kt * diffuse: more than 1 would amplify
+    // the light at every crossing, without bound.
+    for (int i = 0; i < 3; ++i) {
+        if (!(m.kt * m.diffuse[i] <= 1.0)) {
+            return {"diffuse", "element " + std::to_string(i) + " times kt must be <= 1 (a shadow ray through the surface would gain light)" +
+                                   got(m.kt * m.diffuse[i])};
+        }
+    }
+    return {};
 }
 
 SceneProblem pointLightProblem(const PointLight& l) {
-    return firstOf({finiteVector("position", l.position), nonNegativeVector("intensity", l.intensity),
+    return firstOf({finiteVector("position", l.position), nonNegativeVector("intensity", l.intensity, kMaxColour),
                     attenuation("attenuation", l.attenuation)});
 }
 
@@ -189,11 +221,11 @@ SceneProblem areaLightProblem(const AreaLight& l) {
         return {"samples", "each count must be in [1, " + std::to_string(kMaxAreaLightSamples) + "] (got " +
                                std::to_string(l.samplesU) + " x " + std::to_string(l.samplesV) + ")"};
     }
-    return firstOf({nonNegativeVector("intensity", l.intensity), attenuation("attenuation", l.attenuation)});
+    return firstOf({nonNegativeVector("intensity", l.intensity, kMaxColour), attenuation("attenuation", l.attenuation)});
 }
 
 SceneProblem sphereProblem(const Sphere& s) {
-    return firstOf({finiteVector("center", s.center), positive("radius", s.radius)});
+    return firstOf({finiteVector("center", s.center), positive("radius", s.radius), inRange("radius", s.radius, kMinRadius, kMaxCoordinate)});
 }
 
 SceneProblem triangleProblem(const Triangle& t) {
@@ -211,10 +243,15 @@ SceneProblem triangleProblem(const Triangle& t) {
 
 SceneProblem coneProblem(const Cone& c) {
     if (SceneProblem p = firstOf({finiteVector("base", c.base), finiteVector("apex", c.apex),
-                                  nonNegative("base_radius", c.baseRadius), nonNegative("apex_radius", c.apexRadius)})) {
+                                  nonNegative("base_radius", c.baseRadius, kMaxCoordinate),
+                                  nonNegative("apex_radius", c.apexRadius, kMaxCoordinate)})) {
         return p;
     }
     if (c.baseRadius == 0.0 && c.apexRadius == 0.0) return {"apex_radius", "both radii are zero"};
+    if (!(std::max(c.baseRadius, c.apexRadius) >= kMinRadius)) {
+        return {c.baseRadius >= c.apexRadius ? "base_radius" : "apex_radius",
+                "the larger radius must be >= " + formatted(kMinRadius) + got(std::max(c.baseRadius, c.apexRadius))};
+    }
     if (glm::length(c.apex - c.base) == 0.0) return {"apex", "must differ from base"};
     return {};
 }

@@ -20,9 +20,8 @@ foreach(target json nff obj scene)
              COMMAND fuzz_${target} -max_total_time=${ECLAIR_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
                      -print_final_stats=1 -artifact_prefix=${artifacts}/${target}-
                      "${found}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}")
-    # Huge but finite scene values (a background or Kd of 1e300: the known-nonfinite-* inputs of
-    # corpus/) still render to Inf, until the readers check numeric ranges; meanwhile the bounded
-    # runs skip the oracle's finiteness check. Everything else is checked.
-    set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 600
-                         ENVIRONMENT "ECLAIR_FUZZ_ALLOW_NONFINITE=1")
+    # Every accepted scene must render finite pixels: the readers refuse values outside the
+    # numeric ranges of scene/scene_validation.h (the regression-nonfinite-* inputs of corpus/
+    # rendered Inf before they did).
+    set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()

@@ -25,11 +25,6 @@ bool environmentSays(const char* name) {
     return value && std::string(value) == "1";
 }
 
-bool nonFiniteAllowed() {
-    static const bool allowed = environmentSays("ECLAIR_FUZZ_ALLOW_NONFINITE");
-    return allowed;
-}
-
 // ECLAIR_FUZZ_VERBOSE=1: one line per input saying whether it was accepted, or why not (to see
 // what a corpus reaches).
 void tell(const std::string& verdict) {
@@ -55,7 +50,6 @@ void checkAcceptedScene(const Scene& loaded) {
     scene.render.maxDepth = std::min(scene.render.maxDepth, 2);
     scene.render.aa = Antialiasing{};
     const RenderResult result = CpuRenderer(scene, 1).render();
-    if (nonFiniteAllowed()) return;
     for (std::size_t i = 0; i < result.image.pixels.size(); ++i) {
         const glm::vec3& p = result.image.pixels[i];
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {

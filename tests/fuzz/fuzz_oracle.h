@@ -17,8 +17,8 @@ namespace eclair::fuzz {
 // exception a defect. An accepted scene goes through checkAcceptedScene.
 int runTarget(const std::uint8_t* data, std::size_t size, const std::function<Scene(std::string_view)>& load);
 
-// The BVH and render checks above. The finiteness check is skipped when the environment has
-// ECLAIR_FUZZ_ALLOW_NONFINITE=1 (for known, reported causes outside the readers).
+// The checks of an accepted scene: the BVH keeps the builder's invariants, and a 4 x 4 render on
+// the CPU reference (depth <= 2) has only finite pixels. A failure aborts (a libFuzzer crash).
 void checkAcceptedScene(const Scene& scene);
 
 // Where relative includes and meshes in fuzzed scenes resolve: the source tree's scenes/.
