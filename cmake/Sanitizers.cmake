@@ -19,11 +19,17 @@ endif()
 # undefined behaviour that GCC's -fsanitize=undefined leaves out; it is named explicitly.
 # The build type scripts/sanitize.sh uses for the suite: -O1 (what ASan recommends) and line
 # tables only, which halves the compile time of -O2 -g.
-set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "C++ flags of the Sanitize build type")
+# project() has already made the cache entry (empty) for every build type it sees, so a plain
+# CACHE default would never apply: it was -O0 -g until it was forced here.
+if(NOT CMAKE_CXX_FLAGS_SANITIZE)
+    set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "C++ flags of the Sanitize build type" FORCE)
+endif()
 
 if(ECLAIR_SANITIZE)
+    # Full debug information except in the Sanitize build type, whose -g1 (line tables) is enough
+    # for the reports' stacks.
     add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
-                        -fno-omit-frame-pointer -g)
+                        -fno-omit-frame-pointer $<$<NOT:$<CONFIG:Sanitize>>:-g>)
     add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(ECLAIR_FUZZ)

@@ -2,9 +2,9 @@
 # sanitize.sh — the whole test suite again, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer into build-sanitize/ (lavapipe included), then a bounded run of each
 # libFuzzer target (tests/fuzz), built with Clang into build-fuzz/. Any sanitizer report fails the
-# test that caused it. FUZZ_SECONDS (default 30) sets the length of each fuzz run; SANITIZE_TESTS
-# (a ctest -R regular expression, default all) picks the ASan/UBSan tests. Each stage prints its
-# time. ccache is used when it is installed.
+# test that caused it. FUZZ_SECONDS (default 30) sets the length of each fuzz run;
+# SANITIZE_TESTS and SANITIZE_EXCLUDE (ctest -R and -E regular expressions, default: every test)
+# pick the ASan/UBSan tests. Each stage prints its time. ccache is used when it is installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -28,7 +28,8 @@ stage() {  # stage NAME COMMAND...: runs it and prints how long it took
 
 stage "ASan/UBSan build" eval 'cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DECLAIR_SANITIZE=ON "${launcher[@]}" &&
     cmake --build build-sanitize'
-stage "ASan/UBSan suite" ctest --test-dir build-sanitize --output-on-failure -j2 -R "${SANITIZE_TESTS:-.}"
+stage "ASan/UBSan suite" ctest --test-dir build-sanitize --output-on-failure -j2 -R "${SANITIZE_TESTS:-.}" \
+    -E "${SANITIZE_EXCLUDE:-^$}"
 
 stage "fuzz build" eval 'cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DECLAIR_FUZZ=ON -DECLAIR_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" "${launcher[@]}" && cmake --build build-fuzz'

@@ -20,7 +20,7 @@ add_executable(eclair_tests
     kernel_specialization_test.cpp
     name_suggestion_test.cpp
     nff_reader_test.cpp
-    numeric_limits_test.cpp
+    limits_test.cpp
     obj_reader_test.cpp
     pixel_probe_test.cpp
     polygon_triangulation_test.cpp
@@ -38,8 +38,7 @@ add_executable(eclair_tests
     scene_loader_test.cpp
     surface_id_test.cpp
     test_support.cpp
-    vulkan_context_test.cpp
-    work_limits_test.cpp)
+    vulkan_context_test.cpp)
 target_link_libraries(eclair_tests PRIVATE eclair_app eclair_cli eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout
                                            GTest::gtest_main eclair_warnings)
 target_compile_definitions(eclair_tests PRIVATE

@@ -74,8 +74,10 @@ private:
     void renderAdaptive(RenderResult& result, const RenderProgressCallback& progress) const;
     // Runs body(i, tally) for every i in [0, count) on threads_ threads (rows, or the pixels of
     // a work list) and adds the tallies to `rays`, reporting the pass's progress meanwhile.
+    // (The default names every member: Clang 14 refuses `= {}` here, before the class is complete,
+    // which broke the fuzz build.)
     template <typename Body>
-    void forEachIndex(std::size_t count, RayCounts& rays, Body&& body, const Pass& pass = {}) const;
+    void forEachIndex(std::size_t count, RayCounts& rays, Body&& body, const Pass& pass = Pass{nullptr, 0, 1}) const;
 
     const Scene& scene_;
     unsigned threads_;
