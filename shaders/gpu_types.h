@@ -91,13 +91,15 @@ ECLAIR_CONST uint kSpecCount = 22u;
 // The cheaper, naive alternatives of the robust techniques, for `eclair stability` to measure
 // what robustness costs and buys; 0 (every technique robust) everywhere else.
 ECLAIR_CONST uint kNaiveSphere = 1u;        // textbook quadratic b^2 - 4ac for spheres
-ECLAIR_CONST uint kNaiveOffset = 2u;        // fixed spawn offset kRayEpsilon, not scaled by |P|
+ECLAIR_CONST uint kNaiveOffset = 2u;        // fixed spawn offset kRayEpsilon, no error bound
 ECLAIR_CONST uint kNaiveSlab = 4u;          // slab test without the 1 + 2 gamma(3) far scale
 ECLAIR_CONST uint kNaiveRefinement = 8u;    // no Newton step on sphere and cone hits
 ECLAIR_CONST uint kNaiveTriangle = 16u;     // Moller-Trumbore triangles instead of watertight WBW
 ECLAIR_CONST uint kNaiveBruteForce = 32u;   // test every primitive, no BVH (the oracle for S8)
 ECLAIR_CONST uint kNaiveInverse = 64u;      // plain 1 / d in the slab test (IEEE infinities, 0 * inf)
 ECLAIR_CONST uint kNaiveCone = 128u;        // cone quadratic about the ray origin (|o - base|^2 - r^2)
+ECLAIR_CONST uint kNaiveScaledOffset = 256u;  // the former spawn offset kRayEpsilon (1 + max|P|), no error bound
+ECLAIR_CONST uint kNaiveWorldCoordinates = 512u;  // host: records in world coordinates, not camera-relative
 
 // A subgroup whose lanes' loop iterations add up to this many is reported: lavapipe ends all
 // loops of the lanes it runs in lock step once their shared count reaches 65,535, and the sum
@@ -141,8 +143,9 @@ static_assert(kPrimitiveSphere < kSurfacePlane && kPrimitiveTriangle < kSurfaceP
 #endif
 
 // ---- Ray spawning -----------------------------------------------------------------------------
-// A spawned ray starts at P + side * N * kRayEpsilon * (1 + max|P_i|): an offset that scales with
-// the magnitude of the hit point (Mitsuba 3's RayEpsilon). Both backends use this exact rule.
+// A spawned ray starts off its surface by its hit point's error bound (spawn_offset.glsl), whose
+// gamma(n) factors count roundings of u = 2^-24. kRayEpsilon is only the naive offsets' scale.
+ECLAIR_CONST float kFloatUnitRoundoff = 5.9604645e-08f;  // 2^-24
 ECLAIR_CONST float kRayEpsilon = 1.0e-4f;
 
 // ---- Buffer records ----------------------------------------------------------------------------
@@ -294,8 +297,8 @@ ECLAIR_STRUCT(RayCounters) {
     uint refracted;  // 12
     uint loopLimit;  // 16: invocations that came near the device's loop limit (kLoopGuardLimit)
     uint nodes;      // 20: BVH nodes visited, when kSpecCountNodes
-    uint pad1;       // 24
-    uint pad2;       // 28
+    uint spawnsWithin8Ulps;   // 24: probes: spawned rays whose offset is <= 8 ulps of max|P_i|
+    uint spawnsWithin64Ulps;  // 28: probes: ... <= 64 ulps
 };
 ECLAIR_CHECK_SIZE(RayCounters, 32)
 

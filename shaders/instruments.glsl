@@ -3,7 +3,8 @@
 // by these hooks; the renderer calls them and reads nothing back.
 //   kLoopGuard   loop iterations, against lavapipe's per-invocation limit (RayCounters::loopLimit)
 //   kCountNodes  BVH nodes visited (RayCounters::nodes)
-//   kProbe       the pixel's PixelProbe, written instead of its colour (`eclair-lab stability`)
+//   kProbe       the pixel's PixelProbe, written instead of its colour (`eclair-lab stability`),
+//                and how far spawned rays start from their hit points (RayCounters::spawnsWithin*)
 // The includer enables GL_KHR_shader_subgroup_arithmetic (reportInstruments).
 #ifndef ECLAIR_INSTRUMENTS_GLSL
 #define ECLAIR_INSTRUMENTS_GLSL
@@ -18,6 +19,7 @@
 // traces one camera sample, which keeps heavy scenes far below it.
 uint gLoopIterations = 0u;
 uint gNodeVisits = 0u;
+uvec2 gSpawnsWithin = uvec2(0u);  // spawned rays within 8 and 64 ulps of max|P_i| (probes)
 PixelProbe gProbe = PixelProbe(vec3(0.0f), -1.0f, vec3(0.0f), 0u);
 
 // Called at the top of every loop body.
@@ -55,6 +57,16 @@ void probeHit(uint path, uint kind, uint index, uint shadowBits) {
     gProbe.signature += signatureNode(path, surface, shadowBits);
 }
 
+// `rays` rays spawned at `origin` from hit point P: their offset |origin - P| in ulps of max|P_i|.
+void probeSpawn(vec3 P, vec3 origin, uint rays) {
+    if (!kProbe) return;
+    vec3 a = abs(P);
+    float m = max(a.x, max(a.y, a.z));
+    float ulp = intBitsToFloat(floatBitsToInt(m) + 1) - m;
+    float ulps = length(origin - P) / ulp;
+    gSpawnsWithin += rays * uvec2(uint(ulps <= 8.0f), uint(ulps <= 64.0f));
+}
+
 void storeProbe(uint slot) {
     probes[slot] = gProbe;
 }
@@ -64,6 +76,13 @@ void storeProbe(uint slot) {
 // runs when any of them needs it: the sum of the lanes' own counts bounds the shared count from
 // above (never under-reports; may refuse a render that would just have fitted).
 void reportInstruments() {
+    if (kProbe) {
+        uvec2 spawns = kSubgroupCounters ? subgroupAdd(gSpawnsWithin) : gSpawnsWithin;
+        if (!kSubgroupCounters || subgroupElect()) {
+            if (spawns.x != 0u) atomicAdd(counters.spawnsWithin8Ulps, spawns.x);
+            if (spawns.y != 0u) atomicAdd(counters.spawnsWithin64Ulps, spawns.y);
+        }
+    }
     if (!kLoopGuard && !kCountNodes) return;
     uint loops = gLoopIterations;
     uint nodes = gNodeVisits;

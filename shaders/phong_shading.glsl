@@ -4,13 +4,7 @@
 #define ECLAIR_PHONG_SHADING_GLSL
 
 #include "ray_hit.glsl"
-
-// Offset of a spawned ray's origin: scales with the magnitude of the point (see gpu_types.h).
-float spawnOffset(vec3 p) {
-    vec3 a = abs(p);
-    if (naive(kNaiveOffset)) return kRayEpsilon;  // fixed, for comparison
-    return kRayEpsilon * (1.0f + max(a.x, max(a.y, a.z)));
-}
+#include "spawn_offset.glsl"
 
 // f(d) = min(1, 1 / (a0 + a1 d + a2 d^2)).
 float distanceAttenuation(vec3 a, float d) {
@@ -43,7 +37,7 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
     vec3 visibility = vec3(1.0f);
     if (kShadows) {
         ++shadows.traced;
-        visibility = shadowTransmittance(shadowOrigin, L, length(lightPos - shadowOrigin));
+        visibility = shadowTransmittance(shadowOrigin, L, shadowRayLength(shadowOrigin, lightPos));
         shadows.blocked = visibility == vec3(0.0f);
         if (visibility == vec3(0.0f)) return vec3(0.0f);
     }

@@ -5,6 +5,7 @@
 
 #include "naive_techniques.glsl"
 #include "scene_buffers.glsl"
+#include "spawn_offset.glsl"
 
 const float kInfinity = 3.402823466e38f;
 
@@ -29,6 +30,14 @@ bool sphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0, out fl
     t0 = min(ta, tb);
     t1 = max(ta, tb);
     return true;
+}
+
+// Per-axis bound on how far P is from the sphere: the residual |P - c| - r as computed, plus the
+// rounding of computing it: P - c (u), its squared length (gamma(3)), and Vulkan's sqrt (about
+// 3 ulps, 6 u) of |P - c|.
+vec3 sphereHitError(vec3 centre, float radius, vec3 P) {
+    float distance = length(P - centre);
+    return vec3(abs(distance - radius) + gammaBound(10.0f) * distance);
 }
 
 // ---- Triangles: Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection" (JCGT 2013) ----
@@ -91,6 +100,18 @@ bool triangleHit(vec3 p0, vec3 p1, vec3 p2, vec3 o, TriangleRay r, float tMax, o
     return true;
 }
 
+// The hit point at barycentric weights w (u, v, w over their computed sum) with a bound on its
+// error along the triangle's unit normal n. Weights that sum to exactly 1 give a point of the
+// triangle's plane whatever their own error, so the point leaves the plane only by the rounding
+// of the interpolation, gamma(3) sum |w_i p_i| per axis, and by the weights' sum missing 1 (the
+// sum, u each, and Vulkan's 2.5-ulp division: gamma(7)) times the plane's distance from the
+// origin |n . p0|, which the second term carries along n: dot(|n|, error) bounds the whole.
+vec3 triangleHitPoint(vec3 p0, vec3 p1, vec3 p2, vec3 w, vec3 n, out vec3 error) {
+    vec3 a = w.x * p0, b = w.y * p1, c = w.z * p2;
+    error = gammaBound(3.0f) * (abs(a) + abs(b) + abs(c)) + (gammaBound(8.0f) * abs(dot(n, p0))) * abs(n);
+    return a + b + c;
+}
+
 // ---- Open cones and cylinders --------------------------------------------------------------
 
 // Radius r(h) = rb + k h along the unit axis from the base (k = (ra - rb) / length). Points of the
@@ -150,6 +171,18 @@ float coneNewtonStep(Primitive p, vec3 P, vec3 d) {
     return halfSlope != 0.0f ? -(dot(fR, fR) - r * r) / (2.0f * halfSlope) : 0.0f;
 }
 
+// Per-axis bound on how far P is from the cone's surface: the residual |radial| - r(h) as
+// computed, plus the rounding of computing it (of the size of |P - base|, the radius and the
+// radial distance: the frame's dot products, k's division, Vulkan's sqrt).
+vec3 coneHitError(Primitive p, vec3 P) {
+    vec3 axis = p.b.xyz;
+    float k = (p.c.y - p.c.x) / p.b.w;
+    vec3 f = P - p.a;
+    float fA = dot(f, axis);
+    float radial = length(f - fA * axis), radius = p.c.x + k * fA;
+    return vec3(abs(radial - radius) + gammaBound(10.0f) * (length(f) + abs(radius) + radial));
+}
+
 // Outward unit normal of the cone surface at P: the gradient of |radial| - r(h).
 vec3 coneNormal(Primitive p, vec3 P) {
     vec3 axis = p.b.xyz;
@@ -161,6 +194,22 @@ vec3 coneNormal(Primitive p, vec3 P) {
 }
 
 // ---- Planes ------------------------------------------------------------------------------------
+
+// A hit point P of the plane moved onto it: P - r n with r = dot(P - point, n), and a bound on
+// its distance from the plane, along n. r is off by gamma(4) of |P - point| along n (each
+// difference rounds relative to itself) and by u of r for |n| = 1 +- u; P - r n by u of |P'|. A
+// ray spawned from there must see the plane behind it: its own numerator dot(point - o, n) is
+// off by gamma(4) of |point - o| along n. For an axis-aligned plane every step but the last is
+// exact. Only the distance from the plane matters for spawning along n, so the bound is returned
+// along n: |n| e, whose dot(|n|, .) is e.
+vec3 planeHitPoint(Plane p, vec3 P, out vec3 error) {
+    vec3 n = p.normal, away = P - p.point;
+    vec3 onPlane = P - dot(away, n) * n;
+    vec3 an = abs(n);
+    float e = gammaBound(9.0f) * dot(an, abs(away)) + gammaBound(1.0f) * dot(an, abs(onPlane));
+    error = e * an;
+    return onPlane;
+}
 
 // Distance to the plane along d, or -1 when the ray runs parallel to it.
 float planeDistance(Plane p, vec3 o, vec3 d) {

@@ -18,7 +18,8 @@ struct HitRecord {
 
 // What the shading needs at a hit, evaluated once after the search.
 struct SurfaceHit {
-    vec3 point;          // the hit point, refined for spheres and cones
+    vec3 point;          // the hit point: refined for spheres and cones, interpolated on triangles
+    vec3 error;          // per-axis bound on point's absolute error (spawn_offset.glsl)
     vec3 normal;         // geometric unit normal, to the outside
     vec3 shadingNormal;  // interpolated for smooth triangles, on the side of `normal`
     uint material;
@@ -187,7 +188,7 @@ bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
 SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     SurfaceHit s;
     if (hit.kind == kSurfacePlane) {
-        s.point = o + hit.t * d;
+        s.point = planeHitPoint(planes[hit.index], o + hit.t * d, s.error);
         s.normal = normalize(planes[hit.index].normal);
         s.shadingNormal = s.normal;
         s.material = planes[hit.index].material;
@@ -209,11 +210,14 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
         bool far = dot(fromCentre, fromCentre) > 4.0f * p.b.x * p.b.x;
         if (refine && far && slope != 0.0f) P -= ((dot(f, f) - p.b.x * p.b.x) / (2.0f * slope)) * d;
         s.normal = normalize((P - p.a) / p.b.x);
+        s.error = sphereHitError(p.a, p.b.x, P);
     } else if (kCones && hit.kind == kPrimitiveCone) {
         if (refine) P += coneNewtonStep(p, P, d) * d;
         s.normal = coneNormal(p, P);
+        s.error = coneHitError(p, P);
     } else {
         s.normal = normalize(cross(p.b.xyz - p.a, p.c.xyz - p.a));
+        P = triangleHitPoint(p.a, p.b.xyz, p.c.xyz, hit.weights, s.normal, s.error);
     }
     s.point = P;
     s.shadingNormal = s.normal;

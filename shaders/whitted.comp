@@ -107,12 +107,14 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
         vec3 N = entering ? surface.shadingNormal : -surface.shadingNormal;
         vec3 V = -ray.direction;
         if (kSmoothNormals && dot(N, V) <= 0.0f) N = Ng;
-        float offset = spawnOffset(P);
+        vec3 above = spawnPoint(P, surface.error, Ng, 1.0f);  // shadow and mirror rays start here
 
         float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
         uint blockedLights;
+        uint shadowRaysBefore = shadows.traced;
         colour += coefficient * (1.0f - kt) *
-                  localColour(P, P + Ng * offset, N, V, m, shadows, blockedLights);
+                  localColour(P, above, N, V, m, shadows, blockedLights);
+        probeSpawn(P, above, shadows.traced - shadowRaysBefore);
         if (hashed) mixHash(hash, blockedLights);
         if (ray.kind == kKindCamera) probeCameraHit(hit.t, P);
         probeHit(ray.path, hit.kind, hit.index, blockedLights);
@@ -133,14 +135,17 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
         }
         float refractWeight = ray.weight * refractFactor;
         if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
-            stack[stackSize++] = PendingRay(P - Ng * offset, coefficient * refractFactor, refracted,
+            vec3 below = spawnPoint(P, surface.error, Ng, -1.0f);
+            probeSpawn(P, below, 1u);
+            stack[stackSize++] = PendingRay(below, coefficient * refractFactor, refracted,
                                             refractWeight, ray.depth + 1u, kKindRefracted,
                                             signatureRefractedChild(ray.path));
         }
         float mirrorWeight = ray.weight * mirrorFactor;
         if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
             vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
-            stack[stackSize++] = PendingRay(P + Ng * offset, coefficient * mirrorFactor, mirror,
+            probeSpawn(P, above, 1u);
+            stack[stackSize++] = PendingRay(above, coefficient * mirrorFactor, mirror,
                                             mirrorWeight, ray.depth + 1u, kKindReflected,
                                             signatureMirrorChild(ray.path));
         }

@@ -32,6 +32,7 @@ add_executable(eclair_tests
     scene_parity_test.cpp
     scene_validation_test.cpp
     stability_test.cpp
+    exact_oracle_test.cpp
     stats_json_test.cpp
     text_file_test.cpp
     scene_loader_test.cpp

@@ -2,6 +2,8 @@
 // check that packing fills them as the shaders expect and that the stack limit is enforced.
 #include <cmath>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "cpu/cpu_geometry.h"
@@ -29,8 +31,9 @@ TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
     EXPECT_EQ(alignof(gpu::Material), 16u);
 }
 
-TEST(GpuLayout, SpawnOffsetPolicyIsTheSameOnBothBackends) {
-    EXPECT_EQ(static_cast<float>(cpu::kSpawnEpsilon), gpu::kRayEpsilon);
+TEST(GpuLayout, SpawnErrorBoundsCountRoundingsOfHalfAFloatUlp) {
+    EXPECT_EQ(gpu::kFloatUnitRoundoff, std::numeric_limits<float>::epsilon() / 2.0f);
+    EXPECT_EQ(gpu::kNaiveScaledOffset & (gpu::kNaiveOffset | gpu::kNaiveCone | gpu::kNaiveBruteForce), 0u);
 }
 
 TEST(GpuLayout, PackSceneFillsEveryRecord) {
@@ -43,7 +46,7 @@ TEST(GpuLayout, PackSceneFillsEveryRecord) {
       "lights": [{"type": "area", "corner": [0,4,0], "edge_u": [1,0,0], "edge_v": [0,0,1],
                   "samples": [4, 2], "intensity": [8, 8, 8]}],
       "objects": [{"type": "sphere", "center": [1,2,3], "radius": 0.5, "material": "glass"}]})");
-    GpuSceneData d = packScene(s);
+    GpuSceneData d = packScene(s, false);  // world coordinates, as given
     EXPECT_EQ(d.frame.width, 200u);
     EXPECT_EQ(d.frame.maxDepth, 3u);
     EXPECT_FLOAT_EQ(d.frame.minWeight, 0.25f);
@@ -65,6 +68,22 @@ TEST(GpuLayout, PackSceneFillsEveryRecord) {
     EXPECT_EQ(d.areaLights[0].sampleIntensity, gpu::vec3(1.0f));  // 8 / (4 x 2)
 }
 
+TEST(GpuLayout, PackSceneMovesTheCameraToTheOriginInDouble) {
+    Scene s;
+    s.camera = {{1e5 + 0.25, -3e4, 7e3}, {1e5 + 0.25, -3e4, 7e3 + 1}, {0, 1, 0}, 40.0};
+    s.materials.resize(1);
+    s.spheres.push_back({{1e5 + 0.5, -3e4 + 2, 7e3 + 10}, 0.5, 0});
+    s.planes.push_back({{1e5 + 50, -3e4 - 1, 7e3 - 50}, {0, 1, 0}, 0});  // a far point of the plane
+    s.pointLights.push_back({{1e5, -3e4 + 5, 7e3}, Vec3(1.0), {1, 0, 0}});
+    GpuSceneData d = packScene(s);
+    EXPECT_EQ(gpu::vec3(d.frame.eye), gpu::vec3(0.0f));
+    EXPECT_EQ(d.primitives[0].a, gpu::vec3(0.25f, 2.0f, 10.0f));  // exact in double, then in float
+    EXPECT_EQ(d.planes[0].point, gpu::vec3(0.0f, -1.0f, 0.0f));   // the plane's point nearest the camera
+    EXPECT_EQ(d.pointLights[0].position, gpu::vec3(-0.25f, 5.0f, 0.0f));
+    GpuSceneData world = packScene(s, false);
+    EXPECT_NE(world.primitives[0].a, d.primitives[0].a);
+}
+
 TEST(GpuLayout, PackSceneTagsEveryPrimitiveKind) {
     Scene s;
     s.materials.resize(3);
@@ -75,7 +94,7 @@ TEST(GpuLayout, PackSceneTagsEveryPrimitiveKind) {
     t.material = 2;
     s.triangles.push_back(t);
     s.cones.push_back({Vec3(0, 0, 5), 1.0, Vec3(0, 0, 7), 0.5, 1});
-    GpuSceneData d = packScene(s);
+    GpuSceneData d = packScene(s, false);
     ASSERT_EQ(d.primitives.size(), 2u);
     ASSERT_EQ(d.vertexNormals.size(), 2u);  // one record per primitive once any is smooth
     int seen = 0;

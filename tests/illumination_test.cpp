@@ -80,15 +80,15 @@ protected:
     RenderResult last_;
 };
 
-// float32 on the GPU: a few ulps of relative error on values around 1. `relative` is widened
-// where a pixel measures path lengths: each child ray starts kSpawnEpsilon (1 + max|P|) off its
-// parent's surface, which changes its length by about that much.
+// float32 on the GPU: a few ulps of relative error on values around 1. Pixels that measure path
+// lengths need no more: a child ray starts a few ulps of |P| off its parent's surface (the hit
+// point's error bound), not a scene-scale epsilon.
 void expectColour(const Vec3& actual, const Vec3& expected, double relative = 2e-5) {
     for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(actual[c], expected[c], 2e-6 + relative * std::abs(expected[c])) << "channel " << c;
     }
 }
-constexpr double kPathLengthTolerance = 6.0 * cpu::kSpawnEpsilon;
+constexpr double kPathLengthTolerance = 2e-5;
 
 TEST_P(Illumination, AmbientIsKaTimesSdTimesIa) {
     Scene s = onePixel();

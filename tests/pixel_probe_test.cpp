@@ -64,7 +64,8 @@ TEST(PixelProbe, ReportsTheCameraRayAndItsClosestHit) {
     const PixelProbe& centre = r.probes[4 * 9 + 4];
     EXPECT_NEAR(centre.direction.z, 1.0f, 1e-6f);
     EXPECT_NEAR(centre.t, 4.0f, 1e-5f) << "the mirror sphere's front, 4 units ahead";
-    EXPECT_NEAR(centre.point.z, -1.0f, 1e-5f);
+    // Probes are in the coordinates the records use: the camera (z = -5) at the origin.
+    EXPECT_NEAR(centre.point.z, -1.0f - float(s.camera.from.z), 1e-5f);
     EXPECT_EQ(r.probes[0].t, -1.0f) << "a miss";
     for (const PixelProbe& p : r.probes) EXPECT_NEAR(std::hypot(p.direction.x, p.direction.y, p.direction.z), 1.0f, 1e-6f);
     // Probing replaces the image; it needs one ray per pixel.

@@ -25,8 +25,9 @@ TEST(StabilitySuite, EveryGatePassesOnBothBackends) {
 
 TEST(StabilitySuite, CpuReferenceAloneRunsEveryCase) {
     auto results = runStabilitySuite(nullptr);
-    // S1, S2 (8 cases), S3 (4 radii), S17, S9, S4, S7, S13, S6, S11, S16 (4 exponents), S12.
-    ASSERT_EQ(results.size(), 25u);
+    // S1, S2 (8 cases), S3 (4 radii), S17, S9, S4, S7, S13, S6 (occluder, contact shadow), S18
+    // (2 offsets), S19 (4 translations), S11, S16 (4 exponents), S12.
+    ASSERT_EQ(results.size(), 32u);
     for (const StabilityResult& r : results) {
         EXPECT_LT(r.vulkan, 0.0);
         EXPECT_TRUE(r.pass()) << r.id << ": CPU " << r.cpu;
@@ -43,7 +44,7 @@ namespace {
 TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     std::vector<RobustnessRow> rows = measureRobustness(*test::vulkanContext(), {.repeat = 0, .quick = true});
-    ASSERT_EQ(rows.size(), 8u);
+    ASSERT_EQ(rows.size(), 10u);
     auto row = [&](std::uint32_t bits) {
         for (const RobustnessRow& r : rows) {
             if (r.naive == bits) return r;
@@ -72,6 +73,70 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     EXPECT_GT(row(gpu::kNaiveSphere).sphereDistance, 1e-5) << "the textbook quadratic loses far spheres' distance";
     EXPECT_GT(row(gpu::kNaiveSphere).groundHeight, 0.5) << "and places a ground sphere's points worse";
     test::vulkanContext()->takeValidationMessages();
+}
+
+}  // namespace
+}  // namespace eclair
+
+#include <filesystem>
+
+#include "io/scene_loader.h"
+#include "lab/stability_spawning.h"
+#include "vulkan/gpu_renderer.h"
+
+namespace eclair {
+namespace {
+
+// The scene files of a folder of the source tree with this extension, sorted.
+std::vector<std::string> sceneFiles(const std::string& folder, const std::string& extension) {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath(folder))) {
+        if (entry.path().extension() == extension) files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// S19 on every feature scene and the showcase, small: the reference's pixels off edges change by
+// at most 1e-6 (relative) when the scene moves, the GPU's by more than 1/255 at <= 0.1 % of them.
+TEST(TranslationInvariance, FeatureScenesAndTheShowcaseRenderTheSameWhereverTheyAre) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    GpuRenderer gpu(*test::vulkanContext());
+    std::vector<std::string> files = sceneFiles("scenes/features", ".json");
+    files.push_back(test::sourcePath("scenes/showcase.json"));
+    for (const std::string& file : files) {
+        Scene s = loadScene(file);
+        s.width = 40;
+        s.height = 30;
+        for (const Vec3& by : {Vec3(1e3), Vec3(1e4), Vec3(1e5), Vec3(1e5, -3e4, 7e3)}) {
+            const BackendPair v = translationDrift(&gpu, s, by);
+            std::cout << "[ S19 ] " << file << " by (" << by.x << ", " << by.y << ", " << by.z << "): CPU " << v.cpu
+                      << ", Vulkan " << v.vulkan << " %\n";
+            EXPECT_LE(v.cpu, 1e-6) << file << " translated by " << by.x;
+            EXPECT_LE(v.vulkan, 0.1) << file << " translated by " << by.x;
+        }
+    }
+    EXPECT_TRUE(test::vulkanContext()->takeValidationMessages().empty());
+}
+
+// S5, measured: over every spawned ray of the showcase and the SPD scenes (128 x 128), the median
+// offset is within 8 float ulps of max|P| and the 99th percentile within 64.
+TEST(SpawnOffsets, MedianWithin8AndP99Within64UlpsOnTheShowcaseAndSpdScenes) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    GpuRenderer gpu(*test::vulkanContext());
+    std::vector<std::string> files = sceneFiles("scenes/spd", ".nff");
+    files.push_back(test::sourcePath("scenes/showcase.json"));
+    for (const std::string& file : files) {
+        Scene s = loadScene(file);
+        s.width = s.height = 128;
+        const SpawnOffsetShares shares = spawnOffsetShares(gpu, s);
+        std::cout << "[ S5 ] " << file << ": " << shares.spawned << " spawned rays, " << shares.within8 << " % within 8 ulps, "
+                  << shares.within64 << " % within 64\n";
+        EXPECT_GT(shares.spawned, 0u) << file;
+        EXPECT_GE(shares.within8, 50.0) << file;
+        EXPECT_GE(shares.within64, 99.0) << file;
+    }
+    EXPECT_TRUE(test::vulkanContext()->takeValidationMessages().empty());
 }
 
 }  // namespace

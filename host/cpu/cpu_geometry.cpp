@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "cpu/cpu_bvh_traversal.h"
+#include "cpu/cpu_error_bounds.h"
 #include "path_signature.h"
 
 namespace eclair::cpu {
@@ -136,6 +137,55 @@ std::optional<double> solvePlane(const Plane& p, const Ray& ray) {
     return glm::dot(p.point - ray.origin, p.normal) / along;
 }
 
+// The hit point moved along its radius onto the sphere, with its error bound: pbrt's
+// re-projection, gamma(5) |p - c| per component, plus the rounding of adding the centre back.
+Vec3 reprojectOntoSphere(const Sphere& s, const Vec3& p, Vec3& error) {
+    const Vec3 f = p - s.center;
+    const double length = glm::length(f);
+    const Vec3 onSurface = length > 0.0 ? f * (s.radius / length) : f;
+    const Vec3 point = s.center + onSurface;
+    error = gamma(6) * glm::abs(onSurface) + gamma(2) * glm::abs(point);
+    return point;
+}
+
+// The hit point moved across the axis onto the cone, its height kept, with its error bound: the
+// rounding of the frame (a few u of the height and the radius) and of adding the base back. At
+// the tip of a pointed cone there is no direction to move along: the point stays, and its
+// distance from the surface, |radial| - r(h) computed, enters the bound.
+Vec3 reprojectOntoCone(const Cone& cone, const Vec3& p, Vec3& error) {
+    const ConeFrame f = frameOf(cone);
+    const Vec3 rel = p - cone.base;
+    const double x = glm::dot(rel, f.x), y = glm::dot(rel, f.y), z = glm::dot(rel, f.z);
+    const double radial = std::sqrt(x * x + y * y), radius = cone.baseRadius + f.slope * z;
+    const double scale = std::abs(z) + std::abs(radius) + radial;
+    if (radial == 0.0) {
+        error = Vec3(std::abs(radius) + gamma(16) * scale) + gamma(2) * glm::abs(p);
+        return p;
+    }
+    const double s = radius / radial;
+    const Vec3 point = cone.base + (z * f.z + (s * x) * f.x + (s * y) * f.y);
+    error = Vec3(gamma(16) * scale) + gamma(2) * (glm::abs(point) + glm::abs(cone.base));
+    return point;
+}
+
+// The triangle's point at these barycentric weights, with pbrt's bound gamma(7) sum |w_i v_i|.
+Vec3 interpolateTriangle(const Triangle& t, const Vec3& w, Vec3& error) {
+    const Vec3 a = w.x * t.vertex[0], b = w.y * t.vertex[1], c = w.z * t.vertex[2];
+    error = gamma(7) * (glm::abs(a) + glm::abs(b) + glm::abs(c));
+    return a + b + c;
+}
+
+// A plane hit o + t d: its distance from the plane is off by the rounding of t's numerator
+// dot(point - o, n) (of the size of |point| + |o| along n) and of o + t d (|p| along n). Only that
+// distance matters for spawning along n, so the bound is returned along n: |n| e, whose
+// dot(|n|, .) is e. The margin also covers a spawned ray's own plane test from there.
+Vec3 planeHitError(const Plane& plane, const Vec3& origin, const Vec3& p) {
+    const Vec3 n = glm::abs(plane.normal);
+    const double e = gamma(8) * (glm::dot(n, glm::abs(plane.point)) + glm::dot(n, glm::abs(origin)) +
+                                 glm::dot(n, glm::abs(p)));
+    return e * n;
+}
+
 }  // namespace
 
 SceneGeometry::SceneGeometry(const Scene& scene, PrimitiveSearch search)
@@ -216,14 +266,19 @@ SurfaceHit SceneGeometry::surfaceAt(const Candidate& c, const Ray& ray) const {
     switch (c.ref.kind) {
     case PrimitiveKind::Sphere: {
         const Sphere& s = scene_.spheres[c.ref.index];
+        hit.point = reprojectOntoSphere(s, hit.point, hit.error);
         hit.outwardNormal = glm::normalize(hit.point - s.center);
         break;
     }
-    case PrimitiveKind::Cone:
-        hit.outwardNormal = coneNormal(scene_.cones[c.ref.index], hit.point);
+    case PrimitiveKind::Cone: {
+        const Cone& cone = scene_.cones[c.ref.index];
+        hit.point = reprojectOntoCone(cone, hit.point, hit.error);
+        hit.outwardNormal = coneNormal(cone, hit.point);
         break;
+    }
     case PrimitiveKind::Triangle: {
         const Triangle& t = scene_.triangles[c.ref.index];
+        hit.point = interpolateTriangle(t, c.weights, hit.error);
         hit.outwardNormal =
             glm::normalize(glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0]));
         break;
@@ -270,6 +325,7 @@ std::optional<SurfaceHit> SceneGeometry::nearestHit(const Ray& ray) const {
         SurfaceHit planeHit;
         planeHit.t = *t;
         planeHit.point = ray.origin + *t * ray.direction;
+        planeHit.error = planeHitError(p, ray.origin, planeHit.point);
         planeHit.outwardNormal = p.normal;
         planeHit.shadingNormal = p.normal;
         planeHit.material = p.material;
@@ -302,11 +358,6 @@ Vec3 SceneGeometry::shadowTransmittance(const Ray& ray, double distance) const {
         test(0, static_cast<std::uint32_t>(primitives_.size()));
     }
     return light;
-}
-
-Vec3 spawnOrigin(const Vec3& p, const Vec3& n, double side) {
-    double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    return p + (side * kSpawnEpsilon * (1.0 + magnitude)) * n;
 }
 
 }  // namespace eclair::cpu

@@ -15,7 +15,8 @@ namespace eclair::cpu {
 
 struct SurfaceHit {
     double t = 0.0;
-    Vec3 point;
+    Vec3 point;          // on the surface to within `error` (re-projected for spheres and cones)
+    Vec3 error{0.0};     // per-axis bound on point's absolute error (cpu_error_bounds.h)
     Vec3 outwardNormal;  // unit geometric normal, to the outside of the surface
     Vec3 shadingNormal;  // interpolated on smooth triangles, on the side of outwardNormal
     std::uint32_t material = 0;
@@ -58,10 +59,5 @@ private:
     std::vector<PrimitiveRef> primitives_;  // in BVH leaf order when searching a BVH
     Bvh bvh_;
 };
-
-// Spawned rays start at p + side * n * kSpawnEpsilon * (1 + max|p_i|): the same scale-aware
-// policy as the shaders (a test pins the two constants together).
-inline constexpr double kSpawnEpsilon = 1.0e-4;
-Vec3 spawnOrigin(const Vec3& p, const Vec3& n, double side);
 
 }  // namespace eclair::cpu

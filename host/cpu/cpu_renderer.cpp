@@ -8,6 +8,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/camera_relative.h"
+
+#include "cpu/cpu_error_bounds.h"
 #include "path_signature.h"
 
 namespace eclair {
@@ -40,10 +43,10 @@ std::optional<Vec3> refraction(const Vec3& d, const Vec3& n, double eta) {
 }  // namespace
 
 CpuRenderer::CpuRenderer(const Scene& scene, unsigned threads, cpu::PrimitiveSearch search)
-    : scene_(scene),
+    : scene_(cameraRelative(scene)),
       threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
-      geometry_(scene, search),
-      camera_(cameraBasis(scene.camera, scene.width, scene.height)) {}
+      geometry_(scene_, search),
+      camera_(cameraBasis(scene_.camera, scene_.width, scene_.height)) {}
 
 Ray CpuRenderer::cameraRay(double fx, double fy) const { return {scene_.camera.from, camera_.direction(fx, fy)}; }
 
@@ -102,8 +105,8 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, std::uint32_t path, double we
     Vec3 n = entering ? hit->shadingNormal : -hit->shadingNormal;
     if (glm::dot(n, v) <= 0.0) n = ng;
     tally.shadowBits = 0;
-    Vec3 local = localIllumination(hit->point, cpu::spawnOrigin(hit->point, ng, +1.0), n, v, m,
-                                   tally);
+    const Vec3 above = cpu::spawnOrigin(hit->point, hit->error, ng, +1.0);
+    Vec3 local = localIllumination(hit->point, above, n, v, m, tally);
     if (hashed) mixHash(tally.hash, tally.shadowBits);
     tally.signature += gpu::signatureNode(path, hit->primitive, tally.shadowBits);
 
@@ -121,11 +124,11 @@ Vec3 CpuRenderer::trace(const Ray& ray, int depth, std::uint32_t path, double we
                 refractFactor = 0.0;
             }
         }
-        Ray mirrorRay{cpu::spawnOrigin(hit->point, ng, +1.0), glm::normalize(mirror(ray.direction, n))};
+        Ray mirrorRay{above, glm::normalize(mirror(ray.direction, n))};
         intensity += mirrorFactor * traceChild(mirrorRay, depth + 1, gpu::signatureMirrorChild(path),
                                                weight * mirrorFactor, tally, &RayCounts::reflected);
         if (refracted) {
-            Ray refractRay{cpu::spawnOrigin(hit->point, ng, -1.0), *refracted};
+            Ray refractRay{cpu::spawnOrigin(hit->point, hit->error, ng, -1.0), *refracted};
             intensity += refractFactor * traceChild(refractRay, depth + 1, gpu::signatureRefractedChild(path),
                                                     weight * refractFactor, tally, &RayCounts::refracted);
         }
@@ -170,8 +173,7 @@ Vec3 CpuRenderer::lightSample(const Vec3& p, const Vec3& shadowOrigin, const Vec
     Vec3 visible(1.0);
     if (scene_.render.shadows) {
         ++tally.counts.shadow;
-        visible = geometry_.shadowTransmittance({shadowOrigin, l},
-                                                glm::length(position - shadowOrigin));
+        visible = geometry_.shadowTransmittance({shadowOrigin, l}, cpu::shadowRayLength(shadowOrigin, position));
         tally.blocked = visible == Vec3(0.0);
         if (visible == Vec3(0.0)) return Vec3(0.0);
     }

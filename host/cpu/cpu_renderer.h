@@ -26,6 +26,8 @@ public:
     // threads = 0: one per hardware thread. Builds the reference's BVH unless brute force.
     explicit CpuRenderer(const Scene& scene, unsigned threads = 0,
                          cpu::PrimitiveSearch search = cpu::PrimitiveSearch::Bvh);
+    CpuRenderer(const CpuRenderer&) = delete;  // geometry_ refers to scene_
+    CpuRenderer& operator=(const CpuRenderer&) = delete;
 
     // `progress`, when set, is called from this thread about every 0.1 s and after each pass.
     RenderResult render(const RenderProgressCallback& progress = {}) const;
@@ -34,6 +36,9 @@ public:
     // shader's probes report as PixelProbe::signature.
     std::vector<std::uint32_t> pixelSignatures() const;
 
+    // The scene as the reference traces it: translated so that the camera sits at the origin
+    // (camera_relative.h); geometry() answers rays in these coordinates.
+    const Scene& scene() const { return scene_; }
     const cpu::SceneGeometry& geometry() const { return geometry_; }
     // "CPU reference (N threads, double)": RenderResult::device.
     std::string deviceName() const;
@@ -77,7 +82,7 @@ private:
     template <typename Body>
     void forEachIndex(std::size_t count, RayCounts& rays, Body&& body, const Pass& pass = {}) const;
 
-    const Scene& scene_;
+    Scene scene_;  // camera-relative (cameraRelative), in double
     unsigned threads_;
     cpu::SceneGeometry geometry_;
     CameraBasis camera_;

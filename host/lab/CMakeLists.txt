@@ -7,6 +7,7 @@ add_library(eclair_lab STATIC
     lab_options.cpp
     loglog_plot.cpp
     stability_probes.cpp
+    stability_spawning.cpp
     stability_suite.cpp)
 target_link_libraries(eclair_lab
     PUBLIC eclair_scene eclair_io eclair_cpu eclair_vulkan

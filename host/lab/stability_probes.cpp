@@ -9,6 +9,7 @@
 
 #include "cpu/cpu_renderer.h"
 #include "scene/camera_basis.h"
+#include "vulkan/gpu_scene.h"
 
 namespace eclair {
 namespace {
@@ -121,6 +122,12 @@ RenderResult probed(GpuRenderer& gpu, const Scene& s, GpuRenderOptions options) 
     options.probe = true;
     return gpu.render(s, options);
 }
+
+// The scene in the coordinates the GPU's records and probes use (camera-relative unless the
+// options ask for world coordinates).
+Scene gpuCoordinates(const Scene& s, const GpuRenderOptions& options) {
+    return packedCoordinates(s, (options.naive & gpu::kNaiveWorldCoordinates) == 0);
+}
 }  // namespace
 
 BackendPair sphereDistanceError(GpuRenderer* gpu, const Scene& s, const GpuRenderOptions& options) {
@@ -133,16 +140,18 @@ BackendPair sphereDistanceError(GpuRenderer* gpu, const Scene& s, const GpuRende
         for (int x = 0; x < s.width; ++x) {
             const Vec3 d = cameraDirection(s, x, y);
             const Real exact = exactSphereDistance(from, d, centre, radius);
-            const auto hit = reference.geometry().nearestHit({from, d});
+            const auto hit = reference.geometry().nearestHit({reference.scene().camera.from, d});
             if (exact > 0 && hit) e.cpu = std::max(e.cpu, double(std::abs(Real(hit->t) - exact) / exact));
         }
     }
     if (!gpu) return e;
     e.vulkan = 0.0;
     const RenderResult r = probed(*gpu, s, options);
+    const Scene packed = gpuCoordinates(s, options);
     for (const PixelProbe& p : r.probes) {
         if (p.t < 0.0f) continue;
-        const Real exact = exactSphereDistance(asFloat(from), Vec3(p.direction), asFloat(centre), double(float(radius)));
+        const Real exact = exactSphereDistance(asFloat(packed.camera.from), Vec3(p.direction),
+                                               asFloat(packed.spheres.front().center), double(float(radius)));
         if (exact > 0) e.vulkan = std::max(e.vulkan, double(std::abs(Real(p.t) - exact) / exact));
     }
     return e;
@@ -173,14 +182,15 @@ BackendPair thinConeMisclassified(GpuRenderer* gpu, const Scene& s, const GpuRen
                 const int truth = exactConeClass(real(s.camera.from), real(d), exact, tie);
                 if (truth < 0) continue;
                 ++counted;
-                wrong += (truth == 1) != reference.geometry().nearestHit({s.camera.from, d}).has_value();
+                wrong += (truth == 1) != reference.geometry().nearestHit({reference.scene().camera.from, d}).has_value();
             }
         }
         e.cpu = percent(wrong, counted);
     }
     if (!gpu) return e;
-    const RealCone exact = floatCone(cone);
-    const RealVec origin = real(asFloat(s.camera.from));
+    const Scene packed = gpuCoordinates(s, options);
+    const RealCone exact = floatCone(packed.cones.front());
+    const RealVec origin = real(asFloat(packed.camera.from));
     long wrong = 0, counted = 0;
     for (const PixelProbe& p : probed(*gpu, s, options).probes) {
         const int truth = exactConeClass(origin, real(Vec3(p.direction)), exact, tie);
@@ -195,8 +205,8 @@ BackendPair thinConeMisclassified(GpuRenderer* gpu, const Scene& s, const GpuRen
 BackendPair groundHeightError(GpuRenderer* gpu, double radius, const GpuRenderOptions& options) {
     const Vec3 centre(0.0, -radius, 0.0);
     const double ulp = double(std::nextafter(float(radius), std::numeric_limits<float>::infinity()) - float(radius));
-    auto height = [&](const Vec3& p) {  // |p - centre| - R, exactly
-        return double(std::abs(glm::length(real(p) - real(centre)) - Real(radius))) / ulp;
+    auto height = [&](const Vec3& p, const Scene& frame) {  // |p - centre| - R, exactly, in that frame
+        return double(std::abs(glm::length(real(p) - real(frame.spheres.front().center)) - Real(radius))) / ulp;
     };
     BackendPair e{gpu ? 0.0 : -1.0, 0.0};
     for (double distance : {0.5, 2.0, 10.0, 100.0}) {
@@ -206,13 +216,14 @@ BackendPair groundHeightError(GpuRenderer* gpu, double radius, const GpuRenderOp
         const CpuRenderer reference(s);
         for (int y = 0; y < s.height; ++y) {
             for (int x = 0; x < s.width; ++x) {
-                const auto hit = reference.geometry().nearestHit({s.camera.from, cameraDirection(s, x, y)});
-                if (hit) e.cpu = std::max(e.cpu, height(hit->point));
+                const auto hit = reference.geometry().nearestHit({reference.scene().camera.from, cameraDirection(s, x, y)});
+                if (hit) e.cpu = std::max(e.cpu, height(hit->point, reference.scene()));
             }
         }
         if (!gpu) continue;
+        const Scene packed = gpuCoordinates(s, options);
         for (const PixelProbe& p : probed(*gpu, s, options).probes) {
-            if (p.t >= 0.0f) e.vulkan = std::max(e.vulkan, height(Vec3(p.point)));
+            if (p.t >= 0.0f) e.vulkan = std::max(e.vulkan, height(Vec3(p.point), packed));
         }
     }
     return e;

@@ -15,6 +15,7 @@
 #include "io/scene_loader.h"
 #include "io/text_file.h"
 #include "lab/stability_probes.h"
+#include "lab/stability_spawning.h"
 #include "scene/image_compare.h"
 #include "scene/scene_merge.h"
 #include "vulkan/gpu_renderer.h"
@@ -29,6 +30,15 @@ struct Finiteness {
         for (const glm::vec3& p : image.pixels) nonFinite += !(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
     }
 };
+
+// `render`, checking every image it makes (S12).
+SceneRender checking(const SceneRender& render, Finiteness& finite) {
+    return [&render, &finite](const Scene& s) {
+        RenderResult r = render(s);
+        finite.check(r.image);
+        return r;
+    };
+}
 
 Material matte() {
     Material m;
@@ -140,29 +150,6 @@ double meshLeaks(const SceneRender& render, const Vec3& centre, Finiteness& fini
         }
     }
     return 100.0 * double(leaks) / double(counted);
-}
-
-// S6: a receiver plane under an infinite opaque occluder plane g = 4 x the spawn offset above it,
-// seen by a camera inside the gap, lit from above: every receiver point is in shadow, so any lit
-// pixel is light leaking through the occluder (the spawn offset carried the shadow ray past it).
-double occluderLeaks(const SceneRender& render, double offset, Finiteness& finite) {
-    const Vec3 c(offset);
-    const double spawn = 1e-4 * (1.0 + std::abs(offset) + 1.0);  // the model's offset near c
-    const double gap = 4.0 * spawn;
-    Scene s;
-    s.width = 64;
-    s.height = 48;
-    s.camera = {c + Vec3(0, 0.5 * gap, 0), c + Vec3(0, -0.3 * gap, -gap), {0, 1, 0}, 40.0};
-    s.render.maxDepth = 0;
-    s.materials.push_back(matte());
-    s.planes.push_back({c, {0, 1, 0}, 0});                  // the receiver
-    s.planes.push_back({c + Vec3(0, gap, 0), {0, 1, 0}, 0});  // the occluder
-    s.pointLights.push_back({c + Vec3(0, 10, 0), Vec3(1.0), {1, 0, 0}});
-    RenderResult r = render(s);
-    finite.check(r.image);
-    long lit = 0;
-    for (const glm::vec3& p : r.image.pixels) lit += p.x > 1.0f / 255.0f;
-    return 100.0 * double(lit) / double(r.image.pixels.size());
 }
 
 // S11: a camera whose rays are all NaN (from = NaN): every pixel must be a deterministic miss
@@ -412,6 +399,8 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         {"Moller-Trumbore triangles", gpu::kNaiveTriangle},
         {"plain 1/d in the slab test", gpu::kNaiveInverse},
         {"cone quadratic about the ray origin", gpu::kNaiveCone},
+        {"former scaled offset 1e-4 (1 + max|P|)", gpu::kNaiveScaledOffset},
+        {"world coordinates (no camera-relative shift)", gpu::kNaiveWorldCoordinates},
     };
     // Quick: only each metric's worst case of the full sweep.
     auto sweep = [&](std::initializer_list<double> all, double worst) {
@@ -431,7 +420,21 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         }
         for (double r : sweep({1e3, 1e4, 1e5, 1e6}, 1e3)) row.groundHeight = std::max(row.groundHeight, groundHeightError(&renderer, r, options).vulkan);
         for (double t : sweep({0, 1e2, 1e3, 1e4, 1e5}, 1e5)) row.acne = std::max(row.acne, acne(render, t, finite));
-        for (double t : sweep({0, 1e3, 1e4}, 1e4)) row.leak = std::max(row.leak, occluderLeaks(render, t, finite));
+        const SceneRender checked = checking(render, finite);
+        for (double t : sweep({0, 1e3, 1e4, 1e5}, 0)) row.leak = std::max(row.leak, occluderLeaks(checked, t));
+        for (double t : sweep({0, 1e4}, 1e4)) row.contact = std::max(row.contact, contactShadowErrors(checked, t));
+        for (double t : sweep({0, 1e4}, 1e4)) row.slab = std::max(row.slab, thinSlabFlips(&renderer, t, options).vulkan);
+        {
+            Scene s = agreementScene(0.0);
+            s.width = 96;
+            s.height = 72;
+            row.spawnWithin8 = spawnOffsetShares(renderer, s, options).within8;
+            for (double t : sweep({1e4, 1e5}, 1e5)) {
+                const Scene moved = agreementScene(t);
+                row.translated = std::max(row.translated, 100.0 * compareImages(renderer.render(moved, options).image,
+                                                                                 renderer.render(s, options).image).fractionOver1());
+            }
+        }
         for (double k : sweep({0, 1, 2}, 0)) row.watertight = std::max(row.watertight, meshLeaks(render, meshCentres[std::size_t(k)], finite));
         for (double t : sweep({0, 1e2, 1e4, 1e5}, 0)) row.nodeMisses = std::max(row.nodeMisses, nodeFalseMisses(render, bruteForce, t));
         for (const ThinCone& c : thinConeCases()) {
@@ -553,8 +556,35 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
         worst("S13", "glass from inside, across the critical angle and to grazing: relative energy error", 1e-6, angles,
               glassEnergyError, "degrees");
     }
-    worst("S6", "occluder leak: % receiver pixels lit through an occluder 4 spawn offsets above, T = 0, 1e3, 1e4",
-          0.0, {0, 1e3, 1e4}, occluderLeaks, "T");
+    worst("S6", "occluder leak: % receiver pixels lit through an occluder 64 ulps of max(1, |T|) above, T = 0, 1e3, 1e4, 1e5",
+          0.0, {0, 1e3, 1e4, 1e5}, [](const SceneRender& r, double t, Finiteness& f) { return occluderLeaks(checking(r, f), t); }, "T");
+    worst("S6", "contact shadow: % plane pixels under a resting sphere whose shadow differs from the exact one, T = 0, 1e4, 1e5",
+          0.0, {0, 1e4, 1e5}, [](const SceneRender& r, double t, Finiteness& f) { return contactShadowErrors(checking(r, f), t); }, "T");
+    for (double t : {0.0, 1e4}) {
+        pair("S18", "glass slab 1e-4 thick at T = " + formatNumber(t) + ": % pixels whose ray tree is not front, back, target",
+             thinSlabFlips(gpuRenderer, t), 0.0);
+    }
+    {
+        Scene s = agreementScene(0.0);
+        s.width = 96;
+        s.height = 72;
+        const std::pair<const char*, Vec3> moves[] = {{"1e3", Vec3(1e3)}, {"1e4", Vec3(1e4)}, {"1e5", Vec3(1e5)},
+                                                      {"(1e5, -3e4, 7e3)", Vec3(1e5, -3e4, 7e3)}};
+        for (const auto& [name, by] : moves) {
+            const BackendPair v = translationDrift(gpuRenderer, s, by);
+            const std::string what = std::string("showcase scene against its translate by ") + name;
+            results.push_back({"S19", what + ": largest relative change of a pixel off edges", -1, v.cpu, 1e-6});
+            if (gpu) results.push_back({"S19", what + ": % pixels off by > 1/255", v.vulkan, -1, 0.1});
+        }
+        if (gpu) {
+            const SpawnOffsetShares shares = spawnOffsetShares(*gpu, s);
+            results.push_back({"S5", "spawned rays of the showcase scene (" + std::to_string(shares.spawned) +
+                                         "): % farther than 8 ulps of max|P| from their hit point (median <= 8: <= 50)",
+                               100.0 - shares.within8, -1, 50.0});
+            results.push_back({"S5", "spawned rays of the showcase scene: % farther than 64 ulps of max|P| (p99 <= 64: <= 1)",
+                               100.0 - shares.within64, -1, 1.0});
+        }
+    }
     worst("S11", "invalid rays (camera at NaN, at Inf): % pixels not a clean miss", 0.0, {0, 1}, invalidRays, "case");
     if (gpu) {
         results.push_back({"S8", "GPU BVH vs GPU brute force: % pixels that differ, random spheres/cones/triangles",
@@ -572,13 +602,13 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
                 std::snprintf(v, sizeof v, depth == 0 ? "%.3g" : "/%.3g", deepest);
                 what += v;
             }
-            results.push_back({"S15", what + " %", deepest, -1, std::numeric_limits<double>::quiet_NaN()});
+            results.push_back({"S15", what + " %", deepest, -1, t == 1e4 ? 0.05 : std::numeric_limits<double>::quiet_NaN()});
         }
         for (double t : {0.0, 1e3, 1e4, 1e5}) {
             char what[160];
             std::snprintf(what, sizeof what, "GPU vs CPU: %% showcase pixels off by > 1/255, translated by T = %g", t);
             double v = showcaseDisagreement(*gpu, t, finiteGpu, finiteCpu);
-            results.push_back({"S14", what, v, -1, t == 0.0 ? 0.1 : std::numeric_limits<double>::quiet_NaN()});
+            results.push_back({"S14", what, v, -1, t == 0.0 || t == 1e5 ? 0.1 : std::numeric_limits<double>::quiet_NaN()});
         }
     }
     for (double n : {10.0, 1e3, 1e4, 1e5}) {
@@ -616,13 +646,15 @@ int runStability(const StabilityOptions& o) {
                     "%zu-triangle sphere (best of 3 rounds, variants interleaved)\n\n",
                     timing.width, timing.height, timing.triangles.size());
         std::printf("| variant | S1 far sphere | S2 t error | S3 ulp(R) | S4 acne | S6 leak | S7 watertight | S9 node misses | "
-                    "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | S17 thin cones | Mrays/s | speed vs robust |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                    "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | S17 thin cones | S6 contact | S18 slab | "
+                    "S19 T=1e4/1e5 | S5 within 8 ulps | Mrays/s | speed vs robust |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         std::vector<RobustnessRow> rows = measureRobustness(*context, {});
         for (const RobustnessRow& r : rows) {
-            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.3g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n",
+            std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n",
                         r.variant.c_str(), r.farSphere, r.sphereDistance, r.groundHeight, r.acne, r.leak, r.watertight,
-                        r.nodeMisses, r.bruteForceMismatch, r.axisCost, r.invalidRays, r.agreement, r.agreementFar, r.thinCone, r.mraysPerSecond,
+                        r.nodeMisses, r.bruteForceMismatch, r.axisCost, r.invalidRays, r.agreement, r.agreementFar, r.thinCone,
+                        r.contact, r.slab, r.translated, r.spawnWithin8, r.mraysPerSecond,
                         r.mraysPerSecond / rows.front().mraysPerSecond);
         }
     }

@@ -44,6 +44,10 @@ struct RobustnessRow {
     double axisCost = 0;        // S10, ratio
     double invalidRays = 0;     // S11, %
     double thinCone = 0;        // S17, %
+    double contact = 0;         // S6 contact shadow, %
+    double slab = 0;            // S18, %
+    double translated = 0;      // S19: % pixels > 1/255, agreement scene vs its translate by 1e4, 1e5
+    double spawnWithin8 = 0;    // S5: % of spawned rays within 8 ulps of max|P|
     double mraysPerSecond = 0;
 };
 struct RobustnessOptions {

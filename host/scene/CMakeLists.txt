@@ -5,6 +5,7 @@ add_library(eclair_scene STATIC
     bounded_primitives.cpp
     bvh_builder.cpp
     camera_basis.cpp
+    camera_relative.cpp
     image_compare.cpp
     pixel_sampler.cpp
     polygon_triangulation.cpp

@@ -57,6 +57,9 @@ struct RenderResult {
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
     std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
+    // Vulkan with GpuRenderOptions::probe: spawned rays (shadow, mirror, refracted) that start
+    // within 8 and within 64 float ulps of max|P_i| of their hit point P (docs/stability.md, S5).
+    std::uint64_t spawnsWithin8Ulps = 0, spawnsWithin64Ulps = 0;
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
 };
 

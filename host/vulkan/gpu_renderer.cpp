@@ -53,7 +53,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     checkFootprint(frameFootprint(recordArraysOf(scene, plan.probe), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
     const PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
-    const GpuSceneData data = packScene(scene);
+    const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, plan.probe), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     CommandRunner runner(context_);
@@ -77,6 +77,8 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const gpu::RayCounters counters = readCounters(runner, frame);
     result.rays = RayCounts{counters.camera, counters.shadow, counters.reflected, counters.refracted};
     result.bvhNodeVisits = counters.nodes;
+    result.spawnsWithin8Ulps = counters.spawnsWithin8Ulps;
+    result.spawnsWithin64Ulps = counters.spawnsWithin64Ulps;
     checkLoopLimit(counters, device.name);
     result.renderSeconds = secondsSince(renderStart);
     return result;

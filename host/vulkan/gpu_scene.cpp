@@ -8,6 +8,7 @@
 
 #include "scene/bounded_primitives.h"
 #include "scene/camera_basis.h"
+#include "scene/camera_relative.h"
 #include "scene/errors.h"
 
 namespace eclair {
@@ -173,7 +174,10 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
             .aaThreshold = toFloat(aa.threshold)};
 }
 
-GpuSceneData packScene(const Scene& scene) {
+Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
+
+GpuSceneData packScene(const Scene& world, bool relative) {
+    const Scene scene = packedCoordinates(world, relative);
     GpuSceneData data;
     data.materials = packAll(scene.materials);
     packPrimitives(scene, data);

@@ -24,8 +24,14 @@ struct GpuSceneData {
 };
 
 // Throws UnsupportedError when the BVH is deeper than the shader's traversal stack or a material
-// index does not fit the primitive tag.
-GpuSceneData packScene(const Scene& scene);
+// index does not fit the primitive tag. cameraRelative (the default): the records hold the scene
+// translated in double so that the camera sits at the origin (camera_relative.h), and the BVH is
+// built over that; false (gpu::kNaiveWorldCoordinates): world coordinates, rounded as given.
+GpuSceneData packScene(const Scene& scene, bool cameraRelative = true);
+
+// The scene in the coordinates packScene(scene, cameraRelative) rounds to float: what the
+// records, the frame's eye and a probe's rays and points refer to.
+Scene packedCoordinates(const Scene& scene, bool cameraRelative = true);
 
 // Every field of the frame's uniforms: the pre-scaled camera, the scene's constants and counts,
 // and the antialiasing samples per pixel (uniform: spp; adaptive: base_spp; none: 1), seed and
