@@ -1,12 +1,18 @@
 // stability_test.cpp — the gated metrics of `eclair stability` (docs/stability.md) on both
 // backends (far spheres, hit distances, acne far from the origin, watertight meshes, node tests,
-// ray-tree paths, no NaN/Inf), and that each naive alternative fails the gate it should.
+// ray-tree paths, spawn offsets, translation invariance, no NaN/Inf), and that each naive
+// alternative fails the gate it should.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include <gtest/gtest.h>
 
 #include "gpu_types.h"
+#include "io/scene_loader.h"
+#include "lab/stability_spawning.h"
 #include "lab/stability_suite.h"
+#include "vulkan/gpu_renderer.h"
 #include "test_support.h"
 
 namespace eclair {
@@ -54,13 +60,22 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
     for (const RobustnessRow& r : rows) {
         std::cout << "[ naive    ] " << r.variant << ": S1 " << r.farSphere << " %, S2 " << r.sphereDistance << ", S3 "
                   << r.groundHeight << " ulp, S9 " << r.nodeMisses << " %, S8 " << r.bruteForceMismatch << " %, S4 " << r.acne << " %, S6 " << r.leak
-                  << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, S17 " << r.thinCone << " %, "
+                  << " %, S7 " << r.watertight << " %, S14 " << r.agreement << " / " << r.agreementFar << " %, S17 " << r.thinCone
+                  << " %, S6 contact " << r.contact << " %, S18 " << r.slab << " %, S19 " << r.translated << " %, S5 " << r.spawnWithin8 << " %, "
                   << r.mraysPerSecond << " Mrays/s\n";
     }
     const RobustnessRow robust = row(0);
     EXPECT_EQ(robust.farSphere + robust.acne + robust.leak + robust.watertight, 0.0);
     EXPECT_GT(row(gpu::kNaiveSphere).farSphere, 1.0) << "the textbook quadratic loses far spheres";
-    EXPECT_GT(row(gpu::kNaiveOffset).acne, 1.0) << "a fixed offset gives acne far from the origin";
+    EXPECT_GT(row(gpu::kNaiveOffset | gpu::kNaiveWorldCoordinates).acne, 1.0) << "a fixed offset gives acne far from the origin";
+    EXPECT_EQ(robust.contact + robust.slab, 0.0);
+    EXPECT_LE(robust.translated, 0.1);
+    EXPECT_GE(robust.spawnWithin8, 50.0);
+    EXPECT_GT(row(gpu::kNaiveScaledOffset).leak, 1.0) << "the former scaled offset skips an occluder 64 ulps above";
+    EXPECT_GT(row(gpu::kNaiveScaledOffset).slab, 1.0) << "and starts refracted rays beyond a slab 1e-4 thick";
+    EXPECT_LT(row(gpu::kNaiveScaledOffset).spawnWithin8, 50.0) << "its offsets are hundreds of ulps";
+    EXPECT_GT(row(gpu::kNaiveWorldCoordinates).translated, 0.1) << "float records far from the origin lose the scene";
+    EXPECT_GT(row(gpu::kNaiveWorldCoordinates).slab, 1.0) << "a slab 1e-4 thick at 1e4 rounds to nothing in float";
     EXPECT_GT(row(gpu::kNaiveTriangle).watertight, 1.0) << "Moller-Trumbore leaks at shared edges";
     EXPECT_EQ(robust.nodeMisses, 0.0);
     EXPECT_LE(robust.sphereDistance, 1e-6);
@@ -77,12 +92,6 @@ TEST(StabilitySuite, NaiveAlternativesFailTheGatesTheirTechniquesPass) {
 
 }  // namespace
 }  // namespace eclair
-
-#include <filesystem>
-
-#include "io/scene_loader.h"
-#include "lab/stability_spawning.h"
-#include "vulkan/gpu_renderer.h"
 
 namespace eclair {
 namespace {

@@ -95,6 +95,14 @@ Material emitting() {
     return m;
 }
 
+Material matte() {
+    Material m;
+    m.ka = m.ks = 0.0;
+    m.kd = 1.0;
+    m.diffuse = Vec3(1.0);
+    return m;
+}
+
 Scene sphereScene(const Vec3& centre, double radius, const Camera& camera, int size) {
     Scene s;
     s.width = s.height = size;

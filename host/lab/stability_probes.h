@@ -22,6 +22,9 @@ Vec3 cameraDirection(const Scene& scene, int x, int y);
 // Ambient only, Sd = 1: a pixel shows Sd exactly where the surface is hit.
 Material emitting();
 
+// Lambert only, kd = 1, Sd = 1.
+Material matte();
+
 // One emitting sphere, a camera, no lights, depth 0, size x size pixels.
 Scene sphereScene(const Vec3& centre, double radius, const Camera& camera, int size);
 

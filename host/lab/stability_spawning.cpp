@@ -18,14 +18,6 @@ using Real = long double;
 using RealVec = glm::vec<3, Real>;
 RealVec real(const Vec3& v) { return RealVec(Real(v.x), Real(v.y), Real(v.z)); }
 
-Material matteWhite() {
-    Material m;
-    m.ka = m.ks = 0.0;
-    m.kd = 1.0;
-    m.diffuse = Vec3(1.0);
-    return m;
-}
-
 double floatUlp(double x) {
     const float f = float(std::abs(x));
     return double(std::nextafter(f, std::numeric_limits<float>::infinity()) - f);
@@ -54,7 +46,7 @@ double occluderLeaks(const SceneRender& render, double offset) {
     s.height = 48;
     s.camera = {c + Vec3(0, 0.5 * gap, 0), c + Vec3(0, -0.3 * gap, -gap), {0, 1, 0}, 40.0};
     s.render.maxDepth = 0;
-    s.materials.push_back(matteWhite());
+    s.materials.push_back(matte());
     s.planes.push_back({c, {0, 1, 0}, 0});                    // the receiver
     s.planes.push_back({c + Vec3(0, gap, 0), {0, 1, 0}, 0});  // the occluder
     s.pointLights.push_back({c + Vec3(0, 10, 0), Vec3(1.0), {1, 0, 0}});
@@ -74,7 +66,7 @@ double contactShadowErrors(const SceneRender& render, double offset) {
     s.render.maxDepth = 0;
     Material blue = emitting();
     blue.diffuse = {0, 0, 1};
-    s.materials = {matteWhite(), blue};
+    s.materials = {matte(), blue};
     const Vec3 centre = c + Vec3(0, 1, 0), light = c + Vec3(0.2, 8, 0.1);
     s.planes.push_back({c, {0, 1, 0}, 0});
     s.spheres.push_back({centre, 1.0, 1});
@@ -101,18 +93,15 @@ double contactShadowErrors(const SceneRender& render, double offset) {
 
 BackendPair thinSlabFlips(GpuRenderer* gpu, double offset, const GpuRenderOptions& options) {
     const Vec3 c(offset);
-    Scene s;
-    s.width = s.height = 9;
-    s.camera = {c + Vec3(0, 0, -3), c + Vec3(0.15, 0.1, 0), {0, 1, 0}, 20.0};
-    s.ambient = Vec3(0.2);
-    s.background = {0.1, 0.2, 0.3};
+    Scene s = sphereScene(c, 1.0, Camera{c + Vec3(0, 0, -3), c + Vec3(0.15, 0.1, 0), {0, 1, 0}, 20.0}, 9);
+    s.spheres.clear();
     s.render.maxDepth = 4;
     Material glass;
     glass.ka = 0.1;
     glass.kd = glass.ks = glass.kr = 0.0;
     glass.kt = 0.9;
     glass.ior = 1.5;
-    s.materials = {glass, emitting()};
+    s.materials.insert(s.materials.begin(), glass);  // 0: glass, 1: the target's emitting()
     s.planes.push_back({c, {0, 0, -1}, 0});                       // front face: outside is z < 0
     s.planes.push_back({c + Vec3(0, 0, 1e-4), {0, 0, 1}, 0});  // back face, 1e-4 behind
     s.planes.push_back({c + Vec3(0, 0, 2), {0, 0, -1}, 1});       // the target

@@ -40,14 +40,6 @@ SceneRender checking(const SceneRender& render, Finiteness& finite) {
     };
 }
 
-Material matte() {
-    Material m;
-    m.ka = m.ks = 0.0;
-    m.kd = 1.0;
-    m.diffuse = Vec3(1.0);
-    return m;
-}
-
 // S1: a unit sphere D radii away filling the view; % of pixels whose hit/miss differs from
 // the exact answer (distance from the centre to the ray's line below 1), silhouette ties left out.
 double farSphereMisclassified(const SceneRender& render, double distance, Finiteness& finite) {
@@ -393,7 +385,7 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
     const std::pair<const char*, std::uint32_t> variants[] = {
         {"all robust", 0u},
         {"textbook sphere quadratic", gpu::kNaiveSphere},
-        {"fixed spawn offset 1e-4", gpu::kNaiveOffset},
+        {"fixed spawn offset 1e-4, world coordinates", gpu::kNaiveOffset | gpu::kNaiveWorldCoordinates},
         {"plain slab test", gpu::kNaiveSlab},
         {"no Newton step on quadrics", gpu::kNaiveRefinement},
         {"Moller-Trumbore triangles", gpu::kNaiveTriangle},
