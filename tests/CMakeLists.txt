@@ -21,6 +21,7 @@ add_executable(eclair_tests
     name_suggestion_test.cpp
     nff_reader_test.cpp
     obj_reader_test.cpp
+    pipeline_cache_test.cpp
     pixel_probe_test.cpp
     polygon_triangulation_test.cpp
     primitive_test.cpp
@@ -54,5 +55,5 @@ add_dependencies(eclair_tests eclair eclair-lab eclair_help_pages eclair-lab_hel
 # into a failure.
 gtest_discover_tests(eclair_tests
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
+    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2;ECLAIR_PIPELINE_CACHE_DIR=${CMAKE_BINARY_DIR}/pipeline-cache"
     DISCOVERY_TIMEOUT 30)

@@ -209,7 +209,7 @@ TEST(FrameFootprint, CountsEveryBufferTheFrameAllocates) {
         const FrameFootprint footprint = frameFootprint(recordArraysOf(data, probe), plan, memory.limits);
         ASSERT_TRUE(footprint.layout.chunked);
         CommandRunner runner(context);
-        const GpuFrame frame(context, runner, data, plan, footprint.layout, pipelineSpecializations(s, options, context.info()));
+        const GpuFrame frame(context, runner, data, plan, footprint.layout, pipelineSpecializations(s, options, context.info()), "");
         std::uint64_t staging = 0;  // freed once the records are uploaded
         for (const BufferNeed& b : footprint.buffers) staging += b.use == MemoryUse::Upload ? b.bytes : 0;
         EXPECT_EQ(allocatedBytes(frame) + staging, totalBytes(footprint)) << (probe ? "probe" : "adaptive");

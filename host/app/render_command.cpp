@@ -100,6 +100,9 @@ int runRender(const RenderOptions& o) {
     if (!o.quiet) bar.emplace(ProgressBar::forStderr());
     RenderResult result = renderer.render(bar ? bar->callback() : RenderProgressCallback{});
     if (bar) bar->finish();
+    if (!o.quiet) {
+        for (const std::string& note : result.notes) std::cerr << "eclair: note: " << note << "\n";
+    }
 
     const auto writeStart = Clock::now();
     writeImage(o.outputPath, result.image);

@@ -58,6 +58,8 @@ struct RenderResult {
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
     std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
+    std::vector<std::string> notes;         // what the user should know (a pipeline cache file ignored)
+    int warmPipelines = 0;                  // Vulkan: pipelines compiled from a pipeline cache file
 };
 
 }  // namespace eclair

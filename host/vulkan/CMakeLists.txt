@@ -16,6 +16,8 @@ add_library(eclair_vulkan STATIC
     gpu_scene.cpp
     kernel_dispatch.cpp
     kernel_specialization.cpp
+    pipeline_cache.cpp
+    pipeline_cache_file.cpp
     record_layout.cpp
     record_upload.cpp
     tile_tracer.cpp

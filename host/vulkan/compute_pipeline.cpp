@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "scene/errors.h"
+#include "vulkan/pipeline_cache.h"
 #include "vulkan/vulkan_check.h"
 
 namespace eclair {
@@ -66,9 +67,15 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
                   .pSpecializationInfo = &specialization},
         .layout = layout_.get(),
     };
+    PersistentPipelineCache cache(context,
+                                  pipelineKeyOf(desc.spirv, desc.specialization, bufferCount_, desc.pushConstantBytes),
+                                  desc.pipelineCacheDirectory);
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+    VK_CHECK(vkCreateComputePipelines(device_, cache.handle(), 1, &pipelineInfo, nullptr, &pipeline));
     pipeline_ = PipelineHandle(device_, pipeline);
+    cache.save();
+    warmCache_ = cache.warm();
+    notes_ = cache.notes();
 
     VkDescriptorPoolSize poolSize{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                   .descriptorCount = bufferCount_};

@@ -1,9 +1,12 @@
 // compute_pipeline.h — a compute pipeline over one descriptor set of storage buffers, with a
-// push-constant range and specialization constants.
+// push-constant range and specialization constants, created through a persistent pipeline cache
+// (vulkan/pipeline_cache.h) where the description names its folder.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "vulkan/vulkan_context.h"
 #include "vulkan/vulkan_handles.h"
@@ -15,6 +18,7 @@ struct ComputePipelineDesc {
     std::uint32_t storageBufferCount = 0;           // bindings 0 .. count-1
     std::uint32_t pushConstantBytes = 0;
     std::span<const std::uint32_t> specialization;  // value of constant_id i at index i
+    std::string pipelineCacheDirectory;             // "": no cache file (pipelineCacheDirectory())
 };
 
 class ComputePipeline {
@@ -27,6 +31,8 @@ public:
     VkPipeline pipeline() const { return pipeline_.get(); }
     VkPipelineLayout layout() const { return layout_.get(); }
     VkDescriptorSet descriptorSet() const { return set_; }
+    bool warmCache() const { return warmCache_; }  // its cache file held the compiled pipeline
+    const std::vector<std::string>& notes() const { return notes_; }  // about the cache file
 
 private:
     VkDevice device_;
@@ -36,6 +42,8 @@ private:
     PipelineHandle pipeline_;
     DescriptorPoolHandle pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with the pool
+    bool warmCache_ = false;
+    std::vector<std::string> notes_;
 };
 
 }  // namespace eclair

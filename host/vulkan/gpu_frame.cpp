@@ -113,14 +113,16 @@ std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
     return bindings;
 }
 
-void makePipelines(const VulkanContext& context, const PipelineSpecializations& values, GpuFrame& f) {
+void makePipelines(const VulkanContext& context, const PipelineSpecializations& values, const std::string& cacheDirectory,
+                   GpuFrame& f) {
     const std::vector<VkBuffer> bindings = bindingsOf(f);
     auto pipeline = [&](std::span<const std::uint32_t> spirv, const SpecializationValues& specialization) {
         f.pipelines.push_back(std::make_unique<ComputePipeline>(
             context, ComputePipelineDesc{.spirv = spirv,
                                          .storageBufferCount = gpu::kBindingCount,
                                          .pushConstantBytes = sizeof(gpu::TilePush),
-                                         .specialization = specialization}));
+                                         .specialization = specialization,
+                                         .pipelineCacheDirectory = cacheDirectory}));
         f.pipelines.back()->bindBuffers(bindings);
         return f.pipelines.back().get();
     };
@@ -137,11 +139,11 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
 
 GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data,
                    const FramePlan& framePlan, const RecordLayout& recordLayout,
-                   const PipelineSpecializations& specializations)
+                   const PipelineSpecializations& specializations, const std::string& pipelineCacheDirectory)
     : plan(framePlan), layout(recordLayout) {
     makeOutputs(context, *this);  // first: all the frame's buffers are alive at the scene's upload
     makeScene(context, runner, data, *this);
-    makePipelines(context, specializations, *this);
+    makePipelines(context, specializations, pipelineCacheDirectory, *this);
 }
 
 void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "vulkan/compute_pipeline.h"
@@ -23,9 +24,11 @@ struct GpuFrame {
     // staging buffer of at most kUploadStagingBytes, freed afterwards), makes the outputs (minimal
     // buffers for those the plan does not use: every binding needs one) and the pipelines (the
     // chunked kernel for a chunked layout). The sizes are frameFootprint's, which checkFootprint
-    // has checked against the device.
+    // has checked against the device. Pipelines go through cache files in
+    // `pipelineCacheDirectory` ("" : none).
     GpuFrame(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data, const FramePlan& plan,
-             const RecordLayout& layout, const PipelineSpecializations& specializations);
+             const RecordLayout& layout, const PipelineSpecializations& specializations,
+             const std::string& pipelineCacheDirectory);
 
     FramePlan plan;
     RecordLayout layout;

@@ -16,6 +16,9 @@ struct GpuRenderOptions {
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
     std::uint32_t naive = 0;       // gpu::kNaive* bits: robust techniques swapped for naive ones
     bool countNodes = false;       // count BVH node visits into RenderResult::bvhNodeVisits
+    // Keep compiled pipelines in files under pipelineCacheDirectory() (vulkan/pipeline_cache.h);
+    // ECLAIR_PIPELINE_CACHE=0 in the environment turns it off too.
+    bool pipelineCache = true;
     // Fill RenderResult::probes (each pixel centre's camera ray, hit and path signature) instead
     // of the image; needs render.aa mode none.
     bool probe = false;

@@ -10,6 +10,7 @@
 #include "vulkan/gpu_commands.h"
 #include "vulkan/gpu_frame.h"
 #include "vulkan/gpu_scene.h"
+#include "vulkan/pipeline_cache_file.h"
 #include "vulkan/kernel_specialization.h"
 #include "vulkan/record_layout.h"
 #include "vulkan/tile_tracer.h"
@@ -57,13 +58,18 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, plan.probe), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     CommandRunner runner(context_);
-    const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations);
+    const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations,
+                         options.pipelineCache ? pipelineCacheDirectory() : std::string());
     clearOutputs(runner, frame);
     warmUpPipelines(runner, frame);
 
     RenderResult result;
     result.device = device.name;
     result.bvh = data.bvhStats;
+    for (const auto& p : frame.pipelines) {
+        result.notes.insert(result.notes.end(), p->notes().begin(), p->notes().end());
+        result.warmPipelines += p->warmCache() ? 1 : 0;
+    }
     result.image = Image(scene.width, scene.height);
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();

@@ -58,6 +58,7 @@ public:
     std::uint32_t queueFamily() const { return queueFamily_; }
     const DeviceInfo& info() const { return info_; }
     const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
     // Bytes each memory heap can still give this process: VK_EXT_memory_budget's budget less its
     // usage where the device has the extension, else the heap's size.

@@ -50,6 +50,7 @@ using DescriptorSetLayoutHandle = DeviceHandle<VkDescriptorSetLayout, vkDestroyD
 using DescriptorPoolHandle = DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool>;
 using PipelineLayoutHandle = DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout>;
 using PipelineHandle = DeviceHandle<VkPipeline, vkDestroyPipeline>;
+using PipelineCacheHandle = DeviceHandle<VkPipelineCache, vkDestroyPipelineCache>;
 using CommandPoolHandle = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
 using FenceHandle = DeviceHandle<VkFence, vkDestroyFence>;
 using QueryPoolHandle = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
