@@ -58,6 +58,35 @@ TEST(BvhBuilder, EveryPrimitiveOnceChildrenInsideParentsLeavesBounded) {
     }
 }
 
+// Subtrees above a few thousand primitives go to other threads; the tree (node order, boxes,
+// leaves, primitive order) and its statistics must not depend on how many there are.
+TEST(BvhBuilder, SameTreeForAnyThreadCount) {
+    const unsigned seed = 20261215;
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    const auto boxes = boundsOf(randomSpheres(rng, 40000));
+    const Bvh one = buildBvh(boxes, {.threads = 1});
+    ASSERT_EQ(test::bvhProblem(one, boxes, 8), "");
+    for (unsigned threads : {2u, 3u, 8u}) {
+        SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(threads) + " threads");
+        const Bvh many = buildBvh(boxes, {.threads = threads});
+        ASSERT_EQ(many.nodes.size(), one.nodes.size());
+        EXPECT_EQ(many.order, one.order);
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < one.nodes.size(); ++i) {
+            const BvhNode &a = one.nodes[i], &b = many.nodes[i];
+            for (std::size_t k = 0; k < 2; ++k) {
+                differing += a.child[k] != b.child[k] || a.bounds[k].min != b.bounds[k].min ||
+                             a.bounds[k].max != b.bounds[k].max;
+            }
+        }
+        EXPECT_EQ(differing, 0u) << "child slots that differ from the one-thread tree";
+        EXPECT_EQ(many.stats.sahCost, one.stats.sahCost);
+        EXPECT_EQ(many.stats.depth, one.stats.depth);
+        EXPECT_EQ(many.stats.leaves, one.stats.leaves);
+    }
+}
+
 TEST(BvhBuilder, CoincidentCentroidsStillSplitToBoundedLeaves) {
     std::vector<Aabb> boxes(100, Aabb{Vec3(-1.0), Vec3(1.0)});
     Bvh bvh = buildBvh(boxes, {.maxLeafSize = 8});

@@ -52,7 +52,8 @@ public:
     void line(std::string_view text, int lineNumber) {
         lineNumber_ = lineNumber;
         if (auto hash = text.find('#'); hash != std::string_view::npos) text = text.substr(0, hash);
-        const std::vector<std::string_view> w = splitWords(text);
+        splitWords(text, words_);
+        const std::vector<std::string_view>& w = words_;
         if (w.empty()) return;
         if (w[0] == "v" || w[0] == "vn") {
             // "v x y z [w]" and "vn x y z": only x, y, z are used, every number is checked.
@@ -209,7 +210,9 @@ private:
     std::uint32_t material_ = kDefaultMaterial;
     std::size_t dropped_ = 0;
     std::vector<Vec3> points_, faceNormals_;  // the current face's corners
+    std::vector<std::string_view> words_;     // the current line's words
 };
+
 
 }  // namespace
 

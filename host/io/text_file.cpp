@@ -61,14 +61,16 @@ std::string readTextFile(const std::string& path, const std::string& what) {
 }
 
 void forEachLine(std::string_view text, const std::function<void(std::string_view, int)>& line) {
+    // One test per byte: find_first_of("\r\n") searches the set for every character.
+    const char* const end = text.data() + text.size();
+    const char* p = text.data();
     int number = 0;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find_first_of("\r\n", pos);
-        if (end == std::string_view::npos) end = text.size();
-        line(text.substr(pos, end - pos), ++number);
-        pos = end + 1;
-        if (end < text.size() && text[end] == '\r' && pos < text.size() && text[pos] == '\n') ++pos;
+    while (p < end) {
+        const char* stop = p;
+        while (stop < end && *stop != '\n' && *stop != '\r') ++stop;
+        line(std::string_view(p, std::size_t(stop - p)), ++number);
+        p = stop + 1;
+        if (stop < end && *stop == '\r' && p < end && *p == '\n') ++p;
     }
 }
 
@@ -78,6 +80,12 @@ bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; 
 
 std::vector<std::string_view> splitWords(std::string_view line) {
     std::vector<std::string_view> words;
+    splitWords(line, words);
+    return words;
+}
+
+void splitWords(std::string_view line, std::vector<std::string_view>& words) {
+    words.clear();
     std::size_t i = 0;
     while (i < line.size()) {
         while (i < line.size() && isSpace(line[i])) ++i;
@@ -85,7 +93,6 @@ std::vector<std::string_view> splitWords(std::string_view line) {
         while (i < line.size() && !isSpace(line[i])) ++i;
         if (i > start) words.push_back(line.substr(start, i - start));
     }
-    return words;
 }
 
 std::string_view trimmed(std::string_view text) {

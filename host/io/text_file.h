@@ -26,6 +26,8 @@ void forEachLine(std::string_view text, const std::function<void(std::string_vie
 
 // The words of `line`, split at whitespace (std::isspace in the C locale: space, \t, \v, \f).
 std::vector<std::string_view> splitWords(std::string_view line);
+// The same into `words` (cleared first), reusing its storage: no allocation per line.
+void splitWords(std::string_view line, std::vector<std::string_view>& words);
 
 // `text` without leading and trailing whitespace.
 std::string_view trimmed(std::string_view text);

@@ -27,6 +27,7 @@ struct BvhSettings {
                                     // at most gpu::kBvhMaxLeafSize
     double traversalCost = 1.0;     // C_trav
     double intersectionCost = 1.0;  // C_int
+    unsigned threads = 0;           // 0: one per hardware thread; the tree is the same for any number
 };
 
 struct BvhStats {
