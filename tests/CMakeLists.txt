@@ -11,6 +11,7 @@ add_executable(eclair_tests
     command_line_test.cpp
     compare_test.cpp
     frame_footprint_test.cpp
+    gpu_bench_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
     layering_test.cpp

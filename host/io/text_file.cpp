@@ -75,7 +75,8 @@ void forEachLine(std::string_view text, const std::function<void(std::string_vie
 }
 
 namespace {
-bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+// std::isspace in the C locale, without the call: space, \t, \n, \v, \f, \r.
+bool isSpace(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
 }  // namespace
 
 std::vector<std::string_view> splitWords(std::string_view line) {

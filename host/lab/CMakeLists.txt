@@ -3,6 +3,7 @@
 add_library(eclair_lab STATIC
     bench.cpp
     bench_aa.cpp
+    bench_gpu.cpp
     bench_scenes.cpp
     lab_options.cpp
     loglog_plot.cpp

@@ -1,5 +1,7 @@
 #include "lab/lab_options.h"
 
+#include <cstdio>
+
 #include "cli/program_command_line.h"
 #include "vulkan/device_description.h"
 
@@ -11,6 +13,15 @@ CLI::Option* addRepeatOption(CLI::App* command, int& repeat, int most, const std
                                                        " (default " + std::to_string(repeat) + ")")
         ->check(CLI::Range(1, most).description(""))
         ->option_text("N");
+}
+
+// "WxH" with both in [1, 16384].
+std::optional<std::pair<int, int>> parseImageSize(const std::string& text) {
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x') return std::nullopt;
+    if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
+    return std::pair{w, h};
 }
 
 }  // namespace
@@ -36,6 +47,26 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     addDeviceOption(sceneBench, sb.device);
     addThreadsOption(sceneBench, sb.threads, "CPU reference threads");
 
+    GpuBenchOptions& gb = out.gpuBench;
+    std::vector<std::string> sizes;
+    CLI::App* gpuBench = cli.addCommand("bench-gpu", "Real-GPU benchmark (scripts/gpu-bench.sh): camera, shadow and secondary Mrays/s by image and tile size, GPU vs CPU on a crop");
+    gpuBench->add_option("SCENES", gb.scenes, "Scene files besides the generated one (e.g. bunny.obj)");
+    gpuBench->add_option("--generated-triangles", gb.generatedTriangles, "Triangles of the generated height field, 0 for none (default 1000000)")
+        ->check(CLI::Range(std::uint64_t(0), std::uint64_t(20000000)).description(""))
+        ->option_text("N");
+    gpuBench->add_option("--sizes", sizes, "Image sizes WxH (default 1920x1080 3840x2160)")
+        ->check(CLI::Validator([](std::string& v) { return parseImageSize(v) ? std::string() : "expected WxH, each 1 to 16384, got " + v; }, "WxH"))
+        ->option_text("WxH ...");
+    gpuBench->add_option("--tiles", gb.tiles, "Tile sides to sweep, each 8 to 4096 (default 256 512 1024)")
+        ->check(CLI::Range(8u, 4096u).description(""))
+        ->option_text("N ...");
+    gpuBench->add_option("--crop", gb.crop, "Side of the centre crop rendered by the CPU reference, 1 to 1024 (default 64)")
+        ->check(CLI::Range(1, 1024).description(""))
+        ->option_text("N");
+    addRepeatOption(gpuBench, gb.repeat, 100, "renders");
+    addDeviceOption(gpuBench, gb.device);
+    addThreadsOption(gpuBench, gb.threads, "CPU reference threads");
+
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
     aaBench->add_option("SCENES", ab.scenes, "Scene files")->required();
@@ -59,8 +90,13 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
         "Exit status: 0 success; 1 bad input (scene file, command-line value) or a failed stability gate; 2 a\n"
         "Vulkan call failed; 3 an unsupported request (unknown device, no Vulkan device); 4 an internal error.");
     if (auto exitCode = cli.parse(argc, argv)) return exitCode;
+    if (!sizes.empty()) {
+        gb.sizes.clear();
+        for (const std::string& v : sizes) gb.sizes.push_back(*parseImageSize(v));
+    }
     out.command = bench->parsed() ? LabCommand::Bench
                   : sceneBench->parsed() ? LabCommand::SceneBench
+                  : gpuBench->parsed() ? LabCommand::GpuBench
                   : aaBench->parsed() ? LabCommand::AaBench
                                       : LabCommand::Stability;
     return std::nullopt;

@@ -1,22 +1,24 @@
 // lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
-// `bench`, `bench-scenes`, `bench-aa` and `stability`.
+// `bench`, `bench-scenes`, `bench-gpu`, `bench-aa` and `stability`.
 #pragma once
 
 #include <optional>
 
 #include "lab/bench.h"
 #include "lab/bench_aa.h"
+#include "lab/bench_gpu.h"
 #include "lab/bench_scenes.h"
 #include "lab/stability_suite.h"
 
 namespace eclair {
 
-enum class LabCommand { Bench, SceneBench, AaBench, Stability };
+enum class LabCommand { Bench, SceneBench, GpuBench, AaBench, Stability };
 
 struct LabCommandLine {
     LabCommand command = LabCommand::Bench;
     BenchOptions bench;
     SceneBenchOptions sceneBench;
+    GpuBenchOptions gpuBench;
     AaBenchOptions aaBench;
     StabilityOptions stability;
 };

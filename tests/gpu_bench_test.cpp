@@ -1,0 +1,38 @@
+// scripts/gpu-bench.sh in its --smoke mode (the bundle path, on lavapipe at 32x24) and the
+// generated scene it measures.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "binary_runner.h"
+#include "lab/bench_gpu.h"
+#include "scene/scene_validation.h"
+#include "test_support.h"
+
+namespace eclair {
+namespace {
+
+TEST(GeneratedTerrain, HasTheTrianglesAskedForRoundedUpToWholeCellsAndIsValid) {
+    // ceil(sqrt(1e6 / 2)) = 708 cells a side, two triangles each.
+    EXPECT_EQ(generatedTerrain(1000000).triangles.size(), 2u * 708u * 708u);
+    const Scene small = generatedTerrain(2000);
+    EXPECT_EQ(small.triangles.size(), 2u * 32u * 32u);
+    EXPECT_FALSE(sceneProblem(small)) << sceneProblem(small).message();
+    EXPECT_EQ(small.spheres.size(), 3u);  // two mirrors and a glass sphere: every ray kind
+}
+
+TEST(GpuBenchScript, SmokeRunPrintsEveryRowAndTheCropAgreesWithTheCpuReference) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const test::RunResult r =
+        test::runBinary(std::string(ECLAIR_SOURCE_DIR) + "/scripts/gpu-bench.sh", "--smoke " ECLAIR_BUILD_DIR);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 8 | "), std::string::npos) << r.output;
+    // The crop is checked once per size, on the last tile's image.
+    const std::size_t last = r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 16 | ");
+    ASSERT_NE(last, std::string::npos) << r.output;
+    const std::string row = r.output.substr(last, r.output.find('\n', last) - last);
+    EXPECT_NE(row.find("| 4x4: 0.000 % > 1/255"), std::string::npos) << row;
+}
+
+}  // namespace
+}  // namespace eclair
