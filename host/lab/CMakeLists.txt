@@ -5,6 +5,7 @@ add_library(eclair_lab STATIC
     bench_aa.cpp
     bench_gpu.cpp
     bench_scenes.cpp
+    bench_startup.cpp
     lab_options.cpp
     loglog_plot.cpp
     stability_probes.cpp

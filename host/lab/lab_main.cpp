@@ -1,4 +1,4 @@
-// lab_main.cpp — eclair-lab's entry point: the benchmarks (`bench`, `bench-scenes`, `bench-gpu`, `bench-aa`)
+// lab_main.cpp — eclair-lab's entry point: the benchmarks (`bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-aa`)
 // and the stability suite (`stability`), apart from the product binary. Exit codes as eclair's.
 #include <exception>
 
@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
             case LabCommand::Bench: return runBench(cli.bench);
             case LabCommand::SceneBench: return runSceneBench(cli.sceneBench);
             case LabCommand::GpuBench: return runGpuBench(cli.gpuBench);
+            case LabCommand::StartupBench: return runStartupBench(cli.startupBench);
             case LabCommand::AaBench: return runAaBench(cli.aaBench);
             case LabCommand::Stability: return runStability(cli.stability);
         }

@@ -67,6 +67,12 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     addDeviceOption(gpuBench, gb.device);
     addThreadsOption(gpuBench, gb.threads, "CPU reference threads");
 
+    StartupBenchOptions& st = out.startupBench;
+    CLI::App* startupBench = cli.addCommand("bench-startup", "Start-up benchmark: scene load, BVH build on 1 and all threads, Vulkan setup with the pipeline cache off and warm");
+    startupBench->add_option("SCENE", st.scene, "Scene file (e.g. bunny.obj)")->required();
+    addRepeatOption(startupBench, st.repeat, 100, "runs");
+    addDeviceOption(startupBench, st.device);
+
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
     aaBench->add_option("SCENES", ab.scenes, "Scene files")->required();
@@ -97,6 +103,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     out.command = bench->parsed() ? LabCommand::Bench
                   : sceneBench->parsed() ? LabCommand::SceneBench
                   : gpuBench->parsed() ? LabCommand::GpuBench
+                  : startupBench->parsed() ? LabCommand::StartupBench
                   : aaBench->parsed() ? LabCommand::AaBench
                                       : LabCommand::Stability;
     return std::nullopt;

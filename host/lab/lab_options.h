@@ -1,5 +1,5 @@
 // lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
-// `bench`, `bench-scenes`, `bench-gpu`, `bench-aa` and `stability`.
+// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-aa` and `stability`.
 #pragma once
 
 #include <optional>
@@ -8,17 +8,19 @@
 #include "lab/bench_aa.h"
 #include "lab/bench_gpu.h"
 #include "lab/bench_scenes.h"
+#include "lab/bench_startup.h"
 #include "lab/stability_suite.h"
 
 namespace eclair {
 
-enum class LabCommand { Bench, SceneBench, GpuBench, AaBench, Stability };
+enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, AaBench, Stability };
 
 struct LabCommandLine {
     LabCommand command = LabCommand::Bench;
     BenchOptions bench;
     SceneBenchOptions sceneBench;
     GpuBenchOptions gpuBench;
+    StartupBenchOptions startupBench;
     AaBenchOptions aaBench;
     StabilityOptions stability;
 };

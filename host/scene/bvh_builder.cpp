@@ -13,7 +13,7 @@ namespace {
 
 // One primitive as the builder moves it: its box, centroid and input index side by side, so the
 // binning and partition passes read one contiguous array.
-struct PrimitiveRef {
+struct BuildRef {
     Aabb bounds;
     std::array<double, 3> centroid;  // indexed by axis without Vec3's switch
     std::uint32_t index;
@@ -106,7 +106,7 @@ public:
         Bvh bvh;
         if (refs_.empty()) return bvh;
         Range all{0, refs_.size(), {}, {}};
-        for (const PrimitiveRef& r : refs_) {
+        for (const BuildRef& r : refs_) {
             all.bounds.grow(r.bounds);
             growPoint(all.centroids, r.centroid);
         }
@@ -218,7 +218,7 @@ private:
         }
         // One pass over the refs fills the bins of all three axes.
         for (std::size_t i = r.begin; i < r.end; ++i) {
-            const PrimitiveRef& p = refs_[i];
+            const BuildRef& p = refs_[i];
             for (std::size_t axis = 0; axis < 3; ++axis) {
                 if (!binned[axis]) continue;
                 Bin& b = bins[axis][static_cast<std::size_t>(binOf(p.centroid[axis], lo[axis], scale[axis]))];
@@ -268,7 +268,7 @@ private:
             const auto axis = static_cast<std::size_t>(split.axis);
             const double lo = at(r.centroids.min, axis);
             const double scale = scaleOf(r, axis);
-            auto goesLeft = [&](const PrimitiveRef& p) { return binOf(p.centroid[axis], lo, scale) <= split.bin; };
+            auto goesLeft = [&](const BuildRef& p) { return binOf(p.centroid[axis], lo, scale) <= split.bin; };
             // Hoare partition; each ref's centroid joins its side's centroid box once.
             std::size_t i = r.begin, j = r.end;
             for (;;) {
@@ -294,7 +294,7 @@ private:
     }
 
     BvhSettings settings_;
-    std::vector<PrimitiveRef> refs_;
+    std::vector<BuildRef> refs_;
     std::atomic<int> spareThreads_{0};
 };
 
