@@ -11,6 +11,7 @@ add_executable(eclair_tests
     command_line_test.cpp
     compare_test.cpp
     frame_footprint_test.cpp
+    gpu_bench_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
     layering_test.cpp
@@ -22,6 +23,7 @@ add_executable(eclair_tests
     nff_reader_test.cpp
     limits_test.cpp
     obj_reader_test.cpp
+    pipeline_cache_test.cpp
     pixel_probe_test.cpp
     polygon_triangulation_test.cpp
     primitive_test.cpp
@@ -56,5 +58,5 @@ add_dependencies(eclair_tests eclair eclair-lab eclair_help_pages eclair-lab_hel
 # into a failure.
 gtest_discover_tests(eclair_tests
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
+    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2;ECLAIR_PIPELINE_CACHE_DIR=${CMAKE_BINARY_DIR}/pipeline-cache"
     DISCOVERY_TIMEOUT 30)

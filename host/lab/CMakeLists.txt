@@ -3,7 +3,9 @@
 add_library(eclair_lab STATIC
     bench.cpp
     bench_aa.cpp
+    bench_gpu.cpp
     bench_scenes.cpp
+    bench_startup.cpp
     lab_options.cpp
     loglog_plot.cpp
     stability_probes.cpp
