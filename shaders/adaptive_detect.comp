@@ -13,6 +13,8 @@
 //     differ, that were refined at an earlier level (propagation finds what the base samples
 //     missed; the sweep-up levels bring those to max_spp).
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
+// Both modes see only the region tile.origin + [0, tile.extent) (a cropped render's window and
+// its halo): pixels outside it count as outside the image.
 #extension GL_GOOGLE_include_directive : require
 
 #include "scene_buffers.glsl"
@@ -46,10 +48,11 @@ void list(uvec2 pixel, uint level) {
 
 void main() {
     const ivec2 size = ivec2(frame.width, frame.height);
+    const ivec2 low = ivec2(tile.origin), high = ivec2(tile.origin + tile.extent);
     uvec2 pixel;
     if (tile.mode == kDetectBase) {
-        pixel = gl_GlobalInvocationID.xy;
-        if (pixel.x >= frame.width || pixel.y >= frame.height) return;
+        if (any(greaterThanEqual(gl_GlobalInvocationID.xy, tile.extent))) return;
+        pixel = tile.origin + gl_GlobalInvocationID.xy;
     } else {
         uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
         uint item = group * kListGroupSize + gl_LocalInvocationIndex;
@@ -65,7 +68,7 @@ void main() {
         for (int dy = -1; dy <= 1 && !refine; ++dy) {
             for (int dx = -1; dx <= 1 && !refine; ++dx) {
                 ivec2 q = ivec2(pixel) + ivec2(dx, dy);
-                if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+                if ((dx == 0 && dy == 0) || any(lessThan(q, low)) || any(greaterThanEqual(q, high))) continue;
                 PixelSamples other = pixelSamples[q.y * size.x + q.x];
                 refine = disagree(self, other);
             }
@@ -81,7 +84,7 @@ void main() {
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
             ivec2 q = ivec2(pixel) + ivec2(dx, dy);
-            if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+            if ((dx == 0 && dy == 0) || any(lessThan(q, low)) || any(greaterThanEqual(q, high))) continue;
             uint index = q.y * size.x + q.x;
             uint level = pixelLevels[index];
             if ((level == 0u || (feature && level < tile.level)) && disagree(self, pixelSamples[index])) {

@@ -27,6 +27,7 @@ add_executable(eclair_tests
     record_chunks_test.cpp
     render_parity_test.cpp
     render_progress_test.cpp
+    render_window_test.cpp
     scene_features_test.cpp
     scene_merge_test.cpp
     scene_parity_test.cpp

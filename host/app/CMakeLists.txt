@@ -2,6 +2,7 @@
 add_library(eclair_app STATIC
     cli_options.cpp
     compare_command.cpp
+    merge_command.cpp
     progress_bar.cpp
     render_command.cpp
     render_stats_json.cpp

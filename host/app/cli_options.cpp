@@ -1,6 +1,8 @@
 #include "app/cli_options.h"
 
+#include <charconv>
 #include <cmath>
+#include <string_view>
 #include <filesystem>
 #include <vector>
 
@@ -53,10 +55,35 @@ std::string resolveSamplingFlags(SceneOverrides& s) {
     return "";
 }
 
+// --tile N (a tile side) or K/N (a piece): "" when valid, else why not.
+std::string parseTileFlag(const std::string& text, RenderOptions& r) {
+    if (text.empty()) return "";
+    auto number = [](std::string_view digits, long& value) {
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        return !digits.empty() && error == std::errc() && end == digits.data() + digits.size();
+    };
+    const std::size_t slash = text.find('/');
+    long k = 0, n = 0;
+    if (slash == std::string::npos) {
+        if (!number(text, k) || k < 8 || k > 4096) return "--tile " + text + ": a tile side must be 8 to 4096 pixels (or K/N, a piece)";
+        r.tileSize = unsigned(k);
+        return "";
+    }
+    const std::string_view view(text);
+    if (!number(view.substr(0, slash), k) || !number(view.substr(slash + 1), n) || n < 1 || k < 1 || k > n || n > 16384) {
+        return "--tile " + text + ": piece K/N needs integers 1 <= K <= N <= 16384";
+    }
+    if (!r.crop.empty()) return "--tile " + text + " and --crop both choose the pixels to render; give one";
+    r.pieceIndex = int(k);
+    r.pieceCount = int(n);
+    return "";
+}
+
 // The first of the device-specific flags given for the other backend, with why: "" when none.
 std::string backendMismatch(const CLI::App& render, const RenderOptions& r) {
     if (r.backend == Backend::Cpu) {
         for (const char* flag : {"--device", "--tile", "--validation"}) {
+            if (std::string(flag) == "--tile" && r.pieceCount != 0) continue;  // --tile K/N: both backends
             if (render.count(flag)) return std::string(flag) + " applies to the Vulkan backend, not to --backend cpu";
         }
     } else if (render.count("--threads")) {
@@ -115,11 +142,15 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--seed", s.seed, "Sample pattern seed for uniform and adaptive antialiasing (default: the scene's render.aa.seed, else 0)")
         ->option_text("N");
     addThreadsOption(render, r.threads, "CPU backend: threads");
-    render->add_option("--tile", r.tileSize,
-                       "Vulkan backend: tile side in pixels, 8 to 4096, one submit per tile (default: 128 on CPU devices, "
-                       "512 on GPUs)")
-        ->check(CLI::Range(8u, 4096u).description(""))
-        ->option_text("N");
+    std::string tile;
+    render->add_option("--tile", tile,
+                       "N: Vulkan backend, tile side in pixels, 8 to 4096, one submit per tile (default: 128 on CPU devices, "
+                       "512 on GPUs). K/N: render piece K of N (row bands, 1 <= K <= N; both backends; for farms)")
+        ->option_text("N|K/N");
+    render->add_option("--crop", r.crop,
+                       "Render only the pixels x0 <= x < x1, y0 <= y < y1, each as the full render has it; the file "
+                       "records its place for eclair merge (default: the whole image)")
+        ->option_text("x0,y0,x1,y1");
     render->add_flag("--validation", r.validation, "Vulkan backend: enable the validation layer; any message fails the render");
     render->add_flag("--stats", r.stats, "Also print the BVH (build time, nodes, depth, leaf sizes, SAH cost) and Mrays/s by ray kind");
     render->add_option("--stats-json", r.statsJsonPath,
@@ -137,6 +168,11 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
         ->check(CLI::NonNegativeNumber.description(""))
         ->option_text("X");
 
+    MergeOptions& m = out.merge;
+    CLI::App* merge = cli.addCommand("merge", "Put the pieces of a farm render (--crop, --tile K/N; .pfm) together into the full image");
+    merge->add_option("PIECES", m.piecePaths, "The pieces, .pfm files with their metadata beside them (PIECE.pfm.json)")->required();
+    merge->add_option("-o,--output", m.outputPath, "The full image, .png or .pfm")->required()->option_text("PATH");
+
     CLI::App* devices = cli.addCommand("devices", "List the Vulkan devices and the automatic choice");
     cli.setExitStatus(kExitStatus);
 
@@ -149,7 +185,12 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
         out.command = Command::Compare;
         return std::nullopt;
     }
+    if (merge->parsed()) {
+        out.command = Command::Merge;
+        return std::nullopt;
+    }
     out.command = Command::Render;
+    if (std::string problem = parseTileFlag(tile, r); !problem.empty()) return cli.usageError(problem, render);
     if (std::string problem = backendMismatch(*render, r); !problem.empty()) return cli.usageError(problem, render);
     if (std::string problem = resolveSamplingFlags(s); !problem.empty()) return cli.usageError(problem, render);
     if (r.outputPath.empty()) r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";

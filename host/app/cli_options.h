@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "app/merge_command.h"
 #include "scene/render_result.h"
 #include "scene/scene_overrides.h"
 
@@ -19,6 +20,8 @@ struct RenderOptions {
     std::optional<double> scale;       // --scale: width and height times this, rounded
     unsigned threads = 0;              // CPU backend; 0 = all hardware threads
     unsigned tileSize = 0;             // Vulkan backend: pixels per tile side, one submit each; 0 = automatic
+    std::string crop;                  // --crop x0,y0,x1,y1: render only these pixels; "" = all
+    int pieceIndex = 0, pieceCount = 0; // --tile K/N: render row band K (1-based) of N; 0 = all
     bool stats = false;                // print BVH and ray statistics
     std::string statsJsonPath;         // write the statistics as JSON here ("-": stdout); "" = none
     bool validation = false;           // Vulkan validation layer; any message is an error
@@ -32,12 +35,13 @@ struct CompareOptions {
     std::optional<double> maxRmse;     // exit status 1 when the RMSE is above it
 };
 
-enum class Command { Render, Compare, Devices };
+enum class Command { Render, Compare, Merge, Devices };
 
 struct CommandLine {
     Command command = Command::Render;
     RenderOptions render;
     CompareOptions compare;
+    MergeOptions merge;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work

@@ -6,6 +6,7 @@
 
 #include "app/cli_options.h"
 #include "app/compare_command.h"
+#include "app/merge_command.h"
 #include "app/render_command.h"
 #include "scene/errors.h"
 #include "vulkan/vulkan_context.h"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         switch (cli.command) {
             case Command::Devices: return listDevices();
             case Command::Compare: return runCompare(cli.compare);
+            case Command::Merge: return runMerge(cli.merge);
             case Command::Render: return runRender(cli.render);
         }
         return 4;

@@ -10,8 +10,11 @@
 #include "app/render_summary.h"
 #include "cpu/cpu_renderer.h"
 #include "io/image_io.h"
+#include "io/metadata_sidecar.h"
+#include "io/text_file.h"
 #include "io/scene_loader.h"
 #include "scene/errors.h"
+#include "scene/piece_position.h"
 #include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
 #include "vulkan/vulkan_context.h"
@@ -55,10 +58,10 @@ public:
 
     const RenderDevice& device() const { return device_; }
 
-    RenderResult render(const RenderProgressCallback& progress) {
-        if (cpu_) return cpu_->render(progress);
+    RenderResult render(const PixelWindow& window, const RenderProgressCallback& progress) {
+        if (cpu_) return cpu_->render(window, progress);
         RenderResult result =
-            GpuRenderer(*vulkan_).render(scene_, {.tileSize = options_.tileSize, .progress = progress});
+            GpuRenderer(*vulkan_).render(scene_, {.tileSize = options_.tileSize, .window = window, .progress = progress});
         auto messages = vulkan_->takeValidationMessages();
         if (!messages.empty()) {
             for (const auto& m : messages) std::cerr << m << "\n";
@@ -74,6 +77,41 @@ private:
     std::optional<CpuRenderer> cpu_;
     std::optional<VulkanContext> vulkan_;
 };
+
+// The pixels asked for: --crop, --tile K/N, else the whole image.
+PixelWindow windowFor(const RenderOptions& o, const Scene& scene) {
+    if (!o.crop.empty()) return parseCropWindow(o.crop, scene.width, scene.height);
+    if (o.pieceCount != 0) return tilePieceWindow(o.pieceIndex, o.pieceCount, scene.width, scene.height);
+    return wholeImage(scene.width, scene.height);
+}
+
+// What changes a render's pixels besides the scene file: the backend and the sampling settings.
+std::string settingsOf(const Scene& scene, Backend backend) {
+    const RenderSettings& r = scene.render;
+    const Antialiasing& aa = r.aa;
+    std::string s = std::string("backend=") + (backend == Backend::Cpu ? "cpu" : "vulkan") +
+                    " size=" + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                    " max_depth=" + std::to_string(r.maxDepth) + " shadows=" + (r.shadows ? "on" : "off") +
+                    " aa=" + aaModeName(aa.mode);
+    if (aa.mode == AaMode::Uniform) s += " spp=" + std::to_string(aa.spp);
+    if (aa.mode == AaMode::Adaptive) {
+        s += " threshold=" + std::to_string(aa.threshold) + " base_spp=" + std::to_string(aa.baseSpp) +
+             " max_spp=" + std::to_string(aa.maxSpp) + " sweep_ups=" + std::to_string(aa.sweepUps);
+    }
+    if (aa.mode != AaMode::None) s += " seed=" + std::to_string(aa.seed);
+    return s;
+}
+
+// A piece's metadata: where it lies, which scene and settings made it (eclair merge checks them).
+ImageMetadata pieceMetadataOf(const RenderOptions& o, const Scene& scene, const RenderResult& result) {
+    ImageMetadata m;
+    m.set(kPieceSceneKey, o.scenePath);
+    m.set(kPieceSceneHashKey, fnv1aHex(readTextFile(o.scenePath, "scene file")));
+    m.set(kPieceSettingsKey, settingsOf(scene, o.backend));
+    m.set("eclair.device", result.device);
+    setPiecePosition(m, {scene.width, scene.height, result.window});
+    return m;
+}
 
 }  // namespace
 
@@ -94,15 +132,17 @@ int runRender(const RenderOptions& o) {
 
     // The summary goes to stdout, unless the statistics do.
     std::FILE* summary = o.statsJsonPath == "-" ? stderr : stdout;
+    const PixelWindow window = windowFor(o, scene);  // checked against the image before any work
     Renderer renderer(o, scene);
     if (!o.quiet) printHeader(summary, o, scene, renderer.device());
     std::optional<ProgressBar> bar;
     if (!o.quiet) bar.emplace(ProgressBar::forStderr());
-    RenderResult result = renderer.render(bar ? bar->callback() : RenderProgressCallback{});
+    RenderResult result = renderer.render(window, bar ? bar->callback() : RenderProgressCallback{});
     if (bar) bar->finish();
 
     const auto writeStart = Clock::now();
     writeImage(o.outputPath, result.image);
+    if (!o.crop.empty() || o.pieceCount != 0) writeMetadataSidecar(o.outputPath, pieceMetadataOf(o, scene, result));
     const RenderReport report{o, scene, result, renderer.device(),
                               {.load = loadSeconds,
                                .setup = result.setupSeconds,

@@ -85,9 +85,10 @@ void CpuRenderer::forEachIndex(std::size_t count, RayCounts& rays, Body&& body, 
 }
 
 void CpuRenderer::renderCentres(RenderResult& result, const RenderProgressCallback& progress) const {
-    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
-        const int y = int(row);
-        for (int x = 0; x < scene_.width; ++x) result.image.at(x, y) = glm::vec3(tracePixel(x, y, tally));
+    const PixelWindow& w = result.window;
+    forEachIndex(std::size_t(w.height()), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = w.y0 + int(row);
+        for (int x = w.x0; x < w.x1; ++x) result.image.at(x - w.x0, int(row)) = glm::vec3(tracePixel(x, y, tally));
     }, {&progress});
 }
 
@@ -106,15 +107,16 @@ std::vector<std::uint32_t> CpuRenderer::pixelSignatures() const {
 
 void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallback& progress) const {
     const Antialiasing& aa = scene_.render.aa;
-    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
-        const int y = int(row);
-        for (int x = 0; x < scene_.width; ++x) {
+    const PixelWindow& w = result.window;
+    forEachIndex(std::size_t(w.height()), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = w.y0 + int(row);
+        for (int x = w.x0; x < w.x1; ++x) {
             Vec3 sum(0.0);
             for (int s = 0; s < aa.spp; ++s) {
                 glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
                 sum += clamp01(traceSample(x + o.x, y + o.y, tally));
             }
-            result.image.at(x, y) = glm::vec3(sum / double(aa.spp));
+            result.image.at(x - w.x0, int(row)) = glm::vec3(sum / double(aa.spp));
         }
     }, {&progress});
 }
@@ -126,10 +128,14 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // pixel is listed when it is uncertain, its samples' hashes differ, or it disagrees with one of
 // its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain (and
 // below the next target), and so are the neighbours it now disagrees with that were never
-// refined, or, when its samples' hashes differ, were refined at an earlier level.
+// refined, or, when its samples' hashes differ, were refined at an earlier level. A window is
+// refined over its region (the window grown by adaptiveHalo), pixels outside which count as
+// outside the image.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
+    const PixelWindow& window = result.window;
+    const PixelWindow region = grownWindow(window, adaptiveHalo(aa), w, h);
     std::vector<PixelState> pixels(std::size_t(w) * std::size_t(h));
     auto at = [&](int x, int y) -> PixelState& { return pixels[std::size_t(y) * std::size_t(w) + std::size_t(x)]; };
     auto addSamples = [&](int x, int y, int target, Tally& tally) {
@@ -164,16 +170,16 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         for (int dy = -1; dy <= 1; ++dy) {
             for (int dx = -1; dx <= 1; ++dx) {
                 int qx = x + dx, qy = y + dy;
-                if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+                if ((dx == 0 && dy == 0) || qx < region.x0 || qy < region.y0 || qx >= region.x1 || qy >= region.y1) continue;
                 f(qx, qy);
             }
         }
     };
 
     const int levels = adaptiveLevels(aa);
-    forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
-        const int y = int(row);
-        for (int x = 0; x < w; ++x) addSamples(x, y, aa.baseSpp, tally);
+    forEachIndex(std::size_t(region.height()), result.rays, [&](std::size_t row, Tally& tally) {
+        const int y = region.y0 + int(row);
+        for (int x = region.x0; x < region.x1; ++x) addSamples(x, y, aa.baseSpp, tally);
     }, {&progress, 0, levels + 1});
 
     // Lists hold pixels in the order they were found; each pixel's result depends only on its
@@ -184,8 +190,8 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         at(x, y).level = level;
         into.emplace_back(x, y);
     };
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
+    for (int y = region.y0; y < region.y1; ++y) {
+        for (int x = region.x0; x < region.x1; ++x) {
             const PixelState& self = at(x, y);
             bool refine = uncertain(self) || self.mismatch;
             forNeighbours(x, y, [&](int qx, int qy) {
@@ -216,8 +222,10 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         }
         list = std::move(nextList);
     }
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) result.image.at(x, y) = glm::vec3(at(x, y).sum / double(at(x, y).count));
+    for (int y = window.y0; y < window.y1; ++y) {
+        for (int x = window.x0; x < window.x1; ++x) {
+            result.image.at(x - window.x0, y - window.y0) = glm::vec3(at(x, y).sum / double(at(x, y).count));
+        }
     }
 }
 

@@ -57,9 +57,14 @@ Vec3 CpuRenderer::tracePixel(int x, int y, Tally& tally) const { return traceSam
 std::string CpuRenderer::deviceName() const { return "CPU reference (" + std::to_string(threads_) + " threads, double)"; }
 
 RenderResult CpuRenderer::render(const RenderProgressCallback& progress) const {
+    return render(wholeImage(scene_.width, scene_.height), progress);
+}
+
+RenderResult CpuRenderer::render(const PixelWindow& window, const RenderProgressCallback& progress) const {
     auto start = std::chrono::steady_clock::now();
     RenderResult result;
-    result.image = Image(scene_.width, scene_.height);
+    result.window = window;
+    result.image = Image(window.width(), window.height());
     switch (scene_.render.aa.mode) {
     case AaMode::None: renderCentres(result, progress); break;
     case AaMode::Uniform: renderUniform(result, progress); break;

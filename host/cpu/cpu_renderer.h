@@ -4,6 +4,7 @@
 
 #include "cpu/cpu_geometry.h"
 #include "scene/camera_basis.h"
+#include "scene/pixel_window.h"
 #include "scene/render_progress.h"
 #include "scene/render_result.h"
 #include "scene/scene.h"
@@ -29,6 +30,9 @@ public:
 
     // `progress`, when set, is called from this thread about every 0.1 s and after each pass.
     RenderResult render(const RenderProgressCallback& progress = {}) const;
+    // The pixels of `window` only, each as the whole image's render has it (adaptive refinement
+    // runs over the window grown by adaptiveHalo).
+    RenderResult render(const PixelWindow& window, const RenderProgressCallback& progress = {}) const;
 
     // The path signature (Tally::signature) of every pixel centre's ray tree, row-major: what the
     // shader's probes report as PixelProbe::signature.
@@ -69,6 +73,7 @@ private:
     };
     // The antialiasing modes (cpu_pixel_sampling.cpp): one sample at each pixel centre, N
     // uniform samples, adaptive refinement. Each fills result.image and result.rays.
+    // result.window says which pixels.
     void renderCentres(RenderResult& result, const RenderProgressCallback& progress) const;
     void renderUniform(RenderResult& result, const RenderProgressCallback& progress) const;
     void renderAdaptive(RenderResult& result, const RenderProgressCallback& progress) const;

@@ -4,6 +4,7 @@ add_library(eclair_io STATIC
     image_io.cpp
     image_reader.cpp
     json_reader.cpp
+    metadata_sidecar.cpp
     mtl_reader.cpp
     nff_reader.cpp
     obj_reader.cpp

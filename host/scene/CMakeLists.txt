@@ -7,6 +7,8 @@ add_library(eclair_scene STATIC
     camera_basis.cpp
     image_compare.cpp
     pixel_sampler.cpp
+    pixel_window.cpp
+    piece_position.cpp
     polygon_triangulation.cpp
     scene_features.cpp
     scene_merge.cpp

@@ -9,6 +9,7 @@
 
 #include "scene/bvh_builder.h"
 #include "scene/image.h"
+#include "scene/pixel_window.h"
 
 namespace eclair {
 
@@ -48,7 +49,8 @@ struct PixelProbe {
 };
 
 struct RenderResult {
-    Image image;
+    Image image;                // the window's pixels (the whole image unless cropped)
+    PixelWindow window;         // where `image` lies in the full image
     RayCounts rays;
     std::string device;         // "CPU reference (N threads)" or the Vulkan device name
     double setupSeconds = 0.0;  // BVH build; Vulkan: also packing, upload, pipeline creation

@@ -66,8 +66,11 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
     timer.reset(cmd);
     timer.stamp(cmd, 0);
     for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
-    dispatch(cmd, *f.detector, gpu::TilePush{.level = 0, .mode = gpu::kDetectBase}, groupsFor(f.plan.width),
-             groupsFor(f.plan.height));
+    // Detection sees the region only: pixels outside it count as outside the image.
+    const PixelWindow& r = f.plan.region;
+    const gpu::uvec2 origin{gpu::uint(r.x0), gpu::uint(r.y0)}, extent{gpu::uint(r.width()), gpu::uint(r.height())};
+    dispatch(cmd, *f.detector, gpu::TilePush{.origin = origin, .extent = extent, .level = 0, .mode = gpu::kDetectBase},
+             groupsFor(extent.x), groupsFor(extent.y));
     for (int k = 1; k <= levels; ++k) {
         const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
         // Barrier to ensure the list and its count are written before the arguments are made.
@@ -81,7 +84,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
-        gpu::TilePush refine{.listIn = built, .level = gpu::uint(k)};
+        gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k)};
         // One dispatch per sample index: a listed pixel traces index s when it has s samples.
         const int target = adaptiveTarget(aa, k);
         for (int s = aa.baseSpp; s < target; ++s) {
@@ -102,15 +105,16 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
     }
 }
 
-// Each pixel the mean of its samples, from the read-back pixel samples.
+// Each pixel of the plan's window the mean of its samples, from the read-back pixel samples.
 void readImage(const GpuFrame& f, Image& image) {
     const std::uint32_t width = f.plan.width, height = f.plan.height;
+    const PixelWindow& w = f.plan.window;
     std::vector<gpu::PixelSamples> samples(std::size_t(width) * height);
     f.pixelsReadback.read(samples.data(), samples.size() * sizeof(gpu::PixelSamples));
-    for (std::uint32_t y = 0; y < height; ++y) {
-        for (std::uint32_t x = 0; x < width; ++x) {
-            const gpu::PixelSamples& p = samples[std::size_t(y) * width + x];
-            image.at(int(x), int(y)) = p.sum / float(std::max(p.count, 1u));
+    for (int y = w.y0; y < w.y1; ++y) {
+        for (int x = w.x0; x < w.x1; ++x) {
+            const gpu::PixelSamples& p = samples[std::size_t(y) * width + std::size_t(x)];
+            image.at(x - w.x0, y - w.y0) = p.sum / float(std::max(p.count, 1u));
         }
     }
 }

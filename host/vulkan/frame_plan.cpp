@@ -41,6 +41,12 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     if (plan.probe && scene.render.aa.mode != AaMode::None) {
         throw UnsupportedError("probing pixels needs render.aa mode \"none\"");
     }
+    plan.window = options.window.value_or(wholeImage(scene.width, scene.height));
+    const PixelWindow& w = plan.window;
+    ensure(w.x0 >= 0 && w.y0 >= 0 && w.x0 < w.x1 && w.y0 < w.y1 && w.x1 <= scene.width && w.y1 <= scene.height,
+           "the render window lies inside the image");
+    if (plan.probe && !isWholeImage(w, scene.width, scene.height)) throw UnsupportedError("probing pixels needs the whole image");
+    plan.region = grownWindow(w, adaptiveHalo(scene.render.aa), scene.width, scene.height);
     // What one tile writes: its probes, its radiance, or nothing per tile (adaptive: the whole
     // image's pixel samples, checked with the frame's other buffers).
     const std::uint64_t recordBytes = plan.probe ? sizeof(gpu::PixelProbe) : plan.adaptive ? 0 : sizeof(gpu::vec4);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "scene/pixel_window.h"
 #include "scene/scene.h"
 #include "vulkan/gpu_render_options.h"
 #include "vulkan/vulkan_context.h"
@@ -17,6 +18,8 @@ struct FramePlan {
     std::uint32_t tile = 0;  // pixels per tile side, at least one workgroup
     bool adaptive = false;   // render.aa mode adaptive: whole-image pixel samples and work lists
     bool probe = false;      // GpuRenderOptions::probe: PixelProbes instead of radiance
+    PixelWindow window;      // the pixels returned (GpuRenderOptions::window, else the whole image)
+    PixelWindow region;      // the pixels traced: the window, grown by adaptiveHalo when adaptive
 };
 
 // The requested side (0: 128 on a CPU device, 512 on a GPU), made no larger than the image's
@@ -25,7 +28,7 @@ struct FramePlan {
 std::uint32_t tileSideFor(std::uint32_t requested, bool cpuDevice, std::uint32_t width, std::uint32_t height,
                           std::uint64_t recordBytes, std::uint64_t bindingRange);
 
-// Throws UnsupportedError for probes with antialiasing.
+// Throws UnsupportedError for probes with antialiasing or a window.
 FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device,
                     std::uint64_t bindingRange);
 

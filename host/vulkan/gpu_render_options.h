@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
+#include "scene/pixel_window.h"
 #include "scene/render_progress.h"
 
 namespace eclair {
@@ -19,6 +21,9 @@ struct GpuRenderOptions {
     // Fill RenderResult::probes (each pixel centre's camera ray, hit and path signature) instead
     // of the image; needs render.aa mode none.
     bool probe = false;
+    // Render only these pixels of the image (--crop, --tile K/N), each bit-identical to the whole
+    // image's render on the same device; unset: the whole image.
+    std::optional<PixelWindow> window;
 
     // Tests only, to reach at small sizes what large scenes do:
     // a record buffer (primitives, vertex normals, BVH nodes, primitive ids) holds at most this

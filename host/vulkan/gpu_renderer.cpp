@@ -64,7 +64,8 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     RenderResult result;
     result.device = device.name;
     result.bvh = data.bvhStats;
-    result.image = Image(scene.width, scene.height);
+    result.window = plan.window;
+    result.image = Image(plan.window.width(), plan.window.height());
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();
     if (plan.probe) {

@@ -58,11 +58,12 @@ void reportProgress(const GpuFrame& frame, const RenderProgressCallback* progres
 void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& loop,
                 const std::function<void(const gpu::TilePush&)>& done) {
     const TileTarget target = targetOf(frame, loop.output);
-    const std::uint32_t tile = frame.plan.tile, width = frame.plan.width, height = frame.plan.height;
+    const PixelWindow& region = frame.plan.region;
+    const std::uint32_t tile = frame.plan.tile, x1 = std::uint32_t(region.x1), y1 = std::uint32_t(region.y1);
     std::uint64_t pixelsDone = 0;
-    for (std::uint32_t y0 = 0; y0 < height; y0 += tile) {
-        for (std::uint32_t x0 = 0; x0 < width; x0 += tile) {
-            gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, width - x0), std::min(tile, height - y0)}};
+    for (std::uint32_t y0 = std::uint32_t(region.y0); y0 < y1; y0 += tile) {
+        for (std::uint32_t x0 = std::uint32_t(region.x0); x0 < x1; x0 += tile) {
+            gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, x1 - x0), std::min(tile, y1 - y0)}};
             VkCommandBuffer cmd = runner.begin();
             for (std::uint32_t s = 0; s < loop.samples; ++s) {
                 // Barrier to ensure the previous sample's sums are written before this one adds.
@@ -78,7 +79,8 @@ void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& lo
             runner.submitAndWait();
             if (done) done(push);
             pixelsDone += std::uint64_t(push.extent.x) * push.extent.y;
-            reportProgress(frame, loop.progress, 0, loop.passes, double(pixelsDone) / (double(width) * height));
+            reportProgress(frame, loop.progress, 0, loop.passes,
+                           double(pixelsDone) / (double(region.width()) * region.height()));
         }
     }
 }
@@ -86,10 +88,11 @@ void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& lo
 void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image,
                         const RenderProgressCallback* progress) {
     std::vector<gpu::vec4> tilePixels(std::size_t(frame.plan.tile) * frame.plan.tile);
+    const PixelWindow& window = frame.plan.window;  // the region, without antialiasing's halo
     traceTiles(runner, frame, {.samples = samples, .output = TileOutput::Radiance, .progress = progress},
                [&](const gpu::TilePush& push) {
         scatterTile(frame.radianceReadback, push, tilePixels, [&](std::uint32_t x, std::uint32_t y, const gpu::vec4& p) {
-            image.at(int(x), int(y)) = glm::vec3(p) / p.w;  // (sum, count)
+            image.at(int(x) - window.x0, int(y) - window.y0) = glm::vec3(p) / p.w;  // (sum, count)
         });
     });
 }

@@ -36,11 +36,12 @@ struct TileLoop {
 void recordProgressCounters(VkCommandBuffer cmd, const GpuFrame& frame, const RenderProgressCallback* progress);
 void reportProgress(const GpuFrame& frame, const RenderProgressCallback* progress, int pass, int passes, double passFraction);
 
-// Traces every tile of frame.plan with frame.tracer, calling done(push) after each tile's submit.
+// Traces every tile of frame.plan's region with frame.tracer, calling done(push) after each tile's submit.
 void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& loop,
                 const std::function<void(const gpu::TilePush&)>& done = {});
 
-// Without antialiasing or with uniform antialiasing: each pixel the mean of its `samples`.
+// Without antialiasing or with uniform antialiasing: each pixel of the plan's window (`image`, its
+// size) the mean of its `samples`.
 void traceRadianceTiles(CommandRunner& runner, const GpuFrame& frame, std::uint32_t samples, Image& image,
                         const RenderProgressCallback* progress = nullptr);
 
