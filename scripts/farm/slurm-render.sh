@@ -60,6 +60,8 @@ merge_cmd="$(printf '%q ' "$eclair" merge "${files[@]}" -o "$out")"
 waiting=()
 ((wait)) && waiting=(--wait)
 echo "slurm-render: pieces job $array (array 1-$pieces) -> $work"
-echo "slurm-render: merge job after it (afterok) -> $out"
-sbatch "${common[@]}" "${waiting[@]}" --job-name=eclair-merge --dependency="afterok:$array" \
-    --kill-on-invalid-dep=yes --output="$work/logs/merge.log" --wrap="$merge_cmd"
+status=0
+merge=$(sbatch "${common[@]}" "${waiting[@]}" --job-name=eclair-merge --dependency="afterok:$array" \
+    --kill-on-invalid-dep=yes --output="$work/logs/merge.log" --wrap="$merge_cmd") || status=$?
+echo "slurm-render: merge job ${merge%%;*} (afterok:$array) -> $out${waiting:+ (ended with status $status)}"
+exit "$status"

@@ -92,10 +92,21 @@ echo "test-slurm: single-node cluster up ($node, $(nproc) CPUs, ports $base-$((b
 
 start=$(date +%s%N)
 "$here/slurm-render.sh" --pieces 4 --eclair "$eclair" --work "$tmp/work" --wait \
-    "$scene" "$tmp/farm.pfm" -- "${options[@]}" || fail "the farm render or its merge failed"
+    "$scene" "$tmp/farm.pfm" -- "${options[@]}" | tee "$tmp/submit.out" || fail "the farm render or its merge failed"
+array_job=$(sed -n 's/^slurm-render: pieces job \([0-9]*\).*/\1/p' "$tmp/submit.out")
+merge_job=$(sed -n 's/^slurm-render: merge job \([0-9]*\).*/\1/p' "$tmp/submit.out")
 farm=$((($(date +%s%N) - start) / 1000000))
+# Where the farm's time went: each job's start and end as slurmctld recorded them (1 s steps).
+scontrol show job -o | awk '{ for (i = 1; i <= NF; ++i) { n = index($i, "="); f[substr($i, 1, n - 1)] = substr($i, n + 1) }
+    printf "test-slurm:   job %s %s%s: submitted %s, ran %s -> %s\n", f["JobId"], f["JobName"],
+        ("ArrayTaskId" in f ? " task " f["ArrayTaskId"] : ""), f["SubmitTime"], f["StartTime"], f["EndTime"]; delete f }'
 start=$(date +%s%N)
 "$eclair" render "$scene" "${options[@]}" -q -o "$tmp/single.pfm" || fail "the single render failed"
 single=$((($(date +%s%N) - start) / 1000000))
 cmp "$tmp/farm.pfm" "$tmp/single.pfm" || fail "the merged farm image differs from the single render"
-echo "test-slurm: 4-piece job array + merge $((farm / 1000)).$((farm % 1000 / 100)) s, single render $((single / 1000)).$((single % 1000 / 100)) s; images identical"
+# On the cluster: from the array's submission to the merge's end, as slurmctld recorded them.
+times() { scontrol show job -o "$1" | tr ' ' '\n' | sed -n "s/^$2=//p" | head -1; }
+cluster=$(($(date -d "$(times "$merge_job" EndTime)" +%s) - $(date -d "$(times "$array_job" SubmitTime)" +%s)))
+echo "test-slurm: 4-piece job array + merge ${cluster} s on the cluster (submission to merge end, 1 s steps)," \
+    "$((farm / 1000)).$((farm % 1000 / 100)) s until sbatch --wait returned; single render" \
+    "$((single / 1000)).$((single % 1000 / 100)) s; images identical"
