@@ -23,6 +23,8 @@ find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
 
 add_subdirectory(shaders)
 add_subdirectory(host)

@@ -15,6 +15,7 @@ add_executable(eclair_tests
     illumination_test.cpp
     layering_test.cpp
     image_compare_test.cpp
+    image_file_test.cpp
     image_io_test.cpp
     install_test.cpp
     kernel_specialization_test.cpp

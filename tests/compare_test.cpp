@@ -174,10 +174,10 @@ TEST_F(Compare, HeatMapRunsFromBlackThroughRedAndYellowToWhite) {
     RunResult r = run("compare " + path("a.pfm") + " " + path("b.pfm") + " --diff " + path("diff.png"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "heat map    " + path("diff.png"))) << r.output;
-    const ImageFile map = readImageFile(path("diff.png"));
+    const StoredImage map = readStoredImage(path("diff.png"));
     const glm::vec3 expected[] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}};
     for (int x = 0; x < 4; ++x) {
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(map.image.at(x, 0)[c], expected[x][c], 1.5f / 255.0f) << "pixel " << x << " channel " << c;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(map.file.beauty.at(x, 0)[c], expected[x][c], 1.5f / 255.0f) << "pixel " << x << " channel " << c;
     }
 }
 
@@ -192,7 +192,7 @@ TEST_F(Compare, RefusesMismatchedUnreadableAndUnknownImages) {
         {path("small.pfm") + " " + path("large.png"), "small.pfm is 2x2 but " + path("large.png") + " is 3x2: images must have the same size"},
         {path("absent.png") + " " + path("small.pfm"), "absent.png: cannot open image: No such file or directory"},
         {path("garbage.png") + " " + path("small.pfm"), "garbage.png: not a readable PNG file"},
-        {path("picture.jpg") + " " + path("small.pfm"), "picture.jpg: cannot read images of type \".jpg\" (expected .pfm or .png)"},
+        {path("picture.jpg") + " " + path("small.pfm"), "picture.jpg: cannot read images of type \".jpg\" (expected .exr or .pfm or .png)"},
         {path("small.pfm") + " " + path("small.pfm") + " --diff " + path("d.tiff"), "unsupported output format \".tiff\""},
         {path("small.pfm"), "B is required"},
     };
@@ -244,13 +244,13 @@ TEST(ImageReader, ReadsSixteenBitAndGreyPngs) {
     chunk("IEND", {});
     const fs::path file = fs::temp_directory_path() / ("eclair_grey16_" + std::to_string(::getpid()) + ".png");
     std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
-    const ImageFile read = readImageFile(file.string());
+    const StoredImage read = readStoredImage(file.string());
     fs::remove(file);
     EXPECT_EQ(read.bitsPerChannel, 16);
     EXPECT_EQ(read.encoding, PixelEncoding::Display);
-    ASSERT_EQ(read.image.width, 2);
-    EXPECT_EQ(read.image.at(0, 0), glm::vec3(0.0f));
-    EXPECT_EQ(read.image.at(1, 0), glm::vec3(1.0f));
+    ASSERT_EQ(read.file.beauty.width, 2);
+    EXPECT_EQ(read.file.beauty.at(0, 0), glm::vec3(0.0f));
+    EXPECT_EQ(read.file.beauty.at(1, 0), glm::vec3(1.0f));
 }
 
 }  // namespace

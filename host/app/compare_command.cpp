@@ -12,16 +12,16 @@ namespace eclair {
 namespace {
 
 // The image in the display domain: clamped to [0, 1] and sRGB-encoded, unquantised.
-Image displayEncoded(const ImageFile& file) {
-    if (file.encoding == PixelEncoding::Display) return file.image;
-    Image out = file.image;
+Image displayEncoded(const StoredImage& file) {
+    if (file.encoding == PixelEncoding::Display) return file.file.beauty;
+    Image out = file.file.beauty;
     for (glm::vec3& p : out.pixels) {
         for (int c = 0; c < 3; ++c) p[c] = std::isfinite(p[c]) ? linearToSrgb(std::clamp(p[c], 0.0f, 1.0f)) : p[c];
     }
     return out;
 }
 
-std::string describeFile(const ImageFile& f) {
+std::string describeFile(const StoredImage& f) {
     const std::string encoding = f.encoding == PixelEncoding::Display ? "sRGB" : "linear float";
     return f.format + " " + std::to_string(f.bitsPerChannel) + "-bit " + encoding;
 }
@@ -35,10 +35,10 @@ DifferenceLevels levelsBetweenSteps(int bits) {
 
 }  // namespace
 
-ImageDifference differenceOf(const ImageFile& a, const ImageFile& b, const std::string& aName, const std::string& bName) {
-    if (a.image.width != b.image.width || a.image.height != b.image.height) {
-        throw SceneError(aName + " is " + std::to_string(a.image.width) + "x" + std::to_string(a.image.height) + " but " +
-                         bName + " is " + std::to_string(b.image.width) + "x" + std::to_string(b.image.height) +
+ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const std::string& aName, const std::string& bName) {
+    if (a.file.beauty.width != b.file.beauty.width || a.file.beauty.height != b.file.beauty.height) {
+        throw SceneError(aName + " is " + std::to_string(a.file.beauty.width) + "x" + std::to_string(a.file.beauty.height) + " but " +
+                         bName + " is " + std::to_string(b.file.beauty.width) + "x" + std::to_string(b.file.beauty.height) +
                          ": images must have the same size");
     }
     ImageDifference d;
@@ -46,7 +46,7 @@ ImageDifference differenceOf(const ImageFile& a, const ImageFile& b, const std::
     const bool steps = alike && a.encoding == PixelEncoding::Display && a.bitsPerChannel == b.bitsPerChannel;
     const DifferenceLevels levels = steps ? levelsBetweenSteps(a.bitsPerChannel) : DifferenceLevels{};
     if (alike) {
-        d.comparison = compareImages(a.image, b.image, levels);
+        d.comparison = compareImages(a.file.beauty, b.file.beauty, levels);
         d.domain = a.encoding == PixelEncoding::Display ? "as stored (sRGB-encoded values)" : "as stored (linear values)";
     } else {
         d.comparison = compareImages(displayEncoded(a), displayEncoded(b), levels);
@@ -58,10 +58,10 @@ ImageDifference differenceOf(const ImageFile& a, const ImageFile& b, const std::
     return d;
 }
 
-Image differenceHeatMap(const ImageFile& a, const ImageFile& b, double largest) {
+Image differenceHeatMap(const StoredImage& a, const StoredImage& b, double largest) {
     const bool alike = a.encoding == b.encoding;
-    const Image first = alike ? a.image : displayEncoded(a);
-    const Image second = alike ? b.image : displayEncoded(b);
+    const Image first = alike ? a.file.beauty : displayEncoded(a);
+    const Image second = alike ? b.file.beauty : displayEncoded(b);
     Image map(first.width, first.height);
     for (std::size_t i = 0; i < map.pixels.size(); ++i) {
         const glm::vec3 difference = glm::abs(first.pixels[i] - second.pixels[i]);
@@ -76,12 +76,12 @@ Image differenceHeatMap(const ImageFile& a, const ImageFile& b, double largest) 
 
 int runCompare(const CompareOptions& o) {
     if (!o.diffPath.empty()) imageFormatFor(o.diffPath);  // refuse an unknown extension before reading
-    const ImageFile a = readImageFile(o.testedPath);
-    const ImageFile b = readImageFile(o.referencePath);
+    const StoredImage a = readStoredImage(o.testedPath);
+    const StoredImage b = readStoredImage(o.referencePath);
     const ImageDifference d = differenceOf(a, b, o.testedPath, o.referencePath);
     const ImageComparison& c = d.comparison;
     std::printf("eclair: compare %s with %s\n", o.testedPath.c_str(), o.referencePath.c_str());
-    std::printf("  images      %dx%d, %s vs %s, compared %s\n", a.image.width, a.image.height, describeFile(a).c_str(),
+    std::printf("  images      %dx%d, %s vs %s, compared %s\n", a.file.beauty.width, a.file.beauty.height, describeFile(a).c_str(),
                 describeFile(b).c_str(), d.domain.c_str());
     std::printf("  rmse        %.6g\n", c.rmse);
     std::printf("  psnr        %.6g dB (peak 1)\n", d.psnr);

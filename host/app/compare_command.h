@@ -22,11 +22,11 @@ struct ImageDifference {
 // not quantised. Between two integer images of the same depth the 1/255 and 32/255 counts count
 // differences of more than 1 and 32 steps of 1/255, so that the float rounding of k/255 cannot
 // decide them. Throws SceneError when the sizes differ.
-ImageDifference differenceOf(const ImageFile& a, const ImageFile& b, const std::string& aName, const std::string& bName);
+ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const std::string& aName, const std::string& bName);
 
 // The heat map: each pixel's largest channel difference over the largest of the image, from
 // black through red and yellow to white (linear values; written by writeImage).
-Image differenceHeatMap(const ImageFile& a, const ImageFile& b, double largest);
+Image differenceHeatMap(const StoredImage& a, const StoredImage& b, double largest);
 
 // Returns the exit status: 0, or 1 when the RMSE is above --max-rmse (or not a number).
 int runCompare(const CompareOptions& options);

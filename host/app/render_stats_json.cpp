@@ -97,7 +97,7 @@ json renderStatsJson(const RenderReport& report) {
           {"materials", scene.materials.size()},
           {"point_lights", scene.pointLights.size()},
           {"area_lights", scene.areaLights.size()}}},
-        {"output", {{"path", report.options.outputPath}, {"format", imageFormatFor(report.options.outputPath) == ImageFormat::Png ? "png" : "pfm"}}},
+        {"output", {{"path", report.options.outputPath}, {"format", imageFormatName(imageFormatFor(report.options.outputPath))}}},
         {"devices", json::array({device})},
         {"image",
          {{"width", scene.width},

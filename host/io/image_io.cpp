@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <climits>
@@ -17,8 +18,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <stb_image_write.h>
-
+#include "io/exr_file.h"
+#include "io/png_file.h"
 #include "io/text_file.h"
 #include "scene/errors.h"
 
@@ -30,24 +31,6 @@ std::string lowerExtension(const std::string& path) {
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
-}
-
-std::vector<std::uint8_t> encodePng(const Image& image) {
-    std::vector<std::uint8_t> rgb(image.pixels.size() * 3);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-        for (int c = 0; c < 3; ++c) rgb[3 * i + static_cast<std::size_t>(c)] = encodeSrgb8(image.pixels[i][c]);
-    }
-    std::vector<std::uint8_t> png;
-    auto append = [](void* context, void* data, int size) {
-        auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-        auto* bytes = static_cast<std::uint8_t*>(data);
-        out->insert(out->end(), bytes, bytes + size);
-    };
-    if (stbi_write_png_to_func(append, &png, image.width, image.height, 3, rgb.data(),
-                               image.width * 3) == 0) {
-        throw std::runtime_error("PNG encoding failed");
-    }
-    return png;
 }
 
 // The temporary file writeFileAtomically is filling, for the SIGINT/SIGTERM handler: a fixed
@@ -123,8 +106,18 @@ ImageFormat imageFormatFor(const std::string& path) {
     std::string ext = lowerExtension(path);
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".pfm") return ImageFormat::Pfm;
+    if (ext == ".exr") return ImageFormat::Exr;
     throw SceneError(path + ": unsupported output format \"" + ext +
-                     "\" (expected .png or .pfm)");
+                     "\" (expected .png, .exr or .pfm)");
+}
+
+const char* imageFormatName(ImageFormat format) {
+    switch (format) {
+        case ImageFormat::Png: return "png";
+        case ImageFormat::Pfm: return "pfm";
+        case ImageFormat::Exr: return "exr";
+    }
+    return "unknown";
 }
 
 std::uint8_t encodeSrgb8(float linear) {
@@ -228,11 +221,76 @@ void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t
     if (std::rename(name.data(), path.c_str()) != 0) fail("cannot rename output into place", errno);
 }
 
-void writeImage(const std::string& path, const Image& image) {
-    switch (imageFormatFor(path)) {
-        case ImageFormat::Png: writeFileAtomically(path, encodePng(image)); break;
-        case ImageFormat::Pfm: writeFileAtomically(path, encodePfm(image)); break;
+namespace {
+
+// Refuses a layer writeImageFile cannot store: a bad name, channel count or value count.
+void checkLayer(const std::string& path, const ImageLayer& layer, std::size_t pixels) {
+    const bool named = !layer.name.empty() && std::all_of(layer.name.begin(), layer.name.end(), [](unsigned char c) {
+        return std::isalnum(c) || c == '_' || c == '-';
+    });
+    if (!named) throw SceneError(path + ": layer \"" + layer.name + "\": a layer name is letters, digits, '_' and '-'");
+    if (layer.channels != 1 && layer.channels != 3) {
+        throw SceneError(path + ": layer \"" + layer.name + "\" has " + std::to_string(layer.channels) + " channels (expected 1 or 3)");
+    }
+    if (layer.values.size() != pixels * std::size_t(layer.channels)) {
+        throw SceneError(path + ": layer \"" + layer.name + "\" holds " + std::to_string(layer.values.size()) + " values (expected " +
+                         std::to_string(pixels * std::size_t(layer.channels)) + ")");
     }
 }
+
+// A layer as an image of the beauty's size (a one-channel layer in all three channels).
+Image layerImage(const ImageLayer& layer, int width, int height) {
+    Image image(width, height);
+    const std::size_t k = std::size_t(layer.channels);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        for (std::size_t c = 0; c < 3; ++c) image.pixels[i][int(c)] = layer.values[i * k + (k == 1 ? 0 : c)];
+    }
+    return image;
+}
+
+// One image in a format without layers.
+std::vector<std::uint8_t> encodeFlat(ImageFormat format, const std::string& path, const Image& image, int channels,
+                                     const ImageMetadata& metadata, const ImageEncoding& encoding) {
+    if (format == ImageFormat::Png) return encodePng(image, channels, metadata, encoding.pngBits, encoding.transfer, path);
+    return encodePfm(image);
+}
+
+}  // namespace
+
+std::string layerFilePath(const std::string& path, const std::string& layer) {
+    std::filesystem::path p(path);
+    return (p.parent_path() / (p.stem().string() + "." + layer + p.extension().string())).string();
+}
+
+void writeImageFile(const std::string& path, const ImageFile& file, const ImageEncoding& encoding) {
+    const ImageFormat format = imageFormatFor(path);
+    const std::size_t pixels = file.beauty.pixels.size();
+    if (file.beauty.width <= 0 || file.beauty.height <= 0 || pixels != std::size_t(file.beauty.width) * std::size_t(file.beauty.height)) {
+        throw SceneError(path + ": cannot write an image of " + std::to_string(file.beauty.width) + "x" +
+                         std::to_string(file.beauty.height) + " pixels");
+    }
+    std::set<std::string> names;
+    for (const ImageLayer& layer : file.layers) {
+        checkLayer(path, layer, pixels);
+        if (!names.insert(layer.name).second) throw SceneError(path + ": layer \"" + layer.name + "\" given twice");
+    }
+    ImageFile exposed = file;
+    if (encoding.exposure != 0.0) {
+        const float scale = exposureScale(encoding.exposure);
+        for (glm::vec3& p : exposed.beauty.pixels) p *= scale;
+    }
+    if (format == ImageFormat::Exr) {
+        writeFileAtomically(path, encodeExr(exposed, encoding.exrPixels, path));
+        return;
+    }
+    for (const ImageLayer& layer : file.layers) {
+        const std::string layerPath = layerFilePath(path, layer.name);
+        writeFileAtomically(layerPath, encodeFlat(format, layerPath, layerImage(layer, file.beauty.width, file.beauty.height),
+                                                  layer.channels, file.metadata, encoding));
+    }
+    writeFileAtomically(path, encodeFlat(format, path, exposed.beauty, 3, file.metadata, encoding));
+}
+
+void writeImage(const std::string& path, const Image& image) { writeImageFile(path, ImageFile{.beauty = image}, ImageEncoding{}); }
 
 }  // namespace eclair

@@ -1,4 +1,5 @@
-// image_io.h — writing images by extension (.png: clamp, sRGB, 8-bit; .pfm: linear float32) and
+// image_io.h — writing image files by extension (.png: 8 or 16 bit, sRGB or linear, with text
+// metadata; .exr: half or float with metadata and layers; .pfm: linear float32, no metadata) and
 // reading PFM back. Files are written to a temporary name in the same folder and renamed into
 // place, so a failed or interrupted write (SIGINT, SIGTERM) never leaves a partial file.
 #pragma once
@@ -8,16 +9,32 @@
 #include <string>
 #include <vector>
 
+#include "io/image_encoding.h"
 #include "scene/image.h"
+#include "scene/image_file.h"
 #include "scene/srgb.h"
 
 namespace eclair {
 
-enum class ImageFormat { Png, Pfm };
+enum class ImageFormat { Png, Pfm, Exr };
 
 // The format for a path's extension (case-insensitive); throws SceneError for any other.
 ImageFormat imageFormatFor(const std::string& path);
 
+// "png", "pfm", "exr".
+const char* imageFormatName(ImageFormat format);
+
+// Writes `file` to `path` in the format of its extension: the beauty image multiplied by
+// 2^exposure, then (PNG) encoded with the transfer and bit depth. EXR holds the layers; for PNG
+// and PFM each layer goes to a file of its own beside it, "out.<layer>.png", written before the
+// beauty file (a one-channel layer as grey). PFM holds no metadata. Throws SceneError naming the
+// file, or the layer or metadata key, that cannot be written.
+void writeImageFile(const std::string& path, const ImageFile& file, const ImageEncoding& encoding);
+
+// The path of layer `layer`'s own file beside `path`: "dir/out.png" -> "dir/out.depth.png".
+std::string layerFilePath(const std::string& path, const std::string& layer);
+
+// writeImageFile with no layers or metadata and the default encoding (8-bit sRGB PNG).
 void writeImage(const std::string& path, const Image& image);
 
 // Clamp to [0, 1], sRGB-encode and quantise to 8 bits; NaN becomes 0.

@@ -1,33 +1,27 @@
-// image_reader.h — reading images back by extension, for `eclair compare`: .png (8 or 16 bit,
-// grey or colour, alpha dropped) through stb_image and .pfm through the PFM decoder. Each
-// format is one entry of a table, so that readers of other formats are added by extension.
+// image_reader.h — reading images back by extension: .png (any bit depth, grey or colour, alpha
+// dropped; text chunks) through libpng, .exr (layers, string attributes) through OpenEXR, and .pfm
+// through the PFM decoder. Each format is one entry of a table, so that readers of other formats
+// are added by extension.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "scene/image.h"
+#include "io/stored_image.h"
+#include "scene/image_file.h"
 
 namespace eclair {
 
-// How the stored values relate to radiance.
-enum class PixelEncoding {
-    Display,  // integer codes over their maximum, sRGB-encoded (PNG)
-    Linear,   // linear floats, unclamped (PFM)
-};
+// The values as stored, for `eclair compare`. Throws SceneError naming the file for an unknown
+// extension, a file that cannot be read or one that does not decode.
+StoredImage readStoredImage(const std::string& path);
 
-struct ImageFile {
-    Image image;            // the stored values: code / (2^bits - 1) for PNG, floats for PFM
-    PixelEncoding encoding = PixelEncoding::Linear;
-    int bitsPerChannel = 32;
-    std::string format;     // "PNG", "PFM"
-};
-
-// Reads `path` by its extension (case-insensitive); throws SceneError naming the file for an
-// unknown extension, a file that cannot be read or one that does not decode.
+// The file as linear radiance, with its layers and metadata where the format has them: PNG codes
+// are decoded with the file's transfer (sRGB unless gAMA says 1.0); the exposure the writer
+// applied stays in the values. Throws as readStoredImage.
 ImageFile readImageFile(const std::string& path);
 
-// The extensions readImageFile knows: ".pfm", ".png".
+// The extensions the readers know: ".exr", ".pfm", ".png".
 std::vector<std::string> readableImageExtensions();
 
 }  // namespace eclair
