@@ -14,6 +14,7 @@ packages=(
     clang libclang-rt-dev                      # libFuzzer and sanitizer runtimes (scripts/sanitize.sh)
     man-db                                     # the install test renders the generated man pages
     slurm-wlm munge parallel                   # the farm scripts and their single-node Slurm test (scripts/farm/)
+    libpng-dev libopenexr-dev                  # PNG and EXR image files
 )
 
 missing=()
