@@ -19,6 +19,7 @@ add_executable(eclair_tests
     image_io_test.cpp
     install_test.cpp
     kernel_specialization_test.cpp
+    multi_device_test.cpp
     name_suggestion_test.cpp
     nff_reader_test.cpp
     obj_reader_test.cpp
@@ -30,6 +31,7 @@ add_executable(eclair_tests
     render_farm_test.cpp
     render_progress_test.cpp
     render_window_test.cpp
+    resumable_render_test.cpp
     scene_features_test.cpp
     scene_merge_test.cpp
     scene_parity_test.cpp

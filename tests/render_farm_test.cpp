@@ -29,7 +29,7 @@ TEST_F(FarmScripts, ParallelRecipeMergesIntoTheSingleRender) {
     const Image a = readPfm(path("farm.pfm")), b = readPfm(path("single.pfm"));
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(glm::vec3)), 0);
-    EXPECT_TRUE(std::filesystem::exists(path("farm-pieces/piece-3.pfm.json")));
+    EXPECT_TRUE(std::filesystem::exists(path("farm-pieces/piece-3.exr")));
 }
 
 // scripts/farm/test-slurm.sh: munged, slurmctld and slurmd on localhost, a 4-piece job array and

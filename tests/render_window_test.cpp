@@ -10,7 +10,7 @@
 #include "app/merge_command.h"
 #include "cpu/cpu_renderer.h"
 #include "io/image_io.h"
-#include "io/metadata_sidecar.h"
+#include "io/piece_file.h"
 #include "io/scene_loader.h"
 #include "scene/errors.h"
 #include "scene/piece_position.h"
@@ -135,13 +135,12 @@ protected:
             for (int x = w.x0; x < w.x1; ++x) image.at(x - w.x0, y - w.y0) = glm::vec3(float(x), float(y), 0.5f);
         }
         const std::string p = path(name);
-        writeImage(p, image);
         ImageMetadata m;
         m.set(kPieceSceneKey, "a.json");
         m.set(kPieceSceneHashKey, "0123456789abcdef");
         m.set(kPieceSettingsKey, settings);
         setPiecePosition(m, {fullWidth, fullHeight, w});
-        writeMetadataSidecar(p, m);
+        writePiece(p, image, m);
         return p;
     }
 
@@ -156,7 +155,8 @@ protected:
 };
 
 TEST_F(Merge, PutsPiecesWhereTheirMetadataSays) {
-    const Image full = mergePieces({piece("b.pfm", {0, 2, 6, 4}), piece("a.pfm", {0, 0, 4, 2}), piece("c.pfm", {4, 0, 6, 2})});
+    // PFM with the metadata beside it, float EXR with it inside.
+    const Image full = mergePieces({piece("b.exr", {0, 2, 6, 4}), piece("a.pfm", {0, 0, 4, 2}), piece("c.exr", {4, 0, 6, 2})});
     ASSERT_EQ(full.width, 6);
     ASSERT_EQ(full.height, 4);
     for (int y = 0; y < 4; ++y) {
@@ -180,9 +180,14 @@ TEST_F(Merge, RefusesOverlapsGapsAndPiecesOfOtherRenders) {
     std::filesystem::copy_file(a + ".json", path("small.pfm.json"));
     EXPECT_NE(mergeError({path("small.pfm")}).find("6 x 1 pixels, but its window 0,0,6,2 is 6 x 2"), std::string::npos);
     EXPECT_EQ(mergeError({}), "merge: no pieces given");
+    const std::string png = piece("p.png", {0, 2, 6, 4});
+    EXPECT_EQ(mergeError({a, png}), png + ": a png piece is quantised; merge reads exact pieces, .exr (float) or .pfm");
+    writeImageFile(path("half.exr"), ImageFile{.beauty = Image(6, 2), .layers = {}, .metadata = {}}, ImageEncoding{});
+    EXPECT_NE(mergeError({a, path("half.exr")}).find("half-float EXR is not exact"), std::string::npos);
 }
 
-// End to end on the binary: four --tile K/4 pieces and the merge equal one render, byte for byte.
+// End to end on the binary: four --tile K/4 pieces (EXR float by default) and the merge equal one
+// render, byte for byte.
 TEST_F(Merge, TilePiecesMergeIntoTheSingleRender) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     const std::string scene = test::sourcePath("scenes/showcase.json");
@@ -190,15 +195,17 @@ TEST_F(Merge, TilePiecesMergeIntoTheSingleRender) {
     ASSERT_EQ(test::run("render " + scene + common + " -o " + path("full.pfm")).exitCode, 0);
     std::string pieces;
     for (int k = 1; k <= 4; ++k) {
-        const std::string out = path("piece-" + std::to_string(k) + ".pfm");
-        const test::RunResult r = test::run("render " + scene + common + " --tile " + std::to_string(k) + "/4 -o " + out);
+        const std::string out = path("showcase-tile-" + std::to_string(k) + "-of-4.exr");
+        const test::RunResult r = test::run("render " + scene + common + " --tile " + std::to_string(k) + "/4", "cd " + path("") + " &&");
         ASSERT_EQ(r.exitCode, 0) << r.output;
+        ASSERT_TRUE(std::filesystem::exists(out)) << r.output;
         pieces += " " + out;
     }
     const test::RunResult merged = test::run("merge" + pieces + " -o " + path("merged.pfm"));
     ASSERT_EQ(merged.exitCode, 0) << merged.output;
     EXPECT_EQ(byteDifference(readPfm(path("merged.pfm")), readPfm(path("full.pfm"))), "");
-    const test::RunResult missing = test::run("merge " + path("piece-1.pfm") + " " + path("piece-3.pfm") + " -o " + path("m.png"));
+    const test::RunResult missing = test::run("merge " + path("showcase-tile-1-of-4.exr") + " " +
+                                              path("showcase-tile-3-of-4.exr") + " -o " + path("m.png"));
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_NE(missing.output.find("uncovered"), std::string::npos) << missing.output;
     EXPECT_FALSE(std::filesystem::exists(path("m.png")));

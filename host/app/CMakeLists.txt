@@ -5,6 +5,7 @@ add_library(eclair_app STATIC
     merge_command.cpp
     progress_bar.cpp
     render_command.cpp
+    resumable_render.cpp
     render_stats_json.cpp
     render_summary.cpp)
 target_link_libraries(eclair_app

@@ -79,10 +79,38 @@ std::string parseTileFlag(const std::string& text, RenderOptions& r) {
     return "";
 }
 
+// --devices LIST: "" when valid (or not given), else why not.
+std::string parseDeviceList(const std::string& text, RenderOptions& r) {
+    if (text.empty()) return "";
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        std::string item = text.substr(start, comma - start);
+        item.erase(0, item.find_first_not_of(' '));
+        item.erase(item.find_last_not_of(' ') + 1);
+        if (item.empty()) return "--devices " + text + ": an empty entry; list device indices or names separated by commas";
+        r.devices.push_back(item);
+        if (comma == text.size()) break;
+        start = comma + 1;
+    }
+    if (!r.device.empty()) return "--device and --devices both choose the devices; give one";
+    return "";
+}
+
+// <scene stem>.png; a piece: <stem>-tile-K-of-N.exr or <stem>-crop-x0-y0-x1-y1.exr (EXR float: exact).
+std::string defaultOutputPath(const RenderOptions& r) {
+    const std::string stem = std::filesystem::path(r.scenePath).stem().string();
+    if (r.pieceCount != 0) return stem + "-tile-" + std::to_string(r.pieceIndex) + "-of-" + std::to_string(r.pieceCount) + ".exr";
+    if (r.crop.empty()) return stem + ".png";
+    std::string window = r.crop;
+    for (char& c : window) c = c == ',' ? '-' : c;
+    return stem + "-crop-" + window + ".exr";
+}
+
 // The first of the device-specific flags given for the other backend, with why: "" when none.
 std::string backendMismatch(const CLI::App& render, const RenderOptions& r) {
     if (r.backend == Backend::Cpu) {
-        for (const char* flag : {"--device", "--tile", "--validation"}) {
+        for (const char* flag : {"--device", "--devices", "--tile", "--validation"}) {
             if (std::string(flag) == "--tile" && r.pieceCount != 0) continue;  // --tile K/N: both backends
             if (render.count(flag)) return std::string(flag) + " applies to the Vulkan backend, not to --backend cpu";
         }
@@ -151,6 +179,15 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
                        "Render only the pixels x0 <= x < x1, y0 <= y < y1, each as the full render has it; the file "
                        "records its place for eclair merge (default: the whole image)")
         ->option_text("x0,y0,x1,y1");
+    std::string deviceList;
+    render->add_option("--devices", deviceList,
+                       "Vulkan backend: render on several devices at once, a comma-separated list of indices or names "
+                       "(one may repeat: two logical devices on it); each takes row bands from a shared queue")
+        ->option_text("LIST");
+    render->add_option("--resume", r.resumeDir,
+                       "Checkpoint the image into DIR band by band as each is done; run again with the same DIR to "
+                       "continue an interrupted render (a folder of another scene or settings is refused)")
+        ->option_text("DIR");
     render->add_flag("--validation", r.validation, "Vulkan backend: enable the validation layer; any message fails the render");
     render->add_flag("--stats", r.stats, "Also print the BVH (build time, nodes, depth, leaf sizes, SAH cost) and Mrays/s by ray kind");
     render->add_option("--stats-json", r.statsJsonPath,
@@ -169,9 +206,9 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
         ->option_text("X");
 
     MergeOptions& m = out.merge;
-    CLI::App* merge = cli.addCommand("merge", "Put the pieces of a farm render (--crop, --tile K/N; .pfm) together into the full image");
-    merge->add_option("PIECES", m.piecePaths, "The pieces, .pfm files with their metadata beside them (PIECE.pfm.json)")->required();
-    merge->add_option("-o,--output", m.outputPath, "The full image, .png or .pfm")->required()->option_text("PATH");
+    CLI::App* merge = cli.addCommand("merge", "Put the pieces of a farm render (--crop, --tile K/N; .exr or .pfm) together into the full image");
+    merge->add_option("PIECES", m.piecePaths, "The pieces: float .exr files, or .pfm files with their metadata beside them (PIECE.pfm.json)")->required();
+    merge->add_option("-o,--output", m.outputPath, "The full image, .png, .exr or .pfm")->required()->option_text("PATH");
 
     CLI::App* devices = cli.addCommand("devices", "List the Vulkan devices and the automatic choice");
     cli.setExitStatus(kExitStatus);
@@ -191,9 +228,13 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     }
     out.command = Command::Render;
     if (std::string problem = parseTileFlag(tile, r); !problem.empty()) return cli.usageError(problem, render);
+    if (std::string problem = parseDeviceList(deviceList, r); !problem.empty()) return cli.usageError(problem, render);
+    if (!r.resumeDir.empty() && (!r.crop.empty() || r.pieceCount != 0)) {
+        return cli.usageError("--resume renders the whole image; it does not combine with --crop or --tile K/N", render);
+    }
     if (std::string problem = backendMismatch(*render, r); !problem.empty()) return cli.usageError(problem, render);
     if (std::string problem = resolveSamplingFlags(s); !problem.empty()) return cli.usageError(problem, render);
-    if (r.outputPath.empty()) r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";
+    if (r.outputPath.empty()) r.outputPath = defaultOutputPath(r);
     return std::nullopt;
 }
 

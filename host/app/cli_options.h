@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/merge_command.h"
 #include "scene/render_result.h"
@@ -22,6 +23,8 @@ struct RenderOptions {
     unsigned tileSize = 0;             // Vulkan backend: pixels per tile side, one submit each; 0 = automatic
     std::string crop;                  // --crop x0,y0,x1,y1: render only these pixels; "" = all
     int pieceIndex = 0, pieceCount = 0; // --tile K/N: render row band K (1-based) of N; 0 = all
+    std::vector<std::string> devices;  // --devices 0,1,...: one VkDevice each (a device may repeat); empty = --device
+    std::string resumeDir;             // --resume DIR: checkpoint bands there, load those done; "" = none
     bool stats = false;                // print BVH and ray statistics
     std::string statsJsonPath;         // write the statistics as JSON here ("-": stdout); "" = none
     bool validation = false;           // Vulkan validation layer; any message is an error

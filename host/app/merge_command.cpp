@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "io/image_io.h"
-#include "io/metadata_sidecar.h"
+#include "io/piece_file.h"
 #include "scene/errors.h"
 #include "scene/piece_position.h"
 
@@ -18,12 +18,10 @@ struct Piece {
     PiecePosition position;
 };
 
-Piece readPiece(const std::string& path) {
-    if (imageFormatFor(path) != ImageFormat::Pfm) {
-        throw SceneError(path + ": merge reads PFM pieces (linear float, exact); render pieces with -o NAME.pfm");
-    }
-    Piece p{path, readPfm(path), readMetadataSidecar(path), {}};
-    p.position = piecePositionOf(p.metadata, metadataSidecarPath(path));
+Piece pieceAt(const std::string& path) {
+    PieceImage file = readPiece(path);
+    Piece p{path, std::move(file.image), std::move(file.metadata), {}};
+    p.position = piecePositionOf(p.metadata, file.metadataSource);
     const PixelWindow& w = p.position.window;
     if (p.image.width != w.width() || p.image.height != w.height()) {
         throw SceneError(path + ": " + std::to_string(p.image.width) + " x " + std::to_string(p.image.height) +
@@ -51,7 +49,7 @@ std::string pixelText(std::size_t index, int width) {
 Image mergePieces(const std::vector<std::string>& piecePaths) {
     if (piecePaths.empty()) throw SceneError("merge: no pieces given");
     std::vector<Piece> pieces;
-    for (const std::string& path : piecePaths) pieces.push_back(readPiece(path));
+    for (const std::string& path : piecePaths) pieces.push_back(pieceAt(path));
     const Piece& first = pieces.front();
     const int width = first.position.fullWidth, height = first.position.fullHeight;
     for (const Piece& p : pieces) {
@@ -104,7 +102,12 @@ Image mergePieces(const std::vector<std::string>& piecePaths) {
 int runMerge(const MergeOptions& options) {
     imageFormatFor(options.outputPath);  // reject an unsupported extension before reading
     const Image full = mergePieces(options.piecePaths);
-    writeImage(options.outputPath, full);
+    if (imageFormatFor(options.outputPath) == ImageFormat::Exr) {
+        writeImageFile(options.outputPath, ImageFile{.beauty = full, .layers = {}, .metadata = {}},
+                       ImageEncoding{.exrPixels = ExrPixels::Float});  // as exact as the pieces
+    } else {
+        writeImage(options.outputPath, full);
+    }
     return 0;
 }
 

@@ -1,5 +1,5 @@
 // merge_command.h — `eclair merge PIECES... -o OUT`: the pieces of a farm render (--crop,
-// --tile K/N; PFM with their position in metadata) put together into the full image, after
+// --tile K/N; float EXR or PFM, with their position in metadata) put together into the full image, after
 // checking that they come from the same scene, settings and full size, and that they cover
 // every pixel exactly once.
 #pragma once

@@ -2,21 +2,25 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "app/progress_bar.h"
 #include "app/render_stats_json.h"
+#include "app/resumable_render.h"
 #include "app/render_summary.h"
 #include "cpu/cpu_renderer.h"
 #include "io/image_io.h"
-#include "io/metadata_sidecar.h"
+#include "io/piece_file.h"
 #include "io/text_file.h"
 #include "io/scene_loader.h"
 #include "scene/errors.h"
 #include "scene/piece_position.h"
 #include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
+#include "vulkan/multi_device_renderer.h"
 #include "vulkan/vulkan_context.h"
 
 namespace eclair {
@@ -46,8 +50,17 @@ public:
             device_.name = cpu_->deviceName();
             device_.type = "CPU reference";
             device_.threads = cpu_->threads();
+        } else if (o.devices.size() > 1) {
+            for (const std::string& d : o.devices) {
+                farm_.push_back(std::make_unique<VulkanContext>(ContextOptions{.device = d, .validation = o.validation}));
+                device_.name += (device_.name.empty() ? "" : " + ") + farm_.back()->info().name;
+            }
+            const DeviceInfo& info = farm_.front()->info();
+            device_.type = info.typeName();
+            device_.apiVersion = info.apiVersionString();
+            device_.driver = info.driver;
         } else {
-            vulkan_.emplace(ContextOptions{.device = o.device, .validation = o.validation});
+            vulkan_.emplace(ContextOptions{.device = o.devices.empty() ? o.device : o.devices.front(), .validation = o.validation});
             const DeviceInfo& info = vulkan_->info();
             device_.name = info.name;
             device_.type = info.typeName();
@@ -60,9 +73,20 @@ public:
 
     RenderResult render(const PixelWindow& window, const RenderProgressCallback& progress) {
         if (cpu_) return cpu_->render(window, progress);
-        RenderResult result =
-            GpuRenderer(*vulkan_).render(scene_, {.tileSize = options_.tileSize, .window = window, .progress = progress});
-        auto messages = vulkan_->takeValidationMessages();
+        const GpuRenderOptions options{.tileSize = options_.tileSize, .window = window, .progress = progress};
+        RenderResult result;
+        std::vector<std::string> messages;
+        if (!farm_.empty()) {
+            std::vector<VulkanContext*> contexts;
+            for (const auto& c : farm_) contexts.push_back(c.get());
+            result = renderOnDevices(contexts, scene_, options);
+            for (const auto& c : farm_) {
+                for (std::string& m : c->takeValidationMessages()) messages.push_back(std::move(m));
+            }
+        } else {
+            result = GpuRenderer(*vulkan_).render(scene_, options);
+            messages = vulkan_->takeValidationMessages();
+        }
         if (!messages.empty()) {
             for (const auto& m : messages) std::cerr << m << "\n";
             throw UnsupportedError(std::to_string(messages.size()) + " Vulkan validation message(s); no image written");
@@ -76,6 +100,7 @@ private:
     RenderDevice device_;
     std::optional<CpuRenderer> cpu_;
     std::optional<VulkanContext> vulkan_;
+    std::vector<std::unique_ptr<VulkanContext>> farm_;  // --devices with more than one entry
 };
 
 // The pixels asked for: --crop, --tile K/N, else the whole image.
@@ -102,6 +127,16 @@ std::string settingsOf(const Scene& scene, Backend backend) {
     return s;
 }
 
+// --resume: the folder, and what its manifest must match.
+ResumableRender resumableRenderOf(const RenderOptions& o, const Scene& scene, const std::string& device) {
+    ResumableRender job{.dir = o.resumeDir, .identity = {}, .width = scene.width, .height = scene.height, .device = device};
+    job.identity.set(kPieceSceneKey, o.scenePath);
+    job.identity.set(kPieceSceneHashKey, fnv1aHex(readTextFile(o.scenePath, "scene file")));
+    job.identity.set(kPieceSettingsKey, settingsOf(scene, o.backend));
+    if (const char* stop = std::getenv("ECLAIR_TEST_RESUME_STOP_AFTER")) job.stopAfterBands = std::atoi(stop);
+    return job;
+}
+
 // A piece's metadata: where it lies, which scene and settings made it (eclair merge checks them).
 ImageMetadata pieceMetadataOf(const RenderOptions& o, const Scene& scene, const RenderResult& result) {
     ImageMetadata m;
@@ -112,6 +147,8 @@ ImageMetadata pieceMetadataOf(const RenderOptions& o, const Scene& scene, const 
     setPiecePosition(m, {scene.width, scene.height, result.window});
     return m;
 }
+
+bool isPiece(const RenderOptions& o) { return !o.crop.empty() || o.pieceCount != 0; }
 
 }  // namespace
 
@@ -133,16 +170,31 @@ int runRender(const RenderOptions& o) {
     // The summary goes to stdout, unless the statistics do.
     std::FILE* summary = o.statsJsonPath == "-" ? stderr : stdout;
     const PixelWindow window = windowFor(o, scene);  // checked against the image before any work
+    int loadedBands = 0;
     Renderer renderer(o, scene);
     if (!o.quiet) printHeader(summary, o, scene, renderer.device());
     std::optional<ProgressBar> bar;
     if (!o.quiet) bar.emplace(ProgressBar::forStderr());
-    RenderResult result = renderer.render(window, bar ? bar->callback() : RenderProgressCallback{});
+    const RenderProgressCallback progress = bar ? bar->callback() : RenderProgressCallback{};
+    RenderResult result;
+    if (o.resumeDir.empty()) {
+        result = renderer.render(window, progress);
+    } else {
+        result = renderResumable(resumableRenderOf(o, scene, renderer.device().name),
+                                 [&](const PixelWindow& band, const RenderProgressCallback& p) { return renderer.render(band, p); },
+                                 progress, loadedBands);
+    }
     if (bar) bar->finish();
+    if (!o.quiet && loadedBands > 0) {
+        std::fprintf(summary, "eclair: resumed from %s: %d band(s) loaded\n", o.resumeDir.c_str(), loadedBands);
+    }
 
     const auto writeStart = Clock::now();
-    writeImage(o.outputPath, result.image);
-    if (!o.crop.empty() || o.pieceCount != 0) writeMetadataSidecar(o.outputPath, pieceMetadataOf(o, scene, result));
+    if (isPiece(o)) {
+        writePiece(o.outputPath, result.image, pieceMetadataOf(o, scene, result));
+    } else {
+        writeImage(o.outputPath, result.image);
+    }
     const RenderReport report{o, scene, result, renderer.device(),
                               {.load = loadSeconds,
                                .setup = result.setupSeconds,

@@ -6,6 +6,7 @@ add_library(eclair_io STATIC
     image_reader.cpp
     json_reader.cpp
     metadata_sidecar.cpp
+    piece_file.cpp
     mtl_reader.cpp
     nff_reader.cpp
     obj_reader.cpp

@@ -16,6 +16,7 @@ add_library(eclair_vulkan STATIC
     gpu_scene.cpp
     kernel_dispatch.cpp
     kernel_specialization.cpp
+    multi_device_renderer.cpp
     record_layout.cpp
     record_upload.cpp
     tile_tracer.cpp

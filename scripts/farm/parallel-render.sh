@@ -33,8 +33,8 @@ mkdir -p "$work"
 
 # One piece per job; the first failure stops the others (--halt now,fail=1).
 seq 1 "$pieces" | parallel --quote --halt now,fail=1 -j "$jobs" "${logins[@]}" \
-    "$eclair" render "$scene" "$@" -q --tile "{}/$pieces" -o "$work/piece-{}.pfm"
+    "$eclair" render "$scene" "$@" -q --tile "{}/$pieces" -o "$work/piece-{}.exr"
 files=()
-for ((k = 1; k <= pieces; ++k)); do files+=("$work/piece-$k.pfm"); done
+for ((k = 1; k <= pieces; ++k)); do files+=("$work/piece-$k.exr"); done
 "$eclair" merge "${files[@]}" -o "$out"
 echo "parallel-render: $pieces pieces merged -> $out"

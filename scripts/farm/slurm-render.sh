@@ -47,7 +47,7 @@ mkdir -p "$work/logs"
 common=(--parsable --cpus-per-task="$cpus")
 [ -n "$partition" ] && common+=(--partition="$partition")
 render="$(printf '%q ' "$eclair" render "$scene" "$@" -q)"
-piece="--tile \$SLURM_ARRAY_TASK_ID/$pieces -o $(printf '%q' "$work")/piece-\$SLURM_ARRAY_TASK_ID.pfm"
+piece="--tile \$SLURM_ARRAY_TASK_ID/$pieces -o $(printf '%q' "$work")/piece-\$SLURM_ARRAY_TASK_ID.exr"
 gres=()
 ((gpu)) && gres=(--gres=gpu:1)
 array=$(sbatch "${common[@]}" "${gres[@]}" --job-name=eclair-pieces --array="1-$pieces" \
@@ -55,7 +55,7 @@ array=$(sbatch "${common[@]}" "${gres[@]}" --job-name=eclair-pieces --array="1-$
 array="${array%%;*}"
 
 files=()
-for ((k = 1; k <= pieces; ++k)); do files+=("$work/piece-$k.pfm"); done
+for ((k = 1; k <= pieces; ++k)); do files+=("$work/piece-$k.exr"); done
 merge_cmd="$(printf '%q ' "$eclair" merge "${files[@]}" -o "$out")"
 waiting=()
 ((wait)) && waiting=(--wait)
