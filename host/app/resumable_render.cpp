@@ -4,9 +4,8 @@
 #include <csignal>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "io/image_io.h"
+#include "io/metadata_sidecar.h"
 #include "io/piece_file.h"
 #include "io/text_file.h"
 #include "scene/errors.h"
@@ -25,23 +24,16 @@ ImageMetadata manifestOf(const ResumableRender& job, int bands) {
     return m;
 }
 
-std::vector<std::uint8_t> manifestBytes(const ImageMetadata& m) {
-    nlohmann::ordered_json object = nlohmann::ordered_json::object();
-    for (const auto& [key, value] : m.entries) object[key] = value;
-    const std::string text = object.dump(2) + "\n";
-    return {text.begin(), text.end()};
-}
-
 // Creates the manifest, or checks the one there against this render's.
 void checkManifest(const std::string& path, const ImageMetadata& expected) {
     if (!std::filesystem::exists(path)) {
-        writeFileAtomically(path, manifestBytes(expected));
+        const std::string text = metadataJson(expected);
+        writeFileAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
         return;
     }
-    const nlohmann::json found = nlohmann::json::parse(readTextFile(path, "resume manifest"), nullptr, false);
-    if (found.is_discarded() || !found.is_object()) throw SceneError(path + ": not a JSON object (not a resume manifest)");
+    const ImageMetadata found = parseMetadataJson(readTextFile(path, "resume manifest"), path);
     for (const auto& [key, value] : expected.entries) {
-        const std::string there = found.contains(key) && found[key].is_string() ? found[key].get<std::string>() : "(none)";
+        const std::string there = found.get(key).value_or("(none)");
         if (there != value) {
             throw SceneError(path + ": " + key + " '" + there + "' differs from this render's '" + value +
                              "': the folder holds another render; use another --resume folder or empty it");

@@ -10,16 +10,23 @@ namespace eclair {
 
 std::string metadataSidecarPath(const std::string& imagePath) { return imagePath + ".json"; }
 
-void writeMetadataSidecar(const std::string& imagePath, const ImageMetadata& metadata) {
+std::string metadataJson(const ImageMetadata& metadata) {
     nlohmann::ordered_json object = nlohmann::ordered_json::object();
     for (const auto& [key, value] : metadata.entries) object[key] = value;
-    const std::string text = object.dump(2) + "\n";
+    return object.dump(2) + "\n";
+}
+
+void writeMetadataSidecar(const std::string& imagePath, const ImageMetadata& metadata) {
+    const std::string text = metadataJson(metadata);
     writeFileAtomically(metadataSidecarPath(imagePath), std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
 ImageMetadata readMetadataSidecar(const std::string& imagePath) {
     const std::string path = metadataSidecarPath(imagePath);
-    const std::string text = readTextFile(path, "metadata file");
+    return parseMetadataJson(readTextFile(path, "metadata file"), path);
+}
+
+ImageMetadata parseMetadataJson(const std::string& text, const std::string& path) {
     const nlohmann::json object = nlohmann::json::parse(text, nullptr, false);
     if (object.is_discarded() || !object.is_object()) throw SceneError(path + ": not a JSON object");
     ImageMetadata metadata;

@@ -11,6 +11,11 @@ namespace eclair {
 
 std::string metadataSidecarPath(const std::string& imagePath);
 
+// The JSON text of `metadata` (one object, keys in order), and back: throws SceneError naming
+// `sourceName` for text that is not a JSON object of strings.
+std::string metadataJson(const ImageMetadata& metadata);
+ImageMetadata parseMetadataJson(const std::string& text, const std::string& sourceName);
+
 // Written atomically (writeFileAtomically).
 void writeMetadataSidecar(const std::string& imagePath, const ImageMetadata& metadata);
 

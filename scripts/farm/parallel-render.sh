@@ -6,6 +6,7 @@
 #   scripts/farm/parallel-render.sh [--pieces N] [--jobs J] [--eclair BIN] [--work DIR]
 #                                   [--sshloginfile FILE] SCENE OUT [-- RENDER OPTIONS...]
 set -euo pipefail
+. "$(dirname "$0")/farm-job.sh"
 
 pieces=4 jobs=2 eclair=eclair work="" logins=()
 usage() { sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 1; }
@@ -22,19 +23,10 @@ while (($#)); do
         *) break ;;
     esac
 done
-(($# >= 2)) || usage
-scene="$(realpath "$1")" out="$(realpath -m "$2")"
-shift 2
-if (($#)) && [ "$1" = "--" ]; then shift; fi
-[[ "$pieces" =~ ^[1-9][0-9]*$ ]] || { echo "parallel-render: --pieces $pieces: expected a positive integer" >&2; exit 1; }
-if [[ "$eclair" == */* ]]; then eclair="$(realpath "$eclair")"; fi
-work="$(realpath -m "${work:-${out%.*}-pieces}")"
-mkdir -p "$work"
+farm_job parallel-render "$@"
 
 # One piece per job; the first failure stops the others (--halt now,fail=1).
 seq 1 "$pieces" | parallel --quote --halt now,fail=1 -j "$jobs" "${logins[@]}" \
-    "$eclair" render "$scene" "$@" -q --tile "{}/$pieces" -o "$work/piece-{}.exr"
-files=()
-for ((k = 1; k <= pieces; ++k)); do files+=("$work/piece-$k.exr"); done
-"$eclair" merge "${files[@]}" -o "$out"
+    "$eclair" render "$scene" "${render_options[@]}" -q --tile "{}/$pieces" -o "$work/piece-{}.exr"
+"$eclair" merge "${piece_files[@]}" -o "$out"
 echo "parallel-render: $pieces pieces merged -> $out"

@@ -16,6 +16,7 @@
 #   --wait         return only when the merge job has ended, with its exit status
 # Options after -- go to every `eclair render` (e.g. --aa adaptive --width 1920 --height 1080).
 set -euo pipefail
+. "$(dirname "$0")/farm-job.sh"
 
 pieces=4 gpu=0 partition="" cpus=1 eclair=eclair work="" wait=0
 usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 1; }
@@ -34,19 +35,11 @@ while (($#)); do
         *) break ;;
     esac
 done
-(($# >= 2)) || usage
-scene="$(realpath "$1")" out="$(realpath -m "$2")"
-shift 2
-if (($#)) && [ "$1" = "--" ]; then shift; fi
-[[ "$pieces" =~ ^[1-9][0-9]*$ ]] || { echo "slurm-render: --pieces $pieces: expected a positive integer" >&2; exit 1; }
-[ -f "$scene" ] || { echo "slurm-render: $scene: no such scene file" >&2; exit 1; }
-if [[ "$eclair" == */* ]]; then eclair="$(realpath "$eclair")"; fi
-work="$(realpath -m "${work:-${out%.*}-pieces}")"
-mkdir -p "$work/logs"
+farm_job slurm-render "$@"
 
 common=(--parsable --cpus-per-task="$cpus")
 [ -n "$partition" ] && common+=(--partition="$partition")
-render="$(printf '%q ' "$eclair" render "$scene" "$@" -q)"
+render="$(printf '%q ' "$eclair" render "$scene" "${render_options[@]}" -q)"
 piece="--tile \$SLURM_ARRAY_TASK_ID/$pieces -o $(printf '%q' "$work")/piece-\$SLURM_ARRAY_TASK_ID.exr"
 gres=()
 ((gpu)) && gres=(--gres=gpu:1)
@@ -54,9 +47,7 @@ array=$(sbatch "${common[@]}" "${gres[@]}" --job-name=eclair-pieces --array="1-$
     --output="$work/logs/piece-%a.log" --wrap="$render $piece")
 array="${array%%;*}"
 
-files=()
-for ((k = 1; k <= pieces; ++k)); do files+=("$work/piece-$k.exr"); done
-merge_cmd="$(printf '%q ' "$eclair" merge "${files[@]}" -o "$out")"
+merge_cmd="$(printf '%q ' "$eclair" merge "${piece_files[@]}" -o "$out")"
 waiting=()
 ((wait)) && waiting=(--wait)
 echo "slurm-render: pieces job $array (array 1-$pieces) -> $work"
