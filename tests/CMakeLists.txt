@@ -16,9 +16,11 @@ add_executable(eclair_tests
     illumination_test.cpp
     layering_test.cpp
     image_compare_test.cpp
+    image_file_test.cpp
     image_io_test.cpp
     install_test.cpp
     kernel_specialization_test.cpp
+    multi_device_test.cpp
     name_suggestion_test.cpp
     nff_reader_test.cpp
     limits_test.cpp
@@ -29,7 +31,10 @@ add_executable(eclair_tests
     primitive_test.cpp
     record_chunks_test.cpp
     render_parity_test.cpp
+    render_farm_test.cpp
     render_progress_test.cpp
+    render_window_test.cpp
+    resumable_render_test.cpp
     scene_features_test.cpp
     scene_merge_test.cpp
     scene_parity_test.cpp

@@ -8,6 +8,8 @@ add_library(eclair_scene STATIC
     camera_relative.cpp
     image_compare.cpp
     pixel_sampler.cpp
+    pixel_window.cpp
+    piece_position.cpp
     polygon_triangulation.cpp
     scene_features.cpp
     scene_merge.cpp

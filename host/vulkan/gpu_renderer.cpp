@@ -70,7 +70,8 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
         result.notes.insert(result.notes.end(), p->notes().begin(), p->notes().end());
         result.warmPipelines += p->warmCache() ? 1 : 0;
     }
-    result.image = Image(scene.width, scene.height);
+    result.window = plan.window;
+    result.image = Image(plan.window.width(), plan.window.height());
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();
     if (plan.probe) {
