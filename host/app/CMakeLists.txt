@@ -1,9 +1,14 @@
-# The product: `eclair render`, `eclair compare` and `eclair devices`.
+# The product: `eclair render`, `eclair compare`, `eclair explain` and `eclair devices`.
 add_library(eclair_app STATIC
     cli_options.cpp
     compare_command.cpp
+    explain_command.cpp
     progress_bar.cpp
+    ray_tree_json.cpp
+    ray_tree_svg.cpp
+    ray_tree_text.cpp
     render_command.cpp
+    render_layer_files.cpp
     render_stats_json.cpp
     render_summary.cpp)
 target_link_libraries(eclair_app

@@ -6,6 +6,7 @@
 
 #include "cli/program_command_line.h"
 #include "scene/antialiasing.h"
+#include "scene/errors.h"
 #include "vulkan/device_description.h"
 
 namespace eclair {
@@ -63,6 +64,33 @@ std::string backendMismatch(const CLI::App& render, const RenderOptions& r) {
         return "--threads applies to --backend cpu (the Vulkan backend runs on its device)";
     }
     return "";
+}
+
+// `eclair explain`: its options.
+CLI::App* addExplainCommand(ProgramCommandLine& cli, ExplainOptions& e) {
+    CLI::App* explain = cli.addCommand("explain", "Explain one pixel: its ray tree with every term of the illumination model");
+    explain->add_option("SCENE", e.scenePath, "Scene file: .json, .nff or .obj")->required();
+    explain->add_option_function<std::vector<int>>(
+                "--pixel", [&e](const std::vector<int>& xy) { e.x = xy[0]; e.y = xy[1]; },
+                "The pixel, column X and row Y from the top-left corner")
+        ->required()
+        ->expected(2)
+        ->delimiter(',')
+        ->option_text("X,Y");
+    explain->add_option("--sample", e.sample,
+                        "Explain sample K of the pixel's antialiasing pattern (default: the pixel centre)")
+        ->option_text("K");
+    explain->add_option("--max-depth", e.overrides.maxDepth, "Maximum ray-tree depth, 0 to 64 (default: the scene's render.max_depth)")
+        ->option_text("D");
+    explain->add_flag_callback("--no-shadows", [&e] { e.overrides.shadows = false; }, "Trace no shadow rays (default: the scene's render.shadows)");
+    cli.addChoiceOption(explain, "--aa", {"none", "uniform", "adaptive"},
+                        [&e](const std::string& mode) { e.overrides.aaMode = aaModeNamed(mode); },
+                        "Antialiasing whose sample --sample picks (default: the scene's render.aa.mode)");
+    explain->add_option("--spp", e.overrides.spp, "Uniform: samples per pixel (default: the scene's render.aa.spp)")->option_text("N");
+    explain->add_option("--seed", e.overrides.seed, "Sample pattern seed (default: the scene's render.aa.seed)")->option_text("N");
+    explain->add_flag("--json", e.json, "Print the tree as JSON instead of text (docs/gallery.md shows both)");
+    explain->add_option("--svg", e.svgPath, "Also draw the tree as SVG to PATH (written atomically)")->option_text("PATH");
+    return explain;
 }
 
 }  // namespace
@@ -125,6 +153,12 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--stats-json", r.statsJsonPath,
                        "Write the render's statistics as JSON (docs/stats-schema.md) to PATH, '-' for stdout")
         ->option_text("PATH");
+    std::string layerList;
+    render->add_option("--aov", layerList,
+                       "Extra layers, comma-separated: ambient, diffuse, specular, reflection, refraction, background "
+                       "(they sum to the image), depth, normal, albedo, samples; each written as OUT.<layer>.png|pfm "
+                       "(default: none)")
+        ->option_text("LAYERS");
     render->add_flag("-q,--quiet", r.quiet, "No progress, header or summary; errors, --stats and --stats-json still print");
 
     CompareOptions& c = out.compare;
@@ -137,12 +171,18 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
         ->check(CLI::NonNegativeNumber.description(""))
         ->option_text("X");
 
+    CLI::App* explain = addExplainCommand(cli, out.explain);
+
     CLI::App* devices = cli.addCommand("devices", "List the Vulkan devices and the automatic choice");
     cli.setExitStatus(kExitStatus);
 
     if (auto exitCode = cli.parse(argc, argv)) return exitCode;
     if (devices->parsed()) {
         out.command = Command::Devices;
+        return std::nullopt;
+    }
+    if (explain->parsed()) {
+        out.command = Command::Explain;
         return std::nullopt;
     }
     if (compare->parsed()) {
@@ -152,6 +192,13 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     out.command = Command::Render;
     if (std::string problem = backendMismatch(*render, r); !problem.empty()) return cli.usageError(problem, render);
     if (std::string problem = resolveSamplingFlags(s); !problem.empty()) return cli.usageError(problem, render);
+    if (!layerList.empty()) {
+        try {
+            r.layers = parseRenderLayers(layerList);
+        } catch (const SceneError& e) {
+            return cli.usageError(e.what(), render);
+        }
+    }
     if (r.outputPath.empty()) r.outputPath = std::filesystem::path(r.scenePath).stem().string() + ".png";
     return std::nullopt;
 }

@@ -4,7 +4,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "scene/render_layers.h"
 #include "scene/render_result.h"
 #include "scene/scene_overrides.h"
 
@@ -23,6 +25,7 @@ struct RenderOptions {
     std::string statsJsonPath;         // write the statistics as JSON here ("-": stdout); "" = none
     bool validation = false;           // Vulkan validation layer; any message is an error
     bool quiet = false;                // no progress, header or summary
+    std::vector<RenderLayer> layers;   // --aov: extra layers written beside the image
 };
 
 struct CompareOptions {
@@ -32,12 +35,22 @@ struct CompareOptions {
     std::optional<double> maxRmse;     // exit status 1 when the RMSE is above it
 };
 
-enum class Command { Render, Compare, Devices };
+struct ExplainOptions {
+    std::string scenePath;
+    int x = 0, y = 0;                  // --pixel X,Y
+    std::optional<int> sample;         // --sample K: that sample's position, else the pixel centre
+    SceneOverrides overrides;          // --max-depth, --no-shadows, --aa, --spp, --seed
+    bool json = false;                 // JSON instead of text
+    std::string svgPath;               // also draw the tree here; "" = no drawing
+};
+
+enum class Command { Render, Compare, Devices, Explain };
 
 struct CommandLine {
     Command command = Command::Render;
     RenderOptions render;
     CompareOptions compare;
+    ExplainOptions explain;
 };
 
 // Parses argv. Returns the exit code to end with when parsing already finished the work

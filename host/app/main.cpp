@@ -1,11 +1,12 @@
-// main.cpp — eclair's entry point: parse the command line and run `render`, `compare` or
-// `devices`. Errors map to exit codes: 1 bad input (scene, command line, images to compare, or
+// main.cpp — eclair's entry point: parse the command line and run `render`, `compare`,
+// `explain` or `devices`. Errors map to exit codes: 1 bad input (scene, command line, images to compare, or
 // an RMSE above --max-rmse), 2 Vulkan failure, 3 unsupported request, 4 internal error.
 #include <exception>
 #include <iostream>
 
 #include "app/cli_options.h"
 #include "app/compare_command.h"
+#include "app/explain_command.h"
 #include "app/render_command.h"
 #include "scene/errors.h"
 #include "vulkan/vulkan_context.h"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         switch (cli.command) {
             case Command::Devices: return listDevices();
             case Command::Compare: return runCompare(cli.compare);
+            case Command::Explain: return runExplain(cli.explain);
             case Command::Render: return runRender(cli.render);
         }
         return 4;

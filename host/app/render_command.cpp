@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "app/progress_bar.h"
+#include "app/render_layer_files.h"
 #include "app/render_stats_json.h"
 #include "app/render_summary.h"
 #include "cpu/cpu_renderer.h"
@@ -56,7 +57,7 @@ public:
     const RenderDevice& device() const { return device_; }
 
     RenderResult render(const RenderProgressCallback& progress) {
-        if (cpu_) return cpu_->render(progress);
+        if (cpu_) return cpu_->render(progress, options_.layers);
         RenderResult result =
             GpuRenderer(*vulkan_).render(scene_, {.tileSize = options_.tileSize, .progress = progress});
         auto messages = vulkan_->takeValidationMessages();
@@ -80,6 +81,9 @@ private:
 int runRender(const RenderOptions& o) {
     const auto start = Clock::now();
     imageFormatFor(o.outputPath);  // reject an unsupported extension before any work
+    if (!o.layers.empty() && o.backend != Backend::Cpu) {
+        throw UnsupportedError("--aov: the layers are rendered by the CPU reference only so far; add --backend cpu");
+    }
     Scene scene = loadScene(o.scenePath);
     const double loadSeconds = secondsSince(start);
     if (!o.quiet) {
@@ -103,6 +107,7 @@ int runRender(const RenderOptions& o) {
 
     const auto writeStart = Clock::now();
     writeImage(o.outputPath, result.image);
+    writeLayerFiles(o.outputPath, result.layers, result.image.width, result.image.height);
     const RenderReport report{o, scene, result, renderer.device(),
                               {.load = loadSeconds,
                                .setup = result.setupSeconds,

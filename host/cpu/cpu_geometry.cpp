@@ -279,19 +279,23 @@ std::optional<SurfaceHit> SceneGeometry::nearestHit(const Ray& ray) const {
     return hit;
 }
 
-Vec3 SceneGeometry::shadowTransmittance(const Ray& ray, double distance) const {
+Vec3 SceneGeometry::shadowTransmittance(const Ray& ray, double distance, std::vector<ShadowCrossing>* crossed) const {
     Vec3 light(1.0);
-    auto filter = [&](std::uint32_t material, int times) {
+    auto filter = [&](std::uint32_t surface, std::uint32_t material, int times) {
         const Material& m = scene_.materials[material];
         for (int i = 0; i < times; ++i) light *= m.kt * m.diffuse;
+        if (crossed && times > 0) crossed->push_back({surface, material, times});
     };
-    for (const Plane& p : scene_.planes) {
+    for (std::size_t i = 0; i < scene_.planes.size(); ++i) {
+        const Plane& p = scene_.planes[i];
         std::optional<double> t = solvePlane(p, ray);
-        if (t && *t > 0.0 && *t < distance) filter(p.material, 1);
+        if (t && *t > 0.0 && *t < distance) filter(gpu::surfaceId(gpu::kSurfacePlane, std::uint32_t(i)), p.material, 1);
     }
     auto test = [&](std::uint32_t first, std::uint32_t count) {
         for (std::uint32_t i = first; i < first + count && light != Vec3(0.0); ++i) {
-            filter(materialOf(primitives_[i]), crossings(primitives_[i], ray, distance));
+            const PrimitiveRef ref = primitives_[i];
+            filter(gpu::surfaceId(static_cast<std::uint32_t>(ref.kind), ref.index), materialOf(ref),
+                   crossings(ref, ray, distance));
         }
         return light != Vec3(0.0);  // keep walking while light gets through
     };

@@ -13,6 +13,13 @@
 
 namespace eclair::cpu {
 
+// A surface a shadow ray crossed (CpuRenderer::explainSample lists them).
+struct ShadowCrossing {
+    std::uint32_t surface = 0;  // gpu::surfaceId, as SurfaceHit::primitive
+    std::uint32_t material = 0;
+    int crossings = 0;
+};
+
 struct SurfaceHit {
     double t = 0.0;
     Vec3 point;
@@ -34,8 +41,9 @@ public:
     std::optional<SurfaceHit> nearestHit(const Ray& ray) const;
 
     // Per-channel fraction of light that survives from ray.origin to ray.origin + distance *
-    // ray.direction: each surface crossed multiplies it by kt * Sd of that surface.
-    Vec3 shadowTransmittance(const Ray& ray, double distance) const;
+    // ray.direction: each surface crossed multiplies it by kt * Sd of that surface. With
+    // `crossed`, also lists the surfaces crossed, in the order found.
+    Vec3 shadowTransmittance(const Ray& ray, double distance, std::vector<ShadowCrossing>* crossed = nullptr) const;
 
     // Empty stats for brute force.
     const BvhStats& bvhStats() const { return bvh_.stats; }

@@ -84,10 +84,39 @@ void CpuRenderer::forEachIndex(std::size_t count, RayCounts& rays, Body&& body, 
     for (const Tally& t : perThread) rays += t.counts;
 }
 
-void CpuRenderer::renderCentres(RenderResult& result, const RenderProgressCallback& progress) const {
+Vec3 CpuRenderer::shadeSample(double fx, double fy, bool clamped, Tally& tally, PixelLayerSums* sums) const {
+    if (!sums) {
+        Vec3 c = traceSample(fx, fy, tally);
+        return clamped ? clamp01(c) : c;
+    }
+    SampleTerms terms;
+    tally.terms = &terms;
+    const Vec3 c = traceSample(fx, fy, tally);
+    tally.terms = nullptr;
+    const Vec3 out = clamped ? clamp01(c) : c;
+    // The terms are non-negative: a channel clamped down scales them all by the same factor.
+    Vec3 scale(1.0);
+    for (int k = 0; k < 3; ++k) {
+        if (out[k] != c[k] && c[k] > 0.0) scale[k] = out[k] / c[k];
+    }
+    for (int i = 0; i < kTermLayerCount; ++i) sums->term[i] += scale * terms.term[i];
+    ++sums->samples;
+    if (terms.hit) {
+        ++sums->hits;
+        sums->depth += terms.depth;
+        sums->normal += terms.normal;
+        sums->albedo += terms.albedo;
+    }
+    return out;
+}
+
+void CpuRenderer::renderCentres(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
         const int y = int(row);
-        for (int x = 0; x < scene_.width; ++x) result.image.at(x, y) = glm::vec3(tracePixel(x, y, tally));
+        for (int x = 0; x < scene_.width; ++x) {
+            PixelLayerSums* pixel = sums ? &(*sums)[row * std::size_t(scene_.width) + std::size_t(x)] : nullptr;
+            result.image.at(x, y) = glm::vec3(shadeSample(x + 0.5, y + 0.5, false, tally, pixel));
+        }
     }, {&progress});
 }
 
@@ -104,15 +133,16 @@ std::vector<std::uint32_t> CpuRenderer::pixelSignatures() const {
     return signatures;
 }
 
-void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallback& progress) const {
+void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     forEachIndex(std::size_t(scene_.height), result.rays, [&](std::size_t row, Tally& tally) {
         const int y = int(row);
         for (int x = 0; x < scene_.width; ++x) {
             Vec3 sum(0.0);
+            PixelLayerSums* pixel = sums ? &(*sums)[row * std::size_t(scene_.width) + std::size_t(x)] : nullptr;
             for (int s = 0; s < aa.spp; ++s) {
                 glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
-                sum += clamp01(traceSample(x + o.x, y + o.y, tally));
+                sum += shadeSample(x + o.x, y + o.y, true, tally, pixel);
             }
             result.image.at(x, y) = glm::vec3(sum / double(aa.spp));
         }
@@ -127,7 +157,7 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // its 8 neighbours; after each level, a refined pixel is listed again while it is uncertain (and
 // below the next target), and so are the neighbours it now disagrees with that were never
 // refined, or, when its samples' hashes differ, were refined at an earlier level.
-void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress) const {
+void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
     std::vector<PixelState> pixels(std::size_t(w) * std::size_t(h));
@@ -137,7 +167,8 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         for (int s = p.count; s < target; ++s) {
             glm::dvec2 o = sampleOffset(std::uint32_t(x), std::uint32_t(y), std::uint32_t(s), aa.seed);
             tally.hash = 0;
-            Vec3 c = clamp01(traceSample(x + o.x, y + o.y, tally));
+            PixelLayerSums* pixel = sums ? &(*sums)[std::size_t(y) * std::size_t(w) + std::size_t(x)] : nullptr;
+            Vec3 c = shadeSample(x + o.x, y + o.y, true, tally, pixel);
             p.sum += c;
             Vec3 e = srgb(c);
             p.srgbSum += e;

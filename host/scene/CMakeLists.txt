@@ -7,6 +7,8 @@ add_library(eclair_scene STATIC
     camera_basis.cpp
     image_compare.cpp
     pixel_sampler.cpp
+    ray_tree.cpp
+    render_layers.cpp
     polygon_triangulation.cpp
     scene_features.cpp
     scene_merge.cpp

@@ -9,6 +9,7 @@
 
 #include "scene/bvh_builder.h"
 #include "scene/image.h"
+#include "scene/render_layers.h"
 
 namespace eclair {
 
@@ -58,6 +59,7 @@ struct RenderResult {
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
     std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
+    std::vector<LayerValues> layers;        // the layers asked for (render_layers.h), in that order
 };
 
 }  // namespace eclair

@@ -1,0 +1,71 @@
+#include "app/explain_command.h"
+
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/ray_tree_text.h"
+#include "cpu/cpu_renderer.h"
+#include "io/image_io.h"
+#include "io/scene_loader.h"
+#include "scene/antialiasing.h"
+#include "scene/errors.h"
+#include "scene/scene_overrides.h"
+
+namespace eclair {
+namespace {
+
+// How many sample positions a pixel can have under the scene's antialiasing (0: only its centre).
+int samplesPerPixel(const Antialiasing& aa) {
+    switch (aa.mode) {
+    case AaMode::None: return 0;
+    case AaMode::Uniform: return aa.spp;
+    case AaMode::Adaptive: return aa.maxSpp;
+    }
+    return 0;
+}
+
+}  // namespace
+
+ExplainedSample explainPixel(const Scene& scene, const ExplainOptions& o) {
+    if (o.x < 0 || o.y < 0 || o.x >= scene.width || o.y >= scene.height) {
+        throw SceneError("--pixel: (" + std::to_string(o.x) + ", " + std::to_string(o.y) + ") is outside the " +
+                         std::to_string(scene.width) + "x" + std::to_string(scene.height) + " image of " +
+                         scene.sourcePath);
+    }
+    const int samples = samplesPerPixel(scene.render.aa);
+    if (o.sample && samples == 0) {
+        throw SceneError("--sample: " + scene.sourcePath +
+                         " traces one ray through each pixel centre (render.aa.mode none); add --aa uniform or adaptive");
+    }
+    if (o.sample && (*o.sample < 0 || *o.sample >= samples)) {
+        throw SceneError("--sample: must be in [0, " + std::to_string(samples - 1) + "] for " + scene.sourcePath +
+                         "'s antialiasing (got " + std::to_string(*o.sample) + ")");
+    }
+    const CpuRenderer reference(scene, 1);
+    return reference.explainSample(o.x, o.y, o.sample.value_or(-1));
+}
+
+int runExplain(const ExplainOptions& o) {
+    Scene scene = loadScene(o.scenePath);
+    applyOverrides(scene, o.overrides);
+    const ExplainedSample sample = explainPixel(scene, o);
+    if (!o.svgPath.empty()) {
+        const std::string svg = rayTreeSvg(sample);
+        writeFileAtomically(o.svgPath, std::vector<std::uint8_t>(svg.begin(), svg.end()));
+    }
+    if (o.json) {
+        std::cout << rayTreeJson(sample).dump(2) << "\n";
+    } else {
+        std::cout << "eclair explain: " << o.scenePath << ", CPU reference (double)\n";
+        if (!o.sample && scene.render.aa.mode != AaMode::None) {
+            std::cout << "note: the scene antialiases (render.aa.mode " << aaModeName(scene.render.aa.mode)
+                      << "): its pixel averages several samples; this is the ray through the centre, --sample K shows "
+                         "sample K\n";
+        }
+        std::cout << rayTreeText(sample);
+    }
+    return 0;
+}
+
+}  // namespace eclair

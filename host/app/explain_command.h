@@ -1,0 +1,19 @@
+// explain_command.h — `eclair explain SCENE --pixel X,Y`: one pixel sample's ray tree with every
+// term of the illumination model, as text, JSON (--json) or an SVG drawing (--svg), from the
+// CPU reference.
+#pragma once
+
+#include "app/cli_options.h"
+#include "scene/ray_tree.h"
+#include "scene/scene.h"
+
+namespace eclair {
+
+// The explained sample of `options` in `scene` (overrides already applied). Throws SceneError
+// for a pixel outside the image or a sample the scene's antialiasing does not take.
+ExplainedSample explainPixel(const Scene& scene, const ExplainOptions& options);
+
+// Returns the exit status.
+int runExplain(const ExplainOptions& options);
+
+}  // namespace eclair

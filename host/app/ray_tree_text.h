@@ -1,0 +1,22 @@
+// ray_tree_text.h — `eclair explain`'s three ways of showing a ray tree: indented text, JSON for
+// tools, and an SVG drawing (nodes as boxes, rays as labelled edges).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "scene/ray_tree.h"
+
+namespace eclair {
+
+// The tree as indented text, one block per node, every term on its own line.
+std::string rayTreeText(const ExplainedSample& sample);
+
+// The tree as JSON (schema in docs/explain.md).
+nlohmann::json rayTreeJson(const ExplainedSample& sample);
+
+// The tree drawn as an SVG document.
+std::string rayTreeSvg(const ExplainedSample& sample);
+
+}  // namespace eclair
