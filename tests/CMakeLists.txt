@@ -26,6 +26,7 @@ add_executable(eclair_tests
     primitive_test.cpp
     ray_tree_test.cpp
     record_chunks_test.cpp
+    render_layers_test.cpp
     render_parity_test.cpp
     render_progress_test.cpp
     scene_features_test.cpp

@@ -2,6 +2,9 @@
 // multithreaded over rows. Shares the Scene with the Vulkan backend, nothing else.
 #pragma once
 
+#include <algorithm>
+#include <iterator>
+
 #include <glm/vec2.hpp>
 
 #include "cpu/cpu_geometry.h"
@@ -16,6 +19,7 @@ namespace eclair {
 
 // One camera sample's share of the term layers (render_layers.h order) and its first hit.
 struct SampleTerms {
+    SampleTerms() { std::fill(std::begin(term), std::end(term), Vec3(0.0)); }
     Vec3 term[kTermLayerCount];
     bool hit = false;
     double depth = 0.0;  // camera-ray distance to the first hit
@@ -25,6 +29,7 @@ struct SampleTerms {
 
 // One pixel's layer sums over its samples, each sample's terms scaled by what clamping did to it.
 struct PixelLayerSums {
+    PixelLayerSums() { std::fill(std::begin(term), std::end(term), Vec3(0.0)); }
     Vec3 term[kTermLayerCount];
     int samples = 0;
     int hits = 0;
