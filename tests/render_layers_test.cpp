@@ -74,12 +74,18 @@ TEST(RenderLayers, TermsOfEverySampleSumToItsRadianceInDouble) {
 
 TEST(RenderLayers, TermLayersSumToTheImageInEveryAntialiasingMode) {
     for (AaMode mode : {AaMode::None, AaMode::Uniform, AaMode::Adaptive}) {
-        const Scene scene = featureScene("showcase.json", mode);
+        Scene scene = featureScene("showcase.json", mode);
+        // Lights four times as bright: many samples are clamped to 1 before they are averaged.
+        for (PointLight& l : scene.pointLights) l.intensity *= 4.0;
+        for (AreaLight& l : scene.areaLights) l.intensity *= 4.0;
         const RenderResult r = cpuRender(scene, kTerms);
         ASSERT_EQ(r.layers.size(), kTerms.size());
         EXPECT_EQ(r.image.pixels, cpuRender(scene).image.pixels) << "layers do not change the image";
         // Six floats rounded from doubles: a few float ulps of a value up to 1.
         EXPECT_LE(largestDifference(r.image, all(r)), 1e-6) << int(mode);
+        std::size_t clamped = 0;
+        for (const glm::vec3& p : cpuRender(scene).image.pixels) clamped += std::max({p.x, p.y, p.z}) >= 1.0f;
+        EXPECT_GT(clamped, 20u) << "the test needs clamped pixels";
     }
 }
 
