@@ -81,7 +81,7 @@ TEST_F(CommandLine, HelpShowsDefaultsAndNoParserInternals) {
     const struct {
         bool lab;
         const char* command;
-    } pages[] = {{false, ""}, {false, "render"}, {false, "compare"}, {false, "devices"}, {true, ""},
+    } pages[] = {{false, ""}, {false, "render"}, {false, "compare"}, {false, "explain"}, {false, "devices"}, {true, ""},
                  {true, "bench"}, {true, "bench-scenes"}, {true, "bench-aa"}, {true, "stability"}};
     for (const auto& page : pages) {
         const std::string arguments = std::string(page.command) + " --help";

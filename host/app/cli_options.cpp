@@ -72,7 +72,7 @@ CLI::App* addExplainCommand(ProgramCommandLine& cli, ExplainOptions& e) {
     explain->add_option("SCENE", e.scenePath, "Scene file: .json, .nff or .obj")->required();
     explain->add_option_function<std::vector<int>>(
                 "--pixel", [&e](const std::vector<int>& xy) { e.x = xy[0]; e.y = xy[1]; },
-                "The pixel, column X and row Y from the top-left corner")
+                "The pixel, column X and row Y from the top-left corner (required)")
         ->required()
         ->expected(2)
         ->delimiter(',')
@@ -88,8 +88,8 @@ CLI::App* addExplainCommand(ProgramCommandLine& cli, ExplainOptions& e) {
                         "Antialiasing whose sample --sample picks (default: the scene's render.aa.mode)");
     explain->add_option("--spp", e.overrides.spp, "Uniform: samples per pixel (default: the scene's render.aa.spp)")->option_text("N");
     explain->add_option("--seed", e.overrides.seed, "Sample pattern seed (default: the scene's render.aa.seed)")->option_text("N");
-    explain->add_flag("--json", e.json, "Print the tree as JSON instead of text (docs/gallery.md shows both)");
-    explain->add_option("--svg", e.svgPath, "Also draw the tree as SVG to PATH (written atomically)")->option_text("PATH");
+    explain->add_flag("--json", e.json, "Print the tree as JSON instead of text (default: text)");
+    explain->add_option("--svg", e.svgPath, "Also draw the tree as SVG to PATH, written atomically (default: no drawing)")->option_text("PATH");
     return explain;
 }
 
@@ -183,6 +183,9 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     }
     if (explain->parsed()) {
         out.command = Command::Explain;
+        if (std::string problem = resolveSamplingFlags(out.explain.overrides); !problem.empty()) {
+            return cli.usageError(problem, explain);
+        }
         return std::nullopt;
     }
     if (compare->parsed()) {

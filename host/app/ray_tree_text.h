@@ -13,7 +13,7 @@ namespace eclair {
 // The tree as indented text, one block per node, every term on its own line.
 std::string rayTreeText(const ExplainedSample& sample);
 
-// The tree as JSON (schema in docs/explain.md).
+// The tree as JSON: the text's values under snake_case keys, children nested.
 nlohmann::json rayTreeJson(const ExplainedSample& sample);
 
 // The tree drawn as an SVG document.
