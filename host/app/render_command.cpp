@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "app/progress_bar.h"
+#include "app/render_layer_files.h"
 #include "app/render_stats_json.h"
 #include "app/resumable_render.h"
 #include "app/render_summary.h"
@@ -72,7 +73,7 @@ public:
     const RenderDevice& device() const { return device_; }
 
     RenderResult render(const PixelWindow& window, const RenderProgressCallback& progress) {
-        if (cpu_) return cpu_->render(window, progress);
+        if (cpu_) return cpu_->render(window, progress, options_.layers);
         const GpuRenderOptions options{.tileSize = options_.tileSize, .window = window, .progress = progress};
         RenderResult result;
         std::vector<std::string> messages;
@@ -155,6 +156,9 @@ bool isPiece(const RenderOptions& o) { return !o.crop.empty() || o.pieceCount !=
 int runRender(const RenderOptions& o) {
     const auto start = Clock::now();
     imageFormatFor(o.outputPath);  // reject an unsupported extension before any work
+    if (!o.layers.empty() && o.backend != Backend::Cpu) {
+        throw UnsupportedError("--aov: the layers are rendered by the CPU reference only so far; add --backend cpu");
+    }
     Scene scene = loadScene(o.scenePath);
     const double loadSeconds = secondsSince(start);
     if (!o.quiet) {
@@ -198,6 +202,7 @@ int runRender(const RenderOptions& o) {
     } else {
         writeImage(o.outputPath, result.image);
     }
+    writeLayerFiles(o.outputPath, result.layers, result.image.width, result.image.height);
     const RenderReport report{o, scene, result, renderer.device(),
                               {.load = loadSeconds,
                                .setup = result.setupSeconds,

@@ -10,6 +10,8 @@ add_library(eclair_scene STATIC
     pixel_sampler.cpp
     pixel_window.cpp
     piece_position.cpp
+    ray_tree.cpp
+    render_layers.cpp
     polygon_triangulation.cpp
     scene_features.cpp
     scene_merge.cpp

@@ -10,6 +10,7 @@
 #include "scene/bvh_builder.h"
 #include "scene/image.h"
 #include "scene/pixel_window.h"
+#include "scene/render_layers.h"
 
 namespace eclair {
 
@@ -65,6 +66,7 @@ struct RenderResult {
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
     std::vector<std::string> notes;         // what the user should know (a pipeline cache file ignored)
     int warmPipelines = 0;                  // Vulkan: pipelines compiled from a pipeline cache file
+    std::vector<LayerValues> layers;        // the layers asked for (render_layers.h), in that order
 };
 
 }  // namespace eclair
