@@ -32,20 +32,7 @@ make_bundle() {
     local bunny="$here/../../shared/scenes/meshes/bunny.obj"
     if [ -f "$bunny" ]; then
         cp "$bunny" "$bundle/bunny.obj"
-        cat > "$bundle/bunny-glass.json" <<'JSON'
-{ "description": "bunny.obj as glass over a mirror floor: every ray kind",
-  "camera": {"from": [-4, 9, 22], "at": [-1, 3.5, 0], "up": [0, 1, 0], "fov": 40},
-  "image": {"width": 640, "height": 480},
-  "background": [0.2, 0.3, 0.5], "ambient": [0.1, 0.1, 0.1],
-  "render": {"max_depth": 5},
-  "materials": {
-    "glass": {"ka": 0.0, "kd": 0.05, "ks": 0.5, "n": 100, "kr": 0.1, "kt": 0.85, "ior": 1.5},
-    "mirror": {"ka": 0.2, "kd": 0.4, "ks": 0.2, "n": 20, "diffuse": [0.7, 0.7, 0.6], "kr": 0.5}},
-  "lights": [{"type": "point", "position": [-20, 30, 20], "intensity": [0.9, 0.9, 0.9]}],
-  "objects": [
-    {"type": "plane", "point": [0, -1.0927, 0], "normal": [0, 1, 0], "material": "mirror"},
-    {"type": "mesh", "file": "bunny.obj", "material": "glass"}]}
-JSON
+        cp "$here/bunny-glass.json" "$bundle/"
     else
         echo "gpu-bench.sh: $bunny not found: the bundle has the generated scene only" >&2
     fi

@@ -85,22 +85,9 @@ Scene generatedTerrain(std::uint64_t triangles) {
     const int n = cells + 1;  // vertices per side
     Scene s;
     s.sourcePath = "terrain-" + std::to_string(std::uint64_t{2} * std::uint64_t(cells) * std::uint64_t(cells)) + " (generated)";
-    Material ground;
-    ground.name = "ground";
-    ground.diffuse = Vec3(0.55, 0.6, 0.4);
-    Material mirror;
-    mirror.name = "mirror";
-    mirror.kd = 0.1;
-    mirror.ks = 0.5;
-    mirror.kr = 0.8;
-    mirror.shininess = 80.0;
-    Material glass;
-    glass.name = "glass";
-    glass.kd = 0.05;
-    glass.kr = 0.1;
-    glass.kt = 0.85;
-    glass.ior = 1.5;
-    s.materials = {ground, mirror, glass};
+    s.materials = {Material{.name = "ground", .diffuse = Vec3(0.55, 0.6, 0.4)},
+                   Material{.name = "mirror", .kd = 0.1, .ks = 0.5, .shininess = 80.0, .kr = 0.8},
+                   Material{.name = "glass", .kd = 0.05, .kr = 0.1, .kt = 0.85, .ior = 1.5}};
     const double extent = 20.0, step = extent / cells;
     auto height = [](double x, double z) { return 0.6 * std::sin(0.9 * x) * std::cos(0.7 * z); };
     auto normal = [](double x, double z) {
@@ -138,13 +125,12 @@ Scene generatedTerrain(std::uint64_t triangles) {
 }
 
 int runGpuBench(const GpuBenchOptions& o) {
-    VulkanContext context({.device = o.device});
-    GpuRenderer gpu(context);
     const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-    std::printf("Machine: %s\nVulkan device: %s (%s)\nCPU reference: %u threads, double precision, on the crop\n"
+    VulkanContext context({.device = o.device});
+    std::printf("%sCPU reference: %u threads, double precision, on the crop\n"
                 "Timings: best of %d renders (± the spread of the repeats); no antialiasing\n\n",
-                describeMachine().c_str(), context.info().name.c_str(), context.info().driver.c_str(), threads,
-                o.repeat);
+                describeMachineAndDevice(context.info().name, context.info().driver).c_str(), threads, o.repeat);
+    GpuRenderer gpu(context);
     std::vector<Scene> scenes;
     for (const std::string& path : o.scenes) scenes.push_back(loadScene(path));
     if (o.generatedTriangles > 0) scenes.push_back(generatedTerrain(o.generatedTriangles));

@@ -45,13 +45,17 @@ std::string describeMachine() {
     return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 }
 
+std::string describeMachineAndDevice(const std::string& deviceName, const std::string& driver) {
+    return "Machine: " + describeMachine() + "\nVulkan device: " + deviceName + " (" + driver + ")\n";
+}
+
 int runSceneBench(const SceneBenchOptions& o) {
     VulkanContext context({.device = o.device});
     GpuRenderer gpu(context);
     const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-    std::printf("Machine: %s\nVulkan device: %s (%s)\nCPU reference: %u threads, double precision\n"
+    std::printf("%sCPU reference: %u threads, double precision\n"
                 "Timings: best of %d renders; Mrays/s of a kind = its ray count / the whole render time\n\n",
-                describeMachine().c_str(), context.info().name.c_str(), context.info().driver.c_str(),
+                describeMachineAndDevice(context.info().name, context.info().driver).c_str(),
                 threads, o.repeat);
     std::printf("| scene | rays | backend | size | primitives | BVH build ms | setup ms | render ms | camera Mrays/s | "
                 "shadow | reflected | refracted | total Mrays/s | GPU vs CPU |\n");

@@ -26,4 +26,7 @@ int runSceneBench(const SceneBenchOptions& options);
 // "AMD EPYC 7B13, 2 hardware threads" from /proc/cpuinfo (or what is known).
 std::string describeMachine();
 
+// "Machine: ...\nVulkan device: name (driver)\n": the first lines of every benchmark table.
+std::string describeMachineAndDevice(const std::string& deviceName, const std::string& driver);
+
 }  // namespace eclair

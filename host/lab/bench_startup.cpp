@@ -42,9 +42,8 @@ int runStartupBench(const StartupBenchOptions& o) {
     VulkanContext context({.device = o.device});
     GpuRenderer gpu(context);
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::printf("Machine: %s\nVulkan device: %s (%s)\nScene: %s; %d repeats, alternated; ms as min / median / max\n\n",
-                describeMachine().c_str(), context.info().name.c_str(), context.info().driver.c_str(),
-                o.scene.c_str(), o.repeat);
+    std::printf("%sScene: %s; %d repeats, alternated; ms as min / median / max\n\n",
+                describeMachineAndDevice(context.info().name, context.info().driver).c_str(), o.scene.c_str(), o.repeat);
 
     std::vector<double> load;
     Scene scene;

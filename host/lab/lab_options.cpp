@@ -63,15 +63,15 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     gpuBench->add_option("--crop", gb.crop, "Side of the centre crop rendered by the CPU reference, 1 to 1024 (default 64)")
         ->check(CLI::Range(1, 1024).description(""))
         ->option_text("N");
-    addRepeatOption(gpuBench, gb.repeat, 100, "renders");
     addDeviceOption(gpuBench, gb.device);
     addThreadsOption(gpuBench, gb.threads, "CPU reference threads");
+    addRepeatOption(gpuBench, gb.repeat, 100, "renders");
 
     StartupBenchOptions& st = out.startupBench;
     CLI::App* startupBench = cli.addCommand("bench-startup", "Start-up benchmark: scene load, BVH build on 1 and all threads, Vulkan setup with the pipeline cache off and warm");
     startupBench->add_option("SCENE", st.scene, "Scene file (e.g. bunny.obj)")->required();
-    addRepeatOption(startupBench, st.repeat, 100, "runs");
     addDeviceOption(startupBench, st.device);
+    addRepeatOption(startupBench, st.repeat, 100, "runs");
 
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
