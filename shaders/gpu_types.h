@@ -86,7 +86,22 @@ ECLAIR_CONST uint kSpecLoopGuard = 18u;          // bool: count loop iterations 
 ECLAIR_CONST uint kSpecNaive = 19u;              // uint: kNaive* bits, robust techniques swapped out
 ECLAIR_CONST uint kSpecCountNodes = 20u;         // bool: count BVH node visits (RayCounters::nodes)
 ECLAIR_CONST uint kSpecProbe = 21u;              // bool: write each pixel's PixelProbe (no image)
-ECLAIR_CONST uint kSpecCount = 22u;
+ECLAIR_CONST uint kSpecLayer = 22u;              // uint: kLayer*: this pass renders that layer, not the image
+ECLAIR_CONST uint kSpecCount = 23u;
+
+// Layers a pass can render instead of the image (`render --aov`, scene/render_layers.h): the term
+// layers, which sum to the image (a clamped sample's terms scaled alike), then the camera ray's
+// first hit (0 for a miss). kLayerAmbient + i is RenderLayer i.
+ECLAIR_CONST uint kLayerImage = 0u;
+ECLAIR_CONST uint kLayerAmbient = 1u;     // the camera node's (1 - kt) ka Sd Ia
+ECLAIR_CONST uint kLayerDiffuse = 2u;     // the camera node's (1 - kt) diffuse sum
+ECLAIR_CONST uint kLayerSpecular = 3u;    // the camera node's (1 - kt) specular sum
+ECLAIR_CONST uint kLayerReflection = 4u;  // what the camera node's mirror child brought (also on TIR)
+ECLAIR_CONST uint kLayerRefraction = 5u;  // what its refracted child brought
+ECLAIR_CONST uint kLayerBackground = 6u;  // a camera ray that missed
+ECLAIR_CONST uint kLayerDepth = 7u;       // distance to the first hit
+ECLAIR_CONST uint kLayerNormal = 8u;      // its shading normal, facing the camera
+ECLAIR_CONST uint kLayerAlbedo = 9u;      // its material's Sd
 
 // The cheaper, naive alternatives of the robust techniques, for `eclair stability` to measure
 // what robustness costs and buys; 0 (every technique robust) everywhere else.

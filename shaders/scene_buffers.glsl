@@ -27,6 +27,7 @@ layout(constant_id = kSpecLoopGuard) const bool kLoopGuard = false;
 layout(constant_id = kSpecNaive) const uint kNaive = 0u;
 layout(constant_id = kSpecCountNodes) const bool kCountNodes = false;
 layout(constant_id = kSpecProbe) const bool kProbe = false;
+layout(constant_id = kSpecLayer) const uint kLayer = kLayerImage;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };

@@ -30,7 +30,7 @@ struct PendingRay {
     vec3 direction;
     float weight;
     uint depth;
-    uint kind;  // kKind*
+    uint kind;  // kKind*; in layer passes, bits 8 and up: the kLayer* the ray's light feeds
     uint path;  // the node's place in the tree (path_signature.h), for the probe
 };
 
@@ -59,9 +59,35 @@ void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
 
+// Layer passes (kLayer != kLayerImage, `render --aov`): a ray's kind without its layer bits, and
+// the layer its light feeds. The camera ray feeds the ambient, diffuse, specular and background
+// layers itself; its children feed reflection or refraction, and their children what they feed.
+const bool kLayerPass = kLayer != kLayerImage;
+uint kindOf(PendingRay ray) { return kLayerPass ? ray.kind & 0xFFu : ray.kind; }
+uint childKind(PendingRay parent, uint kind, uint layer) {
+    if (!kLayerPass) return kind;
+    return kind | (parent.depth == 0u ? layer : parent.kind >> 8u) << 8u;
+}
+
+// The camera node's share of a local term layer: its local colour with only that term's
+// coefficients, shadowed alike (the shadow rays traced again are not counted).
+vec3 cameraTerm(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ShadowRays shadows) {
+    if (kLayer == kLayerAmbient) return m.ka * m.diffuse * frame.ambient.rgb;
+    m.ka = 0.0f;
+    if (kLayer == kLayerDiffuse) {
+        m.ks = 0.0f;
+        m.fresnel = 0u;
+    } else {
+        m.kd = 0.0f;
+    }
+    uint unused;
+    return localColour(P, shadowOrigin, N, V, m, shadows, unused);
+}
+
 // Radiance along the camera ray through film position `film` (pixels, from the top-left corner).
-// Adds the rays it traces to `counts` and what they saw to `hash`.
-vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
+// Adds the rays it traces to `counts` and what they saw to `hash`; in layer passes, `layer` gets
+// the sample's kLayer value.
+vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3 layer) {
     // Row 0 is the top of the image.
     float sx = 2.0f * film.x / float(frame.width) - 1.0f;
     float sy = 1.0f - 2.0f * film.y / float(frame.height);
@@ -73,11 +99,12 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
     probeCameraRay(direction);
     ShadowRays shadows = ShadowRays(0u, false);
     vec3 colour = vec3(0.0f);
+    layer = vec3(0.0f);
 
     while (stackSize > 0u) {
         countLoopIteration();
         PendingRay ray = stack[--stackSize];
-        ++counts.byKind[ray.kind];
+        ++counts.byKind[kindOf(ray)];
 
         HitRecord hit;
         // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
@@ -87,9 +114,11 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
             probeMiss(ray.path);
             colour += ray.coefficient * frame.background.rgb;
+            bool feeds = ray.depth == 0u ? kLayer == kLayerBackground : kLayer == ray.kind >> 8u;
+            if (kLayerPass && feeds) layer += ray.coefficient * frame.background.rgb;
             continue;
         }
-        if (hashed) mixHash(hash, surfaceId(hit.kind, hit.index) ^ (ray.kind << 26u));
+        if (hashed) mixHash(hash, surfaceId(hit.kind, hit.index) ^ (kindOf(ray) << 26u));
         float coefficient = ray.coefficient;
         if (kRayAttenuation && ray.depth > 0u) {
             coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
@@ -111,10 +140,19 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
 
         float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
         uint blockedLights;
-        colour += coefficient * (1.0f - kt) *
-                  localColour(P, P + Ng * offset, N, V, m, shadows, blockedLights);
+        if (kLayerPass && ray.depth == 0u) {
+            if (kLayer == kLayerDepth) layer = vec3(hit.t);
+            if (kLayer == kLayerNormal) layer = N;
+            if (kLayer == kLayerAlbedo) layer = m.diffuse;
+            if (kLayer <= kLayerSpecular) {
+                layer += coefficient * (1.0f - kt) * cameraTerm(P, P + Ng * offset, N, V, m, shadows);
+            }
+        }
+        vec3 local = localColour(P, P + Ng * offset, N, V, m, shadows, blockedLights);
+        colour += coefficient * (1.0f - kt) * local;
+        if (kLayerPass && ray.depth > 0u && kLayer == ray.kind >> 8u) layer += coefficient * (1.0f - kt) * local;
         if (hashed) mixHash(hash, blockedLights);
-        if (ray.kind == kKindCamera) probeCameraHit(hit.t, P);
+        if (kindOf(ray) == kKindCamera) probeCameraHit(hit.t, P);
         probeHit(ray.path, hit.kind, hit.index, blockedLights);
         if (ray.depth >= frame.maxDepth) continue;
 
@@ -134,14 +172,16 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
         float refractWeight = ray.weight * refractFactor;
         if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
             stack[stackSize++] = PendingRay(P - Ng * offset, coefficient * refractFactor, refracted,
-                                            refractWeight, ray.depth + 1u, kKindRefracted,
+                                            refractWeight, ray.depth + 1u,
+                                            childKind(ray, kKindRefracted, kLayerRefraction),
                                             signatureRefractedChild(ray.path));
         }
         float mirrorWeight = ray.weight * mirrorFactor;
         if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
             vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
             stack[stackSize++] = PendingRay(P + Ng * offset, coefficient * mirrorFactor, mirror,
-                                            mirrorWeight, ray.depth + 1u, kKindReflected,
+                                            mirrorWeight, ray.depth + 1u,
+                                            childKind(ray, kKindReflected, kLayerReflection),
                                             signatureMirrorChild(ray.path));
         }
     }
@@ -198,18 +238,25 @@ void main() {
     RayCounts rays = RayCounts(uvec3(0u), 0u);
     vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
     uint hash = 0u;
-    vec3 c = traceCameraRay(vec2(pixel) + offset, rays, hash);
-    if (kSampling) c = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
+    vec3 layer;
+    vec3 c = traceCameraRay(vec2(pixel) + offset, rays, hash, layer);
+    if (kSampling) {
+        vec3 clamped = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
+        // A clamped sample's terms are scaled as the clamp scaled it, so the layers still sum to it.
+        if (kLayer <= kLayerBackground) layer *= mix(vec3(1.0f), clamped / c, greaterThan(c, clamped));
+        c = clamped;
+    }
+    const vec3 stored = kLayerPass ? layer : c;  // what the image accumulates
 
     if (kProbe) {
         storeProbe(local.y * tile.extent.x + local.x);
     } else if (kPass == kPassImage) {
         // Tile-local sum of the samples so far; the host divides by their number.
         uint slot = local.y * tile.extent.x + local.x;
-        radiance[slot] = s == 0u ? vec4(c, 1.0f) : radiance[slot] + vec4(c, 1.0f);
+        radiance[slot] = s == 0u ? vec4(stored, 1.0f) : radiance[slot] + vec4(stored, 1.0f);
     } else {
-        vec3 e = srgbEncode(c);
-        p.sum += c;
+        vec3 e = srgbEncode(c);  // refinement follows the image in layer passes too
+        p.sum += stored;
         p.count = s + 1u;
         p.srgbSum += e;
         p.srgbSquares += e * e;

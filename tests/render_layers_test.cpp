@@ -12,6 +12,7 @@
 #include "io/scene_loader.h"
 #include "scene/errors.h"
 #include "test_support.h"
+#include "vulkan/gpu_layers.h"
 
 namespace eclair {
 namespace {
@@ -200,6 +201,59 @@ TEST_F(RenderLayersCommand, AovWritesOneFilePerLayerBesideTheImage) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.output.find("unknown layer 'ambiant'"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(path("n.png")));
+}
+
+}  // namespace
+}  // namespace eclair
+
+namespace eclair {
+namespace {
+
+const std::vector<RenderLayer> kGpuLayers = {RenderLayer::Ambient,    RenderLayer::Diffuse,    RenderLayer::Specular,
+                                             RenderLayer::Reflection, RenderLayer::Refraction, RenderLayer::Background,
+                                             RenderLayer::Depth,      RenderLayer::Normal,     RenderLayer::Albedo};
+
+std::vector<LayerValues> gpuLayers(const Scene& scene, const std::vector<RenderLayer>& layers) {
+    VulkanContext& context = *test::vulkanContext();
+    std::vector<LayerValues> out = renderGpuLayers(context, scene, {}, layers);
+    EXPECT_TRUE(context.takeValidationMessages().empty());
+    return out;
+}
+
+TEST(RenderLayers, GpuTermLayersSumToTheGpuImageWithClampedSamples) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene scene = featureScene("showcase.json", AaMode::Uniform);
+    scene.width = 24;
+    scene.height = 18;
+    scene.render.aa.spp = 2;
+    for (PointLight& l : scene.pointLights) l.intensity *= 4.0;
+    const RenderResult image = test::renderWith(Backend::Vulkan, scene);
+    RenderResult layers;
+    layers.layers = gpuLayers(scene, kTerms);
+    std::size_t clamped = 0;
+    for (const glm::vec3& p : image.image.pixels) clamped += std::max({p.x, p.y, p.z}) >= 1.0f;
+    EXPECT_GT(clamped, 10u) << "the test needs clamped samples";
+    EXPECT_LE(largestDifference(image.image, all(layers)), 1e-5);
+}
+
+TEST(RenderLayers, GpuLayersMatchTheCpuReference) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene scene = featureScene("showcase.json");
+    scene.width = 32;
+    scene.height = 24;
+    const std::vector<LayerValues> gpu = gpuLayers(scene, kGpuLayers);
+    const RenderResult cpu = cpuRender(scene, kGpuLayers);
+    for (std::size_t l = 0; l < kGpuLayers.size(); ++l) {
+        ASSERT_EQ(gpu[l].values.size(), cpu.layers[l].values.size());
+        std::size_t off = 0;
+        for (std::size_t i = 0; i < gpu[l].values.size(); ++i) {
+            const float c = cpu.layers[l].values[i];
+            const float tolerance = kGpuLayers[l] == RenderLayer::Depth ? 1e-4f * (1.0f + c) : 1.0f / 255.0f;
+            off += std::abs(gpu[l].values[i] - c) > tolerance;
+        }
+        // The parity gate of the images (robustness catalogue §P2): at most 0.1 % of values off.
+        EXPECT_LE(double(off), 1e-3 * double(gpu[l].values.size())) << renderLayerName(kGpuLayers[l]) << ": " << off;
+    }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "io/scene_loader.h"
 #include "scene/errors.h"
 #include "scene/scene_overrides.h"
+#include "vulkan/gpu_layers.h"
 #include "vulkan/gpu_renderer.h"
 #include "vulkan/vulkan_context.h"
 
@@ -60,6 +61,7 @@ public:
         if (cpu_) return cpu_->render(progress, options_.layers);
         RenderResult result =
             GpuRenderer(*vulkan_).render(scene_, {.tileSize = options_.tileSize, .progress = progress});
+        result.layers = renderGpuLayers(*vulkan_, scene_, {.tileSize = options_.tileSize}, options_.layers);
         auto messages = vulkan_->takeValidationMessages();
         if (!messages.empty()) {
             for (const auto& m : messages) std::cerr << m << "\n";
@@ -81,9 +83,6 @@ private:
 int runRender(const RenderOptions& o) {
     const auto start = Clock::now();
     imageFormatFor(o.outputPath);  // reject an unsupported extension before any work
-    if (!o.layers.empty() && o.backend != Backend::Cpu) {
-        throw UnsupportedError("--aov: the layers are rendered by the CPU reference only so far; add --backend cpu");
-    }
     Scene scene = loadScene(o.scenePath);
     const double loadSeconds = secondsSince(start);
     if (!o.quiet) {

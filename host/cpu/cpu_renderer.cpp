@@ -68,12 +68,11 @@ LayerValues layerOf(RenderLayer layer, const std::vector<PixelLayerSums>& sums) 
     };
     for (const PixelLayerSums& p : sums) {
         const double perSample = 1.0 / std::max(p.samples, 1);
-        const double perHit = 1.0 / std::max(p.hits, 1);
-        switch (layer) {
-        case RenderLayer::Depth: out.values.push_back(float(p.depth * perHit)); break;
+        switch (layer) {  // first-hit layers: 0 for a sample that missed
+        case RenderLayer::Depth: out.values.push_back(float(p.depth * perSample)); break;
         case RenderLayer::Samples: out.values.push_back(float(p.samples)); break;
-        case RenderLayer::Normal: put(p.normal * perHit); break;
-        case RenderLayer::Albedo: put(p.albedo * perHit); break;
+        case RenderLayer::Normal: put(p.normal * perSample); break;
+        case RenderLayer::Albedo: put(p.albedo * perSample); break;
         default: put(p.term[int(layer)] * perSample); break;
         }
     }

@@ -12,6 +12,7 @@ add_library(eclair_vulkan STATIC
     gpu_buffer.cpp
     gpu_commands.cpp
     gpu_frame.cpp
+    gpu_layers.cpp
     gpu_renderer.cpp
     gpu_scene.cpp
     kernel_dispatch.cpp

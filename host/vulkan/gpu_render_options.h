@@ -19,6 +19,8 @@ struct GpuRenderOptions {
     // Fill RenderResult::probes (each pixel centre's camera ray, hit and path signature) instead
     // of the image; needs render.aa mode none.
     bool probe = false;
+    // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
+    std::uint32_t layer = 0;
 
     // Tests only, to reach at small sizes what large scenes do:
     // a record buffer (primitives, vertex normals, BVH nodes, primitive ids) holds at most this

@@ -44,6 +44,7 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecNaive] = options.naive;
     values[gpu::kSpecCountNodes] = options.countNodes;
     values[gpu::kSpecProbe] = options.probe;
+    values[gpu::kSpecLayer] = options.layer;
     return values;
 }
 
