@@ -1,3 +1,5 @@
+#include <utility>
+
 #include <nlohmann/json.hpp>
 
 #include "app/ray_tree_text.h"
@@ -33,23 +35,18 @@ json nodeJson(const RayNode& node) {
     j["hit"] = node.hit;
     j["intensity"] = vec(node.intensity);
     if (!node.hit) return j;
-    j["primitive"] = node.primitive;
-    j["index"] = node.index;
-    j["material"] = node.material;
-    j["distance"] = node.distance;
-    j["ray_attenuation"] = node.rayAttenuation;
-    j["point"] = vec(node.point);
-    j["normal"] = vec(node.normal);
-    j["ambient"] = vec(node.ambient);
+    j.update({{"primitive", node.primitive}, {"index", node.index}, {"material", node.material}});
+    for (auto [key, value] : {std::pair{"distance", node.distance}, {"ray_attenuation", node.rayAttenuation},
+                              {"kt", node.kt}, {"mirror_factor", node.mirrorFactor}, {"refract_factor", node.refractFactor}}) {
+        j[key] = value;
+    }
+    for (auto [key, value] : {std::pair{"point", &node.point}, {"normal", &node.normal}, {"ambient", &node.ambient},
+                              {"local", &node.local}, {"reflected", &node.reflected}, {"refracted", &node.refracted}}) {
+        j[key] = vec(*value);
+    }
+    j["total_internal_reflection"] = node.totalInternalReflection;
     j["lights"] = json::array();
     for (const LightTerm& light : node.lights) j["lights"].push_back(lightJson(light));
-    j["local"] = vec(node.local);
-    j["kt"] = node.kt;
-    j["mirror_factor"] = node.mirrorFactor;
-    j["refract_factor"] = node.refractFactor;
-    j["total_internal_reflection"] = node.totalInternalReflection;
-    j["reflected"] = vec(node.reflected);
-    j["refracted"] = vec(node.refracted);
     j["children"] = json::array();
     for (const RayNode& child : node.children) j["children"].push_back(nodeJson(child));
     return j;
