@@ -7,6 +7,8 @@
 #include <functional>
 #include <limits>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "io/scene_loader.h"
@@ -163,16 +165,21 @@ TEST(SceneOverrides, ABadOverrideIsRefusedNamingTheKey) {
 // A mesh placed by a transform that scales it to nothing: every face reads as valid, the merged
 // triangles have no area left, and the load refuses the model.
 TEST(SceneLoader, AModelOnlyTheMergeBreaksIsRefused) {
-    const std::string path = test::sourcePath("scenes/validation_test_scene.json");
-    std::ofstream(path) << R"({"objects": [{"type": "mesh", "file": "meshes/icosphere.obj",
-                                            "transform": {"scale": 1e-200}}]})";
+    // Written outside scenes/, which SceneLoader.EveryShippedSceneLoads lists at the same time.
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+        ("eclair-validation-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    const std::string path = (folder / "scale-to-nothing.json").string();
+    std::ofstream(path) << R"({"objects": [{"type": "mesh", "file": ")" +
+                               test::sourcePath("scenes/meshes/icosphere.obj") +
+                               R"(", "transform": {"scale": 1e-200}}]})";
     std::string error;
     try {
         loadScene(path);
     } catch (const SceneError& e) {
         error = e.what();
     }
-    std::filesystem::remove(path);
+    std::filesystem::remove_all(folder);
     EXPECT_EQ(error.rfind(path + ": triangles[", 0), 0u) << error;
     EXPECT_NE(error.find("].vertices: degenerate triangle (zero area)"), std::string::npos) << error;
 }

@@ -20,6 +20,7 @@
 #include "scene/errors.h"
 #include "scene/piece_position.h"
 #include "scene/scene_overrides.h"
+#include "vulkan/gpu_layers.h"
 #include "vulkan/gpu_renderer.h"
 #include "vulkan/multi_device_renderer.h"
 #include "vulkan/vulkan_context.h"
@@ -86,6 +87,8 @@ public:
             }
         } else {
             result = GpuRenderer(*vulkan_).render(scene_, options);
+            result.layers = renderGpuLayers(*vulkan_, scene_, {.tileSize = options_.tileSize, .window = window},
+                                            options_.layers);
             messages = vulkan_->takeValidationMessages();
         }
         if (!messages.empty()) {
@@ -156,9 +159,6 @@ bool isPiece(const RenderOptions& o) { return !o.crop.empty() || o.pieceCount !=
 int runRender(const RenderOptions& o) {
     const auto start = Clock::now();
     imageFormatFor(o.outputPath);  // reject an unsupported extension before any work
-    if (!o.layers.empty() && o.backend != Backend::Cpu) {
-        throw UnsupportedError("--aov: the layers are rendered by the CPU reference only so far; add --backend cpu");
-    }
     Scene scene = loadScene(o.scenePath);
     const double loadSeconds = secondsSince(start);
     if (!o.quiet) {

@@ -27,6 +27,8 @@ struct GpuRenderOptions {
     // Render only these pixels of the image (--crop, --tile K/N), each bit-identical to the whole
     // image's render on the same device; unset: the whole image.
     std::optional<PixelWindow> window;
+    // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
+    std::uint32_t layer = 0;
 
     // Tests only, to reach at small sizes what large scenes do:
     // a record buffer (primitives, vertex normals, BVH nodes, primitive ids) holds at most this
