@@ -17,6 +17,7 @@ add_executable(eclair_tests
     image_compare_test.cpp
     image_file_test.cpp
     image_io_test.cpp
+    image_reader_test.cpp
     install_test.cpp
     kernel_specialization_test.cpp
     name_suggestion_test.cpp
@@ -27,6 +28,7 @@ add_executable(eclair_tests
     primitive_test.cpp
     record_chunks_test.cpp
     render_parity_test.cpp
+    render_output_test.cpp
     render_progress_test.cpp
     scene_features_test.cpp
     scene_merge_test.cpp

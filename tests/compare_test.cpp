@@ -192,7 +192,7 @@ TEST_F(Compare, RefusesMismatchedUnreadableAndUnknownImages) {
         {path("small.pfm") + " " + path("large.png"), "small.pfm is 2x2 but " + path("large.png") + " is 3x2: images must have the same size"},
         {path("absent.png") + " " + path("small.pfm"), "absent.png: cannot open image: No such file or directory"},
         {path("garbage.png") + " " + path("small.pfm"), "garbage.png: not a readable PNG file"},
-        {path("picture.jpg") + " " + path("small.pfm"), "picture.jpg: cannot read images of type \".jpg\" (expected .exr or .pfm or .png)"},
+        {path("picture.jpg") + " " + path("small.pfm"), "picture.jpg: cannot read images of type \".jpg\" (expected .exr or .hdr or .pfm or .png)"},
         {path("small.pfm") + " " + path("small.pfm") + " --diff " + path("d.tiff"), "unsupported output format \".tiff\""},
         {path("small.pfm"), "B is required"},
     };

@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include <glm/common.hpp>
 #include <gtest/gtest.h>
 
 #include "io/image_io.h"
@@ -187,6 +188,22 @@ TEST_F(ImageFiles, ExrHalfStoresHalfValuesExactly) {
     EXPECT_GT(std::abs(stored.file.beauty.at(2, 0).x - 0.1f), 0.0f);  // really half
 }
 
+TEST_F(ImageFiles, HdrRoundTripsWithinRgbePrecisionAndWritesNegativesAsZero) {
+    const Image image = randomImage(12, 5, 1409);
+    writeImageFile(path("a.hdr"), {.beauty = image, .metadata = sampleMetadata()}, {});
+    const ImageFile back = readImageFile(path("a.hdr"));
+    ASSERT_EQ(back.beauty.width, 12);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        const glm::vec3 written = glm::max(image.pixels[i], glm::vec3(0.0f));
+        const float largest = std::max({written.x, written.y, written.z});
+        for (int c = 0; c < 3; ++c) {
+            // One shared exponent, 8-bit mantissas: within 2^-7 of the largest channel.
+            ASSERT_NEAR(back.beauty.pixels[i][c], written[c], largest / 128.0f) << "pixel " << i << " channel " << c;
+        }
+    }
+    EXPECT_TRUE(back.metadata.entries.empty());
+}
+
 TEST_F(ImageFiles, PfmRoundTripsExactlyAndHoldsNoMetadata) {
     const Image image = randomImage(4, 6, 1405);
     writeImageFile(path("a.pfm"), {.beauty = image, .metadata = sampleMetadata()}, {});
@@ -251,7 +268,8 @@ TEST_F(ImageFiles, BadLayersAndMetadataKeysAreClearErrorsAndWriteNothing) {
 TEST_F(ImageFiles, CorruptFilesAreClearErrorsNamingTheFile) {
     writeImageFile(path("a.exr"), {.beauty = randomImage(8, 8, 1406)}, {});
     writeImageFile(path("a.png"), {.beauty = randomImage(8, 8, 1407)}, {});
-    for (const std::string name : {"a.exr", "a.png"}) {
+    writeImageFile(path("a.hdr"), {.beauty = randomImage(8, 8, 1408)}, {});  // run-length lines
+    for (const std::string name : {"a.exr", "a.png", "a.hdr"}) {
         std::vector<std::uint8_t> bytes = bytesOf(path(name));
         bytes.resize(bytes.size() / 2);
         std::ofstream(path("cut_" + name), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));

@@ -2,8 +2,10 @@
 add_library(eclair_app STATIC
     cli_options.cpp
     compare_command.cpp
+    output_encoding.cpp
     progress_bar.cpp
     render_command.cpp
+    render_metadata.cpp
     render_stats_json.cpp
     render_summary.cpp)
 target_link_libraries(eclair_app

@@ -77,11 +77,22 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
                            describeDefaultDevice);
 
     RenderOptions& r = out.render;
-    CLI::App* render = cli.addCommand("render", "Render a scene to PNG (sRGB, 8-bit) or PFM (linear float)");
+    CLI::App* render = cli.addCommand("render", "Render a scene to PNG (8 or 16 bit), EXR (half or float), HDR (RGBE) or PFM (float)");
     render->add_option("SCENE", r.scenePath, "Scene file: .json, .nff (SPD/NFF) or .obj (Wavefront, framed automatically)")
         ->required();
-    render->add_option("-o,--output", r.outputPath, "Output image, .png or .pfm (default: <scene name>.png in the current folder)")
+    render->add_option("-o,--output", r.outputPath,
+                       "Output image, .png, .exr, .hdr or .pfm (default: <scene name>.png in the current folder)")
         ->option_text("PATH");
+    render->add_option("--bit-depth", r.bitDepth, "Bits per channel: PNG 8 or 16 (default 8); EXR 16 (half, default) or 32 (float)")
+        ->check(CLI::IsMember({8, 16, 32}).description(""))
+        ->option_text("8|16|32");
+    render->add_option("--exposure", r.exposure, "Multiply the image by 2^EV before the transfer, EV in [-64, 64] (default 0)")
+        ->check(CLI::Range(-64.0, 64.0).description(""))
+        ->option_text("EV");
+    cli.addChoiceOption(render, "--transfer", {"srgb", "linear"},
+                    [&r](const std::string& name) { r.transfer = transferNamed(name); },
+                    "PNG encoding: srgb, or linear (values as rendered: SPD's convention) (default: the scene's "
+                    "image.transfer: srgb, linear for .nff scenes)");
     cli.addChoiceOption(render, "--backend", {"vulkan", "cpu"},
                     [&r](const std::string& name) { r.backend = name == "cpu" ? Backend::Cpu : Backend::Vulkan; },
                     "vulkan: the compute shaders (default); cpu: the double-precision reference");
@@ -128,11 +139,14 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_flag("-q,--quiet", r.quiet, "No progress, header or summary; errors, --stats and --stats-json still print");
 
     CompareOptions& c = out.compare;
-    CLI::App* compare = cli.addCommand("compare", "Compare two images (.png or .pfm): RMSE, PSNR, largest difference, pixels off by > 1/255");
+    CLI::App* compare = cli.addCommand("compare", "Compare two images (.png, .exr, .hdr or .pfm): RMSE, PSNR, largest difference, pixels off by > 1/255");
     compare->add_option("A", c.testedPath, "The image tested")->required();
     compare->add_option("B", c.referencePath, "The reference, of the same size")->required();
-    compare->add_option("--diff", c.diffPath, "Write a heat map of the difference to PATH (.png or .pfm): black equal, white the largest")
+    compare->add_option("--diff", c.diffPath,
+                        "Write a heat map of the difference to PATH (.png, .exr, .hdr or .pfm): black equal, white the largest")
         ->option_text("PATH");
+    compare->add_flag("--as-stored", c.asStored,
+                      "Compare the stored values even where the files' transfers differ (a linear PNG against an sRGB one)");
     compare->add_option("--max-rmse", c.maxRmse, "Exit with status 1 when the RMSE is above X (for scripts and CI)")
         ->check(CLI::NonNegativeNumber.description(""))
         ->option_text("X");

@@ -13,6 +13,9 @@ namespace eclair {
 struct RenderOptions {
     std::string scenePath;
     std::string outputPath;            // default: <scene stem>.png in the current folder
+    std::optional<int> bitDepth;       // --bit-depth: PNG 8 or 16, EXR 16 (half) or 32 (float)
+    double exposure = 0.0;             // --exposure EV: the image times 2^EV before the transfer
+    std::optional<Transfer> transfer;  // --transfer (PNG); default: the scene's image.transfer
     Backend backend = Backend::Vulkan;
     std::string device;                // "" = automatic choice
     SceneOverrides overrides;          // --width ... --no-shadows, --aa ... --sweep-ups, --seed
@@ -30,6 +33,7 @@ struct CompareOptions {
     std::string referencePath;         // B
     std::string diffPath;              // heat map of |A - B|; "" = none
     std::optional<double> maxRmse;     // exit status 1 when the RMSE is above it
+    bool asStored = false;             // --as-stored: compare stored values whatever the transfers
 };
 
 enum class Command { Render, Compare, Devices };

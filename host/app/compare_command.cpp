@@ -22,7 +22,8 @@ Image displayEncoded(const StoredImage& file) {
 }
 
 std::string describeFile(const StoredImage& f) {
-    const std::string encoding = f.encoding == PixelEncoding::Display ? "sRGB" : "linear float";
+    const bool integer = f.format == "PNG";
+    const std::string encoding = f.encoding == PixelEncoding::Display ? "sRGB" : integer ? "linear" : "linear float";
     return f.format + " " + std::to_string(f.bitsPerChannel) + "-bit " + encoding;
 }
 
@@ -35,19 +36,22 @@ DifferenceLevels levelsBetweenSteps(int bits) {
 
 }  // namespace
 
-ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const std::string& aName, const std::string& bName) {
+ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const std::string& aName, const std::string& bName,
+                             bool asStored) {
     if (a.file.beauty.width != b.file.beauty.width || a.file.beauty.height != b.file.beauty.height) {
         throw SceneError(aName + " is " + std::to_string(a.file.beauty.width) + "x" + std::to_string(a.file.beauty.height) + " but " +
                          bName + " is " + std::to_string(b.file.beauty.width) + "x" + std::to_string(b.file.beauty.height) +
                          ": images must have the same size");
     }
     ImageDifference d;
-    const bool alike = a.encoding == b.encoding;
-    const bool steps = alike && a.encoding == PixelEncoding::Display && a.bitsPerChannel == b.bitsPerChannel;
+    const bool alike = a.encoding == b.encoding || asStored;
+    const bool steps = alike && a.format == "PNG" && b.format == "PNG" && a.bitsPerChannel == b.bitsPerChannel;
     const DifferenceLevels levels = steps ? levelsBetweenSteps(a.bitsPerChannel) : DifferenceLevels{};
     if (alike) {
         d.comparison = compareImages(a.file.beauty, b.file.beauty, levels);
-        d.domain = a.encoding == PixelEncoding::Display ? "as stored (sRGB-encoded values)" : "as stored (linear values)";
+        d.domain = a.encoding != b.encoding                   ? "as stored (--as-stored: the transfers differ)"
+                   : a.encoding == PixelEncoding::Display ? "as stored (sRGB-encoded values)"
+                                                          : "as stored (linear values)";
     } else {
         d.comparison = compareImages(displayEncoded(a), displayEncoded(b), levels);
         d.domain = "sRGB-encoded (the linear image clamped and encoded, not quantised)";
@@ -58,8 +62,8 @@ ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const s
     return d;
 }
 
-Image differenceHeatMap(const StoredImage& a, const StoredImage& b, double largest) {
-    const bool alike = a.encoding == b.encoding;
+Image differenceHeatMap(const StoredImage& a, const StoredImage& b, double largest, bool asStored) {
+    const bool alike = a.encoding == b.encoding || asStored;
     const Image first = alike ? a.file.beauty : displayEncoded(a);
     const Image second = alike ? b.file.beauty : displayEncoded(b);
     Image map(first.width, first.height);
@@ -78,7 +82,7 @@ int runCompare(const CompareOptions& o) {
     if (!o.diffPath.empty()) imageFormatFor(o.diffPath);  // refuse an unknown extension before reading
     const StoredImage a = readStoredImage(o.testedPath);
     const StoredImage b = readStoredImage(o.referencePath);
-    const ImageDifference d = differenceOf(a, b, o.testedPath, o.referencePath);
+    const ImageDifference d = differenceOf(a, b, o.testedPath, o.referencePath, o.asStored);
     const ImageComparison& c = d.comparison;
     std::printf("eclair: compare %s with %s\n", o.testedPath.c_str(), o.referencePath.c_str());
     std::printf("  images      %dx%d, %s vs %s, compared %s\n", a.file.beauty.width, a.file.beauty.height, describeFile(a).c_str(),
@@ -90,7 +94,7 @@ int runCompare(const CompareOptions& o) {
     std::printf("  > 32/255    %.4f %% of pixels (%ld of %ld)\n", 100.0 * c.fractionOver32(), c.over32, c.pixels);
     if (c.nonFinite) std::printf("  non-finite  %ld pixels of %s hold NaN or Inf\n", c.nonFinite, o.testedPath.c_str());
     if (!o.diffPath.empty()) {
-        writeImage(o.diffPath, differenceHeatMap(a, b, c.maxAbsDiff));
+        writeImage(o.diffPath, differenceHeatMap(a, b, c.maxAbsDiff, o.asStored));
         std::printf("  heat map    %s (black: equal, white: %.6g)\n", o.diffPath.c_str(), c.maxAbsDiff);
     }
     if (!o.maxRmse) return 0;

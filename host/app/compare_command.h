@@ -19,14 +19,16 @@ struct ImageDifference {
 
 // A against B in one domain: as stored when both are encoded alike; a linear image against a
 // display-encoded one is first clamped to [0, 1] and sRGB-encoded, as the PNG writer does, but
-// not quantised. Between two integer images of the same depth the 1/255 and 32/255 counts count
+// not quantised. Between two PNG images of the same depth the 1/255 and 32/255 counts count
 // differences of more than 1 and 32 steps of 1/255, so that the float rounding of k/255 cannot
 // decide them. Throws SceneError when the sizes differ.
-ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const std::string& aName, const std::string& bName);
+// With `asStored`, the stored values are compared whatever the encodings.
+ImageDifference differenceOf(const StoredImage& a, const StoredImage& b, const std::string& aName, const std::string& bName,
+                             bool asStored = false);
 
 // The heat map: each pixel's largest channel difference over the largest of the image, from
 // black through red and yellow to white (linear values; written by writeImage).
-Image differenceHeatMap(const StoredImage& a, const StoredImage& b, double largest);
+Image differenceHeatMap(const StoredImage& a, const StoredImage& b, double largest, bool asStored = false);
 
 // Returns the exit status: 0, or 1 when the RMSE is above --max-rmse (or not a number).
 int runCompare(const CompareOptions& options);

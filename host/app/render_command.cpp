@@ -5,7 +5,9 @@
 #include <iostream>
 #include <optional>
 
+#include "app/output_encoding.h"
 #include "app/progress_bar.h"
+#include "app/render_metadata.h"
 #include "app/render_stats_json.h"
 #include "app/render_summary.h"
 #include "cpu/cpu_renderer.h"
@@ -92,6 +94,8 @@ int runRender(const RenderOptions& o) {
                          "seed; add --aa uniform or --aa adaptive");
     }
 
+    const ImageEncoding encoding = outputEncoding(o, scene);  // refuse a bad --bit-depth before rendering
+
     // The summary goes to stdout, unless the statistics do.
     std::FILE* summary = o.statsJsonPath == "-" ? stderr : stdout;
     Renderer renderer(o, scene);
@@ -102,7 +106,9 @@ int runRender(const RenderOptions& o) {
     if (bar) bar->finish();
 
     const auto writeStart = Clock::now();
-    writeImage(o.outputPath, result.image);
+    const bool png = imageFormatFor(o.outputPath) == ImageFormat::Png;
+    writeImageFile(o.outputPath, {.beauty = result.image, .metadata = renderMetadata(scene, result, renderer.device(), encoding, png)},
+                   encoding);
     const RenderReport report{o, scene, result, renderer.device(),
                               {.load = loadSeconds,
                                .setup = result.setupSeconds,

@@ -2,6 +2,7 @@
 # (written by image_io, read back by image_reader; PNG through libpng, EXR through OpenEXR).
 add_library(eclair_io STATIC
     exr_file.cpp
+    hdr_file.cpp
     image_io.cpp
     image_reader.cpp
     json_reader.cpp

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "io/exr_file.h"
+#include "io/hdr_file.h"
 #include "io/png_file.h"
 #include "io/text_file.h"
 #include "scene/errors.h"
@@ -107,8 +108,9 @@ ImageFormat imageFormatFor(const std::string& path) {
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".pfm") return ImageFormat::Pfm;
     if (ext == ".exr") return ImageFormat::Exr;
+    if (ext == ".hdr") return ImageFormat::Hdr;
     throw SceneError(path + ": unsupported output format \"" + ext +
-                     "\" (expected .png, .exr or .pfm)");
+                     "\" (expected .png, .exr, .hdr or .pfm)");
 }
 
 const char* imageFormatName(ImageFormat format) {
@@ -116,6 +118,7 @@ const char* imageFormatName(ImageFormat format) {
         case ImageFormat::Png: return "png";
         case ImageFormat::Pfm: return "pfm";
         case ImageFormat::Exr: return "exr";
+        case ImageFormat::Hdr: return "hdr";
     }
     return "unknown";
 }
@@ -252,6 +255,7 @@ Image layerImage(const ImageLayer& layer, int width, int height) {
 std::vector<std::uint8_t> encodeFlat(ImageFormat format, const std::string& path, const Image& image, int channels,
                                      const ImageMetadata& metadata, const ImageEncoding& encoding) {
     if (format == ImageFormat::Png) return encodePng(image, channels, metadata, encoding.pngBits, encoding.transfer, path);
+    if (format == ImageFormat::Hdr) return encodeHdr(image, path);
     return encodePfm(image);
 }
 

@@ -1,5 +1,6 @@
 // image_io.h — writing image files by extension (.png: 8 or 16 bit, sRGB or linear, with text
-// metadata; .exr: half or float with metadata and layers; .pfm: linear float32, no metadata) and
+// metadata; .exr: half or float with metadata and layers; .hdr: Radiance RGBE; .pfm: linear
+// float32; .hdr and .pfm hold no metadata) and
 // reading PFM back. Files are written to a temporary name in the same folder and renamed into
 // place, so a failed or interrupted write (SIGINT, SIGTERM) never leaves a partial file.
 #pragma once
@@ -16,18 +17,18 @@
 
 namespace eclair {
 
-enum class ImageFormat { Png, Pfm, Exr };
+enum class ImageFormat { Png, Pfm, Exr, Hdr };
 
 // The format for a path's extension (case-insensitive); throws SceneError for any other.
 ImageFormat imageFormatFor(const std::string& path);
 
-// "png", "pfm", "exr".
+// "png", "pfm", "exr", "hdr".
 const char* imageFormatName(ImageFormat format);
 
 // Writes `file` to `path` in the format of its extension: the beauty image multiplied by
-// 2^exposure, then (PNG) encoded with the transfer and bit depth. EXR holds the layers; for PNG
-// and PFM each layer goes to a file of its own beside it, "out.<layer>.png", written before the
-// beauty file (a one-channel layer as grey). PFM holds no metadata. Throws SceneError naming the
+// 2^exposure, then (PNG) encoded with the transfer and bit depth. EXR holds the layers; for PNG,
+// HDR and PFM each layer goes to a file of its own beside it, "out.<layer>.png", written before
+// the beauty file (a one-channel layer as grey). HDR and PFM hold no metadata. Throws SceneError naming the
 // file, or the layer or metadata key, that cannot be written.
 void writeImageFile(const std::string& path, const ImageFile& file, const ImageEncoding& encoding);
 

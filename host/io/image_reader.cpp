@@ -8,6 +8,7 @@
 #include <map>
 
 #include "io/exr_file.h"
+#include "io/hdr_file.h"
 #include "io/image_io.h"
 #include "io/png_file.h"
 #include "io/text_file.h"
@@ -26,6 +27,8 @@ StoredImage readPng(const std::string& path) { return decodePng(fileBytes(path),
 
 StoredImage readExr(const std::string& path) { return decodeExr(fileBytes(path), path); }
 
+StoredImage readHdr(const std::string& path) { return decodeHdr(fileBytes(path), path); }
+
 StoredImage readPfmFile(const std::string& path) {
     return {.file = {.beauty = readPfm(path)}, .encoding = PixelEncoding::Linear, .bitsPerChannel = 32, .format = "PFM"};
 }
@@ -33,6 +36,7 @@ StoredImage readPfmFile(const std::string& path) {
 const std::map<std::string, std::function<StoredImage(const std::string&)>>& readers() {
     static const std::map<std::string, std::function<StoredImage(const std::string&)>> table{
         {".exr", readExr},
+        {".hdr", readHdr},
         {".pfm", readPfmFile},
         {".png", readPng},
     };

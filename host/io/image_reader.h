@@ -1,6 +1,6 @@
 // image_reader.h — reading images back by extension: .png (any bit depth, grey or colour, alpha
-// dropped; text chunks) through libpng, .exr (layers, string attributes) through OpenEXR, and .pfm
-// through the PFM decoder. Each format is one entry of a table, so that readers of other formats
+// dropped; text chunks) through libpng, .exr (layers, string attributes) through OpenEXR, .hdr
+// (Radiance RGBE) through stb_image, and .pfm through the PFM decoder. Each format is one entry of a table, so that readers of other formats
 // are added by extension.
 #pragma once
 
@@ -21,7 +21,7 @@ StoredImage readStoredImage(const std::string& path);
 // applied stays in the values. Throws as readStoredImage.
 ImageFile readImageFile(const std::string& path);
 
-// The extensions the readers know: ".exr", ".pfm", ".png".
+// The extensions the readers know: ".exr", ".hdr", ".pfm", ".png".
 std::vector<std::string> readableImageExtensions();
 
 }  // namespace eclair

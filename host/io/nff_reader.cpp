@@ -285,6 +285,7 @@ Scene parseNff(std::string_view text, const std::string& sourceName) {
     scene.background = Vec3(0.0);
     scene.render.maxDepth = 4;
     scene.render.minWeight = 0.0;
+    scene.transfer = Transfer::Linear;  // SPD's colours are display values, written without a transfer
     Tokens tokens(text, sourceName);
     NffReader{tokens, scene}.read();
     return scene;

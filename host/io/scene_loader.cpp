@@ -68,6 +68,14 @@ void readImage(ObjectReader r, Scene& scene) {
     scene.width = r.integer("width", scene.width);
     scene.height = r.integer("height", scene.height);
     failOn(r, imageSizeProblem(scene.width, scene.height));
+    if (r.has("transfer")) {
+        const std::string name = r.string("transfer", transferName(scene.transfer));
+        if (auto t = transferNamed(name)) {
+            scene.transfer = *t;
+        } else {
+            r.fail("transfer", "unknown transfer \"" + name + "\" (expected srgb or linear)");
+        }
+    }
     r.finish();
 }
 

@@ -10,6 +10,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "scene/display_transfer.h"
+
 namespace eclair {
 
 using Vec3 = glm::dvec3;
@@ -116,6 +118,7 @@ struct Scene {
     Camera camera;
     int width = 320;
     int height = 240;
+    Transfer transfer = Transfer::Srgb;    // image.transfer: PNG encoding; NFF scenes: linear
     Vec3 background{0.0};
     Vec3 ambient{0.0};
     RenderSettings render;
