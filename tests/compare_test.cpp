@@ -204,54 +204,5 @@ TEST_F(Compare, RefusesMismatchedUnreadableAndUnknownImages) {
     }
 }
 
-TEST(ImageReader, ReadsSixteenBitAndGreyPngs) {
-    // A 2x1 16-bit grey PNG, made by hand: signature, IHDR, one IDAT (stored deflate), IEND.
-    // Its pixels are 0x0000 and 0xFFFF; the chunk CRCs and the Adler-32 are computed here.
-    auto crc = [](const std::vector<std::uint8_t>& bytes) {
-        std::uint32_t c = 0xFFFFFFFFu;
-        for (std::uint8_t b : bytes) {
-            c ^= b;
-            for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
-        }
-        return c ^ 0xFFFFFFFFu;
-    };
-    auto big = [](std::vector<std::uint8_t>& out, std::uint32_t v) {
-        for (int s = 24; s >= 0; s -= 8) out.push_back(std::uint8_t(v >> s));
-    };
-    std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    auto chunk = [&](const char* type, const std::vector<std::uint8_t>& data) {
-        big(png, std::uint32_t(data.size()));
-        std::vector<std::uint8_t> typed(type, type + 4);
-        typed.insert(typed.end(), data.begin(), data.end());
-        png.insert(png.end(), typed.begin(), typed.end());
-        big(png, crc(typed));
-    };
-    std::vector<std::uint8_t> header;
-    big(header, 2);
-    big(header, 1);
-    header.insert(header.end(), {16, 0, 0, 0, 0});  // 16-bit grey, no interlace
-    chunk("IHDR", header);
-    const std::vector<std::uint8_t> raw{0, 0x00, 0x00, 0xFF, 0xFF};  // filter none, two samples
-    std::uint32_t s1 = 1, s2 = 0;
-    for (std::uint8_t b : raw) {
-        s1 = (s1 + b) % 65521u;
-        s2 = (s2 + s1) % 65521u;
-    }
-    std::vector<std::uint8_t> zlib{0x78, 0x01, 0x01, std::uint8_t(raw.size()), 0x00, std::uint8_t(~raw.size()), 0xFF};
-    for (std::uint8_t b : raw) zlib.push_back(b);
-    big(zlib, (s2 << 16) | s1);
-    chunk("IDAT", zlib);
-    chunk("IEND", {});
-    const fs::path file = fs::temp_directory_path() / ("eclair_grey16_" + std::to_string(::getpid()) + ".png");
-    std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
-    const StoredImage read = readStoredImage(file.string());
-    fs::remove(file);
-    EXPECT_EQ(read.bitsPerChannel, 16);
-    EXPECT_EQ(read.encoding, PixelEncoding::Display);
-    ASSERT_EQ(read.file.beauty.width, 2);
-    EXPECT_EQ(read.file.beauty.at(0, 0), glm::vec3(0.0f));
-    EXPECT_EQ(read.file.beauty.at(1, 0), glm::vec3(1.0f));
-}
-
 }  // namespace
 }  // namespace eclair

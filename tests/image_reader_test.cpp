@@ -1,6 +1,7 @@
 // image_reader_test.cpp — the readers on files made here byte by byte from the format specs (not
-// by Eclair's writers): an uncompressed scanline OpenEXR with a half layer and a string
-// attribute, a flat Radiance RGBE file and a PFM; and `eclair compare` between them.
+// by Eclair's writers): PNGs (16-bit grey; 8-bit RGB with gAMA 1.0 and tEXt), an uncompressed
+// scanline OpenEXR with a half layer and a string attribute, a flat Radiance RGBE file and a
+// PFM; and `eclair compare` between them.
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -104,9 +105,79 @@ Bytes handMadePfm() {
     return pfm;
 }
 
+void big32(Bytes& out, std::uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8) out.push_back(std::uint8_t(v >> s));
+}
+
+// A PNG made by hand: signature, IHDR, the `extra` chunks, one IDAT (a stored deflate block of
+// `raw`, the filtered scanlines), IEND; the chunk CRCs and the Adler-32 are computed here.
+Bytes handMadePng(std::uint32_t width, std::uint32_t height, std::uint8_t bits, std::uint8_t colourType, const Bytes& raw,
+                  const std::vector<std::pair<std::string, Bytes>>& extra = {}) {
+    auto crc = [](const Bytes& bytes) {
+        std::uint32_t c = 0xFFFFFFFFu;
+        for (std::uint8_t b : bytes) {
+            c ^= b;
+            for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+        }
+        return c ^ 0xFFFFFFFFu;
+    };
+    Bytes png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    auto chunk = [&](const std::string& type, const Bytes& data) {
+        big32(png, std::uint32_t(data.size()));
+        Bytes typed(type.begin(), type.end());
+        typed.insert(typed.end(), data.begin(), data.end());
+        png.insert(png.end(), typed.begin(), typed.end());
+        big32(png, crc(typed));
+    };
+    Bytes header;
+    big32(header, width);
+    big32(header, height);
+    for (std::uint8_t b : {bits, colourType, std::uint8_t(0), std::uint8_t(0), std::uint8_t(0)}) header.push_back(b);  // no interlace
+    chunk("IHDR", header);
+    for (const auto& [type, data] : extra) chunk(type, data);
+    std::uint32_t s1 = 1, s2 = 0;
+    for (std::uint8_t b : raw) {
+        s1 = (s1 + b) % 65521u;
+        s2 = (s2 + s1) % 65521u;
+    }
+    Bytes zlib{0x78, 0x01, 0x01, std::uint8_t(raw.size()), std::uint8_t(raw.size() >> 8), std::uint8_t(~raw.size()),
+               std::uint8_t(~raw.size() >> 8)};
+    zlib.insert(zlib.end(), raw.begin(), raw.end());
+    big32(zlib, (s2 << 16) | s1);
+    chunk("IDAT", zlib);
+    chunk("IEND", {});
+    return png;
+}
+
 std::string save(const std::string& path, const Bytes& bytes) {
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     return path;
+}
+
+TEST_F(HandMadeImages, SixteenBitGreyPngReadsAsSrgbCodes) {
+    // Moved from compare_test.cpp (ImageReader.ReadsSixteenBitAndGreyPngs): pixels 0x0000, 0xFFFF.
+    const StoredImage read = readStoredImage(save(path("grey16.png"), handMadePng(2, 1, 16, 0, {0, 0x00, 0x00, 0xFF, 0xFF})));
+    EXPECT_EQ(read.bitsPerChannel, 16);
+    EXPECT_EQ(read.encoding, PixelEncoding::Display);
+    ASSERT_EQ(read.file.beauty.width, 2);
+    EXPECT_EQ(read.file.beauty.at(0, 0), glm::vec3(0.0f));
+    EXPECT_EQ(read.file.beauty.at(1, 0), glm::vec3(1.0f));
+}
+
+TEST_F(HandMadeImages, EightBitPngWithGammaOneReadsLinearWithItsText) {
+    Bytes gamma;
+    big32(gamma, 100000);
+    const std::string text = std::string("Title") + '\0' + "by hand";
+    const Bytes png = handMadePng(2, 1, 8, 2, {0, 51, 102, 255, 0, 128, 1},  // filter none, RGB RGB
+                                  {{"gAMA", gamma}, {"tEXt", Bytes(text.begin(), text.end())}});
+    const StoredImage read = readStoredImage(save(path("linear8.png"), png));
+    EXPECT_EQ(read.bitsPerChannel, 8);
+    EXPECT_EQ(read.encoding, PixelEncoding::Linear);
+    ASSERT_EQ(read.file.beauty.width, 2);
+    EXPECT_EQ(read.file.beauty.at(0, 0), glm::vec3(0.2f, 0.4f, 1.0f));  // 51, 102, 255 over 255
+    EXPECT_EQ(read.file.beauty.at(1, 0), glm::vec3(0.0f, 128.0f / 255.0f, 1.0f / 255.0f));
+    EXPECT_EQ(read.file.metadata.get("Title"), "by hand");
+    EXPECT_EQ(readImageFile(path("linear8.png")).beauty.at(0, 0), glm::vec3(0.2f, 0.4f, 1.0f));  // no transfer to undo
 }
 
 TEST_F(HandMadeImages, ExrReadsItsChannelsHalfLayerAndStringAttribute) {
