@@ -18,6 +18,7 @@ add_executable(eclair_tests
     image_compare_test.cpp
     image_file_test.cpp
     image_io_test.cpp
+    image_reader_test.cpp
     install_test.cpp
     kernel_specialization_test.cpp
     multi_device_test.cpp
@@ -34,6 +35,7 @@ add_executable(eclair_tests
     render_layers_test.cpp
     render_parity_test.cpp
     render_farm_test.cpp
+    render_output_test.cpp
     render_progress_test.cpp
     render_window_test.cpp
     resumable_render_test.cpp

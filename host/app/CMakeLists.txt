@@ -4,6 +4,7 @@ add_library(eclair_app STATIC
     compare_command.cpp
     merge_command.cpp
     explain_command.cpp
+    output_encoding.cpp
     progress_bar.cpp
     ray_tree_json.cpp
     ray_tree_svg.cpp
@@ -11,6 +12,7 @@ add_library(eclair_app STATIC
     render_command.cpp
     resumable_render.cpp
     render_layer_files.cpp
+    render_metadata.cpp
     render_stats_json.cpp
     render_summary.cpp)
 target_link_libraries(eclair_app

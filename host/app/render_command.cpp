@@ -7,8 +7,10 @@
 #include <memory>
 #include <optional>
 
+#include "app/output_encoding.h"
 #include "app/progress_bar.h"
 #include "app/render_layer_files.h"
+#include "app/render_metadata.h"
 #include "app/render_stats_json.h"
 #include "app/resumable_render.h"
 #include "app/render_summary.h"
@@ -171,6 +173,8 @@ int runRender(const RenderOptions& o) {
                          "seed; add --aa uniform or --aa adaptive");
     }
 
+    const ImageEncoding encoding = outputEncoding(o, scene);  // refuse a bad --bit-depth before rendering
+
     // The summary goes to stdout, unless the statistics do.
     std::FILE* summary = o.statsJsonPath == "-" ? stderr : stdout;
     const PixelWindow window = windowFor(o, scene);  // checked against the image before any work
@@ -197,12 +201,15 @@ int runRender(const RenderOptions& o) {
     }
 
     const auto writeStart = Clock::now();
+    const bool png = imageFormatFor(o.outputPath) == ImageFormat::Png;
+    ImageMetadata metadata = renderMetadata(scene, result, renderer.device(), encoding, png);
     if (isPiece(o)) {
-        writePiece(o.outputPath, result.image, pieceMetadataOf(o, scene, result));
+        for (const auto& [key, value] : pieceMetadataOf(o, scene, result).entries) metadata.set(key, value);
+        writePiece(o.outputPath, result.image, metadata);
     } else {
-        writeImage(o.outputPath, result.image);
+        writeImageFile(o.outputPath, {.beauty = result.image, .layers = imageLayersOf(result.layers), .metadata = metadata},
+                       encoding);
     }
-    writeLayerFiles(o.outputPath, result.layers, result.image.width, result.image.height);
     const RenderReport report{o, scene, result, renderer.device(),
                               {.load = loadSeconds,
                                .setup = result.setupSeconds,

@@ -1,23 +1,20 @@
-// render_layer_files.h — `render --aov`: each extra layer written beside the beauty image as
-// OUT.<layer>.<ext> (.png or .pfm, the output's format), a one-channel layer as grey.
+// render_layer_files.h — `render --aov`: the renderers' layers (scene/render_layers.h) as the
+// named layers an output file carries (scene/image_file.h): EXR layers, or OUT.<layer>.<ext>
+// beside a PNG, HDR or PFM image (io/image_io.h, layerFilePath).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "scene/image.h"
+#include "scene/image_file.h"
 #include "scene/render_layers.h"
 
 namespace eclair {
 
-// "out/a.png" and depth -> "out/a.depth.png".
+// "out/a.png" and depth -> "out/a.depth.png": where a format without layers puts the layer.
 std::string layerPath(const std::string& outputPath, RenderLayer layer);
 
-// The layer as an image of the given size (one channel repeated in R, G and B).
-Image layerImage(const LayerValues& layer, int width, int height);
-
-// Writes every layer atomically next to outputPath; returns the paths written.
-std::vector<std::string> writeLayerFiles(const std::string& outputPath, const std::vector<LayerValues>& layers,
-                                         int width, int height);
+// Each layer under its --aov name, with its channel count and values unchanged.
+std::vector<ImageLayer> imageLayersOf(const std::vector<LayerValues>& layers);
 
 }  // namespace eclair
