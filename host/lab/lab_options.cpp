@@ -51,9 +51,11 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX[:SWEEP] (base_spp, 1/threshold, max_spp, sweep_ups), e.g. 2:32:32:2; repeatable")
         ->option_text("B:I:M[:S]");
 
-    CLI::App* stability = cli.addCommand("stability", "The hard numerical cases S1-S16 on both backends against exact answers and gates, then robustness against speed (docs/stability.md)");
+    CLI::App* stability = cli.addCommand("stability", "The hard numerical cases S1-S19 on both backends against exact answers and gates, then robustness against speed (docs/stability.md)");
     addDeviceOption(stability, out.stability.device);
     stability->add_flag("--cpu-only", out.stability.cpuOnly, "Run the CPU reference only (no Vulkan device needed)");
+    stability->add_flag("--robustness-only", out.stability.robustnessOnly,
+                        "Only the robustness-against-speed table, each metric at its worst case (as the tests run it)");
 
     cli.setExitStatus(
         "Exit status: 0 success; 1 bad input (scene file, command-line value) or a failed stability gate; 2 a\n"

@@ -437,7 +437,9 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
         row.axisCost = axisAlignedCostRatio(renderer, finite, bits);
         row.bruteForceMismatch = bvhAgainstBruteForce(renderer, finite, bits);
         for (double k : {0.0, 1.0}) row.invalidRays = std::max(row.invalidRays, invalidRays(render, k, finite));
-        if (!o.quick) {
+        if (o.quick) {
+            row.agreement = row.agreementFar = std::numeric_limits<double>::quiet_NaN();  // not measured
+        } else {
             for (double t : {0.0, 1e3}) {
                 Scene s = agreementScene(t);
                 s.width = 96;
@@ -564,9 +566,9 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
                                                       {"(1e5, -3e4, 7e3)", Vec3(1e5, -3e4, 7e3)}};
         for (const auto& [name, by] : moves) {
             const BackendPair v = translationDrift(gpuRenderer, s, by);
-            const std::string what = std::string("showcase scene against its translate by ") + name;
-            results.push_back({"S19", what + ": largest relative change of a pixel off edges", -1, v.cpu, 1e-6});
-            if (gpu) results.push_back({"S19", what + ": % pixels off by > 1/255", v.vulkan, -1, 0.1});
+            results.push_back({"S19", std::string("showcase scene against its translate by ") + name +
+                                          ": Vulkan % pixels off by > 1/255; CPU largest relative change of a pixel off edges",
+                               v.vulkan, v.cpu, 1e-6, 0.1});
         }
         if (gpu) {
             const SpawnOffsetShares shares = spawnOffsetShares(*gpu, s);
@@ -618,7 +620,7 @@ std::vector<StabilityResult> runStabilitySuite(VulkanContext* context) {
 int runStability(const StabilityOptions& o) {
     std::unique_ptr<VulkanContext> context;
     if (!o.cpuOnly) context = std::make_unique<VulkanContext>(ContextOptions{.device = o.device});
-    std::vector<StabilityResult> results = runStabilitySuite(context.get());
+    std::vector<StabilityResult> results = o.robustnessOnly ? std::vector<StabilityResult>{} : runStabilitySuite(context.get());
     std::printf("Stability suite (docs/stability.md); Vulkan device: %s\n\n", context ? context->info().name.c_str() : "none");
     std::printf("| case | metric | Vulkan | CPU reference | gate | |\n|---|---|---|---|---|---|\n");
     bool all = true;
@@ -628,6 +630,7 @@ int runStability(const StabilityOptions& o) {
         if (r.vulkan >= 0) std::snprintf(vulkan, sizeof vulkan, "%.4g", r.vulkan);
         if (r.cpu >= 0) std::snprintf(cpu, sizeof cpu, "%.4g", r.cpu);
         if (r.gated()) std::snprintf(gate, sizeof gate, "<= %g", r.gate);
+        if (r.gated() && r.vulkanGate >= 0) std::snprintf(gate, sizeof gate, "<= %g (Vulkan) / %g (CPU)", r.vulkanGate, r.gate);
         std::printf("| %s | %s | %s | %s | %s | %s |\n", r.id.c_str(), r.metric.c_str(), vulkan, cpu, gate,
                     !r.gated() ? "-" : r.pass() ? "pass" : "FAIL");
     }
@@ -641,7 +644,7 @@ int runStability(const StabilityOptions& o) {
                     "S8 vs brute force | S10 axis cost | S11 invalid | S14 T=0 | S14 T=1e3 | S17 thin cones | S6 contact | S18 slab | "
                     "S19 T=1e4/1e5 | S5 within 8 ulps | Mrays/s | speed vs robust |\n"
                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-        std::vector<RobustnessRow> rows = measureRobustness(*context, {});
+        std::vector<RobustnessRow> rows = measureRobustness(*context, {.quick = o.robustnessOnly});
         for (const RobustnessRow& r : rows) {
             std::printf("| %s | %.4g | %.3g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.3g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | %.2f | %.3f |\n",
                         r.variant.c_str(), r.farSphere, r.sphereDistance, r.groundHeight, r.acne, r.leak, r.watertight,

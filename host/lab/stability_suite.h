@@ -18,8 +18,10 @@ struct StabilityResult {
     double vulkan = -1;  // -1: not run
     double cpu = -1;
     double gate = 0;     // pass when value <= gate; NaN: reported, not gated
+    double vulkanGate = -1;  // >= 0: the Vulkan column's own gate (a metric in other units)
     bool gated() const { return gate == gate; }
-    bool pass() const { return !gated() || ((vulkan < 0 || vulkan <= gate) && (cpu < 0 || cpu <= gate)); }
+    double gpuGate() const { return vulkanGate >= 0 ? vulkanGate : gate; }
+    bool pass() const { return !gated() || ((vulkan < 0 || vulkan <= gpuGate()) && (cpu < 0 || cpu <= gate)); }
 };
 
 // The S7 case (watertight meshes): a 65 x 65 image and a height-field mesh, built around
@@ -59,6 +61,7 @@ std::vector<RobustnessRow> measureRobustness(VulkanContext& context, const Robus
 struct StabilityOptions {
     std::string device;
     bool cpuOnly = false;
+    bool robustnessOnly = false;  // only the robustness table, quick (each metric's worst case)
 };
 
 // Prints the table; exit status 0 when every gate passes, 1 otherwise.
