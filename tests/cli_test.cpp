@@ -75,7 +75,7 @@ TEST_F(Cli, BadFlagsAreUsageErrorsExitingOne) {
     EXPECT_NE(r.output.find("eclair: error: SCENE is required"), std::string::npos) << r.output;
     r = run("");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("eclair: error: no command given; expected one of render, compare, devices"), std::string::npos)
+    EXPECT_NE(r.output.find("eclair: error: no command given; expected one of render, compare, merge, devices"), std::string::npos)
         << r.output;
     r = run("render " + scene + " " + scene);
     EXPECT_EQ(r.exitCode, 1) << r.output;

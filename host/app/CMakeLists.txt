@@ -1,4 +1,4 @@
-# The product: `eclair render`, `eclair compare` and `eclair devices`.
+# The product: `eclair render`, `eclair compare`, `eclair merge` and `eclair devices`.
 add_library(eclair_app STATIC
     cli_options.cpp
     compare_command.cpp

@@ -182,11 +182,12 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     std::string deviceList;
     render->add_option("--devices", deviceList,
                        "Vulkan backend: render on several devices at once, a comma-separated list of indices or names "
-                       "(one may repeat: two logical devices on it); each takes row bands from a shared queue")
+                       "(one may repeat: two logical devices on it); each takes row bands from a shared queue (default: the one "
+                       "device of --device)")
         ->option_text("LIST");
     render->add_option("--resume", r.resumeDir,
                        "Checkpoint the image into DIR band by band as each is done; run again with the same DIR to "
-                       "continue an interrupted render (a folder of another scene or settings is refused)")
+                       "continue an interrupted render (a folder of another scene or settings is refused; default: no checkpoints)")
         ->option_text("DIR");
     render->add_flag("--validation", r.validation, "Vulkan backend: enable the validation layer; any message fails the render");
     render->add_flag("--stats", r.stats, "Also print the BVH (build time, nodes, depth, leaf sizes, SAH cost) and Mrays/s by ray kind");

@@ -1,5 +1,5 @@
-// cli_options.h — eclair's command line: `eclair render SCENE [options]`, `eclair compare A B`
-// and `eclair devices`.
+// cli_options.h — eclair's command line: `eclair render SCENE [options]`, `eclair compare A B`,
+// `eclair merge PIECES... -o OUT` and `eclair devices`.
 #pragma once
 
 #include <optional>

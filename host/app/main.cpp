@@ -1,4 +1,4 @@
-// main.cpp — eclair's entry point: parse the command line and run `render`, `compare` or
+// main.cpp — eclair's entry point: parse the command line and run `render`, `compare`, `merge` or
 // `devices`. Errors map to exit codes: 1 bad input (scene, command line, images to compare, or
 // an RMSE above --max-rmse), 2 Vulkan failure, 3 unsupported request, 4 internal error.
 #include <exception>

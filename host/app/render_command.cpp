@@ -120,7 +120,9 @@ std::string settingsOf(const Scene& scene, Backend backend) {
                     " aa=" + aaModeName(aa.mode);
     if (aa.mode == AaMode::Uniform) s += " spp=" + std::to_string(aa.spp);
     if (aa.mode == AaMode::Adaptive) {
-        s += " threshold=" + std::to_string(aa.threshold) + " base_spp=" + std::to_string(aa.baseSpp) +
+        char threshold[32];
+        std::snprintf(threshold, sizeof threshold, "%.17g", aa.threshold);  // exact: any bit changes the pixels
+        s += std::string(" threshold=") + threshold + " base_spp=" + std::to_string(aa.baseSpp) +
              " max_spp=" + std::to_string(aa.maxSpp) + " sweep_ups=" + std::to_string(aa.sweepUps);
     }
     if (aa.mode != AaMode::None) s += " seed=" + std::to_string(aa.seed);
