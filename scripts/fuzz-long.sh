@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # fuzz-long.sh — the long fuzz run of README, Testing: each libFuzzer target of build-fuzz/ (built
 # by scripts/sanitize.sh or the README's commands) for RUNS executions (default 1000000), from
-# its corpus, two targets at a time. Prints per target the executions, the seconds, exec/s and
-# peak RSS, and fails if any target found a crash, a sanitizer report, a hang (-timeout=10) or
-# ran out of memory (-rss_limit_mb=2048). Logs and artifacts go to build-fuzz/long-run/.
+# its corpus, all targets at once; MAX_SECONDS (default none) stops each earlier. Prints per
+# target the executions, the seconds, exec/s and peak RSS, and fails if any target found a
+# crash, a sanitizer report, a hang (-timeout=10) or ran out of memory (-rss_limit_mb=2048).
+# Logs and artifacts go to build-fuzz/long-run/.
 # Usage: scripts/fuzz-long.sh [TARGET...]   (default: json nff obj scene)
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +17,7 @@ targets=("$@")
 run() {
     local t=$1 start=$SECONDS
     mkdir -p "$out/corpus-$t"
-    build-fuzz/tests/fuzz/fuzz_"$t" -runs="$runs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    build-fuzz/tests/fuzz/fuzz_"$t" -runs="$runs" ${MAX_SECONDS:+-max_total_time="$MAX_SECONDS"} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$out/$t-" "$out/corpus-$t" tests/fuzz/corpus/"$t" >"$out/$t.log" 2>&1
     local rc=$?
     local execs rate rss
@@ -27,12 +28,11 @@ run() {
     return $rc
 }
 
-status=0
-for ((i = 0; i < ${#targets[@]}; i += 2)); do
-    run "${targets[i]}" & first=$!
-    second=
-    if ((i + 1 < ${#targets[@]})); then run "${targets[i + 1]}" & second=$!; fi
-    wait "$first" || status=1
-    if [ -n "$second" ]; then wait "$second" || status=1; fi
+pids=()
+for t in "${targets[@]}"; do
+    run "$t" &
+    pids+=($!)
 done
+status=0
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 exit $status

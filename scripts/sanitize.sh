@@ -5,6 +5,7 @@
 # test that caused it. FUZZ_SECONDS (default 30) sets the length of each fuzz run;
 # SANITIZE_TESTS and SANITIZE_EXCLUDE (ctest -R and -E regular expressions, default: every test)
 # pick the ASan/UBSan tests. Each stage prints its time. ccache is used when it is installed.
+# Usage: scripts/sanitize.sh [suite] [fuzz]   (default: both, the suite first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,11 +27,16 @@ stage() {  # stage NAME COMMAND...: runs it and prints how long it took
     echo "sanitize.sh: ${name}: $((SECONDS - start)) s"
 }
 
+stages=" ${*:-suite fuzz} "
+if [[ $stages == *" suite "* ]]; then
 stage "ASan/UBSan build" eval 'cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DECLAIR_SANITIZE=ON "${launcher[@]}" &&
     cmake --build build-sanitize'
 stage "ASan/UBSan suite" ctest --test-dir build-sanitize --output-on-failure -j2 -R "${SANITIZE_TESTS:-.}" \
     -E "${SANITIZE_EXCLUDE:-^$}"
+fi
 
+if [[ $stages == *" fuzz "* ]]; then
 stage "fuzz build" eval 'cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DECLAIR_FUZZ=ON -DECLAIR_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" "${launcher[@]}" && cmake --build build-fuzz'
 stage "fuzz runs" ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz
+fi
