@@ -3,7 +3,8 @@
 # by scripts/sanitize.sh or the README's commands) for RUNS executions (default 1000000), from
 # its corpus, all targets at once; MAX_SECONDS (default none) stops each earlier. Prints per
 # target the executions, the seconds, exec/s and peak RSS, and fails if any target found a
-# crash, a sanitizer report, a hang (-timeout=10) or ran out of memory (-rss_limit_mb=2048).
+# crash, a sanitizer report, a hang (-timeout=TIMEOUT, default 10 s) or ran out of memory
+# (-rss_limit_mb=2048). A starved machine makes false timeouts: raise TIMEOUT there.
 # Logs and artifacts go to build-fuzz/long-run/.
 # Usage: scripts/fuzz-long.sh [TARGET...]   (default: json nff obj scene)
 set -uo pipefail
@@ -17,7 +18,7 @@ targets=("$@")
 run() {
     local t=$1 start=$SECONDS
     mkdir -p "$out/corpus-$t"
-    build-fuzz/tests/fuzz/fuzz_"$t" -runs="$runs" ${MAX_SECONDS:+-max_total_time="$MAX_SECONDS"} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    build-fuzz/tests/fuzz/fuzz_"$t" -runs="$runs" ${MAX_SECONDS:+-max_total_time="$MAX_SECONDS"} -timeout="${TIMEOUT:-10}" -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$out/$t-" "$out/corpus-$t" tests/fuzz/corpus/"$t" >"$out/$t.log" 2>&1
     local rc=$?
     local execs rate rss
