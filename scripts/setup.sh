@@ -13,6 +13,7 @@ packages=(
     libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libgtest-dev
     clang libclang-rt-dev                      # libFuzzer and sanitizer runtimes (scripts/sanitize.sh)
     man-db                                     # the install test renders the generated man pages
+    povray                                     # eclair-lab bench-counts: POV-Ray 3.7 +GS beside the counts
 )
 
 missing=()

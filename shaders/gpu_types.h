@@ -286,6 +286,19 @@ ECLAIR_CHECK_OFFSET(BvhNode, leftRef, 12)
 ECLAIR_CHECK_OFFSET(BvhNode, rightRef, 28)
 ECLAIR_CHECK_OFFSET(BvhNode, rightMax, 48)
 
+// Traversal counts (kSpecCountNodes): per ray class, BVH nodes fetched and primitive tests by kind.
+// Secondary rays are the reflected and refracted ones.
+ECLAIR_CONST uint kTraversalClassCamera = 0u;
+ECLAIR_CONST uint kTraversalClassShadow = 1u;
+ECLAIR_CONST uint kTraversalClassSecondary = 2u;
+ECLAIR_CONST uint kTraversalClassCount = 3u;
+ECLAIR_CONST uint kTraversalTestNode = 0u;
+ECLAIR_CONST uint kTraversalTestSphere = 1u;
+ECLAIR_CONST uint kTraversalTestTriangle = 2u;
+ECLAIR_CONST uint kTraversalTestCone = 3u;
+ECLAIR_CONST uint kTraversalTestPlane = 4u;
+ECLAIR_CONST uint kTraversalTestCount = 5u;
+
 // Rays traced, by kind; the shader adds each invocation's counts once at its end.
 ECLAIR_STRUCT(RayCounters) {
     uint camera;     //  0
@@ -296,8 +309,11 @@ ECLAIR_STRUCT(RayCounters) {
     uint nodes;      // 20: BVH nodes visited, when kSpecCountNodes
     uint pad1;       // 24
     uint pad2;       // 28
+    uint tests[kTraversalClassCount * kTraversalTestCount];  // 32: [class * kTraversalTestCount + test], when kSpecCountNodes
+    uint pad3;       // 92
 };
-ECLAIR_CHECK_SIZE(RayCounters, 32)
+ECLAIR_CHECK_SIZE(RayCounters, 96)
+ECLAIR_CHECK_OFFSET(RayCounters, tests, 32)
 
 // One pixel's samples so far (adaptive antialiasing), 48 bytes. Samples are clamped to [0, 1];
 // the sums of their sRGB encodings and of its squares give the standard error of the mean.

@@ -2,7 +2,8 @@
 // nothing unless their specialization constant is on. Their state lives here and is touched only
 // by these hooks; the renderer calls them and reads nothing back.
 //   kLoopGuard   loop iterations, against lavapipe's per-invocation limit (RayCounters::loopLimit)
-//   kCountNodes  BVH nodes visited (RayCounters::nodes)
+//   kCountNodes  BVH nodes visited (RayCounters::nodes), and per ray class the nodes and the
+//                primitive tests by kind (RayCounters::tests, `eclair-lab bench-counts`)
 //   kProbe       the pixel's PixelProbe, written instead of its colour (`eclair-lab stability`)
 // The includer enables GL_KHR_shader_subgroup_arithmetic (reportInstruments).
 #ifndef ECLAIR_INSTRUMENTS_GLSL
@@ -17,7 +18,9 @@
 // reports invocations that come near the limit; the host refuses the image. Each invocation
 // traces one camera sample, which keeps heavy scenes far below it.
 uint gLoopIterations = 0u;
-uint gNodeVisits = 0u;
+uint gTraversalClass = kTraversalClassCamera;  // of the ray closestHit traces next
+uint gTraversalTests[kTraversalClassCount * kTraversalTestCount] =
+    uint[](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
 PixelProbe gProbe = PixelProbe(vec3(0.0f), -1.0f, vec3(0.0f), 0u);
 
 // Called at the top of every loop body.
@@ -25,9 +28,20 @@ void countLoopIteration() {
     if (kLoopGuard) ++gLoopIterations;
 }
 
-// Called for every BVH node fetched.
-void countNodeVisit() {
-    if (kCountNodes) ++gNodeVisits;
+// Called before closestHit with the class of its ray (shadow rays count as kTraversalClassShadow).
+void countRayClass(uint rayClass) {
+    if (kCountNodes) gTraversalClass = rayClass;
+}
+
+// Called for every BVH node fetched (test kTraversalTestNode) and every primitive or plane tested,
+// by a ray of `rayClass`.
+void countTraversal(uint rayClass, uint test) {
+    if (kCountNodes) ++gTraversalTests[rayClass * kTraversalTestCount + test];
+}
+
+// The same for the ray closestHit is tracing.
+void countClosestHitTest(uint test) {
+    countTraversal(gTraversalClass, test);
 }
 
 // The camera ray of the pixel, as the shader built it.
@@ -66,16 +80,25 @@ void storeProbe(uint slot) {
 void reportInstruments() {
     if (!kLoopGuard && !kCountNodes) return;
     uint loops = gLoopIterations;
-    uint nodes = gNodeVisits;
+    uint nodes = 0u;
+    for (uint c = 0u; kCountNodes && c < kTraversalClassCount; ++c) {
+        nodes += gTraversalTests[c * kTraversalTestCount + kTraversalTestNode];
+    }
     if (kSubgroupCounters) {
         if (kLoopGuard) loops = subgroupAdd(loops);
         if (kCountNodes) nodes = subgroupAdd(nodes);
+        for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {
+            gTraversalTests[i] = subgroupAdd(gTraversalTests[i]);
+        }
         if (!subgroupElect()) return;
     } else if (kLoopGuard) {
         loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
     }
     if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
     if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
+    for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {
+        if (gTraversalTests[i] != 0u) atomicAdd(counters.tests[i], gTraversalTests[i]);
+    }
 }
 
 #endif

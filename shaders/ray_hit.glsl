@@ -91,6 +91,7 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
         Primitive p = primitiveAt(i);
         uint kind = primitiveKind(p);
         if (isSphere(kind)) {
+            countClosestHitTest(kTraversalTestSphere);
             float t0, t1;
             if (!sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) continue;
             float t = t0 > 0.0f ? t0 : t1;
@@ -100,6 +101,7 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
                 hit.index = i;
             }
         } else if (isTriangle(kind)) {
+            countClosestHitTest(kTraversalTestTriangle);
             float t;
             vec3 weights;
             if (triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, hit.t, t, weights)) {
@@ -109,6 +111,7 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
                 hit.weights = weights;
             }
         } else if (isCone(kind)) {
+            countClosestHitTest(kTraversalTestCone);
             float t0, t1;
             bvec2 valid;
             if (!coneRoots(p, r.origin, r.direction, t0, t1, valid)) continue;
@@ -139,7 +142,7 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     while (true) {
         countLoopIteration();
         BvhNode n = bvhNodeAt(node);
-        countNodeVisit();
+        countClosestHitTest(kTraversalTestNode);
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
         if (tLeft < kInfinity && bvhIsLeaf(n.leftRef)) {
@@ -173,6 +176,7 @@ bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
     closestPrimitiveHit(traversalRay(o, d), hit);
     for (uint i = 0u; i < frame.planeCount; ++i) {
         countLoopIteration();
+        countClosestHitTest(kTraversalTestPlane);
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < hit.t) {
             hit.t = t;
@@ -247,15 +251,18 @@ void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) 
         uint kind = primitiveKind(p);
         uint crossings = 0u;
         if (isSphere(kind)) {
+            countTraversal(kTraversalClassShadow, kTraversalTestSphere);
             float t0, t1;
             if (sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) {
                 crossings = uint(t0 > 0.0f && t0 < tMax) + uint(t1 > 0.0f && t1 < tMax);
             }
         } else if (isTriangle(kind)) {
+            countTraversal(kTraversalClassShadow, kTraversalTestTriangle);
             float t;
             vec3 weights;
             crossings = uint(triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, tMax, t, weights));
         } else if (isCone(kind)) {
+            countTraversal(kTraversalClassShadow, kTraversalTestCone);
             float t0, t1;
             bvec2 valid;
             if (coneRoots(p, r.origin, r.direction, t0, t1, valid)) {
@@ -277,6 +284,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     vec3 transmittance = vec3(1.0f);
     for (uint i = 0u; i < frame.planeCount; ++i) {
         countLoopIteration();
+        countTraversal(kTraversalClassShadow, kTraversalTestPlane);
         float t = planeDistance(planes[i], o, d);
         if (t > 0.0f && t < tMax) {
             transmittance *= crossingFilter(planes[i].material);
@@ -300,7 +308,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     while (stackSize > 0u) {
         countLoopIteration();
         BvhNode n = bvhNodeAt(stack[--stackSize]);
-        countNodeVisit();
+        countTraversal(kTraversalClassShadow, kTraversalTestNode);
         if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
             if (bvhIsLeaf(n.leftRef)) {
                 filterLeaf(n.leftRef, r, tMax, transmittance);

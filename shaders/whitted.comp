@@ -83,6 +83,7 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash) {
         // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
         // cannot move the pixel by the threshold, so its edges need no refinement.
         bool hashed = kHashing && ray.weight >= frame.aaThreshold;
+        countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
         if (!closestHit(ray.origin, ray.direction, hit)) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
             probeMiss(ray.path);

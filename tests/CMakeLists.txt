@@ -36,6 +36,7 @@ add_executable(eclair_tests
     stability_test.cpp
     stats_json_test.cpp
     text_file_test.cpp
+    traversal_counts_test.cpp
     scene_loader_test.cpp
     surface_id_test.cpp
     test_support.cpp

@@ -18,7 +18,7 @@ TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
     EXPECT_EQ(sizeof(gpu::PixelSamples), 48u);
     EXPECT_EQ(sizeof(gpu::AdaptiveControl), 64u);
     EXPECT_EQ(sizeof(gpu::TilePush), 48u);
-    EXPECT_EQ(sizeof(gpu::RayCounters), 32u);
+    EXPECT_EQ(sizeof(gpu::RayCounters), 96u);
     EXPECT_EQ(sizeof(gpu::Material), 64u);
     EXPECT_EQ(sizeof(gpu::Primitive), 48u);
     EXPECT_EQ(sizeof(gpu::VertexNormals), 48u);

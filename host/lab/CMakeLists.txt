@@ -6,6 +6,8 @@ add_library(eclair_lab STATIC
     bench_gpu.cpp
     bench_scenes.cpp
     bench_startup.cpp
+    bench_counts.cpp
+    povray_statistics.cpp
     lab_options.cpp
     loglog_plot.cpp
     stability_probes.cpp

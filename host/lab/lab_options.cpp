@@ -73,6 +73,13 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     addDeviceOption(startupBench, st.device);
     addRepeatOption(startupBench, st.repeat, 100, "runs");
 
+    CountsBenchOptions& cb = out.countsBench;
+    CLI::App* countsBench = cli.addCommand("bench-counts", "Per ray class, BVH nodes and primitive tests by kind per ray, counted in the shader, beside POV-Ray 3.7's +GS statistics");
+    countsBench->add_option("SCENES", cb.scenes, "Scene files (.json, .nff, .obj)")->required();
+    addImageSizeOptions(countsBench, cb.overrides, "each scene");
+    countsBench->add_option("--pov-dir", cb.povDir, "Folder of the POV-Ray versions NAME.pov of the scenes (default ../shared/scenes/spd/pov)")->option_text("DIR");
+    addDeviceOption(countsBench, cb.device);
+
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
     aaBench->add_option("SCENES", ab.scenes, "Scene files")->required();
@@ -104,6 +111,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
                   : sceneBench->parsed() ? LabCommand::SceneBench
                   : gpuBench->parsed() ? LabCommand::GpuBench
                   : startupBench->parsed() ? LabCommand::StartupBench
+                  : countsBench->parsed() ? LabCommand::CountsBench
                   : aaBench->parsed() ? LabCommand::AaBench
                                       : LabCommand::Stability;
     return std::nullopt;

@@ -1,11 +1,12 @@
 // lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
-// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-aa` and `stability`.
+// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-aa` and `stability`.
 #pragma once
 
 #include <optional>
 
 #include "lab/bench.h"
 #include "lab/bench_aa.h"
+#include "lab/bench_counts.h"
 #include "lab/bench_gpu.h"
 #include "lab/bench_scenes.h"
 #include "lab/bench_startup.h"
@@ -13,7 +14,7 @@
 
 namespace eclair {
 
-enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, AaBench, Stability };
+enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, AaBench, Stability };
 
 struct LabCommandLine {
     LabCommand command = LabCommand::Bench;
@@ -21,6 +22,7 @@ struct LabCommandLine {
     SceneBenchOptions sceneBench;
     GpuBenchOptions gpuBench;
     StartupBenchOptions startupBench;
+    CountsBenchOptions countsBench;
     AaBenchOptions aaBench;
     StabilityOptions stability;
 };

@@ -1,6 +1,7 @@
 // render_result.h — what a backend returns: the image and what it cost.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,6 +48,18 @@ struct PixelProbe {
     std::uint32_t signature = 0;
 };
 
+// BVH nodes fetched and primitives tested by kind, summed over the rays of one class.
+struct TraversalCounts {
+    std::uint64_t nodes = 0;
+    std::uint64_t spheres = 0;
+    std::uint64_t triangles = 0;
+    std::uint64_t cones = 0;
+    std::uint64_t planes = 0;
+};
+
+// The ray classes of RenderResult::traversal, in its order.
+enum class TraversalClass { Camera, Shadow, Secondary };
+
 struct RenderResult {
     Image image;
     RayCounts rays;
@@ -57,6 +70,7 @@ struct RenderResult {
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
     std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
+    std::array<TraversalCounts, 3> traversal{};  // the same, by TraversalClass; secondary: reflected + refracted
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
     std::vector<std::string> notes;         // what the user should know (a pipeline cache file ignored)
     int warmPipelines = 0;                  // Vulkan: pipelines compiled from a pipeline cache file

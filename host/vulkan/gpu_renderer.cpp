@@ -33,6 +33,25 @@ gpu::RayCounters readCounters(CommandRunner& runner, const GpuFrame& frame) {
     return counters;
 }
 
+static_assert(gpu::kTraversalClassCount == 3 && gpu::kTraversalTestCount == 5, "RenderResult::traversal's shape");
+static_assert(gpu::kTraversalClassCamera == unsigned(TraversalClass::Camera) &&
+                  gpu::kTraversalClassShadow == unsigned(TraversalClass::Shadow) &&
+                  gpu::kTraversalClassSecondary == unsigned(TraversalClass::Secondary),
+              "TraversalClass follows the shader's ray classes");
+
+std::array<TraversalCounts, 3> traversalOf(const gpu::RayCounters& counters) {
+    std::array<TraversalCounts, 3> out{};
+    for (std::uint32_t c = 0; c < gpu::kTraversalClassCount; ++c) {
+        const gpu::uint* t = counters.tests + c * gpu::kTraversalTestCount;
+        out[c] = TraversalCounts{.nodes = t[gpu::kTraversalTestNode],
+                                 .spheres = t[gpu::kTraversalTestSphere],
+                                 .triangles = t[gpu::kTraversalTestTriangle],
+                                 .cones = t[gpu::kTraversalTestCone],
+                                 .planes = t[gpu::kTraversalTestPlane]};
+    }
+    return out;
+}
+
 // Throws UnsupportedError when some invocations came near the device's loop limit (counted only
 // with kSpecLoopGuard): past it the device cuts loops short and the image would be wrong.
 void checkLoopLimit(const gpu::RayCounters& counters, const std::string& device) {
@@ -83,6 +102,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const gpu::RayCounters counters = readCounters(runner, frame);
     result.rays = RayCounts{counters.camera, counters.shadow, counters.reflected, counters.refracted};
     result.bvhNodeVisits = counters.nodes;
+    result.traversal = traversalOf(counters);
     checkLoopLimit(counters, device.name);
     result.renderSeconds = secondsSince(renderStart);
     return result;
