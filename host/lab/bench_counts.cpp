@@ -76,7 +76,7 @@ int runCountsBench(const CountsBenchOptions& o) {
                     path.c_str(), scene.width, scene.height, scene.spheres.size(), scene.triangles.size(),
                     scene.cones.size(), scene.planes.size(), r.bvh.nodes, r.bvh.leaves, r.bvh.meanLeafSize,
                     r.bvh.maxLeafSize, r.bvh.depth, r.bvh.sahCost);
-        std::printf("| renderer | rays | count | nodes (POV-Ray: box tests) | sphere | triangle | cone | plane | "
+        std::printf("| renderer | ray class | rays | nodes (POV-Ray: box tests) | sphere | triangle | cone | plane | "
                     "all primitives | note |\n|---|---|---|---|---|---|---|---|---|---|\n");
         const RayCounts& c = r.rays;
         printEclairRow("camera", c.camera, r.traversal[0], "");
