@@ -15,6 +15,7 @@ packages=(
     man-db                                     # the install test renders the generated man pages
     slurm-wlm munge parallel                   # the farm scripts and their single-node Slurm test (scripts/farm/)
     libpng-dev libopenexr-dev                  # PNG and EXR image files
+    povray                                     # eclair-lab bench-counts: POV-Ray 3.7 +GS beside the counts
 )
 
 missing=()

@@ -1,6 +1,7 @@
 // render_result.h — what a backend returns: the image and what it cost.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,6 +50,18 @@ struct PixelProbe {
     std::uint32_t signature = 0;
 };
 
+// BVH nodes fetched and primitives tested by kind, summed over the rays of one class.
+struct TraversalCounts {
+    std::uint64_t nodes = 0;
+    std::uint64_t spheres = 0;
+    std::uint64_t triangles = 0;
+    std::uint64_t cones = 0;
+    std::uint64_t planes = 0;
+};
+
+// The ray classes of RenderResult::traversal, in its order.
+enum class TraversalClass { Camera, Shadow, Secondary };
+
 struct RenderResult {
     Image image;                // the window's pixels (the whole image unless cropped)
     PixelWindow window;         // where `image` lies in the full image
@@ -63,6 +76,7 @@ struct RenderResult {
     // Vulkan with GpuRenderOptions::probe: spawned rays (shadow, mirror, refracted) that start
     // within 8 and within 64 float ulps of max|P_i| of their hit point P (docs/stability.md, S5).
     std::uint64_t spawnsWithin8Ulps = 0, spawnsWithin64Ulps = 0;
+    std::array<TraversalCounts, 3> traversal{};  // the same, by TraversalClass; secondary: reflected + refracted
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
     std::vector<std::string> notes;         // what the user should know (a pipeline cache file ignored)
     int warmPipelines = 0;                  // Vulkan: pipelines compiled from a pipeline cache file
