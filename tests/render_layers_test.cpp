@@ -9,6 +9,7 @@
 #include "binary_runner.h"
 #include "cpu/cpu_renderer.h"
 #include "io/image_io.h"
+#include "io/image_reader.h"
 #include "io/scene_loader.h"
 #include "scene/errors.h"
 #include "test_support.h"
@@ -201,6 +202,36 @@ TEST_F(RenderLayersCommand, AovWritesOneFilePerLayerBesideTheImage) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.output.find("unknown layer 'ambiant'"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(path("n.png")));
+}
+
+// An .exr output carries the layers inside it, with the values a PFM beside it would hold.
+TEST_F(RenderLayersCommand, AovLayersGoIntoAnExrOutput) {
+    const std::string scene = test::sourcePath("scenes/features/reflection.json");
+    test::RunResult r = test::run("render " + scene + " --backend cpu --quiet --aov depth,normal -o " + path("m.pfm"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = test::run("render " + scene + " --backend cpu --quiet --bit-depth 32 --aov depth,normal -o " + path("m.exr"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(path("m.depth.exr")));
+    const ImageFile exr = readImageFile(path("m.exr"));
+    ASSERT_EQ(exr.layers.size(), 2u);
+    const Image depth = readPfm(path("m.depth.pfm"));
+    const Image normal = readPfm(path("m.normal.pfm"));
+    for (const ImageLayer& layer : exr.layers) {
+        const bool isDepth = layer.name == "depth";
+        ASSERT_TRUE(isDepth || layer.name == "normal") << layer.name;
+        ASSERT_EQ(layer.channels, isDepth ? 1 : 3);
+        const Image& expected = isDepth ? depth : normal;
+        ASSERT_EQ(layer.values.size(), expected.pixels.size() * std::size_t(layer.channels));
+        for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
+            for (int c = 0; c < layer.channels; ++c) {
+                ASSERT_EQ(layer.values[i * std::size_t(layer.channels) + std::size_t(c)], expected.pixels[i][c])
+                    << layer.name << " pixel " << i;
+            }
+        }
+    }
+    r = test::run("render " + scene + " --backend cpu --quiet --aov depth --crop 0,0,4,4 -o " + path("c.exr"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("--aov renders the layers of one whole image"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -236,7 +236,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     std::string layerList;
     render->add_option("--aov", layerList,
                        "Extra layers, comma-separated: ambient, diffuse, specular, reflection, refraction, background "
-                       "(they sum to the image), depth, normal, albedo, samples; each written as OUT.<layer>.png|pfm "
+                       "(they sum to the image), depth, normal, albedo, samples; layers of an .exr output, else written beside it as OUT.<layer>.<ext> "
                        "(default: none)")
         ->option_text("LAYERS");
     render->add_flag("-q,--quiet", r.quiet, "No progress, header or summary; errors, --stats and --stats-json still print");
