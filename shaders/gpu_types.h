@@ -87,7 +87,10 @@ ECLAIR_CONST uint kSpecNaive = 19u;              // uint: kNaive* bits, robust t
 ECLAIR_CONST uint kSpecCountNodes = 20u;         // bool: count BVH node visits (RayCounters::nodes)
 ECLAIR_CONST uint kSpecProbe = 21u;              // bool: write each pixel's PixelProbe (no image)
 ECLAIR_CONST uint kSpecLayer = 22u;              // uint: kLayer*: this pass renders that layer, not the image
-ECLAIR_CONST uint kSpecCount = 23u;
+ECLAIR_CONST uint kSpecRecordTree = 23u;        // bool: record one sample's ray tree (RayTreeLog)
+ECLAIR_CONST uint kSpecRecordPixel = 24u;       // uint: kSpecRecordTree's pixel, y << 16 | x
+ECLAIR_CONST uint kSpecRecordSample = 25u;      // uint: kSpecRecordTree's sample index
+ECLAIR_CONST uint kSpecCount = 26u;
 
 // Layers a pass can render instead of the image (`render --aov`, scene/render_layers.h): the term
 // layers, which sum to the image (a clamped sample's terms scaled alike), then the camera ray's
@@ -375,6 +378,45 @@ ECLAIR_CHECK_SIZE(PixelProbe, 32)
 ECLAIR_CHECK_OFFSET(PixelProbe, t, 12)
 ECLAIR_CHECK_OFFSET(PixelProbe, signature, 28)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, levelPixels, 32)
+
+// One node of the ray tree recorded for `eclair explain` (kSpecRecordTree), 96 bytes, in the
+// order the shader walks the tree. Positions are camera-relative as the records are.
+ECLAIR_STRUCT(RayTreeRecord) {
+    vec3 origin;          //  0
+    float weight;         // 12: the min_weight product along the path
+    vec3 direction;       // 16
+    float coefficient;    // 28: the factor the node's intensity enters the pixel with, f(d) included
+    vec3 local;           // 32: the local colour (ambient + lights)
+    float t;              // 44: closest-hit distance; -1 for a miss
+    vec3 ambient;         // 48: ka Sd * Ia
+    uint surface;         // 60: surfaceId of the hit (path_signature.h); kSignatureMiss for a miss
+    uint kind;            // 64: 0 camera, 1 reflected (mirror or TIR), 2 refracted
+    uint depth;           // 68
+    uint path;            // 72: signature path (path_signature.h)
+    uint shadowBits;      // 76: bit i: light i's shadow ray blocked
+    float kt;             // 80
+    float mirrorFactor;   // 84: (1 - kt) kr, plus kt on total internal reflection; -1 at max_depth (not computed)
+    float refractFactor;  // 88: kt, 0 on total internal reflection; -1 at max_depth
+    uint pad0;            // 92
+};
+ECLAIR_CHECK_SIZE(RayTreeRecord, 96)
+ECLAIR_CHECK_OFFSET(RayTreeRecord, t, 44)
+ECLAIR_CHECK_OFFSET(RayTreeRecord, surface, 60)
+ECLAIR_CHECK_OFFSET(RayTreeRecord, kt, 80)
+
+// Nodes one recorded tree holds: a whole tree of depth 5 (2^6 - 1); deeper nodes are counted, not kept.
+ECLAIR_CONST uint kRayTreeCapacity = 63u;
+
+// The recorded tree (binding kBindingProbes, aliased: a pipeline records a tree or probes, never both).
+ECLAIR_STRUCT(RayTreeLog) {
+    uint count;  //  0: nodes walked (may exceed kRayTreeCapacity)
+    uint pad0;   //  4
+    uint pad1;   //  8
+    uint pad2;   // 12
+    RayTreeRecord nodes[kRayTreeCapacity];  // 16
+};
+ECLAIR_CHECK_SIZE(RayTreeLog, 16 + 96 * 63)
+ECLAIR_CHECK_OFFSET(RayTreeLog, nodes, 16)
 
 // Push constants: the tile of pixels one dispatch covers, or the work list it reads.
 ECLAIR_STRUCT(TilePush) {

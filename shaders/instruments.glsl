@@ -4,6 +4,7 @@
 //   kLoopGuard   loop iterations, against lavapipe's per-invocation limit (RayCounters::loopLimit)
 //   kCountNodes  BVH nodes visited (RayCounters::nodes), and per ray class the nodes and the
 //                primitive tests by kind (RayCounters::tests, `eclair-lab bench-counts`)
+//   kRecordTree  every node of one pixel sample's ray tree (RayTreeLog, `eclair explain`)
 //   kProbe       the pixel's PixelProbe, written instead of its colour (`eclair-lab stability`),
 //                and how far spawned rays start from their hit points (RayCounters::spawnsWithin*)
 // The includer enables GL_KHR_shader_subgroup_arithmetic (reportInstruments).
@@ -79,6 +80,40 @@ void probeSpawn(vec3 P, vec3 origin, uint rays) {
     float ulp = intBitsToFloat(floatBitsToInt(m) + 1) - m;
     float ulps = length(origin - P) / ulp;
     gSpawnsWithin += rays * uvec2(uint(ulps <= 8.0f), uint(ulps <= 64.0f));
+}
+
+// kRecordTree: whether this invocation traces the recorded sample, and the nodes it walked.
+bool gRecording = false;
+uint gRecorded = 0u;
+
+// Called before the sample is traced.
+void recordTreeFor(uvec2 pixel, uint sampleIndex) {
+    if (kRecordTree) gRecording = (pixel.y << 16u | pixel.x) == kRecordPixel && sampleIndex == kRecordSample;
+}
+
+// A node the walk reached, with what it hit (t < 0: nothing) and, for a hit, its terms and the
+// factors of its children (-1 at max_depth, where the shader does not compute them).
+void recordTreeNode(vec3 origin, vec3 direction, float weight, float coefficient, uint kind, uint depth,
+                    uint path, float t, uint surface, uint shadowBits, vec3 local, vec3 ambient, float kt,
+                    float mirrorFactor, float refractFactor) {
+    if (!kRecordTree || !gRecording) return;
+    if (gRecorded < kRayTreeCapacity) {
+        rayTree.nodes[gRecorded] = RayTreeRecord(origin, weight, direction, coefficient, local, t, ambient,
+                                                 surface, kind, depth, path, shadowBits, kt, mirrorFactor,
+                                                 refractFactor, 0u);
+    }
+    ++gRecorded;
+}
+
+// The surfaceId of hit surface `index` of `kind` as HitRecord holds them.
+uint recordedSurface(uint kind, uint index) {
+    if (!kRecordTree) return 0u;
+    return kind == kSurfacePlane ? surfaceId(kSurfacePlane, index) : primitiveIdAt(index);
+}
+
+// After the sample: how many nodes it walked.
+void storeRecordedTree() {
+    if (kRecordTree && gRecording) rayTree.count = gRecorded;
 }
 
 void storeProbe(uint slot) {

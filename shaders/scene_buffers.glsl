@@ -28,6 +28,9 @@ layout(constant_id = kSpecNaive) const uint kNaive = 0u;
 layout(constant_id = kSpecCountNodes) const bool kCountNodes = false;
 layout(constant_id = kSpecProbe) const bool kProbe = false;
 layout(constant_id = kSpecLayer) const uint kLayer = kLayerImage;
+layout(constant_id = kSpecRecordTree) const bool kRecordTree = false;
+layout(constant_id = kSpecRecordPixel) const uint kRecordPixel = 0u;
+layout(constant_id = kSpecRecordSample) const uint kRecordSample = 0u;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
@@ -41,6 +44,7 @@ layout(std430, binding = kBindingPixelLevels) buffer PixelLevelBlock { uint pixe
 layout(std430, binding = kBindingWorkLists) buffer WorkListBlock { uint workLists[]; };
 layout(std430, binding = kBindingAdaptive) buffer AdaptiveBlock { AdaptiveControl adaptive; };
 layout(std430, binding = kBindingProbes) writeonly buffer ProbeBlock { PixelProbe probes[]; };
+layout(std430, binding = kBindingProbes) writeonly buffer RayTreeBlock { RayTreeLog rayTree; };  // kRecordTree
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 

@@ -114,6 +114,8 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
         if (!closestHit(ray.origin, ray.direction, hit)) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
             probeMiss(ray.path);
+            recordTreeNode(ray.origin, ray.direction, ray.weight, ray.coefficient, kindOf(ray), ray.depth, ray.path,
+                           -1.0f, kSignatureMiss, 0u, vec3(0.0f), vec3(0.0f), 0.0f, 0.0f, 0.0f);
             colour += ray.coefficient * frame.background.rgb;
             bool feeds = ray.depth == 0u ? kLayer == kLayerBackground : kLayer == ray.kind >> 8u;
             if (kLayerPass && feeds) layer += ray.coefficient * frame.background.rgb;
@@ -157,7 +159,12 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
         if (hashed) mixHash(hash, blockedLights);
         if (kindOf(ray) == kKindCamera) probeCameraHit(hit.t, P);
         probeHit(ray.path, hit.kind, hit.index, blockedLights);
-        if (ray.depth >= frame.maxDepth) continue;
+        if (ray.depth >= frame.maxDepth) {
+            recordTreeNode(ray.origin, ray.direction, ray.weight, coefficient, kindOf(ray), ray.depth, ray.path,
+                           hit.t, recordedSurface(hit.kind, hit.index), blockedLights, local,
+                           m.ka * m.diffuse * frame.ambient.rgb, kt, -1.0f, -1.0f);
+            continue;
+        }
 
         // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
         // reflection the refracted ray is replaced by the mirror ray, which then carries both.
@@ -172,6 +179,9 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
                 mirrorFactor += kt;
             }
         }
+        recordTreeNode(ray.origin, ray.direction, ray.weight, coefficient, kindOf(ray), ray.depth, ray.path, hit.t,
+                       recordedSurface(hit.kind, hit.index), blockedLights, local,
+                       m.ka * m.diffuse * frame.ambient.rgb, kt, mirrorFactor, refractFactor);
         float refractWeight = ray.weight * refractFactor;
         if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
             vec3 below = spawnPoint(P, surface.error, Ng, -1.0f);
@@ -245,7 +255,9 @@ void main() {
     vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
     uint hash = 0u;
     vec3 layer;
+    recordTreeFor(pixel, s);
     vec3 c = traceCameraRay(vec2(pixel) + offset, rays, hash, layer);
+    storeRecordedTree();
     if (kSampling) {
         vec3 clamped = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
         // A clamped sample's terms are scaled as the clamp scaled it, so the layers still sum to it.

@@ -1,5 +1,6 @@
 // ray_tree_test.cpp — `eclair explain`'s ray trees: hand-built trees of small scenes with values
 // computed by hand, cut nodes, and the tree's returned intensity against the rendered pixel.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -13,7 +14,9 @@
 #include "cpu/cpu_renderer.h"
 #include "io/scene_loader.h"
 #include "scene/errors.h"
+#include "scene/ray_tree_comparison.h"
 #include "test_support.h"
+#include "vulkan/kernel_specialization.h"
 
 namespace eclair {
 namespace {
@@ -132,7 +135,7 @@ TEST(RayTree, NodesBeyondMaxDepthAndUnderMinWeightAreShownCut) {
 
 // The camera sits inside a glass sphere (r = 1, n = 1.5) at (0, -0.8, 0) and looks along +z: it
 // meets the surface at 53.13° (sin 0.8 > 1/1.5), so every bounce is totally reflected.
-TEST(RayTree, GlassSphereTotalInternalReflectionMirrorsWithTheRefractedWeight) {
+Scene glassSphereFromInside() {
     Scene scene = onePixel({0, -0.8, 0}, {0, -0.8, 1});
     scene.ambient = Vec3(0.1);
     Material glass = blank("glass");
@@ -141,6 +144,11 @@ TEST(RayTree, GlassSphereTotalInternalReflectionMirrorsWithTheRefractedWeight) {
     glass.ior = 1.5;
     scene.spheres.push_back({{0, 0, 0}, 1.0, add(scene, glass)});
     scene.render.maxDepth = 2;
+    return scene;
+}
+
+TEST(RayTree, GlassSphereTotalInternalReflectionMirrorsWithTheRefractedWeight) {
+    const Scene scene = glassSphereFromInside();
     const ExplainedSample e = CpuRenderer(scene, 1).explainSample(0, 0, -1);
 
     const RayNode& camera = e.root;
@@ -170,7 +178,7 @@ TEST(RayTree, GlassSphereTotalInternalReflectionMirrorsWithTheRefractedWeight) {
 
 // A plane seen from above, lit from (4, 4, 0) through a glass sphere (kt 0.5, Sd (1, .5, .25))
 // centred on the shadow ray: two crossings filter the light by (kt Sd)^2.
-TEST(RayTree, FilteredShadowNamesItsOccluderAndTransmittance) {
+Scene filteredShadow() {
     Scene scene = onePixel({0, 5, -5}, {0, 0, 0});
     Material floor = blank("floor");
     floor.kd = 1.0;
@@ -180,6 +188,11 @@ TEST(RayTree, FilteredShadowNamesItsOccluderAndTransmittance) {
     scene.planes.push_back({{0, 0, 0}, {0, 1, 0}, add(scene, floor)});
     scene.spheres.push_back({{2, 2, 0}, 0.5, add(scene, filter)});
     scene.pointLights.push_back({{4, 4, 0}, Vec3(1.0), {1, 0, 0}});
+    return scene;
+}
+
+TEST(RayTree, FilteredShadowNamesItsOccluderAndTransmittance) {
+    const Scene scene = filteredShadow();
     const ExplainedSample e = CpuRenderer(scene, 1).explainSample(0, 0, -1);
 
     ASSERT_TRUE(e.root.hit);
@@ -262,6 +275,69 @@ TEST(RayTree, JsonAndSvgHoldEveryNode) {
     EXPECT_EQ(svg.rfind("<svg", 0), 0u);
     EXPECT_NE(svg.find("&apos;matte&apos;"), std::string::npos);
     EXPECT_NE(svg.find("reflected 0.8"), std::string::npos) << svg;  // the edge's label
+}
+
+// The Vulkan kernel's recorded tree beside the CPU reference's: the same shape (kind, depth,
+// surface of every traced node) and values within float tolerance, in absolute units.
+void expectGpuTreeMatches(const Scene& scene, std::size_t expectedNodes) {
+    ExplainOptions o;
+    const ExplainedSample cpu = explainPixel(scene, o);
+    const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), scene, o);
+    const RayTreeComparison c = compareRayTrees(cpu.root, gpu);
+    EXPECT_TRUE(c.problems.empty()) << c.problems.front() << "\n" << rayTreeComparisonText(c, "gpu");
+    ASSERT_EQ(c.nodes.size(), expectedNodes) << rayTreeComparisonText(c, "gpu");
+    for (const ComparedNode& node : c.nodes) {
+        for (const ComparedValue& v : node.values) {
+            const std::string what = node.path + " " + v.name;
+            if (std::string(v.name) == "distance") {
+                EXPECT_LE(v.difference, 1e-4 * v.cpu.x) << what;
+            } else if (std::string(v.name) == "origin") {
+                EXPECT_LE(v.difference, 1e-4 * std::max(1.0, glm::length(v.cpu))) << what;
+            } else {
+                EXPECT_LE(v.difference, 1e-5) << what << ": cpu " << v.cpu.x << " gpu " << v.gpu.x;
+            }
+        }
+    }
+    EXPECT_NE(rayTreeComparisonText(c, "gpu").find("local"), std::string::npos);
+}
+
+TEST(RayTreeOnGpu, MirrorOverDiffusePlaneMatchesTheCpuTree) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    expectGpuTreeMatches(mirrorOverDiffusePlane(), 2);  // the mirror, then the matte plane (kr 0: no child)
+}
+
+TEST(RayTreeOnGpu, GlassSphereTotalInternalReflectionMatchesTheCpuTree) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const Scene scene = glassSphereFromInside();
+    expectGpuTreeMatches(scene, 3);  // camera and two TIR mirrors (the third cut by max_depth)
+    const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), scene, ExplainOptions{});
+    ASSERT_EQ(gpu.children.size(), 1u);
+    EXPECT_EQ(gpu.children[0].kind, RayNodeKind::TirMirror);
+    EXPECT_NEAR(gpu.mirrorFactor, 0.9, 1e-6);
+    EXPECT_EQ(gpu.refractFactor, 0.0);
+}
+
+TEST(RayTreeOnGpu, FilteredShadowMatchesTheCpuTree) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    expectGpuTreeMatches(filteredShadow(), 1);  // the floor; its local colour holds (kt Sd)^2
+}
+
+TEST(RayTreeOnGpu, DefaultPipelinesDoNotRecordATree) {
+    Scene scene = mirrorOverDiffusePlane();
+    const DeviceInfo device{.type = VK_PHYSICAL_DEVICE_TYPE_CPU};
+    for (const AaMode aa : {AaMode::None, AaMode::Uniform, AaMode::Adaptive}) {
+        scene.render.aa.mode = aa;
+        const PipelineSpecializations p = pipelineSpecializations(scene, GpuRenderOptions{}, device);
+        for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) {
+            EXPECT_EQ((*v)[gpu::kSpecRecordTree], 0u);
+        }
+    }
+    GpuRenderOptions record;
+    record.recordTree = GpuRenderOptions::TreeSample{.x = 3, .y = 2, .sample = 1};
+    const PipelineSpecializations p = pipelineSpecializations(scene, record, device);
+    EXPECT_EQ(p.tracer[gpu::kSpecRecordTree], 1u);
+    EXPECT_EQ(p.tracer[gpu::kSpecRecordPixel], 2u << 16 | 3u);
+    EXPECT_EQ(p.tracer[gpu::kSpecRecordSample], 1u);
 }
 
 }  // namespace

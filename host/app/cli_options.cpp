@@ -143,6 +143,10 @@ CLI::App* addExplainCommand(ProgramCommandLine& cli, ExplainOptions& e) {
                         "Antialiasing whose sample --sample picks (default: the scene's render.aa.mode)");
     explain->add_option("--spp", e.overrides.spp, "Uniform: samples per pixel (default: the scene's render.aa.spp)")->option_text("N");
     explain->add_option("--seed", e.overrides.seed, "Sample pattern seed (default: the scene's render.aa.seed)")->option_text("N");
+    cli.addChoiceOption(explain, "--backend", {"vulkan", "cpu"},
+                        [&e](const std::string& name) { e.backend = name == "cpu" ? Backend::Cpu : Backend::Vulkan; },
+                        "cpu: the CPU reference only; vulkan: also the GPU's values, failing without a device "
+                        "(default: the GPU's values where a Vulkan device is present)");
     explain->add_flag("--json", e.json, "Print the tree as JSON instead of text (default: text)");
     explain->add_option("--svg", e.svgPath, "Also draw the tree as SVG to PATH, written atomically (default: no drawing)")->option_text("PATH");
     return explain;

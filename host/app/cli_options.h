@@ -51,6 +51,9 @@ struct ExplainOptions {
     SceneOverrides overrides;          // --max-depth, --no-shadows, --aa, --spp, --seed
     bool json = false;                 // JSON instead of text
     std::string svgPath;               // also draw the tree here; "" = no drawing
+    // --backend: cpu shows the CPU reference only; vulkan requires the GPU's values; unset: the
+    // GPU's values beside the CPU's where a Vulkan device is present.
+    std::optional<Backend> backend;
 };
 
 enum class Command { Render, Compare, Merge, Devices, Explain };

@@ -11,6 +11,8 @@
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
 #include "scene/scene_overrides.h"
+#include "vulkan/gpu_renderer.h"
+#include "vulkan/vulkan_context.h"
 
 namespace eclair {
 namespace {
@@ -25,7 +27,30 @@ int samplesPerPixel(const Antialiasing& aa) {
     return 0;
 }
 
+// The GPU's side of an explained sample: its device and recorded tree, or why there is none.
+struct GpuTree {
+    std::string device;
+    std::optional<RayNode> tree;
+    std::string unavailable;
+};
+
 }  // namespace
+
+RayNode recordGpuRayTree(VulkanContext& context, const Scene& scene, const ExplainOptions& o) {
+    Scene traced = scene;
+    const int sample = o.sample.value_or(-1);
+    if (sample < 0) {
+        traced.render.aa.mode = AaMode::None;  // the pixel centre, as the CPU explains it
+    } else if (traced.render.aa.mode == AaMode::Adaptive) {
+        // Sample K at the position adaptive sampling gives it, traced whether or not the pixel is refined.
+        traced.render.aa.spp = traced.render.aa.maxSpp;
+        traced.render.aa.mode = AaMode::Uniform;
+    }
+    GpuRenderOptions options{.window = PixelWindow{o.x, o.y, o.x + 1, o.y + 1}};
+    options.recordTree = GpuRenderOptions::TreeSample{.x = o.x, .y = o.y, .sample = sample};
+    RenderResult result = GpuRenderer(context).render(traced, options);
+    return std::move(*result.rayTree);
+}
 
 ExplainedSample explainPixel(const Scene& scene, const ExplainOptions& o) {
     if (o.x < 0 || o.y < 0 || o.x >= scene.width || o.y >= scene.height) {
@@ -50,12 +75,31 @@ int runExplain(const ExplainOptions& o) {
     Scene scene = loadScene(o.scenePath);
     applyOverrides(scene, o.overrides);
     const ExplainedSample sample = explainPixel(scene, o);
+    GpuTree gpu;
+    if (o.backend != Backend::Cpu) {
+        try {
+            VulkanContext context(ContextOptions{});
+            gpu.device = context.info().name;
+            gpu.tree = recordGpuRayTree(context, scene, o);
+        } catch (const UnsupportedError& e) {
+            if (o.backend == Backend::Vulkan) throw;
+            gpu.unavailable = e.what();
+        } catch (const DeviceError& e) {
+            if (o.backend == Backend::Vulkan) throw;
+            gpu.unavailable = e.what();
+        }
+    }
+    const std::optional<RayTreeComparison> comparison =
+        gpu.tree ? std::optional(compareRayTrees(sample.root, *gpu.tree)) : std::nullopt;
     if (!o.svgPath.empty()) {
         const std::string svg = rayTreeSvg(sample);
         writeFileAtomically(o.svgPath, std::vector<std::uint8_t>(svg.begin(), svg.end()));
     }
     if (o.json) {
-        std::cout << rayTreeJson(sample).dump(2) << "\n";
+        nlohmann::json j = rayTreeJson(sample);
+        if (comparison) j["gpu"] = rayTreeComparisonJson(*comparison, gpu.device);
+        else if (!gpu.unavailable.empty()) j["gpu_unavailable"] = gpu.unavailable;
+        std::cout << j.dump(2) << "\n";
     } else {
         std::cout << "eclair explain: " << o.scenePath << ", CPU reference (double)\n";
         if (!o.sample && scene.render.aa.mode != AaMode::None) {
@@ -64,6 +108,8 @@ int runExplain(const ExplainOptions& o) {
                          "sample K\n";
         }
         std::cout << rayTreeText(sample);
+        if (comparison) std::cout << rayTreeComparisonText(*comparison, gpu.device);
+        else if (!gpu.unavailable.empty()) std::cout << "\nno GPU values: " << gpu.unavailable << "\n";
     }
     return 0;
 }

@@ -62,4 +62,19 @@ nlohmann::json rayTreeJson(const ExplainedSample& sample) {
             {"root", nodeJson(sample.root)}};
 }
 
+json rayTreeComparisonJson(const RayTreeComparison& comparison, const std::string& device) {
+    json nodes = json::array();
+    for (const ComparedNode& node : comparison.nodes) {
+        json values = json::object();
+        for (const ComparedValue& v : node.values) {
+            values[v.name] = {{"cpu", v.vector ? vec(v.cpu) : json(v.cpu.x)},
+                              {"gpu", v.vector ? vec(v.gpu) : json(v.gpu.x)},
+                              {"difference", v.difference}};
+        }
+        nodes.push_back({{"path", node.path}, {"kind", rayNodeKindName(node.gpu->kind)}, {"depth", node.gpu->depth},
+                         {"values", values}});
+    }
+    return {{"device", device}, {"nodes", nodes}, {"mismatches", comparison.problems}};
+}
+
 }  // namespace eclair

@@ -7,6 +7,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "scene/ray_tree.h"
+#include "scene/ray_tree_comparison.h"
 
 namespace eclair {
 
@@ -15,6 +16,11 @@ std::string rayTreeText(const ExplainedSample& sample);
 
 // The tree as JSON: the text's values under snake_case keys, children nested.
 nlohmann::json rayTreeJson(const ExplainedSample& sample);
+
+// The GPU's values beside the CPU's, node by node, with their difference (text and JSON);
+// `device` names the Vulkan device.
+std::string rayTreeComparisonText(const RayTreeComparison& comparison, const std::string& device);
+nlohmann::json rayTreeComparisonJson(const RayTreeComparison& comparison, const std::string& device);
 
 // The tree drawn as an SVG document.
 std::string rayTreeSvg(const ExplainedSample& sample);

@@ -45,6 +45,7 @@ std::optional<Vec3> refraction(const Vec3& d, const Vec3& n, double eta) {
 
 CpuRenderer::CpuRenderer(const Scene& scene, unsigned threads, cpu::PrimitiveSearch search)
     : scene_(cameraRelative(scene)),
+      worldOrigin_(cameraRelativeOrigin(scene)),
       threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
       geometry_(scene_, search),
       camera_(cameraBasis(scene_.camera, scene_.width, scene_.height)) {}
@@ -101,6 +102,13 @@ void meanOfSamples(std::vector<LightTerm>& lights, std::size_t first) {
         record.transmittance *= k;
         record.w *= k;
     }
+}
+
+// The tree's positions (ray origins, hit points) moved by `by`: from camera-relative to the scene's.
+void translateTree(RayNode& node, const Vec3& by) {
+    node.origin += by;
+    if (node.hit) node.point += by;
+    for (RayNode& child : node.children) translateTree(child, by);
 }
 
 // A child ray the tree shows but did not trace.
@@ -398,6 +406,7 @@ ExplainedSample CpuRenderer::explainSample(int x, int y, int sample) const {
     Tally tally;
     tally.node = &e.root;
     e.root.intensity = trace(ray, 0, gpu::kSignatureRoot, 1.0, tally);
+    translateTree(e.root, worldOrigin_);
     return e;
 }
 

@@ -144,6 +144,7 @@ private:
     void forEachIndex(std::size_t count, RayCounts& rays, Body&& body, const Pass& pass = Pass{nullptr, 0, 1}) const;
 
     Scene scene_;  // camera-relative (cameraRelative), in double
+    Vec3 worldOrigin_;  // cameraRelativeOrigin of the scene given: explained trees are moved back by it
     unsigned threads_;
     cpu::SceneGeometry geometry_;
     CameraBasis camera_;

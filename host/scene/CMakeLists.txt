@@ -11,6 +11,7 @@ add_library(eclair_scene STATIC
     pixel_window.cpp
     piece_position.cpp
     ray_tree.cpp
+    ray_tree_comparison.cpp
     render_layers.cpp
     polygon_triangulation.cpp
     scene_features.cpp

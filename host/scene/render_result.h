@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "scene/bvh_builder.h"
 #include "scene/image.h"
 #include "scene/pixel_window.h"
+#include "scene/ray_tree.h"
 #include "scene/render_layers.h"
 
 namespace eclair {
@@ -81,6 +83,7 @@ struct RenderResult {
     std::vector<std::string> notes;         // what the user should know (a pipeline cache file ignored)
     int warmPipelines = 0;                  // Vulkan: pipelines compiled from a pipeline cache file
     std::vector<LayerValues> layers;        // the layers asked for (render_layers.h), in that order
+    std::optional<RayNode> rayTree;         // Vulkan with GpuRenderOptions::recordTree: the shader's tree
 };
 
 }  // namespace eclair

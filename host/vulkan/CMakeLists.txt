@@ -21,6 +21,7 @@ add_library(eclair_vulkan STATIC
     pipeline_cache.cpp
     pipeline_cache_file.cpp
     record_layout.cpp
+    recorded_ray_tree.cpp
     record_upload.cpp
     tile_tracer.cpp
     vulkan_check.cpp

@@ -36,7 +36,9 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     FramePlan plan{.width = static_cast<std::uint32_t>(scene.width),
                    .height = static_cast<std::uint32_t>(scene.height),
                    .adaptive = scene.render.aa.mode == AaMode::Adaptive,
-                   .probe = options.probe};
+                   .probe = options.probe,
+                   .recordTree = options.recordTree.has_value()};
+    if (plan.probe && plan.recordTree) throw UnsupportedError("recording a ray tree and probing pixels share a buffer: one at a time");
     ensure(options.tileSize == 0 || options.tileSize >= gpu::kWorkgroupSize, "tile size smaller than a workgroup");
     if (plan.probe && scene.render.aa.mode != AaMode::None) {
         throw UnsupportedError("probing pixels needs render.aa mode \"none\"");
@@ -59,7 +61,7 @@ FrameOutputBytes outputBytesOf(const FramePlan& plan) {
     const std::uint64_t tilePixels = std::uint64_t(plan.tile) * plan.tile;
     const std::uint64_t imagePixels = plan.adaptive ? std::uint64_t(plan.width) * plan.height : 1;
     return {.radiance = plan.adaptive ? 16 : tilePixels * sizeof(gpu::vec4),
-            .probes = (plan.probe ? tilePixels : 1) * sizeof(gpu::PixelProbe),
+            .probes = plan.recordTree ? sizeof(gpu::RayTreeLog) : (plan.probe ? tilePixels : 1) * sizeof(gpu::PixelProbe),
             .pixelSamples = imagePixels * sizeof(gpu::PixelSamples),
             .pixelLevels = imagePixels * sizeof(gpu::uint),
             .workLists = 2 * imagePixels * sizeof(gpu::uint)};

@@ -18,6 +18,7 @@ struct FramePlan {
     std::uint32_t tile = 0;  // pixels per tile side, at least one workgroup
     bool adaptive = false;   // render.aa mode adaptive: whole-image pixel samples and work lists
     bool probe = false;      // GpuRenderOptions::probe: PixelProbes instead of radiance
+    bool recordTree = false; // GpuRenderOptions::recordTree: a RayTreeLog in the probes buffer
     PixelWindow window;      // the pixels returned (GpuRenderOptions::window, else the whole image)
     PixelWindow region;      // the pixels traced: the window, grown by adaptiveHalo when adaptive
 };
@@ -36,7 +37,7 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
 // binding needs a buffer).
 struct FrameOutputBytes {
     std::uint64_t radiance = 0;      // kPassImage: one tile of (sum, count)
-    std::uint64_t probes = 0;        // probe: one tile of PixelProbes
+    std::uint64_t probes = 0;        // probe: one tile of PixelProbes; recordTree: a RayTreeLog
     std::uint64_t pixelSamples = 0;  // adaptive: the whole image's PixelSamples
     std::uint64_t pixelLevels = 0;
     std::uint64_t workLists = 0;

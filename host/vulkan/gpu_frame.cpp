@@ -37,7 +37,7 @@ struct RecordCopy {
 // uniforms (with the layout's chunk shift), then each record array, whole or in chunks.
 void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data, GpuFrame& f) {
     static constexpr std::array<std::byte, 128> zeros{};  // the one record of an empty array
-    const std::vector<RecordArray> arrays = recordArraysOf(data, f.plan.probe);
+    const std::vector<RecordArray> arrays = recordArraysOf(data, f.plan.probe || f.plan.recordTree);
     gpu::FrameUniforms uniforms = data.frame;
     uniforms.recordChunkShift = f.layout.chunkShift;
     std::vector<std::vector<gpu::uvec2>> addresses(arrays.size());  // (low, high) of each chunk
@@ -84,7 +84,7 @@ void makeOutputs(const VulkanContext& context, GpuFrame& f) {
     f.radiance = storageBuffer(context, bytes.radiance);
     f.radianceReadback = readbackBuffer(context, bytes.radiance);
     f.probes = storageBuffer(context, bytes.probes);
-    if (f.plan.probe) f.probesReadback = readbackBuffer(context, bytes.probes);
+    if (f.plan.probe || f.plan.recordTree) f.probesReadback = readbackBuffer(context, bytes.probes);
     f.counters = storageBuffer(context, sizeof(gpu::RayCounters));
     f.countersReadback = readbackBuffer(context, sizeof(gpu::RayCounters));
     f.pixelSamples = storageBuffer(context, bytes.pixelSamples);
@@ -148,7 +148,8 @@ GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const Gp
 
 void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {
     VkCommandBuffer cmd = runner.begin();
-    for (const GpuBuffer* b : {&frame.counters, &frame.pixelLevels, &frame.adaptive}) {
+    for (const GpuBuffer* b : {&frame.counters, &frame.pixelLevels, &frame.adaptive, &frame.probes}) {
+        if (b == &frame.probes && !frame.plan.recordTree) continue;  // the recorded tree's count starts at 0
         vkCmdFillBuffer(cmd, b->handle(), 0, VK_WHOLE_SIZE, 0);
         // Barrier to ensure the zeros are in place before any shader adds to them.
         bufferBarrier(cmd, b->handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,

@@ -27,6 +27,12 @@ struct GpuRenderOptions {
     // Render only these pixels of the image (--crop, --tile K/N), each bit-identical to the whole
     // image's render on the same device; unset: the whole image.
     std::optional<PixelWindow> window;
+    // Record the ray tree of this pixel sample (kSpecRecordTree) into RenderResult::rayTree;
+    // sample -1: the pixel centre (render.aa mode none).
+    struct TreeSample {
+        int x = 0, y = 0, sample = -1;
+    };
+    std::optional<TreeSample> recordTree;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 

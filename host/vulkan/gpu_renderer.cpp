@@ -3,6 +3,7 @@
 #include <chrono>
 #include <string>
 
+#include "scene/camera_relative.h"
 #include "scene/errors.h"
 #include "vulkan/adaptive_refinement.h"
 #include "vulkan/device_memory.h"
@@ -13,6 +14,7 @@
 #include "vulkan/pipeline_cache_file.h"
 #include "vulkan/kernel_specialization.h"
 #include "vulkan/record_layout.h"
+#include "vulkan/recorded_ray_tree.h"
 #include "vulkan/tile_tracer.h"
 
 namespace eclair {
@@ -70,11 +72,12 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const FramePlan plan = planFrame(scene, options, device, memory.limits.bindingRange);
     const std::string size = sceneSizeOf(scene);
     // From the counts alone, before the BVH is built: refuse what the device cannot hold.
-    checkFootprint(frameFootprint(recordArraysOf(scene, plan.probe), plan, memory.limits), memory, size);
+    const bool surfaceIds = plan.probe || plan.recordTree;  // the probes and the recorded tree name surfaces
+    checkFootprint(frameFootprint(recordArraysOf(scene, surfaceIds), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
     const PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
     const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0);
-    const FrameFootprint footprint = frameFootprint(recordArraysOf(data, plan.probe), plan, memory.limits);
+    const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     CommandRunner runner(context_);
     const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations,
@@ -99,6 +102,10 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
         traceAdaptive(runner, context_, frame, scene.render.aa, data.frame.samplesPerPixel, result, &options.progress);
     } else {
         traceRadianceTiles(runner, frame, data.frame.samplesPerPixel, result.image, &options.progress);
+    }
+    if (plan.recordTree) {
+        const Vec3 origin = (options.naive & gpu::kNaiveWorldCoordinates) == 0 ? cameraRelativeOrigin(scene) : Vec3(0.0);
+        result.rayTree = recordedRayTree(readRecordedTree(runner, frame), scene, origin);
     }
     const gpu::RayCounters counters = readCounters(runner, frame);
     result.rays = RayCounts{counters.camera, counters.shadow, counters.reflected, counters.refracted};

@@ -1,5 +1,6 @@
 #include "vulkan/kernel_specialization.h"
 
+#include <algorithm>
 #include <string>
 
 #include "scene/errors.h"
@@ -45,6 +46,11 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecCountNodes] = options.countNodes;
     values[gpu::kSpecProbe] = options.probe;
     values[gpu::kSpecLayer] = options.layer;
+    if (options.recordTree) {
+        values[gpu::kSpecRecordTree] = 1;
+        values[gpu::kSpecRecordPixel] = gpu::uint(options.recordTree->y) << 16 | gpu::uint(options.recordTree->x);
+        values[gpu::kSpecRecordSample] = gpu::uint(std::max(options.recordTree->sample, 0));
+    }
     return values;
 }
 
