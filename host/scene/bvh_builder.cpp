@@ -169,7 +169,10 @@ private:
         std::uint32_t leftRef = 0, rightRef = 0;
         if (count >= kParallelRange && takeThread()) {
             Subtree leftTree, rightTree;
-            auto pending = std::async(std::launch::async, [&] { return buildRange(left, depth + 1, leftTree); });
+            // (`leftRange` by value: Clang 14, which builds the fuzzers, cannot capture a structured binding.)
+            auto pending = std::async(std::launch::async, [this, leftRange = left, depth, &leftTree] {
+                return buildRange(leftRange, depth + 1, leftTree);
+            });
             const std::uint32_t rightRoot = buildRange(right, depth + 1, rightTree);
             const std::uint32_t leftRoot = pending.get();
             spareThreads_.fetch_add(1);
