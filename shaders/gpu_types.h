@@ -407,16 +407,46 @@ ECLAIR_CHECK_OFFSET(RayTreeRecord, kt, 80)
 // Nodes one recorded tree holds: a whole tree of depth 5 (2^6 - 1); deeper nodes are counted, not kept.
 ECLAIR_CONST uint kRayTreeCapacity = 63u;
 
+// One light's terms at one recorded node, 80 bytes: sums over the light's samples in front of the
+// surface (one for a point light; the host takes the means the CPU tree shows). A point light behind
+// the surface has samplesInFront 0 and nDotL its (non-positive) N·L.
+ECLAIR_STRUCT(RayTreeLightRecord) {
+    vec3 transmittance;   //  0: shadow ray's RGB transmittance (1 unblocked, 0 blocked)
+    float nDotL;          // 12
+    vec3 diffuse;         // 16: f(d) Il T kd Sd (N·L)
+    float vDotR;          // 28: min(V·R, 1)
+    vec3 specular;        // 32: f(d) Il T W Ss (V·R)^n
+    float attenuation;    // 44: f(d)
+    uint node;            // 48: index into RayTreeLog::nodes
+    uint light;           // 52: into the point lights, or the area lights when area != 0
+    uint area;            // 56
+    uint samplesInFront;  // 60
+    uint samplesLit;      // 64: samples in front whose shadow ray let some light through
+    float w;              // 68: ks, or W(theta) with Fresnel
+    uint pad0;            // 72
+    uint pad1;            // 76
+};
+ECLAIR_CHECK_SIZE(RayTreeLightRecord, 80)
+ECLAIR_CHECK_OFFSET(RayTreeLightRecord, diffuse, 16)
+ECLAIR_CHECK_OFFSET(RayTreeLightRecord, specular, 32)
+ECLAIR_CHECK_OFFSET(RayTreeLightRecord, node, 48)
+ECLAIR_CHECK_OFFSET(RayTreeLightRecord, w, 68)
+
+// Light terms one recorded tree holds (nodes x lights); more are counted, not kept.
+ECLAIR_CONST uint kRayTreeLightCapacity = 256u;
+
 // The recorded tree (binding kBindingProbes, aliased: a pipeline records a tree or probes, never both).
 ECLAIR_STRUCT(RayTreeLog) {
-    uint count;  //  0: nodes walked (may exceed kRayTreeCapacity)
-    uint pad0;   //  4
-    uint pad1;   //  8
-    uint pad2;   // 12
-    RayTreeRecord nodes[kRayTreeCapacity];  // 16
+    uint count;       //  0: nodes walked (may exceed kRayTreeCapacity)
+    uint lightCount;  //  4: light terms recorded (may exceed kRayTreeLightCapacity)
+    uint pad1;        //  8
+    uint pad2;        // 12
+    RayTreeRecord nodes[kRayTreeCapacity];                // 16
+    RayTreeLightRecord lights[kRayTreeLightCapacity];     // 16 + 96 * 63
 };
-ECLAIR_CHECK_SIZE(RayTreeLog, 16 + 96 * 63)
+ECLAIR_CHECK_SIZE(RayTreeLog, 16 + 96 * 63 + 80 * 256)
 ECLAIR_CHECK_OFFSET(RayTreeLog, nodes, 16)
+ECLAIR_CHECK_OFFSET(RayTreeLog, lights, 16 + 96 * 63)
 
 // Push constants: the tile of pixels one dispatch covers, or the work list it reads.
 ECLAIR_STRUCT(TilePush) {

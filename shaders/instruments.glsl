@@ -105,6 +105,45 @@ void recordTreeNode(vec3 origin, vec3 direction, float weight, float coefficient
     ++gRecorded;
 }
 
+// kRecordTree: one light's terms at the node being shaded (its record follows the shading, so
+// its index is gRecorded), summed over the light's samples.
+uint gLightsRecorded = 0u;
+RayTreeLightRecord gLightTerm;
+
+// Before a light's samples.
+void recordLightBegin(uint light, bool area) {
+    if (!kRecordTree || !gRecording) return;
+    gLightTerm = RayTreeLightRecord(vec3(0.0f), 0.0f, vec3(0.0f), 0.0f, vec3(0.0f), 0.0f, gRecorded, light,
+                                    uint(area), 0u, 0u, 0.0f, 0u, 0u);
+}
+
+// A point light behind the surface: its N·L (area lights record only the samples in front).
+void recordLightBehind(float nDotL) {
+    if (kRecordTree && gRecording && gLightTerm.area == 0u) gLightTerm.nDotL = nDotL;
+}
+
+// A light sample in front of the surface, with the values the shading computed for it.
+void recordLightSample(float nDotL, float vDotR, float attenuation, vec3 transmittance, float w,
+                       vec3 diffuse, vec3 specular) {
+    if (!kRecordTree || !gRecording) return;
+    ++gLightTerm.samplesInFront;
+    if (transmittance != vec3(0.0f)) ++gLightTerm.samplesLit;
+    gLightTerm.nDotL += nDotL;
+    gLightTerm.vDotR += vDotR;
+    gLightTerm.attenuation += attenuation;
+    gLightTerm.transmittance += transmittance;
+    gLightTerm.w += w;
+    gLightTerm.diffuse += diffuse;
+    gLightTerm.specular += specular;
+}
+
+// After a light's samples.
+void recordLightEnd() {
+    if (!kRecordTree || !gRecording) return;
+    if (gLightsRecorded < kRayTreeLightCapacity) rayTree.lights[gLightsRecorded] = gLightTerm;
+    ++gLightsRecorded;
+}
+
 // The surfaceId of hit surface `index` of `kind` as HitRecord holds them.
 uint recordedSurface(uint kind, uint index) {
     if (!kRecordTree) return 0u;
@@ -113,7 +152,10 @@ uint recordedSurface(uint kind, uint index) {
 
 // After the sample: how many nodes it walked.
 void storeRecordedTree() {
-    if (kRecordTree && gRecording) rayTree.count = gRecorded;
+    if (kRecordTree && gRecording) {
+        rayTree.count = gRecorded;
+        rayTree.lightCount = gLightsRecorded;
+    }
 }
 
 void storeProbe(uint slot) {

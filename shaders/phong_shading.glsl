@@ -31,7 +31,12 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
     vec3 L = toLight / distance;
     float NdotL = dot(N, L);
     shadows.blocked = false;
-    if (NdotL <= 0.0f) return vec3(0.0f);
+    if (NdotL <= 0.0f) {
+        recordLightBehind(NdotL);
+        return vec3(0.0f);
+    }
+    // The recorded sample's blocked light samples go on to record their terms (as the CPU tree's).
+    bool recording = kRecordTree && gRecording;
 
     // Hard shadow: a shadow ray from just above P to the light.
     vec3 visibility = vec3(1.0f);
@@ -39,25 +44,26 @@ vec3 lightContribution(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ve
         ++shadows.traced;
         visibility = shadowTransmittance(shadowOrigin, L, shadowRayLength(shadowOrigin, lightPos));
         shadows.blocked = visibility == vec3(0.0f);
-        if (visibility == vec3(0.0f)) return vec3(0.0f);
+        if (visibility == vec3(0.0f) && !recording) return vec3(0.0f);
     }
 
     vec3 diffuse = m.kd * m.diffuse * NdotL;
     vec3 specular = vec3(0.0f);
-    if (kSpecular) {
-        vec3 R = 2.0f * NdotL * N - L;
-        float VdotR = dot(V, R);
-        if (VdotR > 0.0f) {
-            float W = m.ks;
-            if (kFresnel && m.fresnel != 0u) {
-                W = m.fresnelF0 + (1.0f - m.fresnelF0) * pow(1.0f - NdotL, 5.0f);
-            }
-            float highlight = m.shininess == 0.0f ? 1.0f : pow(min(VdotR, 1.0f), m.shininess);
-            specular = W * m.specular * highlight;
-        }
+    vec3 R = 2.0f * NdotL * N - L;
+    float VdotR = dot(V, R);
+    float W = m.ks;
+    if (kFresnel && m.fresnel != 0u) {
+        W = m.fresnelF0 + (1.0f - m.fresnelF0) * pow(1.0f - NdotL, 5.0f);
+    }
+    if (kSpecular && VdotR > 0.0f) {
+        float highlight = m.shininess == 0.0f ? 1.0f : pow(min(VdotR, 1.0f), m.shininess);
+        specular = W * m.specular * highlight;
     }
     float f = kLightAttenuation ? distanceAttenuation(attenuation, distance) : 1.0f;
-    return f * intensity * visibility * (diffuse + specular);
+    vec3 light = f * intensity * visibility;
+    recordLightSample(NdotL, min(VdotR, 1.0f), f, visibility, W, light * diffuse, light * specular);
+    if (visibility == vec3(0.0f)) return vec3(0.0f);
+    return light * (diffuse + specular);
 }
 
 // ka Sd Ia + the sum over every light sample. N is the shading normal facing V. Bit i of
@@ -71,8 +77,10 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout Sh
         for (uint i = 0u; i < frame.pointLightCount; ++i) {
             countLoopIteration();
             PointLight light = pointLights[i];
+            recordLightBegin(i, false);
             colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,
                                         light.attenuation, shadows);
+            recordLightEnd();
             blockedLights = (blockedLights << 1u) | uint(shadows.blocked);
         }
     }
@@ -80,6 +88,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout Sh
         for (uint i = 0u; i < frame.areaLightCount; ++i) {
             countLoopIteration();
             AreaLight light = areaLights[i];
+            recordLightBegin(i, true);
             for (uint v = 0u; v < light.samplesV; ++v) {
                 countLoopIteration();
                 for (uint u = 0u; u < light.samplesU; ++u) {
@@ -91,6 +100,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout Sh
                                                 light.attenuation, shadows);
                 }
             }
+            recordLightEnd();
         }
     }
     return colour;

@@ -298,7 +298,24 @@ void expectGpuTreeMatches(const Scene& scene, std::size_t expectedNodes) {
             }
         }
     }
+    for (const ComparedNode& node : c.nodes) {
+        EXPECT_EQ(node.lights.size(), node.cpu->lights.size()) << node.path;
+        for (const ComparedLight& light : node.lights) {
+            for (const ComparedValue& v : light.values) {
+                EXPECT_LE(v.difference, 1e-5) << node.path << " light " << light.index << " " << v.name << ": cpu "
+                                              << v.cpu.x << " gpu " << v.gpu.x;
+            }
+        }
+    }
     EXPECT_NE(rayTreeComparisonText(c, "gpu").find("local"), std::string::npos);
+}
+
+// The GPU tree's one light term at `node`, checked to be point light 0.
+const LightTerm& onlyPointLight(const RayNode& node) {
+    EXPECT_EQ(node.lights.size(), 1u);
+    EXPECT_FALSE(node.lights.at(0).area);
+    EXPECT_EQ(node.lights.at(0).index, 0u);
+    return node.lights.at(0);
 }
 
 TEST(RayTreeOnGpu, MirrorOverDiffusePlaneMatchesTheCpuTree) {
@@ -320,6 +337,53 @@ TEST(RayTreeOnGpu, GlassSphereTotalInternalReflectionMatchesTheCpuTree) {
 TEST(RayTreeOnGpu, FilteredShadowMatchesTheCpuTree) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     expectGpuTreeMatches(filteredShadow(), 1);  // the floor; its local colour holds (kt Sd)^2
+}
+
+TEST(RayTreeOnGpu, FilteredShadowRecordsTheLightsTransmittanceAndNDotL) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), filteredShadow(), ExplainOptions{});
+    const LightTerm& light = onlyPointLight(gpu);
+    const Vec3 t = {0.25, 0.0625, 0.015625};  // (kt Sd)^2
+    expectVec(light.transmittance, t, 1e-6, "GPU (kt Sd)^2");
+    EXPECT_NEAR(light.nDotL, std::sqrt(0.5), 1e-6);
+    EXPECT_EQ(light.samplesInFront, 1);
+    EXPECT_EQ(light.samplesLit, 1);
+    EXPECT_NEAR(light.attenuation, 1.0, 1e-6);
+    EXPECT_NEAR(light.w, 0.0, 1e-6);  // ks 0
+    expectVec(light.diffuse, std::sqrt(0.5) * t, 1e-6, "GPU kd N.L T");
+    expectVec(light.specular, Vec3(0.0), 1e-6, "GPU specular");
+}
+
+TEST(RayTreeOnGpu, MirrorOverDiffusePlaneRecordsEachNodesLightTerms) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), mirrorOverDiffusePlane(), ExplainOptions{});
+    const LightTerm& mirror = onlyPointLight(gpu);
+    EXPECT_NEAR(mirror.nDotL, std::sqrt(0.5), 1e-6);  // L = +y, N = (0, 1, -1)/√2
+    EXPECT_NEAR(mirror.vDotR, 1.0, 1e-6);
+    expectVec(mirror.diffuse, Vec3(0.0), 1e-6, "the mirror's kd 0");
+    ASSERT_EQ(gpu.children.size(), 1u);
+    const LightTerm& matte = onlyPointLight(gpu.children[0]);
+    EXPECT_NEAR(matte.nDotL, 1.0, 1e-6);
+    EXPECT_NEAR(matte.vDotR, 1.0, 1e-6);
+    EXPECT_NEAR(matte.w, 0.25, 1e-6);
+    expectVec(matte.transmittance, Vec3(1.0), 0.0, "unoccluded");
+    expectVec(matte.diffuse, {0.5, 0.25, 0.125}, 1e-6, "kd Sd N.L");
+    expectVec(matte.specular, Vec3(0.25), 1e-5, "ks (V.R)^10");
+}
+
+TEST(RayTreeOnGpu, MoreLightTermsThanTheRecorderKeepsAreRefused) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene scene = filteredShadow();
+    scene.render.shadows = false;
+    for (std::uint32_t i = 0; i < gpu::kRayTreeLightCapacity; ++i) {
+        scene.pointLights.push_back({{4, 4, double(i)}, Vec3(0.001), {1, 0, 0}});
+    }
+    try {
+        recordGpuRayTree(*test::vulkanContext(), scene, ExplainOptions{});
+        FAIL() << "a tree of " << scene.pointLights.size() << " light terms was recorded";
+    } catch (const UnsupportedError& e) {
+        EXPECT_NE(std::string(e.what()).find("257 light terms"), std::string::npos) << e.what();
+    }
 }
 
 TEST(RayTreeOnGpu, DefaultPipelinesDoNotRecordATree) {

@@ -25,6 +25,17 @@ json lightJson(const LightTerm& light) {
             {"specular", vec(light.specular)}};
 }
 
+// Each value's CPU, GPU and difference, keyed by its name.
+json comparedValuesJson(const std::vector<ComparedValue>& compared) {
+    json values = json::object();
+    for (const ComparedValue& v : compared) {
+        values[v.name] = {{"cpu", v.vector ? vec(v.cpu) : json(v.cpu.x)},
+                          {"gpu", v.vector ? vec(v.gpu) : json(v.gpu.x)},
+                          {"difference", v.difference}};
+    }
+    return values;
+}
+
 json nodeJson(const RayNode& node) {
     json j = {{"kind", rayNodeKindName(node.kind)}, {"depth", node.depth}, {"weight", node.weight},
               {"origin", vec(node.origin)}, {"direction", vec(node.direction)}};
@@ -65,14 +76,13 @@ nlohmann::json rayTreeJson(const ExplainedSample& sample) {
 json rayTreeComparisonJson(const RayTreeComparison& comparison, const std::string& device) {
     json nodes = json::array();
     for (const ComparedNode& node : comparison.nodes) {
-        json values = json::object();
-        for (const ComparedValue& v : node.values) {
-            values[v.name] = {{"cpu", v.vector ? vec(v.cpu) : json(v.cpu.x)},
-                              {"gpu", v.vector ? vec(v.gpu) : json(v.gpu.x)},
-                              {"difference", v.difference}};
+        json lights = json::array();
+        for (const ComparedLight& light : node.lights) {
+            lights.push_back({{"type", light.area ? "area" : "point"}, {"index", light.index},
+                              {"values", comparedValuesJson(light.values)}});
         }
         nodes.push_back({{"path", node.path}, {"kind", rayNodeKindName(node.gpu->kind)}, {"depth", node.gpu->depth},
-                         {"values", values}});
+                         {"values", comparedValuesJson(node.values)}, {"lights", lights}});
     }
     return {{"device", device}, {"nodes", nodes}, {"mismatches", comparison.problems}};
 }

@@ -86,17 +86,28 @@ std::string rayTreeText(const ExplainedSample& sample) {
     return out;
 }
 
+namespace {
+
+// "name  cpu | gpu | difference", the name padded to `width`.
+void comparedLine(std::string& out, const char* pad, int width, const ComparedValue& v) {
+    const std::string cpu = v.vector ? vec(v.cpu) : number(v.cpu.x);
+    const std::string gpu = v.vector ? vec(v.gpu) : number(v.gpu.x);
+    char name[32];
+    std::snprintf(name, sizeof name, "%-*s", width, v.name);
+    out += pad + std::string(name) + cpu + " | " + gpu + " | " + number(v.difference) + "\n";
+}
+
+}  // namespace
+
 std::string rayTreeComparisonText(const RayTreeComparison& comparison, const std::string& device) {
     std::string out = "\nGPU (" + device + ", float) beside the CPU reference, node by node: cpu | gpu | max |gpu - cpu|\n";
     for (const ComparedNode& node : comparison.nodes) {
         out += node.path + " (depth " + std::to_string(node.gpu->depth) + ", " +
                (node.gpu->hit ? node.gpu->primitive + " " + std::to_string(node.gpu->index) : std::string("miss")) + ")\n";
-        for (const ComparedValue& v : node.values) {
-            const std::string cpu = v.vector ? vec(v.cpu) : number(v.cpu.x);
-            const std::string gpu = v.vector ? vec(v.gpu) : number(v.gpu.x);
-            char name[16];
-            std::snprintf(name, sizeof name, "%-10s", v.name);
-            out += "  " + std::string(name) + cpu + " | " + gpu + " | " + number(v.difference) + "\n";
+        for (const ComparedValue& v : node.values) comparedLine(out, "  ", 10, v);
+        for (const ComparedLight& light : node.lights) {
+            out += std::string("  ") + (light.area ? "area light " : "point light ") + std::to_string(light.index) + "\n";
+            for (const ComparedValue& v : light.values) comparedLine(out, "    ", 14, v);
         }
     }
     for (const std::string& p : comparison.problems) out += "mismatch: " + p + "\n";

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <glm/common.hpp>
 
@@ -35,6 +37,46 @@ std::vector<ComparedValue> valuesOf(const RayNode& cpu, const RayNode& gpu) {
     return v;
 }
 
+std::string lightName(const LightTerm& l) { return (l.area ? "area light " : "point light ") + std::to_string(l.index); }
+
+ComparedLight compareLight(const LightTerm& cpu, const LightTerm& gpu) {
+    ComparedLight out{.area = cpu.area, .index = cpu.index, .values = {scalar("n_dot_l", cpu.nDotL, gpu.nDotL)}};
+    if (cpu.samplesInFront == 0) return out;  // behind the surface: no other term computed
+    out.values.push_back(scalar("v_dot_r", cpu.vDotR, gpu.vDotR));
+    out.values.push_back(scalar("attenuation", cpu.attenuation, gpu.attenuation));
+    out.values.push_back(vector("transmittance", cpu.transmittance, gpu.transmittance));
+    out.values.push_back(scalar("w", cpu.w, gpu.w));
+    out.values.push_back(vector("diffuse", cpu.diffuse, gpu.diffuse));
+    out.values.push_back(vector("specular", cpu.specular, gpu.specular));
+    return out;
+}
+
+// Pairs the nodes' light terms by light; a light in one node only, or a different count of
+// samples in front, is a problem.
+std::vector<ComparedLight> compareLights(const RayNode& cpu, const RayNode& gpu, const std::string& path,
+                                         RayTreeComparison& out) {
+    std::vector<ComparedLight> lights;
+    for (const LightTerm& c : cpu.lights) {
+        const auto g = std::find_if(gpu.lights.begin(), gpu.lights.end(),
+                                    [&](const LightTerm& l) { return l.area == c.area && l.index == c.index; });
+        if (g == gpu.lights.end()) {
+            out.problems.push_back(path + ": " + lightName(c) + " has CPU terms, no GPU terms");
+            continue;
+        }
+        if (g->samplesInFront != c.samplesInFront) {
+            out.problems.push_back(path + ": " + lightName(c) + " has " + std::to_string(g->samplesInFront) +
+                                   " GPU samples in front, " + std::to_string(c.samplesInFront) + " CPU samples");
+        }
+        lights.push_back(compareLight(c, *g));
+    }
+    for (const LightTerm& g : gpu.lights) {
+        const bool paired = std::any_of(cpu.lights.begin(), cpu.lights.end(),
+                                        [&](const LightTerm& l) { return l.area == g.area && l.index == g.index; });
+        if (!paired) out.problems.push_back(path + ": " + lightName(g) + " has GPU terms, no CPU terms");
+    }
+    return lights;
+}
+
 void compareNodes(const RayNode& cpu, const RayNode& gpu, const std::string& path, RayTreeComparison& out) {
     if (cpu.kind != gpu.kind || cpu.depth != gpu.depth) {
         out.problems.push_back(path + ": the GPU node is " + rayNodeKindName(gpu.kind) + " at depth " +
@@ -45,7 +87,9 @@ void compareNodes(const RayNode& cpu, const RayNode& gpu, const std::string& pat
         auto seen = [](const RayNode& n) { return n.hit ? n.primitive + " " + std::to_string(n.index) : std::string("nothing"); };
         out.problems.push_back(path + ": the GPU ray hit " + seen(gpu) + ", the CPU's " + seen(cpu));
     }
-    out.nodes.push_back({.path = path, .cpu = &cpu, .gpu = &gpu, .values = valuesOf(cpu, gpu)});
+    std::vector<ComparedLight> lights;
+    if (cpu.hit && gpu.hit) lights = compareLights(cpu, gpu, path, out);
+    out.nodes.push_back({.path = path, .cpu = &cpu, .gpu = &gpu, .values = valuesOf(cpu, gpu), .lights = std::move(lights)});
     for (const bool mirror : {true, false}) {
         const RayNode* c = nullptr;
         const RayNode* g = nullptr;

@@ -14,9 +14,10 @@ namespace eclair {
 // The tree of `log` (records in the shader's walk order, matched to their parents by signature
 // path): kinds (a mirror child of a node with kt > 0 and no refracted factor is a TIR mirror),
 // depth, weight, rays (positions plus `origin`, the scene's cameraRelativeOrigin), what each hit
-// in `scene`'s lists, distance, ambient, local, kt and the child factors. Throws UnsupportedError
-// when the tree has more nodes than gpu::kRayTreeCapacity; ensure() fails for a record whose
-// parent is missing.
+// in `scene`'s lists, distance, ambient, local, kt, the child factors and each light's terms
+// (LightTerm, area lights' means over their samples; no occluders). Throws UnsupportedError when
+// the tree has more nodes than gpu::kRayTreeCapacity or more light terms than
+// gpu::kRayTreeLightCapacity; ensure() fails for a record whose parent is missing.
 RayNode recordedRayTree(const gpu::RayTreeLog& log, const Scene& scene, const Vec3& origin);
 
 // Copies the frame's recorded tree back from the device.
