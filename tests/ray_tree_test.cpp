@@ -302,7 +302,7 @@ void expectGpuTreeMatches(const Scene& scene, std::size_t expectedNodes) {
         EXPECT_EQ(node.lights.size(), node.cpu->lights.size()) << node.path;
         for (const ComparedLight& light : node.lights) {
             for (const ComparedValue& v : light.values) {
-                EXPECT_LE(v.difference, 1e-5) << node.path << " light " << light.index << " " << v.name << ": cpu "
+                EXPECT_LE(v.difference, 1e-5) << node.path << (light.area ? " area light " : " point light ") << light.index << " " << v.name << ": cpu "
                                               << v.cpu.x << " gpu " << v.gpu.x;
             }
         }
@@ -369,6 +369,23 @@ TEST(RayTreeOnGpu, MirrorOverDiffusePlaneRecordsEachNodesLightTerms) {
     expectVec(matte.transmittance, Vec3(1.0), 0.0, "unoccluded");
     expectVec(matte.diffuse, {0.5, 0.25, 0.125}, 1e-6, "kd Sd N.L");
     expectVec(matte.specular, Vec3(0.25), 1e-5, "ks (V.R)^10");
+}
+
+TEST(RayTreeOnGpu, AreaLightHalfBehindTheSurfaceHasTheCpusMeans) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene scene = mirrorOverDiffusePlane();
+    // Rows at y 2.625, 2.875, 3.125, 3.375: the matte plane y = 3 (facing -y) sees the first two.
+    scene.areaLights.push_back({.corner = {-1, 2.5, 1}, .edgeU = {2, 0, 0}, .edgeV = {0, 1, 0}, .intensity = Vec3(0.5)});
+    expectGpuTreeMatches(scene, 2);
+    const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), scene, ExplainOptions{});
+    ASSERT_EQ(gpu.children.size(), 1u);
+    ASSERT_EQ(gpu.children[0].lights.size(), 2u);
+    const LightTerm& area = gpu.children[0].lights[1];
+    EXPECT_TRUE(area.area);
+    EXPECT_EQ(area.samples, 16);
+    EXPECT_EQ(area.samplesInFront, 8);
+    EXPECT_GT(area.nDotL, 0.0);
+    EXPECT_LE(area.nDotL, 1.0);  // a mean, not the sum over 8 samples
 }
 
 TEST(RayTreeOnGpu, MoreLightTermsThanTheRecorderKeepsAreRefused) {
