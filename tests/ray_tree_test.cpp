@@ -354,6 +354,19 @@ TEST(RayTreeOnGpu, FilteredShadowRecordsTheLightsTransmittanceAndNDotL) {
     expectVec(light.specular, Vec3(0.0), 1e-6, "GPU specular");
 }
 
+TEST(RayTreeOnGpu, PinkShadowOfTheFeatureSceneHasTheRosesTransmittance) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const Scene scene = loadScene(test::sourcePath("scenes/features/transparent_shadows.json"));
+    ExplainOptions o;
+    o.x = o.y = 80;
+    const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), scene, o);
+    const LightTerm& light = onlyPointLight(gpu);
+    expectVec(light.transmittance, {0.64, 0.0576, 0.1024}, 1e-6, "two crossings of sphere 0 'rose'");
+    EXPECT_NEAR(light.nDotL, 0.886955, 1e-6);
+    const ExplainedSample cpu = explainPixel(scene, o);
+    EXPECT_NEAR(light.nDotL, cpu.root.lights.at(0).nDotL, 1e-6);
+}
+
 TEST(RayTreeOnGpu, MirrorOverDiffusePlaneRecordsEachNodesLightTerms) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     const RayNode gpu = recordGpuRayTree(*test::vulkanContext(), mirrorOverDiffusePlane(), ExplainOptions{});
