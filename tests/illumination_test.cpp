@@ -18,19 +18,8 @@ using test::renderWith;
 constexpr double kPi = std::numbers::pi;
 double radians(double degrees) { return degrees * kPi / 180.0; }
 
-// A material that contributes nothing until a test sets its coefficients.
-Material blank() {
-    Material m;
-    m.ka = m.kd = m.ks = 0.0;
-    m.shininess = 1.0;
-    m.diffuse = m.specular = Vec3(1.0);
-    return m;
-}
-
-std::uint32_t add(Scene& s, Material m) {
-    s.materials.push_back(std::move(m));
-    return static_cast<std::uint32_t>(s.materials.size() - 1);
-}
+Material blank() { return test::blankMaterial(); }
+std::uint32_t add(Scene& s, Material m) { return test::addMaterial(s, std::move(m)); }
 
 void addPlane(Scene& s, Vec3 point, Vec3 normal, std::uint32_t material) {
     s.planes.push_back({point, glm::normalize(normal), material});

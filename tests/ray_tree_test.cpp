@@ -23,19 +23,8 @@ namespace {
 
 constexpr double kTight = 1e-9;
 
-Material blank(const std::string& name) {
-    Material m;
-    m.name = name;
-    m.ka = m.kd = m.ks = 0.0;
-    m.shininess = 1.0;
-    m.diffuse = m.specular = Vec3(1.0);
-    return m;
-}
-
-std::uint32_t add(Scene& s, Material m) {
-    s.materials.push_back(std::move(m));
-    return std::uint32_t(s.materials.size() - 1);
-}
+Material blank(const std::string& name) { return test::blankMaterial(name); }
+std::uint32_t add(Scene& s, Material m) { return test::addMaterial(s, std::move(m)); }
 
 // One pixel whose centre ray runs exactly from `from` to `at`.
 Scene onePixel(Vec3 from, Vec3 at, Vec3 up = {0, 1, 0}) {

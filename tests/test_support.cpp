@@ -57,4 +57,18 @@ std::string sourcePath(const std::string& relative) {
 
 const char* backendName(Backend backend) { return backend == Backend::Cpu ? "Cpu" : "Vulkan"; }
 
+Material blankMaterial(const std::string& name) {
+    Material m;
+    m.name = name;
+    m.ka = m.kd = m.ks = 0.0;
+    m.shininess = 1.0;
+    m.diffuse = m.specular = Vec3(1.0);
+    return m;
+}
+
+std::uint32_t addMaterial(Scene& s, Material m) {
+    s.materials.push_back(std::move(m));
+    return static_cast<std::uint32_t>(s.materials.size() - 1);
+}
+
 }  // namespace eclair::test

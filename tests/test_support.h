@@ -27,6 +27,12 @@ Scene sceneFromJson(const std::string& json);
 std::string sourcePath(const std::string& relative);
 const char* backendName(Backend backend);
 
+// A material that contributes nothing until a test sets its coefficients: ka = kd = ks = 0,
+// n = 1, Sd = Ss = 1.
+Material blankMaterial(const std::string& name = "");
+// Appends `m` to the scene's materials; returns its index.
+std::uint32_t addMaterial(Scene& s, Material m);
+
 }  // namespace eclair::test
 
 // Skips (or fails, under ECLAIR_REQUIRE_VULKAN=1) a test that needs Vulkan when none exists.

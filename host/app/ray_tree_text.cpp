@@ -2,14 +2,12 @@
 
 #include <cstdio>
 
+#include "app/number_text.h"
+
 namespace eclair {
 namespace {
 
-std::string number(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
+std::string number(double v) { return numberText(v); }
 
 std::string vec(const Vec3& v) { return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")"; }
 

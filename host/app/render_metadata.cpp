@@ -1,18 +1,13 @@
 #include "app/render_metadata.h"
 
-#include <cstdio>
-
+#include "app/number_text.h"
 #include "cli/build_version.h"
 #include "scene/antialiasing.h"
 
 namespace eclair {
 namespace {
 
-std::string number(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", v);
-    return text;
-}
+std::string number(double v) { return numberText(v); }
 
 std::string antialiasingText(const Antialiasing& aa) {
     switch (aa.mode) {
