@@ -87,7 +87,7 @@ json object(FuzzedDataProvider& in, int materials) {
     case 4: o = {{"type", "cylinder"}, {"base", vec3(in)}, {"apex", vec3(in)}, {"radius", nonNegative(in)}}; break;
     default: {
         o = {{"type", in.ConsumeBool() ? "mesh" : "include"},
-             {"file", in.ConsumeBool() ? "meshes/l_prism.obj" : "meshes/icosphere.obj"}};
+             {"file", in.ConsumeIntegralInRange(0, 3) != 0 ? "meshes/l_prism.obj" : "meshes/icosphere.obj"}};
         json t = json::object();
         if (in.ConsumeBool()) t["scale"] = in.ConsumeBool() ? json(number(in)) : vec3(in);
         if (in.ConsumeBool()) t["rotate"] = {{"axis", vec3(in)}, {"degrees", number(in)}};
@@ -100,6 +100,10 @@ json object(FuzzedDataProvider& in, int materials) {
     o["material"] = name;
     return o;
 }
+
+// Enough objects for every kind to meet every other in one BVH; more only slow each execution
+// (the icosphere's 320 triangles, read and built again each time), not reach new code.
+constexpr std::size_t kMaxObjects = 16;
 
 json scene(FuzzedDataProvider& in) {
     // Each camera key a quarter of the time: a random camera is mostly an invalid one.
@@ -123,7 +127,7 @@ json scene(FuzzedDataProvider& in) {
     s["lights"] = json::array();
     for (int n = in.ConsumeIntegralInRange(0, 3); n > 0; --n) s["lights"].push_back(light(in));
     s["objects"] = json::array();
-    while (in.remaining_bytes() > 0 && s["objects"].size() < 64) s["objects"].push_back(object(in, materials));
+    while (in.remaining_bytes() > 0 && s["objects"].size() < kMaxObjects) s["objects"].push_back(object(in, materials));
     return s;
 }
 
