@@ -87,7 +87,7 @@ json object(FuzzedDataProvider& in, int materials) {
     case 4: o = {{"type", "cylinder"}, {"base", vec3(in)}, {"apex", vec3(in)}, {"radius", nonNegative(in)}}; break;
     default: {
         o = {{"type", in.ConsumeBool() ? "mesh" : "include"},
-             {"file", in.ConsumeIntegralInRange(0, 3) != 0 ? "meshes/l_prism.obj" : "meshes/icosphere.obj"}};
+             {"file", in.ConsumeIntegralInRange(0, 15) != 0 ? "meshes/l_prism.obj" : "meshes/icosphere.obj"}};
         json t = json::object();
         if (in.ConsumeBool()) t["scale"] = in.ConsumeBool() ? json(number(in)) : vec3(in);
         if (in.ConsumeBool()) t["rotate"] = {{"axis", vec3(in)}, {"degrees", number(in)}};
@@ -102,7 +102,8 @@ json object(FuzzedDataProvider& in, int materials) {
 }
 
 // Enough objects for every kind to meet every other in one BVH; more only slow each execution
-// (the icosphere's 320 triangles, read and built again each time), not reach new code.
+// (the icosphere's 320 triangles, read and built again each time: one mesh in 16; the L prism
+// has n-gons and a material library, smooth normals come with triangles too), not reach new code.
 constexpr std::size_t kMaxObjects = 16;
 
 json scene(FuzzedDataProvider& in) {
