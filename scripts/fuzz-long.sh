@@ -5,7 +5,9 @@
 # target the executions, the seconds, exec/s and peak RSS, and fails if any target found a
 # crash, a sanitizer report, a hang (-timeout=TIMEOUT, default 10 s) or ran out of memory
 # (-rss_limit_mb=2048). A starved machine makes false timeouts: raise TIMEOUT there.
-# Logs and artifacts go to build-fuzz/long-run/.
+# WORKERS=N (default 1) splits each target's RUNS over N processes that read each other's
+# corpus folders (libFuzzer's units found by one seed the others when they start); the target's
+# executions are their sum. Logs and artifacts go to build-fuzz/long-run/.
 # Usage: scripts/fuzz-long.sh [TARGET...]   (default: json nff obj scene)
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -15,24 +17,39 @@ mkdir -p "$out"
 targets=("$@")
 ((${#targets[@]})) || targets=(json nff obj scene)
 
+workers="${WORKERS:-1}"
+
+# run TARGET WORKER: one process; worker 1 keeps the target's historic folder and log names.
 run() {
-    local t=$1 start=$SECONDS
-    mkdir -p "$out/corpus-$t"
-    build-fuzz/tests/fuzz/fuzz_"$t" -runs="$runs" ${MAX_SECONDS:+-max_total_time="$MAX_SECONDS"} -timeout="${TIMEOUT:-10}" -rss_limit_mb=2048 -print_final_stats=1 \
-        -artifact_prefix="$out/$t-" "$out/corpus-$t" tests/fuzz/corpus/"$t" >"$out/$t.log" 2>&1
+    local t=$1 w=$2 start=$SECONDS
+    local name=$t corpora=()
+    ((w > 1)) && name=$t-$w
+    mkdir -p "$out/corpus-$name"
+    for ((k = 1; k <= workers; ++k)); do
+        ((k == w)) && continue
+        local other=$t
+        ((k > 1)) && other=$t-$k
+        mkdir -p "$out/corpus-$other"
+        corpora+=("$out/corpus-$other")
+    done
+    build-fuzz/tests/fuzz/fuzz_"$t" -runs="$((runs / workers))" ${MAX_SECONDS:+-max_total_time="$MAX_SECONDS"} -timeout="${TIMEOUT:-10}" \
+        -rss_limit_mb=2048 -print_final_stats=1 -seed="$((w * 7919))" -artifact_prefix="$out/$name-" "$out/corpus-$name" \
+        "${corpora[@]}" tests/fuzz/corpus/"$t" >"$out/$name.log" 2>&1
     local rc=$?
     local execs rate rss
-    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/$t.log")
-    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$out/$t.log")
-    rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$out/$t.log")
-    echo "fuzz_$t: exit $rc, ${execs:-?} executions in $((SECONDS - start)) s, ${rate:-?} exec/s, peak RSS ${rss:-?} MB"
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/$name.log")
+    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$out/$name.log")
+    rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$out/$name.log")
+    echo "fuzz_$t (worker $w of $workers): exit $rc, ${execs:-?} executions in $((SECONDS - start)) s, ${rate:-?} exec/s, peak RSS ${rss:-?} MB"
     return $rc
 }
 
 pids=()
 for t in "${targets[@]}"; do
-    run "$t" &
-    pids+=($!)
+    for ((w = 1; w <= workers; ++w)); do
+        run "$t" "$w" &
+        pids+=($!)
+    done
 done
 status=0
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
