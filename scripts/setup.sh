@@ -16,6 +16,7 @@ packages=(
     slurm-wlm munge parallel                   # the farm scripts and their single-node Slurm test (scripts/farm/)
     libpng-dev libopenexr-dev                  # PNG and EXR image files
     povray                                     # eclair-lab bench-counts: POV-Ray 3.7 +GS beside the counts
+    libembree-dev                              # eclair-lab bench-embree: Embree 3 beside Eclair (optional)
 )
 
 missing=()

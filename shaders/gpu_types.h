@@ -90,7 +90,12 @@ ECLAIR_CONST uint kSpecLayer = 22u;              // uint: kLayer*: this pass ren
 ECLAIR_CONST uint kSpecRecordTree = 23u;        // bool: record one sample's ray tree (RayTreeLog)
 ECLAIR_CONST uint kSpecRecordPixel = 24u;       // uint: kSpecRecordTree's pixel, y << 16 | x
 ECLAIR_CONST uint kSpecRecordSample = 25u;      // uint: kSpecRecordTree's sample index
-ECLAIR_CONST uint kSpecCount = 26u;
+ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how coherent rays are traced
+ECLAIR_CONST uint kSpecCount = 27u;
+// kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
+// 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl).
+ECLAIR_CONST uint kCoherenceMorton = 1u;
+ECLAIR_CONST uint kCoherencePacket = 2u;
 
 // Layers a pass can render instead of the image (`render --aov`, scene/render_layers.h): the term
 // layers, which sum to the image (a clamped sample's terms scaled alike), then the camera ray's

@@ -71,6 +71,8 @@ float childEntry(uint ref, vec3 lo, vec3 hi, TraversalRay r, float tMax) {
     return ref == kBvhEmptyChild ? kInfinity : slabEntry(lo, hi, r, tMax);
 }
 
+#include "packet_traversal.glsl"
+
 // kNaiveBruteForce, the BVH's oracle: every primitive in leaf order, as leaves of the largest size
 // a child reference holds; this is the one starting at `first`.
 uint bruteForceLeaf(uint first) {
@@ -127,9 +129,14 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
 }
 
 // Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
-// children the nearer is visited first and the farther is pushed.
-void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
+// children the nearer is visited first and the farther is pushed. Coherent rays (camera rays)
+// go as a packet where kPacketTraversal.
+void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
+    if (kPacketTraversal && packet && !naive(kNaiveBruteForce)) {
+        packetClosestPrimitiveHit(r, hit);
+        return;
+    }
     if (naive(kNaiveBruteForce)) {
         for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
             countLoopIteration();
@@ -168,13 +175,13 @@ void closestPrimitiveHit(TraversalRay r, inout HitRecord hit) {
     }
 }
 
-// Closest hit with t > 0 of the unit-direction ray o + t d.
-bool closestHit(vec3 o, vec3 d, out HitRecord hit) {
+// Closest hit with t > 0 of the unit-direction ray o + t d (`packet`: a camera ray, traced as a packet where kPacketTraversal).
+bool closestHit(vec3 o, vec3 d, bool packet, out HitRecord hit) {
     hit.t = kInfinity;
     hit.kind = kSurfacePlane;
     hit.index = 0u;
     hit.weights = vec3(0.0f);
-    closestPrimitiveHit(traversalRay(o, d), hit);
+    closestPrimitiveHit(traversalRay(o, d), packet, hit);
     for (uint i = 0u; i < frame.planeCount; ++i) {
         countLoopIteration();
         countClosestHitTest(kTraversalTestPlane);

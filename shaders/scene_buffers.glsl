@@ -31,6 +31,9 @@ layout(constant_id = kSpecLayer) const uint kLayer = kLayerImage;
 layout(constant_id = kSpecRecordTree) const bool kRecordTree = false;
 layout(constant_id = kSpecRecordPixel) const uint kRecordPixel = 0u;
 layout(constant_id = kSpecRecordSample) const uint kRecordSample = 0u;
+layout(constant_id = kSpecCoherence) const uint kCoherence = 0u;
+const bool kPacketTraversal = (kCoherence & kCoherencePacket) != 0u;
+const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };

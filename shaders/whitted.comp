@@ -11,6 +11,8 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_vote : require    // packet_traversal.glsl
+#extension GL_KHR_shader_subgroup_ballot : require  // packet_traversal.glsl
 
 #include "instruments.glsl"
 #include "path_signature.h"
@@ -111,7 +113,7 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
         // cannot move the pixel by the threshold, so its edges need no refinement.
         bool hashed = kHashing && ray.weight >= frame.aaThreshold;
         countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
-        if (!closestHit(ray.origin, ray.direction, hit)) {
+        if (!closestHit(ray.origin, ray.direction, kindOf(ray) == kKindCamera, hit)) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
             probeMiss(ray.path);
             recordTreeNode(ray.origin, ray.direction, ray.weight, ray.coefficient, kindOf(ray), ray.depth, ray.path,
@@ -233,7 +235,11 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         local = uvec2(0u);
         return true;
     }
-    local = gl_GlobalInvocationID.xy;
+    // Morton order: invocation bits 0, 2, 4 give x and bits 1, 3, 5 give y within the group.
+    uint i = gl_LocalInvocationIndex;
+    local = kMortonPixels ? gl_WorkGroupID.xy * kWorkgroupSize +
+                                uvec2((i & 1u) | (i >> 1u & 2u) | (i >> 2u & 4u), (i >> 1u & 1u) | (i >> 2u & 2u) | (i >> 3u & 4u))
+                          : gl_GlobalInvocationID.xy;
     if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
     pixel = tile.origin + local;
     return true;

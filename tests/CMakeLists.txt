@@ -48,6 +48,8 @@ add_executable(eclair_tests
     stats_json_test.cpp
     text_file_test.cpp
     traversal_counts_test.cpp
+    embree_bench_test.cpp
+    ray_coherence_test.cpp
     scene_loader_test.cpp
     surface_id_test.cpp
     test_support.cpp

@@ -80,6 +80,22 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     countsBench->add_option("--pov-dir", cb.povDir, "Folder of the POV-Ray versions NAME.pov of the scenes (default ../shared/scenes/spd/pov)")->option_text("DIR");
     addDeviceOption(countsBench, cb.device);
 
+    EmbreeBenchOptions& eb = out.embreeBench;
+    CLI::App* embreeBench = cli.addCommand("bench-embree", "Camera and shadow Mrays/s on a triangle mesh, Eclair against Embree 3 on the same threads, each with its error against the CPU reference");
+    embreeBench->add_option("SCENE", eb.scene, "Triangle mesh scene file (e.g. ../shared/scenes/meshes/bunny.obj)")->required();
+    addImageSizeOptions(embreeBench, eb.overrides, "the scene (the smaller size; the larger is twice each side)");
+    addRepeatOption(embreeBench, eb.repeat, 100, "runs");
+    embreeBench->add_option("--sample-stride", eb.sampleStride, "Check Embree against the CPU reference on every Nth pixel, 1 to 1000 (default 7)")
+        ->check(CLI::Range(1, 1000).description(""))
+        ->option_text("N");
+    embreeBench->add_option("--threads", eb.threads, "Embree and CPU reference threads, 1 to 256 (default 2)")
+        ->check(CLI::Range(1u, 256u).description(""))
+        ->option_text("N");
+    embreeBench->add_option("--coherence", eb.coherence, "Eclair rows with these kCoherence bits: 1 Morton-ordered pixels, 2 packet traversal of camera rays (default: one row, the renderer's default)")
+        ->check(CLI::Range(0u, 3u).description(""))
+        ->option_text("BITS ...");
+    addDeviceOption(embreeBench, eb.device);
+
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
     aaBench->add_option("SCENES", ab.scenes, "Scene files")->required();
@@ -114,6 +130,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
                   : gpuBench->parsed() ? LabCommand::GpuBench
                   : startupBench->parsed() ? LabCommand::StartupBench
                   : countsBench->parsed() ? LabCommand::CountsBench
+                  : embreeBench->parsed() ? LabCommand::EmbreeBench
                   : aaBench->parsed() ? LabCommand::AaBench
                                       : LabCommand::Stability;
     return std::nullopt;

@@ -1,5 +1,5 @@
 // lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
-// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-aa` and `stability`.
+// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-embree`, `bench-aa` and `stability`.
 #pragma once
 
 #include <optional>
@@ -7,6 +7,7 @@
 #include "lab/bench.h"
 #include "lab/bench_aa.h"
 #include "lab/bench_counts.h"
+#include "lab/bench_embree.h"
 #include "lab/bench_gpu.h"
 #include "lab/bench_scenes.h"
 #include "lab/bench_startup.h"
@@ -14,7 +15,7 @@
 
 namespace eclair {
 
-enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, AaBench, Stability };
+enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, EmbreeBench, AaBench, Stability };
 
 struct LabCommandLine {
     LabCommand command = LabCommand::Bench;
@@ -23,6 +24,7 @@ struct LabCommandLine {
     GpuBenchOptions gpuBench;
     StartupBenchOptions startupBench;
     CountsBenchOptions countsBench;
+    EmbreeBenchOptions embreeBench;
     AaBenchOptions aaBench;
     StabilityOptions stability;
 };

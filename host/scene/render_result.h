@@ -71,6 +71,7 @@ struct RenderResult {
     std::string device;         // "CPU reference (N threads)" or the Vulkan device name
     double setupSeconds = 0.0;  // BVH build; Vulkan: also packing, upload, pipeline creation
     double renderSeconds = 0.0; // tracing, including readback
+    double renderCpuSeconds = 0.0;  // Vulkan: the process's CPU time meanwhile (lavapipe's threads count)
     BvhStats bvh;               // the tree the backend traced (build time included)
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)

@@ -33,6 +33,9 @@ struct GpuRenderOptions {
         int x = 0, y = 0, sample = -1;
     };
     std::optional<TreeSample> recordTree;
+    // gpu::kCoherence* bits (Morton-ordered pixels, packet traversal of camera rays where the
+    // device has subgroup vote and ballot); unset: none.
+    std::optional<std::uint32_t> coherence;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 

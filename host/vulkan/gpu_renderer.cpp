@@ -1,6 +1,7 @@
 #include "vulkan/gpu_renderer.h"
 
 #include <chrono>
+#include <ctime>
 #include <string>
 
 #include "scene/camera_relative.h"
@@ -96,6 +97,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     result.image = Image(plan.window.width(), plan.window.height());
     result.setupSeconds = secondsSince(setupStart);
     const auto renderStart = Clock::now();
+    const std::clock_t cpuStart = std::clock();
     if (plan.probe) {
         traceProbeTiles(runner, frame, result.probes);
     } else if (plan.adaptive) {
@@ -115,6 +117,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     result.traversal = traversalOf(counters);
     checkLoopLimit(counters, device.name);
     result.renderSeconds = secondsSince(renderStart);
+    result.renderCpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     return result;
 }
 

@@ -46,6 +46,8 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecCountNodes] = options.countNodes;
     values[gpu::kSpecProbe] = options.probe;
     values[gpu::kSpecLayer] = options.layer;
+    const gpu::uint coherence = options.coherence.value_or(0u);
+    values[gpu::kSpecCoherence] = device.subgroupVote ? coherence : coherence & ~gpu::kCoherencePacket;
     if (options.recordTree) {
         values[gpu::kSpecRecordTree] = 1;
         values[gpu::kSpecRecordPixel] = gpu::uint(options.recordTree->y) << 16 | gpu::uint(options.recordTree->x);

@@ -111,6 +111,9 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
         info.subgroupAdd = (subgroup.supportedOperations & needed) == needed &&
                            (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
+        const VkSubgroupFeatureFlags vote = VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT;
+        info.subgroupVote = (subgroup.supportedOperations & vote) == vote &&
+                            (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
     } else {
         info.driver = "driver version " + std::to_string(basic.driverVersion);
     }

@@ -25,6 +25,7 @@ struct DeviceInfo {
     std::array<std::uint8_t, VK_UUID_SIZE> uuid{};
     bool compute = false;     // has a queue family with compute
     bool subgroupAdd = false; // subgroupAdd and subgroupElect in compute shaders (Vulkan 1.1)
+    bool subgroupVote = false;  // subgroupAny and subgroupBallot in compute shaders (packet traversal)
     bool deviceAddresses = false;  // bufferDeviceAddress (Vulkan 1.2): records split into chunks
     bool memoryBudget = false;     // VK_EXT_memory_budget: what each heap has left, not just its size
     VkDeviceSize maxAllocationBytes = 0;  // maxMemoryAllocationSize (Vulkan 1.1)
