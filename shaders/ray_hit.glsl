@@ -129,14 +129,11 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
 }
 
 // Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
-// children the nearer is visited first and the farther is pushed. Coherent rays (camera rays)
-// go as a packet where kPacketTraversal.
+// children the nearer is visited first and the farther is pushed. Camera rays (`packet`) go as
+// one packet per subgroup where kPacketTraversal (packet_traversal.glsl).
 void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
-    if (kPacketTraversal && packet && !naive(kNaiveBruteForce)) {
-        packetClosestPrimitiveHit(r, hit);
-        return;
-    }
+    packet = kPacketTraversal && packet;
     if (naive(kNaiveBruteForce)) {
         for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
             countLoopIteration();
@@ -153,17 +150,17 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
         countClosestHitTest(kTraversalTestNode);
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
-        if (tLeft < kInfinity && bvhIsLeaf(n.leftRef)) {
-            hitLeaf(n.leftRef, r, hit);
-            tLeft = kInfinity;
+        bool left = traversalEnters(tLeft < kInfinity, packet), right = traversalEnters(tRight < kInfinity, packet);
+        if (left && bvhIsLeaf(n.leftRef)) {
+            if (tLeft < kInfinity) hitLeaf(n.leftRef, r, hit);
+            left = false;
         }
-        if (tRight < kInfinity && bvhIsLeaf(n.rightRef)) {
-            hitLeaf(n.rightRef, r, hit);
-            tRight = kInfinity;
+        if (right && bvhIsLeaf(n.rightRef)) {
+            if (tRight < kInfinity) hitLeaf(n.rightRef, r, hit);
+            right = false;
         }
-        bool left = tLeft < kInfinity, right = tRight < kInfinity;
         if (left && right) {
-            bool leftFirst = tLeft <= tRight;
+            bool leftFirst = traversalLeftFirst(tLeft, tRight, packet);
             stack[stackSize++] = leftFirst ? n.rightRef : n.leftRef;
             node = leftFirst ? n.leftRef : n.rightRef;
         } else if (left || right) {
