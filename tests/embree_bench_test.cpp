@@ -27,7 +27,7 @@ TEST(EmbreeBench, TinyRunPrintsEveryRowAndEmbreeAgreesWithTheCpuReference) {
         const std::string row = r.output.substr(at, r.output.find('\n', at) - at);
         EXPECT_NE(row.find("384 pixels (1 in 1): 0 hit/miss and 0 triangles differ"), std::string::npos) << row;
         EXPECT_NE(row.find(" shadow rays: 0 differ"), std::string::npos) << row;
-        EXPECT_EQ(row.find("| 0 shadow rays"), std::string::npos) << row;
+        EXPECT_EQ(row.find("; 0 shadow rays"), std::string::npos) << row;  // some were traced
     }
 #endif
 }
