@@ -3,8 +3,9 @@
 // reader naming the key or line, and scenes with every value at its bound render finite pixels on
 // both backends; files that include each other many times stop at the file limit, polygons at
 // the vertex limit; integer keys are exact (never wrapped into range, as 2^32 + 1 area-light
-// samples once read as 1).
+// samples once read as 1), and the bytes of one load's files together stop at the byte limit.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -191,6 +192,45 @@ TEST(WorkLimits, FilesIncludingEachOtherStopAtTheFileLimit) {
     EXPECT_NE(error.find(": the scene reads more than 1024 files (every include and mesh counts each time it is read)"),
               std::string::npos)
         << error;
+}
+
+// The bytes of every file of one load together are capped (kMaxLoadBytes), checked before each
+// file is read: a load whose limit is its exact total reads; one byte less refuses the mesh
+// that would pass it, naming it and the limit. The mesh's material file counts too, and the
+// last include is a sparse file of kMaxInputFileBytes that is never read (were it read, the
+// error would be about its NUL bytes).
+TEST(WorkLimits, BytesOfAllFilesTogetherStopAtTheLoadLimitBeforeTheFileIsRead) {
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("eclair-bytes-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(folder / name) << text;
+        return std::uint64_t(text.size());
+    };
+    const std::uint64_t mtlBytes = write("tri.mtl", "newmtl red\nKd 1 0 0\n");
+    const std::uint64_t total =
+        mtlBytes +
+        write("main.json", R"({"materials": {"m": {}}, "objects": [{"type": "mesh", "file": "tri.obj"}, {"type": "include", "file": "big.json"}]})") +
+        write("tri.obj", "mtllib tri.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    std::filesystem::resize_file(folder / "big.json", 0);
+    const std::string main = (folder / "main.json").string();
+    const std::string withoutBig = errorOf([&] { loadScene(main, total); });
+    std::filesystem::resize_file(folder / "big.json", kMaxInputFileBytes);
+    const std::string big = errorOf([&] { loadScene(main, total + kMaxInputFileBytes - 1); });
+    const std::string mtl = errorOf([&] { loadScene(main, total - 1); });
+    std::filesystem::remove_all(folder);
+    // An empty big.json is itself an error (not JSON): the bytes before it were all read.
+    EXPECT_NE(withoutBig.find("objects[1].file: in \"big.json\""), std::string::npos) << withoutBig;
+    EXPECT_EQ(withoutBig.find("limit"), std::string::npos) << withoutBig;
+    EXPECT_NE(big.find((folder / "big.json").string() + ": scene file of 1073741824 bytes takes the load past its limit of " +
+                       std::to_string(total + kMaxInputFileBytes - 1) + " bytes read in all (" + std::to_string(total) +
+                       " read before it"),
+              std::string::npos)
+        << big;
+    EXPECT_NE(mtl.find("tri.mtl: material file of " + std::to_string(mtlBytes) + " bytes takes the load past its limit of " +
+                       std::to_string(total - 1)),
+              std::string::npos)
+        << mtl;
+    EXPECT_EQ(kMaxLoadBytes, std::uint64_t(4) << 30);
 }
 
 TEST(WorkLimits, NffPolygonOverTheVertexLimitIsRefusedBeforeItsVertices) {

@@ -229,13 +229,18 @@ Scene parseObj(std::string_view text, const std::string& sourceName, const MtlLi
     return parser.finish();
 }
 
-Scene readObj(const std::string& path) {
-    const std::string text = readTextFile(path, "OBJ file");
+Scene readObj(const std::string& path, ReadBudget& budget) {
+    const std::string text = readTextFile(path, "OBJ file", &budget);
     const fs::path directory = fs::path(path).parent_path();
     return parseObj(text, path, [&](const std::string& name) {
         const fs::path mtl = findMtl(directory, name);
-        return MtlLibrary{mtl.string(), readTextFile(mtl.string(), "material file")};
+        return MtlLibrary{mtl.string(), readTextFile(mtl.string(), "material file", &budget)};
     });
+}
+
+Scene readObj(const std::string& path) {
+    ReadBudget budget;
+    return readObj(path, budget);
 }
 
 void frameMeshScene(Scene& scene) {

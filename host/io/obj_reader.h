@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "io/text_file.h"
 #include "scene/polygon_triangulation.h"
 #include "scene/scene.h"
 
@@ -20,6 +21,8 @@ inline constexpr std::size_t kMaxFaceVertices = kMaxPolygonVertices;
 // for malformed input (bad numbers, NaN, face indices out of range, short or oversized faces,
 // missing .mtl).
 Scene readObj(const std::string& path);
+// The same, counting the OBJ and its material files in one load's `budget` (io/text_file.h).
+Scene readObj(const std::string& path, ReadBudget& budget);
 
 // A material library an OBJ names: where it was found (for messages) and its text.
 struct MtlLibrary {

@@ -23,11 +23,12 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 // Where a scene is being loaded from: the folder relative paths start in, the chain of files
-// being included (to refuse cycles), and how many files the whole load has read so far.
+// being included (to refuse cycles), and how many files and bytes the whole load has read so far.
 struct LoadContext {
     fs::path directory;
     std::vector<std::string> chain;  // canonical paths, outermost first
     std::shared_ptr<std::size_t> filesRead = std::make_shared<std::size_t>(0);
+    std::shared_ptr<ReadBudget> bytesRead = std::make_shared<ReadBudget>();
 };
 
 // Counts one more file (scene, include or mesh) read by this load; refuses the one past the limit.
@@ -288,7 +289,7 @@ void readObject(ObjectReader r, Scene& scene, const std::map<std::string, std::u
                 std::string ext = path.extension().string();
                 if (ext != ".obj" && ext != ".OBJ") r.fail("file", "a mesh must be an .obj file (use \"include\" for scenes)");
                 countFile(context, path.string());
-                part = readObj(path.string());
+                part = readObj(path.string(), *context.bytesRead);
             } else {
                 options.lights = r.boolean("lights", true);
                 part = loadSceneFile(path.string(), context);
@@ -389,11 +390,11 @@ Scene loadSceneFile(const std::string& path, LoadContext context) {
 
     const std::string ext = lowerExtension(path);
     if (ext == ".obj") {
-        Scene scene = readObj(path);
+        Scene scene = readObj(path, *context.bytesRead);
         frameMeshScene(scene);
         return scene;
     }
-    const std::string text = readTextFile(path, "scene file");
+    const std::string text = readTextFile(path, "scene file", context.bytesRead.get());
     if (ext == ".nff") return parseNff(text, path);
     if (ext == ".json") return parseJson(text, path, context);
     throw SceneError(path + ": unknown scene format \"" + ext + "\" (expected .json, .nff or .obj)");
@@ -409,8 +410,10 @@ Scene parseSceneJson(std::string_view text, const std::string& sourceName) {
     return scene;
 }
 
-Scene loadScene(const std::string& path) {
-    Scene scene = loadSceneFile(path, LoadContext{});
+Scene loadScene(const std::string& path, std::uint64_t maxBytes) {
+    LoadContext context;
+    context.bytesRead->limit = maxBytes;
+    Scene scene = loadSceneFile(path, context);
     requireValidScene(scene, path);
     return scene;
 }

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
+#include "io/text_file.h"
 #include "scene/scene.h"
 
 namespace eclair {
@@ -20,7 +22,9 @@ inline constexpr std::size_t kMaxSceneFiles = 1024;
 // (sceneProblem, scene/scene_validation.h). Throws SceneError naming the file and the JSON path
 // or the line (line and column for malformed JSON) of the first problem, or, for what only the
 // whole model shows (a mesh scaled to zero area), the model's key ("triangles[4].vertices").
-Scene loadScene(const std::string& path);
+// `maxBytes` caps the bytes the load reads, every file together (io/text_file.h, kMaxLoadBytes),
+// checked before each file is read.
+Scene loadScene(const std::string& path, std::uint64_t maxBytes = kMaxLoadBytes);
 
 // Parses and validates JSON scene text; `sourceName` is used in messages and as Scene::sourcePath.
 Scene parseSceneJson(std::string_view text, const std::string& sourceName);

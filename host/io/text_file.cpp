@@ -1,5 +1,6 @@
 #include "io/text_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -25,7 +26,7 @@ struct FileDescriptor {
 
 }  // namespace
 
-std::string readTextFile(const std::string& path, const std::string& what) {
+std::string readTextFile(const std::string& path, const std::string& what, ReadBudget* budget) {
     // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
     FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
     if (file.fd < 0) throw SceneError(path + ": cannot open " + what + ": " + std::strerror(errno));
@@ -38,6 +39,14 @@ std::string readTextFile(const std::string& path, const std::string& what) {
                           " bytes (1 GiB)");
     };
     if (std::uint64_t(info.st_size) > kMaxInputFileBytes) throw tooLarge();
+    // The load's total: what it has read before this file plus `size` bytes of it.
+    const auto withinBudget = [&](std::uint64_t size) {
+        if (!budget || size <= budget->limit - std::min(budget->used, budget->limit)) return;
+        throw SceneError(path + ": " + what + " of " + std::to_string(size) + " bytes takes the load past its limit of " +
+                         std::to_string(budget->limit) + " bytes read in all (" + std::to_string(budget->used) +
+                         " read before it from the scene, its includes, meshes and material files)");
+    };
+    withinBudget(std::uint64_t(info.st_size));
     std::string text(static_cast<std::size_t>(info.st_size), '\0');
     std::size_t size = 0;
     char more[65536];
@@ -52,11 +61,13 @@ std::string readTextFile(const std::string& path, const std::string& what) {
         if (n == 0) break;
         if (!within) {
             if (size + std::size_t(n) > kMaxInputFileBytes) throw tooLarge();
+            withinBudget(size + std::size_t(n));
             text.append(more, std::size_t(n));
         }
         size += static_cast<std::size_t>(n);
     }
     text.resize(size);
+    if (budget) budget->used += size;
     return text;
 }
 

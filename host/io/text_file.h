@@ -13,11 +13,23 @@ namespace eclair {
 // The largest file any reader opens (docs/scene-format.md, "Limits"): 1 GiB.
 inline constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t(1) << 30;
 
+// The most bytes one load reads, all its files together (docs/scene-format.md, "Limits"): 4 GiB.
+// Without it 1024 files of 1 GiB each (kMaxSceneFiles, io/scene_loader.h) would be 1 TiB.
+inline constexpr std::uint64_t kMaxLoadBytes = std::uint64_t(4) << 30;
+
+// What one load has read so far, against its limit (kMaxLoadBytes unless a test says otherwise).
+struct ReadBudget {
+    std::uint64_t limit = kMaxLoadBytes;
+    std::uint64_t used = 0;
+};
+
 // The bytes of the regular file at `path` ("scene file", "material file" as `what` in messages).
 // Throws SceneError naming the path when it cannot be opened, is a directory, is not a regular
 // file (a FIFO, a device: never opened for reading, so never waited on), is larger than
-// kMaxInputFileBytes (checked before reading), or fails to read.
-std::string readTextFile(const std::string& path, const std::string& what);
+// kMaxInputFileBytes (checked before reading), or fails to read. With a `budget`, the file's size
+// is also checked against what the load has left before reading (and again as it is read, should
+// it grow), and added to `budget->used`.
+std::string readTextFile(const std::string& path, const std::string& what, ReadBudget* budget = nullptr);
 
 // Calls `line(text, number)` for each line of `text`, numbered from 1, without its terminator.
 // A line ends at "\n", "\r\n" or a lone "\r" (old Mac files), so every reader that uses this
