@@ -24,6 +24,7 @@ add_executable(eclair_tests
     multi_device_test.cpp
     name_suggestion_test.cpp
     nff_reader_test.cpp
+    numeric_flag_test.cpp
     limits_test.cpp
     obj_reader_test.cpp
     pipeline_cache_test.cpp

@@ -91,10 +91,13 @@ TEST_F(Cli, BadOverridesExitOneNamingTheKeyAndWriteNothing) {
         const char* flags;
         const char* expected;
     } cases[] = {
-        {"--width 0", "ok.json with the overrides: image.width: must be in [1, 16384] (got 0)"},
-        {"--height 16385", "ok.json with the overrides: image.height: must be in [1, 16384] (got 16385)"},
-        {"--max-depth 65", "ok.json with the overrides: render.max_depth: must be in [0, 64] (got 65)"},
-        {"--aa uniform --spp 0", "ok.json with the overrides: render.aa.spp: must be in [1, 4096]"},
+        // Out of a flag's own range: refused at the command line (tests/numeric_flag_test.cpp has
+        // every flag); in range but wrong with the scene's other settings: by the scene's checks.
+        {"--width 0", "eclair: error: --width: expected an integer in [1, 16384], got '0'"},
+        {"--height 16385", "eclair: error: --height: expected an integer in [1, 16384], got '16385'"},
+        {"--max-depth 65", "eclair: error: --max-depth: expected an integer in [0, 64], got '65'"},
+        {"--aa uniform --spp 0", "eclair: error: --spp: expected an integer in [1, 4096], got '0'"},
+        {"--aa adaptive --base-spp 4 --max-spp 4", "ok.json with the overrides: render.aa.max_spp: must be above base_spp"},
     };
     for (const auto& c : cases) {
         RunResult r = run("render " + scene + " -o " + path("out.png") + " --backend cpu " + c.flags);
@@ -104,13 +107,13 @@ TEST_F(Cli, BadOverridesExitOneNamingTheKeyAndWriteNothing) {
     EXPECT_TRUE(folderHoldsOnly(1)) << "no image written";
 }
 
-TEST_F(Cli, LabBenchmarksRefuseBadOverridesNamingTheKey) {
+TEST_F(Cli, LabBenchmarksRefuseBadOverridesNamingTheFlag) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     std::string scene = write("ok.json", kSmallScene);
     for (const char* command : {"bench", "bench-scenes"}) {
         RunResult r = runLab(std::string(command) + " " + scene + " --width 0 --repeat 1");
         EXPECT_EQ(r.exitCode, 1) << command << ": " << r.output;
-        EXPECT_NE(r.output.find("ok.json with the overrides: image.width: must be in [1, 16384] (got 0)"), std::string::npos)
+        EXPECT_NE(r.output.find("eclair-lab: error: --width: expected an integer in [1, 16384], got '0'"), std::string::npos)
             << command << ": " << r.output;
     }
 }
@@ -315,14 +318,14 @@ TEST_F(Cli, AntialiasingFlagsOverrideTheSceneAndAreChecked) {
     EXPECT_NE(r.output.find("rays        camera 768,"), std::string::npos) << r.output;  // 16 x 12 x 4
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --max-spp 48");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("ok.json with the overrides: render.aa.max_spp: must be a power of 2"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: --max-spp: expected a power of 2 in [2, 1024], got '48'"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --base-spp 4 --max-spp 16 --sweep-ups 0");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("antialias   adaptive, base 4 spp, up to 16"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("sweep-up"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --backend cpu --aa adaptive --base-spp 3");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("with the overrides: render.aa.base_spp: must be 1, 2 or 4"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("eclair: error: --base-spp: expected 1, 2 or 4, got '3'"), std::string::npos) << r.output;
     r = run("render " + scene + " -o " + path("out.pfm") + " --aa blurry");
     EXPECT_NE(r.exitCode, 0) << r.output;
 }

@@ -6,13 +6,19 @@
 #include <filesystem>
 #include <vector>
 
+#include "cli/number_check.h"
 #include "cli/program_command_line.h"
+#include "render_limits.h"
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
+#include "scene/scene_validation.h"
 #include "vulkan/device_description.h"
 
 namespace eclair {
 namespace {
+
+// --seed: render.aa.seed is 32 bits.
+constexpr long long kMaxSeed = 4294967295LL;
 
 const char* const kExitStatus =
     "Exit status: 0 success; 1 bad input (scene file, output name, command-line value, images that cannot be\n"
@@ -128,21 +134,28 @@ CLI::App* addExplainCommand(ProgramCommandLine& cli, ExplainOptions& e) {
     explain->add_option_function<std::vector<int>>(
                 "--pixel", [&e](const std::vector<int>& xy) { e.x = xy[0]; e.y = xy[1]; },
                 "The pixel, column X and row Y from the top-left corner (required)")
+        ->check(integerIn(0, gpu::kMaxImageSide - 1))
         ->required()
         ->expected(2)
         ->delimiter(',')
         ->option_text("X,Y");
     explain->add_option("--sample", e.sample,
                         "Explain sample K of the pixel's antialiasing pattern (default: the pixel centre)")
+        ->check(integerIn(0, kMaxUniformSpp - 1))
         ->option_text("K");
     explain->add_option("--max-depth", e.overrides.maxDepth, "Maximum ray-tree depth, 0 to 64 (default: the scene's render.max_depth)")
+        ->check(integerIn(0, kMaxRayDepth))
         ->option_text("D");
     explain->add_flag_callback("--no-shadows", [&e] { e.overrides.shadows = false; }, "Trace no shadow rays (default: the scene's render.shadows)");
     cli.addChoiceOption(explain, "--aa", {"none", "uniform", "adaptive"},
                         [&e](const std::string& mode) { e.overrides.aaMode = aaModeNamed(mode); },
                         "Antialiasing whose sample --sample picks (default: the scene's render.aa.mode)");
-    explain->add_option("--spp", e.overrides.spp, "Uniform: samples per pixel (default: the scene's render.aa.spp)")->option_text("N");
-    explain->add_option("--seed", e.overrides.seed, "Sample pattern seed (default: the scene's render.aa.seed)")->option_text("N");
+    explain->add_option("--spp", e.overrides.spp, "Uniform: samples per pixel (default: the scene's render.aa.spp)")
+        ->check(integerIn(1, kMaxUniformSpp))
+        ->option_text("N");
+    explain->add_option("--seed", e.overrides.seed, "Sample pattern seed (default: the scene's render.aa.seed)")
+        ->check(integerIn(0, kMaxSeed))
+        ->option_text("N");
     cli.addChoiceOption(explain, "--backend", {"vulkan", "cpu"},
                         [&e](const std::string& name) { e.backend = name == "cpu" ? Backend::Cpu : Backend::Vulkan; },
                         "cpu: the CPU reference only; vulkan: also the GPU's values, failing without a device "
@@ -171,10 +184,10 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
                        "Output image, .png, .exr, .hdr or .pfm (default: <scene name>.png in the current folder)")
         ->option_text("PATH");
     render->add_option("--bit-depth", r.bitDepth, "Bits per channel: PNG 8 or 16 (default 8); EXR 16 (half, default) or 32 (float)")
-        ->check(CLI::IsMember({8, 16, 32}).description(""))
+        ->check(integerOf({8, 16, 32}))
         ->option_text("8|16|32");
     render->add_option("--exposure", r.exposure, "Multiply the image by 2^EV before the transfer, EV in [-64, 64] (default 0)")
-        ->check(CLI::Range(-64.0, 64.0).description(""))
+        ->check(numberIn(-64.0, 64.0))
         ->option_text("EV");
     cli.addChoiceOption(render, "--transfer", {"srgb", "linear"},
                     [&r](const std::string& name) { r.transfer = transferNamed(name); },
@@ -190,27 +203,35 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     render->add_option("--scale", r.scale,
                        "Multiply width and height by F, rounded to the nearest pixel (halves away from zero), at "
                        "least 1: a quick preview with 0.25 (default 1)")
-        ->check(CLI::Range(1e-4, 16.0).description(""))
+        ->check(numberIn(1e-4, 16.0))
         ->option_text("F");
     render->add_option("--max-depth", s.maxDepth, "Maximum ray-tree depth, 0 to 64 (default: the scene's render.max_depth)")
+        ->check(integerIn(0, kMaxRayDepth))
         ->option_text("D");
     render->add_flag_callback("--no-shadows", [&s] { s.shadows = false; }, "Trace no shadow rays (default: the scene's render.shadows)");
     cli.addChoiceOption(render, "--aa", {"none", "uniform", "adaptive"},
                     [&s](const std::string& mode) { s.aaMode = aaModeNamed(mode); },
                     "Antialiasing: none (pixel centres), uniform or adaptive (default: the scene's render.aa.mode; "
                     "--spp implies uniform, the adaptive settings imply adaptive)");
-    render->add_option("--spp", s.spp, "Uniform: samples per pixel, 1 to 4096 (default: the scene's render.aa.spp, else 16)")->option_text("N");
+    render->add_option("--spp", s.spp, "Uniform: samples per pixel, 1 to 4096 (default: the scene's render.aa.spp, else 16)")
+        ->check(integerIn(1, kMaxUniformSpp))
+        ->option_text("N");
     render->add_option("--threshold", s.threshold,
                        "Adaptive: sRGB difference that refines, in (0, 1] (default: the scene's render.aa.threshold, else 1/32)")
+        ->check(numberIn(0.0, 1.0, true))
         ->option_text("T");
     render->add_option("--base-spp", s.baseSpp, "Adaptive: samples of the first pass, 1, 2 or 4 (default: the scene's render.aa.base_spp, else 2)")
+        ->check(integerOf({1, 2, 4}))
         ->option_text("B");
     render->add_option("--max-spp", s.maxSpp, "Adaptive: most samples per pixel, a power of 2 (default: the scene's render.aa.max_spp, else 32)")
+        ->check(powerOfTwoIn(2, kMaxAdaptiveSpp))
         ->option_text("M");
     render->add_option("--sweep-ups", s.sweepUps,
                        "Adaptive: levels at max_spp for what propagation finds late, 0 to 2 (default: the scene's render.aa.sweep_ups, else 2)")
+        ->check(integerIn(0, kMaxSweepUps))
         ->option_text("S");
     render->add_option("--seed", s.seed, "Sample pattern seed for uniform and adaptive antialiasing (default: the scene's render.aa.seed, else 0)")
+        ->check(integerIn(0, kMaxSeed))
         ->option_text("N");
     addThreadsOption(render, r.threads, "CPU backend: threads");
     std::string tile;
@@ -255,7 +276,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     compare->add_flag("--as-stored", c.asStored,
                       "Compare the stored values even where the files' transfers differ (a linear PNG against an sRGB one)");
     compare->add_option("--max-rmse", c.maxRmse, "Exit with status 1 when the RMSE is above X (for scripts and CI)")
-        ->check(CLI::NonNegativeNumber.description(""))
+        ->check(numberAtLeast(0.0))
         ->option_text("X");
 
     MergeOptions& m = out.merge;

@@ -13,6 +13,7 @@ add_library(eclair_cli STATIC
     help_formatter.cpp
     help_pages.cpp
     name_suggestion.cpp
+    number_check.cpp
     program_command_line.cpp
     ${ECLAIR_BUILD_VERSION_CPP})
 add_dependencies(eclair_cli eclair_build_version)

@@ -9,6 +9,8 @@
 #include "cli/help_formatter.h"
 #include "cli/help_pages.h"
 #include "cli/name_suggestion.h"
+#include "cli/number_check.h"
+#include "render_limits.h"
 
 namespace eclair {
 namespace {
@@ -174,14 +176,16 @@ CLI::Option* addDeviceOption(CLI::App* command, std::string& device) {
 
 CLI::Option* addThreadsOption(CLI::App* command, unsigned& threads, const std::string& description) {
     return command->add_option("--threads", threads, description + " (default 0: one per hardware thread)")
-        ->check(CLI::Range(0u, 1024u).description(""))
+        ->check(integerIn(0, 1024))
         ->option_text("N");
 }
 
 void addImageSizeOptions(CLI::App* command, SceneOverrides& overrides, const std::string& overridden) {
     command->add_option("--width", overrides.width, "Image width in pixels, 1 to 16384 (default: " + overridden + "'s image.width)")
+        ->check(integerIn(1, gpu::kMaxImageSide))
         ->option_text("W");
     command->add_option("--height", overrides.height, "Image height in pixels, 1 to 16384 (default: " + overridden + "'s image.height)")
+        ->check(integerIn(1, gpu::kMaxImageSide))
         ->option_text("H");
 }
 

@@ -6,8 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
+#include <string_view>
 #include <sstream>
 
+#include "cli/number_check.h"
 #include "io/image_io.h"
 #include "io/scene_loader.h"
 #include "io/text_file.h"
@@ -81,12 +84,22 @@ Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps) {
 
 // "BASE:INVERSE:MAX[:SWEEP]" -> an adaptive run; throws SceneError naming the option on a bad value.
 Run parseAdaptiveSetting(const std::string& text) {
-    int base = 0, inverse = 0, maxSpp = 0, sweepUps = Antialiasing{}.sweepUps;
-    char tail = 0;
-    const int fields = std::sscanf(text.c_str(), "%d:%d:%d:%d%c", &base, &inverse, &maxSpp, &sweepUps, &tail);
-    if ((fields != 3 && fields != 4) || inverse < 1) {
-        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP], e.g. 2:32:32:2 (threshold 1/32)");
+    // Three or four whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges).
+    std::vector<int> fields;
+    for (std::size_t start = 0;;) {
+        const std::size_t colon = std::min(text.find(':', start), text.size());
+        const std::optional<long long> v = wholeInteger(std::string_view(text).substr(start, colon - start));
+        fields.push_back(v && *v >= 0 && *v <= (1 << 20) ? int(*v) : -1);
+        if (colon == text.size()) break;
+        start = colon + 1;
     }
+    const bool valid = (fields.size() == 3 || fields.size() == 4) && std::ranges::find(fields, -1) == fields.end();
+    if (!valid || fields[1] < 1) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP], integers, INVERSE in [1, 1048576], "
+                         "e.g. 2:32:32:2 (threshold 1/32)");
+    }
+    const int base = fields[0], inverse = fields[1], maxSpp = fields[2];
+    const int sweepUps = fields.size() == 4 ? fields[3] : Antialiasing{}.sweepUps;
     Run run = adaptiveRun(base, inverse, maxSpp, sweepUps);
     if (const std::string problem = antialiasingProblem(run.aa); !problem.empty()) {
         throw SceneError("--adaptive \"" + text + "\": " + problem);

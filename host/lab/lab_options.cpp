@@ -1,8 +1,10 @@
 #include "lab/lab_options.h"
 
-#include <cstdio>
+#include <string_view>
 
+#include "cli/number_check.h"
 #include "cli/program_command_line.h"
+#include "render_limits.h"
 #include "vulkan/device_description.h"
 
 namespace eclair {
@@ -11,17 +13,19 @@ namespace {
 CLI::Option* addRepeatOption(CLI::App* command, int& repeat, int most, const std::string& what) {
     return command->add_option("--repeat", repeat, "Best of N " + what + " for each timing, 1 to " + std::to_string(most) +
                                                        " (default " + std::to_string(repeat) + ")")
-        ->check(CLI::Range(1, most).description(""))
+        ->check(integerIn(1, most))
         ->option_text("N");
 }
 
-// "WxH" with both in [1, 16384].
+// "WxH" with both integers in [1, 16384].
 std::optional<std::pair<int, int>> parseImageSize(const std::string& text) {
-    int w = 0, h = 0;
-    char x = 0, rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x') return std::nullopt;
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
-    return std::pair{w, h};
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    const std::optional<long long> w = wholeInteger(std::string_view(text).substr(0, x));
+    const std::optional<long long> h = wholeInteger(std::string_view(text).substr(x + 1));
+    const auto side = [](std::optional<long long> v) { return v && *v >= 1 && *v <= gpu::kMaxImageSide; };
+    if (!side(w) || !side(h)) return std::nullopt;
+    return std::pair{int(*w), int(*h)};
 }
 
 }  // namespace
@@ -52,16 +56,16 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     CLI::App* gpuBench = cli.addCommand("bench-gpu", "Real-GPU benchmark (scripts/gpu-bench.sh): camera, shadow and secondary Mrays/s by image and tile size, GPU vs CPU on a crop");
     gpuBench->add_option("SCENES", gb.scenes, "Scene files besides the generated one (e.g. bunny.obj)");
     gpuBench->add_option("--generated-triangles", gb.generatedTriangles, "Triangles of the generated height field, 0 for none (default 1000000)")
-        ->check(CLI::Range(std::uint64_t(0), std::uint64_t(20000000)).description(""))
+        ->check(integerIn(0, 20000000))
         ->option_text("N");
     gpuBench->add_option("--sizes", sizes, "Image sizes WxH (default 1920x1080 3840x2160)")
-        ->check(CLI::Validator([](std::string& v) { return parseImageSize(v) ? std::string() : "expected WxH, each 1 to 16384, got " + v; }, "WxH"))
+        ->check(CLI::Validator([](std::string& v) { return parseImageSize(v) ? std::string() : "expected WxH, each an integer in [1, 16384], got '" + v + "'"; }, "WxH"))
         ->option_text("WxH ...");
     gpuBench->add_option("--tiles", gb.tiles, "Tile sides to sweep, each 8 to 4096 (default 256 512 1024)")
-        ->check(CLI::Range(8u, 4096u).description(""))
+        ->check(integerIn(8, 4096))
         ->option_text("N ...");
     gpuBench->add_option("--crop", gb.crop, "Side of the centre crop rendered by the CPU reference, 1 to 1024 (default 64)")
-        ->check(CLI::Range(1, 1024).description(""))
+        ->check(integerIn(1, 1024))
         ->option_text("N");
     addDeviceOption(gpuBench, gb.device);
     addThreadsOption(gpuBench, gb.threads, "CPU reference threads");
@@ -83,10 +87,10 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
     aaBench->add_option("SCENES", ab.scenes, "Scene files")->required();
-    aaBench->add_option("--width", ab.width, "Image width, 8 to 4096 (default 160)")->check(CLI::Range(8, 4096).description(""))->option_text("W");
-    aaBench->add_option("--height", ab.height, "Image height, 8 to 4096 (default 120)")->check(CLI::Range(8, 4096).description(""))->option_text("H");
+    aaBench->add_option("--width", ab.width, "Image width, 8 to 4096 (default 160)")->check(integerIn(8, 4096))->option_text("W");
+    aaBench->add_option("--height", ab.height, "Image height, 8 to 4096 (default 120)")->check(integerIn(8, 4096))->option_text("H");
     aaBench->add_option("--reference-spp", ab.referenceSpp, "Samples per pixel of each of the two reference renders, 16 to 4096 (default 256)")
-        ->check(CLI::Range(16, 4096).description(""))
+        ->check(integerIn(16, 4096))
         ->option_text("N");
     aaBench->add_option("--cache", ab.cacheDir, "Folder for cached references (default: <out>/cache)")->option_text("DIR");
     aaBench->add_option("--out", ab.outDir, "Folder for aa-report.csv, aa-report.md and the plots (default: aa-report)")->option_text("DIR");
