@@ -211,7 +211,7 @@ TEST(WorkLimits, BytesOfAllFilesTogetherStopAtTheLoadLimitBeforeTheFileIsRead) {
         mtlBytes +
         write("main.json", R"({"materials": {"m": {}}, "objects": [{"type": "mesh", "file": "tri.obj"}, {"type": "include", "file": "big.json"}]})") +
         write("tri.obj", "mtllib tri.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    std::filesystem::resize_file(folder / "big.json", 0);
+    write("big.json", "");
     const std::string main = (folder / "main.json").string();
     const std::string withoutBig = errorOf([&] { loadScene(main, total); });
     std::filesystem::resize_file(folder / "big.json", kMaxInputFileBytes);

@@ -89,6 +89,7 @@ TEST(NumericFlags, EveryBadValueIsRefusedNamingTheFlagAndTheAcceptedRange) {
         if (f.flag != "--sizes") values.insert(values.end(), kRefusedEverywhere.begin(), kRefusedEverywhere.end());
         for (const std::string& value : values) {
             if (f.flag.empty() && value == "1,5") continue;  // --pixel 0,1,5: three values, not a bad one
+            if (f.flag == "--max-rmse" && value == "18446744073709551616") continue;  // 1.8e19: an RMSE bound it takes
             const std::string arguments = withValue(f, value);
             SCOPED_TRACE((f.lab ? "eclair-lab " : "eclair ") + arguments);
             const RunResult r = f.lab ? test::runLab(arguments) : test::run(arguments);
