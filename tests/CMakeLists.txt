@@ -10,6 +10,7 @@ add_executable(eclair_tests
     cli_test.cpp
     command_line_test.cpp
     compare_test.cpp
+    decimal_number_test.cpp
     frame_footprint_test.cpp
     gpu_bench_test.cpp
     gpu_layout_test.cpp

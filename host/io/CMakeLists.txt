@@ -1,6 +1,7 @@
 # Files in and out: the JSON, NFF and OBJ/MTL scene readers with includes, and image files
 # (written by image_io, read back by image_reader; PNG through libpng, EXR through OpenEXR).
 add_library(eclair_io STATIC
+    decimal_number.cpp
     exr_file.cpp
     hdr_file.cpp
     image_io.cpp

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "io/decimal_number.h"
 #include "scene/errors.h"
 
 namespace eclair {
@@ -106,6 +107,7 @@ bool parseNumber(std::string_view token, double& value) {
     const char* first = token.data();
     const char* last = token.data() + token.size();
     if (first != last && *first == '+') ++first;
+    if (parseShortDecimal(std::string_view(first, std::size_t(last - first)), value)) return true;
     auto [end, ec] = std::from_chars(first, last, value);
     return ec == std::errc() && end == last;
 }

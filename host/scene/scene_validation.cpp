@@ -1,6 +1,8 @@
 #include "scene/scene_validation.h"
 
+#include <array>
 #include <cmath>
+#include <string_view>
 #include <initializer_list>
 #include <sstream>
 
@@ -37,81 +39,81 @@ SceneProblem firstOf(std::initializer_list<SceneProblem> problems) {
     return {};
 }
 
-SceneProblem finite(const std::string& key, double v) {
-    if (!std::isfinite(v)) return {key, "must be finite" + got(v)};
+SceneProblem finite(std::string_view key, double v) {
+    if (!std::isfinite(v)) return {std::string(key), "must be finite" + got(v)};
     return {};
 }
 
-SceneProblem positive(const std::string& key, double v) {
+SceneProblem positive(std::string_view key, double v) {
     if (SceneProblem p = finite(key, v)) return p;
-    if (!(v > 0.0)) return {key, "must be > 0" + got(v)};
+    if (!(v > 0.0)) return {std::string(key), "must be > 0" + got(v)};
     return {};
 }
 
-SceneProblem nonNegative(const std::string& key, double v, double hi) {
+SceneProblem nonNegative(std::string_view key, double v, double hi) {
     if (SceneProblem p = finite(key, v)) return p;
-    if (!(v >= 0.0)) return {key, "must be >= 0" + got(v)};
-    if (!(v <= hi)) return {key, "must be <= " + formatted(hi) + got(v)};
+    if (!(v >= 0.0)) return {std::string(key), "must be >= 0" + got(v)};
+    if (!(v <= hi)) return {std::string(key), "must be <= " + formatted(hi) + got(v)};
     return {};
 }
 
-SceneProblem inRange(const std::string& key, double v, double lo, double hi) {
+SceneProblem inRange(std::string_view key, double v, double lo, double hi) {
     if (!(v >= lo && v <= hi)) {
         std::ostringstream range;
         range << "must be in [" << lo << ", " << hi << "]";
-        return {key, range.str() + got(v)};
+        return {std::string(key), range.str() + got(v)};
     }
     return {};
 }
 
-SceneProblem inRange(const std::string& key, int v, int lo, int hi) {
+SceneProblem inRange(std::string_view key, int v, int lo, int hi) {
     if (v < lo || v > hi) {
-        return {key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(v) + ")"};
+        return {std::string(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(v) + ")"};
     }
     return {};
 }
 
 // Finite, each component within +-kMaxCoordinate.
-SceneProblem finiteVector(const std::string& key, const Vec3& v) {
+SceneProblem finiteVector(std::string_view key, const Vec3& v) {
     for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(v[i])) return {key, "element " + std::to_string(i) + " is not finite" + got(v[i])};
+        if (!std::isfinite(v[i])) return {std::string(key), "element " + std::to_string(i) + " is not finite" + got(v[i])};
         if (!(std::abs(v[i]) <= kMaxCoordinate)) {
-            return {key, "element " + std::to_string(i) + " must be in [-" + formatted(kMaxCoordinate) + ", " +
+            return {std::string(key), "element " + std::to_string(i) + " must be in [-" + formatted(kMaxCoordinate) + ", " +
                              formatted(kMaxCoordinate) + "]" + got(v[i])};
         }
     }
     return {};
 }
 
-SceneProblem nonNegativeVector(const std::string& key, const Vec3& v, double hi) {
+SceneProblem nonNegativeVector(std::string_view key, const Vec3& v, double hi) {
     for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(v[i])) return {key, "element " + std::to_string(i) + " is not finite" + got(v[i])};
-        if (!(v[i] >= 0.0)) return {key, "element " + std::to_string(i) + " must be >= 0" + got(v[i])};
-        if (!(v[i] <= hi)) return {key, "element " + std::to_string(i) + " must be <= " + formatted(hi) + got(v[i])};
+        if (!std::isfinite(v[i])) return {std::string(key), "element " + std::to_string(i) + " is not finite" + got(v[i])};
+        if (!(v[i] >= 0.0)) return {std::string(key), "element " + std::to_string(i) + " must be >= 0" + got(v[i])};
+        if (!(v[i] <= hi)) return {std::string(key), "element " + std::to_string(i) + " must be <= " + formatted(hi) + got(v[i])};
     }
     return {};
 }
 
 // f(d) = 1 / (a0 + a1 d + a2 d^2): coefficients in [0, kMaxAttenuation], not all zero.
-SceneProblem attenuation(const std::string& key, const Vec3& a) {
+SceneProblem attenuation(std::string_view key, const Vec3& a) {
     if (SceneProblem p = nonNegativeVector(key, a, kMaxAttenuation)) return p;
-    if (a == Vec3(0.0)) return {key, "attenuation [a0, a1, a2] must not be all zero"};
+    if (a == Vec3(0.0)) return {std::string(key), "attenuation [a0, a1, a2] must not be all zero"};
     return {};
 }
 
-SceneProblem nonZeroVector(const std::string& key, const Vec3& v) {
+SceneProblem nonZeroVector(std::string_view key, const Vec3& v) {
     if (SceneProblem p = finiteVector(key, v)) return p;
-    if (glm::length(v) == 0.0) return {key, "must not be the zero vector"};
+    if (glm::length(v) == 0.0) return {std::string(key), "must not be the zero vector"};
     return {};
 }
 
-SceneProblem unitVector(const std::string& key, const Vec3& v) {
+SceneProblem unitVector(std::string_view key, const Vec3& v) {
     if (SceneProblem p = finiteVector(key, v)) return p;
     const double length = glm::length(v);
     if (!(std::abs(length - 1.0) <= kUnitLengthTolerance)) {
         std::ostringstream text;
         text << "must be a unit vector (length " << length << ")";
-        return {key, text.str()};
+        return {std::string(key), text.str()};
     }
     return {};
 }
@@ -128,7 +130,8 @@ template <typename Primitive>
 SceneProblem primitivesProblem(const char* list, const std::vector<Primitive>& primitives,
                                SceneProblem (*problemOf)(const Primitive&), std::size_t materials) {
     for (std::size_t i = 0; i < primitives.size(); ++i) {
-        if (SceneProblem p = under(indexed(list, i), problemOf(primitives[i]))) return p;
+        // The key text is built only for a problem: nothing per primitive otherwise.
+        if (SceneProblem p = problemOf(primitives[i])) return under(indexed(list, i), std::move(p));
         if (primitives[i].material >= materials) {
             return {indexed(list, i) + ".material", "index " + std::to_string(primitives[i].material) +
                                                         " is out of range (the scene has " + std::to_string(materials) +
@@ -141,7 +144,7 @@ SceneProblem primitivesProblem(const char* list, const std::vector<Primitive>& p
 template <typename Light>
 SceneProblem lightsProblem(const char* list, const std::vector<Light>& lights, SceneProblem (*problemOf)(const Light&)) {
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        if (SceneProblem p = under(indexed(list, i), problemOf(lights[i]))) return p;
+        if (SceneProblem p = problemOf(lights[i])) return under(indexed(list, i), std::move(p));
     }
     return {};
 }
@@ -229,14 +232,17 @@ SceneProblem sphereProblem(const Sphere& s) {
 }
 
 SceneProblem triangleProblem(const Triangle& t) {
+    // Keys as literals: no string is built for a valid triangle.
+    constexpr std::array<std::string_view, 3> vertexKeys{"vertices.0", "vertices.1", "vertices.2"};
+    constexpr std::array<std::string_view, 3> normalKeys{"normals.0", "normals.1", "normals.2"};
     for (std::size_t k = 0; k < 3; ++k) {
-        if (SceneProblem p = finiteVector("vertices." + std::to_string(k), t.vertex[k])) return p;
+        if (SceneProblem p = finiteVector(vertexKeys[k], t.vertex[k])) return p;
     }
     if (glm::length(glm::cross(t.vertex[1] - t.vertex[0], t.vertex[2] - t.vertex[0])) == 0.0) {
         return {"vertices", "degenerate triangle (zero area)"};
     }
     for (std::size_t k = 0; k < 3 && t.smooth; ++k) {
-        if (SceneProblem p = unitVector("normals." + std::to_string(k), t.normal[k])) return p;
+        if (SceneProblem p = unitVector(normalKeys[k], t.normal[k])) return p;
     }
     return {};
 }
@@ -268,7 +274,9 @@ SceneProblem sceneProblem(const Scene& s) {
     }
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
         const Material& m = s.materials[i];
-        if (SceneProblem p = under(m.name.empty() ? indexed("materials", i) : "materials." + m.name, materialProblem(m))) return p;
+        if (SceneProblem p = materialProblem(m)) {
+            return under(m.name.empty() ? indexed("materials", i) : "materials." + m.name, std::move(p));
+        }
     }
     const std::size_t materials = s.materials.size();
     return firstOf({lightsProblem("point_lights", s.pointLights, pointLightProblem),
