@@ -2,7 +2,10 @@
 // bad OBJ input names the file and line.
 #include <cmath>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <iostream>
+#include <random>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -114,6 +117,51 @@ TEST_F(ObjReader, BadInputNamesFileAndLine) {
               "bad.obj:1: mtllib: material file \"missing.mtl\" not fou");
     EXPECT_EQ(errorFor("v 0 0 0\n"), "bad.obj: the OBJ file has no faces with area");
     EXPECT_EQ(errorFor(std::string(kQuad) + "f 1 2 3\n  f 1 3"), "bad.obj:6: a face needs at least 3 vertices, got 2");
+}
+
+// Plain "v x y z" lines take a one-pass path; the same lines with a comment after them take the
+// general one (split into words, each number through parseNumber). Both give the same bits.
+TEST_F(ObjReader, PlainVertexLinesReadLikeTheGeneralWay) {
+    const unsigned seed = 20261215;
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> coordinate(-1000.0, 1000.0);
+    std::string plain, commented;
+    const int count = 3000;
+    for (int i = 0; i < count; ++i) {
+        std::string line = "v";
+        for (int k = 0; k < 3; ++k) {
+            char number[40];
+            // 1 to 19 significant digits: short ones take the fast path, long ones from_chars.
+            std::snprintf(number, sizeof number, rng() % 2 ? " %.*g" : "\t%.*e", int(1 + rng() % 19), coordinate(rng));
+            line += number;
+        }
+        plain += line + "\n";
+        commented += line + " # vertex\n";
+    }
+    for (int i = 1; i + 2 <= count; i += 3) {
+        const std::string face = "f " + std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "\n";
+        plain += face;
+        commented += face;
+    }
+    const Scene a = readObj(write("plain.obj", plain));
+    const Scene b = readObj(write("commented.obj", commented));
+    ASSERT_EQ(a.triangles.size(), b.triangles.size()) << "seed " << seed;
+    ASSERT_GT(a.triangles.size(), std::size_t(count / 4)) << "seed " << seed;
+    for (std::size_t t = 0; t < a.triangles.size(); ++t) {
+        for (std::size_t k = 0; k < 3; ++k) {
+            ASSERT_EQ(a.triangles[t].vertex[k], b.triangles[t].vertex[k]) << "seed " << seed << ", triangle " << t;
+        }
+    }
+    // What the one-pass path does not take is read, or refused, the general way, at its line.
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 2000000\n"),
+              "bad.obj:2: \"2000000\" is out of range (coordinates must be within +-1e+06)");
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 1e\n"), "bad.obj:2: expected a number, got \"1e\"");
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 1.5.2\n"), "bad.obj:2: expected a number, got \"1.5.2\"");
+    EXPECT_EQ(errorFor("v 0 0 0\nvn 1 0\n"), "bad.obj:2: vn needs 3 numbers");
+    Scene w = readObj(write("w.obj", "v 0 0 0 1\nv +1 0 0\nv 0 1 0#c\nf 1 2 3\n"));
+    ASSERT_EQ(w.triangles.size(), 1u);
+    EXPECT_EQ(w.triangles[0].vertex[1], Vec3(1, 0, 0));
 }
 
 TEST_F(ObjReader, MissingFileNamesThePath) {

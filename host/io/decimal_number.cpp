@@ -11,52 +11,62 @@ constexpr std::array<double, 23> kExactPowersOfTen{1e0,  1e1,  1e2,  1e3,  1e4, 
                                                    1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                                    1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 constexpr std::uint64_t kMaxExactMantissa = std::uint64_t(1) << 53;
-constexpr int kMaxSignificantDigits = 19;  // 10^19 - 1 < 2^64: no overflow while accumulating
+constexpr std::ptrdiff_t kMaxMantissaDigits = 19;  // 10^19 - 1 < 2^64: no overflow accumulating
+constexpr int kMaxExponentDigitsValue = 1000;      // beyond any fast-path exponent
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+const char* skipDigits(const char* p, const char* last) {
+    while (p != last && isDigit(*p)) ++p;
+    return p;
+}
+
+std::uint64_t accumulate(std::uint64_t m, const char* p, const char* stop) {
+    for (; p != stop; ++p) m = m * 10 + std::uint64_t(*p - '0');
+    return m;
+}
+
 }  // namespace
 
-bool parseShortDecimal(std::string_view token, double& value) {
-    const char* p = token.data();
-    const char* const end = p + token.size();
-    const bool negative = p != end && *p == '-';
+const char* readShortDecimal(const char* first, const char* last, double& value) {
+    const char* p = first;
+    const bool negative = p != last && *p == '-';
     if (negative) ++p;
-    std::uint64_t mantissa = 0;
-    int significant = 0, fractionDigits = 0, mantissaDigits = 0;
-    const auto digit = [&](char c) {
-        ++mantissaDigits;
-        if (mantissa == 0 && c == '0') return;  // leading zeros are not significant
-        mantissa = mantissa * 10 + std::uint64_t(c - '0');
-        ++significant;
-    };
-    for (; p != end && isDigit(*p) && significant <= kMaxSignificantDigits; ++p) digit(*p);
-    if (p != end && *p == '.') {
-        for (++p; p != end && isDigit(*p) && significant <= kMaxSignificantDigits; ++p) {
-            digit(*p);
-            ++fractionDigits;
-        }
-    }
-    if (mantissaDigits == 0 || significant > kMaxSignificantDigits) return false;
+    const char* const integerBegin = p;
+    const char* const integerEnd = p = skipDigits(p, last);
+    const char* fractionBegin = p;
+    if (p != last && *p == '.') fractionBegin = ++p;
+    const char* const fractionEnd = p = skipDigits(p, last);
+    const std::ptrdiff_t digits = (integerEnd - integerBegin) + (fractionEnd - fractionBegin);
+    if (digits == 0 || digits > kMaxMantissaDigits) return nullptr;
     int exponent = 0;
-    if (p != end && (*p == 'e' || *p == 'E')) {
+    if (p != last && (*p == 'e' || *p == 'E')) {
         ++p;
-        const bool negativeExponent = p != end && *p == '-';
-        if (p != end && (*p == '-' || *p == '+')) ++p;
-        if (p == end) return false;
-        for (; p != end && isDigit(*p); ++p) {
+        const bool negativeExponent = p != last && *p == '-';
+        if (p != last && (*p == '-' || *p == '+')) ++p;
+        if (p == last || !isDigit(*p)) return nullptr;
+        for (; p != last && isDigit(*p); ++p) {
             exponent = exponent * 10 + (*p - '0');
-            if (exponent > 1000) return false;
+            if (exponent > kMaxExponentDigitsValue) return nullptr;
         }
         if (negativeExponent) exponent = -exponent;
     }
-    if (p != end || mantissa > kMaxExactMantissa) return false;
-    exponent -= fractionDigits;
-    if (exponent < -22 || exponent > 22) return false;
+    const std::uint64_t mantissa = accumulate(accumulate(0, integerBegin, integerEnd), fractionBegin, fractionEnd);
+    if (mantissa > kMaxExactMantissa) return nullptr;
+    exponent -= static_cast<int>(fractionEnd - fractionBegin);
+    if (exponent < -22 || exponent > 22) return nullptr;
     const double m = double(mantissa);
     const double magnitude = exponent >= 0 ? m * kExactPowersOfTen[std::size_t(exponent)]
                                            : m / kExactPowersOfTen[std::size_t(-exponent)];
     value = negative ? -magnitude : magnitude;
+    return p;
+}
+
+bool parseShortDecimal(std::string_view token, double& value) {
+    const char* const last = token.data() + token.size();
+    double read = 0.0;
+    if (readShortDecimal(token.data(), last, read) != last) return false;
+    value = read;
     return true;
 }
 

@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "io/decimal_number.h"
 #include "io/mtl_reader.h"
 #include "io/text_file.h"
 #include "scene/aabb.h"
@@ -52,6 +53,7 @@ public:
 
     void line(std::string_view text, int lineNumber) {
         lineNumber_ = lineNumber;
+        if (readPlainVector(text)) return;
         if (auto hash = text.find('#'); hash != std::string_view::npos) text = text.substr(0, hash);
         splitWords(text, words_);
         const std::vector<std::string_view>& w = words_;
@@ -120,6 +122,30 @@ public:
     }
 
 private:
+    // "v x y z" or "vn x y z", three short decimals in range and nothing else: the bulk of a mesh,
+    // read in one pass over the line. False for anything else (a fourth number, a comment, a long
+    // or bad number), which the general way then reads, with the same result or error.
+    bool readPlainVector(std::string_view text) {
+        const bool normal = text.size() > 2 && text[0] == 'v' && text[1] == 'n';
+        const std::size_t start = normal ? 2 : 1;
+        if (text.size() <= start || text[0] != 'v' || !isWordSpace(text[start])) return false;
+        const char* p = text.data() + start;
+        const char* const end = text.data() + text.size();
+        Vec3 v;
+        for (int k = 0; k < 3; ++k) {
+            while (p != end && isWordSpace(*p)) ++p;
+            double x = 0.0;
+            const char* const stop = readShortDecimal(p, end, x);
+            if (stop == nullptr || (stop != end && !isWordSpace(*stop)) || !(std::abs(x) <= kMaxCoordinate)) return false;
+            v[k] = x;
+            p = stop;
+        }
+        while (p != end && isWordSpace(*p)) ++p;
+        if (p != end) return false;
+        (normal ? normals_ : positions_).push_back(v);
+        return true;
+    }
+
     [[noreturn]] void fail(const std::string& message) const {
         throw SceneError(source_ + ":" + std::to_string(lineNumber_) + ": " + message);
     }

@@ -1,5 +1,6 @@
 #include "io/text_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -62,23 +63,26 @@ std::string readTextFile(const std::string& path, const std::string& what) {
 }
 
 void forEachLine(std::string_view text, const std::function<void(std::string_view, int)>& line) {
-    // One test per byte: find_first_of("\r\n") searches the set for every character.
+    // The next "\n" and the next "\r" are each found by memchr and searched again only once
+    // passed: a file without "\r" is searched for it once.
     const char* const end = text.data() + text.size();
+    const auto next = [end](const char* from, char c) {
+        const void* found = from < end ? std::memchr(from, c, std::size_t(end - from)) : nullptr;
+        return found ? static_cast<const char*>(found) : end;
+    };
     const char* p = text.data();
+    const char* newline = next(p, '\n');
+    const char* carriageReturn = next(p, '\r');
     int number = 0;
     while (p < end) {
-        const char* stop = p;
-        while (stop < end && *stop != '\n' && *stop != '\r') ++stop;
+        if (newline < p) newline = next(p, '\n');
+        if (carriageReturn < p) carriageReturn = next(p, '\r');
+        const char* stop = std::min(newline, carriageReturn);
         line(std::string_view(p, std::size_t(stop - p)), ++number);
         p = stop + 1;
         if (stop < end && *stop == '\r' && p < end && *p == '\n') ++p;
     }
 }
-
-namespace {
-// std::isspace in the C locale, without the call: space, \t, \n, \v, \f, \r.
-bool isSpace(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
-}  // namespace
 
 std::vector<std::string_view> splitWords(std::string_view line) {
     std::vector<std::string_view> words;
@@ -88,18 +92,19 @@ std::vector<std::string_view> splitWords(std::string_view line) {
 
 void splitWords(std::string_view line, std::vector<std::string_view>& words) {
     words.clear();
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && isSpace(line[i])) ++i;
-        const std::size_t start = i;
-        while (i < line.size() && !isSpace(line[i])) ++i;
-        if (i > start) words.push_back(line.substr(start, i - start));
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    while (p != end) {
+        while (p != end && isWordSpace(*p)) ++p;
+        const char* const start = p;
+        while (p != end && !isWordSpace(*p)) ++p;
+        if (p != start) words.emplace_back(start, std::size_t(p - start));
     }
 }
 
 std::string_view trimmed(std::string_view text) {
-    while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
-    while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
+    while (!text.empty() && isWordSpace(text.front())) text.remove_prefix(1);
+    while (!text.empty() && isWordSpace(text.back())) text.remove_suffix(1);
     return text;
 }
 

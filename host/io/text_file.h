@@ -24,6 +24,9 @@ std::string readTextFile(const std::string& path, const std::string& what);
 // agrees on what a line is.
 void forEachLine(std::string_view text, const std::function<void(std::string_view, int)>& line);
 
+// std::isspace in the C locale, without the call: space, \t, \n, \v, \f, \r.
+inline bool isWordSpace(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
 // The words of `line`, split at whitespace (std::isspace in the C locale: space, \t, \v, \f).
 std::vector<std::string_view> splitWords(std::string_view line);
 // The same into `words` (cleared first), reusing its storage: no allocation per line.
