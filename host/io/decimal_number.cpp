@@ -14,16 +14,13 @@ constexpr std::uint64_t kMaxExactMantissa = std::uint64_t(1) << 53;
 constexpr std::ptrdiff_t kMaxMantissaDigits = 19;  // 10^19 - 1 < 2^64: no overflow accumulating
 constexpr int kMaxExponentDigitsValue = 1000;      // beyond any fast-path exponent
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 
-const char* skipDigits(const char* p, const char* last) {
-    while (p != last && isDigit(*p)) ++p;
+// Reads digits from `p` into `m` (wrapping past 19 digits, which the caller refuses); returns
+// the first non-digit. One pass: the scan and the sum are the same loop.
+const char* readDigits(const char* p, const char* last, std::uint64_t& m) {
+    for (; p != last && isDigit(*p); ++p) m = m * 10 + std::uint64_t(*p - '0');
     return p;
-}
-
-std::uint64_t accumulate(std::uint64_t m, const char* p, const char* stop) {
-    for (; p != stop; ++p) m = m * 10 + std::uint64_t(*p - '0');
-    return m;
 }
 
 }  // namespace
@@ -32,11 +29,12 @@ const char* readShortDecimal(const char* first, const char* last, double& value)
     const char* p = first;
     const bool negative = p != last && *p == '-';
     if (negative) ++p;
+    std::uint64_t mantissa = 0;
     const char* const integerBegin = p;
-    const char* const integerEnd = p = skipDigits(p, last);
+    const char* const integerEnd = p = readDigits(p, last, mantissa);
     const char* fractionBegin = p;
     if (p != last && *p == '.') fractionBegin = ++p;
-    const char* const fractionEnd = p = skipDigits(p, last);
+    const char* const fractionEnd = p = readDigits(p, last, mantissa);
     const std::ptrdiff_t digits = (integerEnd - integerBegin) + (fractionEnd - fractionBegin);
     if (digits == 0 || digits > kMaxMantissaDigits) return nullptr;
     int exponent = 0;
@@ -51,7 +49,6 @@ const char* readShortDecimal(const char* first, const char* last, double& value)
         }
         if (negativeExponent) exponent = -exponent;
     }
-    const std::uint64_t mantissa = accumulate(accumulate(0, integerBegin, integerEnd), fractionBegin, fractionEnd);
     if (mantissa > kMaxExactMantissa) return nullptr;
     exponent -= static_cast<int>(fractionEnd - fractionBegin);
     if (exponent < -22 || exponent > 22) return nullptr;

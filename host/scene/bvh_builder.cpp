@@ -238,10 +238,17 @@ private:
         for (std::size_t axis = 0; axis < 3; ++axis) {
             if (!binned[axis]) continue;
             const std::vector<Bin>& axisBins = bins[axis];
-            // Sweep from the right, then from the left, pricing each plane between bins.
+            // Sweep from the right, then from the left, pricing each plane between bins. An empty
+            // bin changes neither side: its plane costs what the one before it costs, so it is
+            // skipped (the first of equal planes wins either way; the tree is the same).
             Aabb acc;
             std::uint32_t count = 0;
             for (std::size_t b = n - 1; b > 0; --b) {
+                if (axisBins[b].count == 0 && b + 1 < n) {
+                    rightArea[b] = rightArea[b + 1];
+                    rightCount[b] = count;
+                    continue;
+                }
                 growBox(acc, axisBins[b].bounds);
                 count += axisBins[b].count;
                 rightArea[b] = sweptArea(acc);
@@ -250,9 +257,10 @@ private:
             acc = Aabb{};
             count = 0;
             for (std::size_t b = 0; b + 1 < n; ++b) {
+                if (axisBins[b].count == 0) continue;
                 growBox(acc, axisBins[b].bounds);
                 count += axisBins[b].count;
-                if (count == 0 || rightCount[b + 1] == 0) continue;
+                if (rightCount[b + 1] == 0) continue;
                 const double cost = settings_.traversalCost +
                                     settings_.intersectionCost *
                                         (sweptArea(acc) * count + rightArea[b + 1] * rightCount[b + 1]) / area;
