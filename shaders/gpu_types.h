@@ -225,7 +225,9 @@ ECLAIR_CHECK_OFFSET(Material, fresnel, 56)
 //   sphere:   a = centre,       b = (radius, 0, 0, 0),  c = 0
 //   triangle: a = vertex 0,     b = (vertex 1, 0),      c = (vertex 2, 0)   (exact vertices, so
 //             triangles sharing an edge evaluate it identically: watertight)
-//   cone:     a = base centre,  b = (unit axis, length), c = (base radius, apex radius, 0, 0)
+//   cone:     a = base centre,  b = (unit axis, length), c = (base radius, apex radius, start, end):
+//             hits with start <= axial distance <= end belong to it (0 and length for a whole cone;
+//             a piece of a split cone holds a range, scene/bvh_references.h)
 ECLAIR_STRUCT(Primitive) {
     vec3 a;    //  0
     uint tag;  // 12: kind << 30 | smooth bit | material
@@ -331,9 +333,10 @@ ECLAIR_STRUCT(RayCounters) {
     uint spawnsWithin8Ulps;   // 24: probes: spawned rays whose offset is <= 8 ulps of max|P_i|
     uint spawnsWithin64Ulps;  // 28: probes: ... <= 64 ulps
     uint tests[kTraversalClassCount * kTraversalTestCount];  // 32: [class * kTraversalTestCount + test], when kSpecCountNodes
-    uint pad3;       // 92
+    uint occluderCacheHits;  // 92: shadow rays answered by the occluder cache, when kSpecCountNodes
 };
 ECLAIR_CHECK_SIZE(RayCounters, 96)
+ECLAIR_CHECK_OFFSET(RayCounters, occluderCacheHits, 92)
 ECLAIR_CHECK_OFFSET(RayCounters, tests, 32)
 
 // One pixel's samples so far (adaptive antialiasing), 48 bytes. Samples are clamped to [0, 1];

@@ -3,7 +3,8 @@
 // by these hooks; the renderer calls them and reads nothing back.
 //   kLoopGuard   loop iterations, against lavapipe's per-invocation limit (RayCounters::loopLimit)
 //   kCountNodes  BVH nodes visited (RayCounters::nodes), and per ray class the nodes and the
-//                primitive tests by kind (RayCounters::tests, `eclair-lab bench-counts`)
+//                primitive tests by kind (RayCounters::tests, `eclair-lab bench-counts`), and the
+//                shadow rays the occluder cache answered (RayCounters::occluderCacheHits)
 //   kRecordTree  every node of one pixel sample's ray tree (RayTreeLog, `eclair explain`)
 //   kProbe       the pixel's PixelProbe, written instead of its colour (`eclair-lab stability`),
 //                and how far spawned rays start from their hit points (RayCounters::spawnsWithin*)
@@ -24,6 +25,7 @@ uvec2 gSpawnsWithin = uvec2(0u);  // spawned rays within 8 and 64 ulps of max|P_
 uint gTraversalClass = kTraversalClassCamera;  // of the ray closestHit traces next
 uint gTraversalTests[kTraversalClassCount * kTraversalTestCount] =
     uint[](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+uint gOccluderCacheHits = 0u;
 PixelProbe gProbe = PixelProbe(vec3(0.0f), -1.0f, vec3(0.0f), 0u);
 
 // Called at the top of every loop body.
@@ -45,6 +47,11 @@ void countTraversal(uint rayClass, uint test) {
 // The same for the ray closestHit is tracing.
 void countClosestHitTest(uint test) {
     countTraversal(gTraversalClass, test);
+}
+
+// A shadow ray answered by its light's cached occluder (occluder_cache.glsl).
+void countOccluderCacheHit() {
+    if (kCountNodes) ++gOccluderCacheHits;
 }
 
 // The camera ray of the pixel, as the shader built it.
@@ -183,6 +190,7 @@ void reportInstruments() {
     if (kSubgroupCounters) {
         if (kLoopGuard) loops = subgroupAdd(loops);
         if (kCountNodes) nodes = subgroupAdd(nodes);
+        if (kCountNodes) gOccluderCacheHits = subgroupAdd(gOccluderCacheHits);
         for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {
             gTraversalTests[i] = subgroupAdd(gTraversalTests[i]);
         }
@@ -192,6 +200,7 @@ void reportInstruments() {
     }
     if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
     if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
+    if (kCountNodes && gOccluderCacheHits != 0u) atomicAdd(counters.occluderCacheHits, gOccluderCacheHits);
     for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {
         if (gTraversalTests[i] != 0u) atomicAdd(counters.tests[i], gTraversalTests[i]);
     }

@@ -78,6 +78,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout Sh
             countLoopIteration();
             PointLight light = pointLights[i];
             recordLightBegin(i, false);
+            selectOccluderSlot(i);
             colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,
                                         light.attenuation, shadows);
             recordLightEnd();
@@ -89,6 +90,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout Sh
             countLoopIteration();
             AreaLight light = areaLights[i];
             recordLightBegin(i, true);
+            selectOccluderSlot(frame.pointLightCount + i);
             for (uint v = 0u; v < light.samplesV; ++v) {
                 countLoopIteration();
                 for (uint u = 0u; u < light.samplesU; ++u) {

@@ -116,7 +116,7 @@ vec3 triangleHitPoint(vec3 p0, vec3 p1, vec3 p2, vec3 w, vec3 n, out vec3 error)
 
 // Radius r(h) = rb + k h along the unit axis from the base (k = (ra - rb) / length). Points of the
 // infinite surface solve |radial(o + t d)|^2 = r(h(t))^2, a quadratic in t; only roots with
-// 0 <= h <= length belong to the open cone. The quadratic is solved about the ray's point nearest
+// start <= h <= end belong to the open cone (0 and length unless it is a piece). The quadratic is solved about the ray's point nearest
 // the axis (clamped to the slab 0 <= h <= length), so its terms are of the size of r^2 and not of
 // |o - base|^2, which cancels to nothing for a thin cone far away (kNaiveCone: the former
 // quadratic, solved about the ray's own origin). Returns the roots in ascending order with their
@@ -153,7 +153,7 @@ bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec
     t0 = tc + s0;
     t1 = tc + s1;
     float h0 = gA + s0 * dA, h1 = gA + s1 * dA;
-    valid = bvec2(h0 >= 0.0f && h0 <= len, h1 >= 0.0f && h1 <= len);
+    valid = bvec2(h0 >= p.c.z && h0 <= p.c.w, h1 >= p.c.z && h1 <= p.c.w);  // the piece's axial range
     return true;
 }
 

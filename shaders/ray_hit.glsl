@@ -6,6 +6,7 @@
 
 #include "instruments.glsl"
 #include "naive_techniques.glsl"
+#include "occluder_cache.glsl"
 #include "path_signature.h"
 #include "primitive_tests.glsl"
 
@@ -246,40 +247,58 @@ vec3 crossingFilter(uint material) {
     return kTransparentShadows ? m.kt * m.diffuse : vec3(0.0f);
 }
 
+// How often the shadow ray crosses primitive p in (0, tMax).
+uint shadowCrossings(Primitive p, TraversalRay r, float tMax) {
+    uint kind = primitiveKind(p);
+    uint crossings = 0u;
+    if (isSphere(kind)) {
+        countTraversal(kTraversalClassShadow, kTraversalTestSphere);
+        float t0, t1;
+        if (sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) {
+            crossings = uint(t0 > 0.0f && t0 < tMax) + uint(t1 > 0.0f && t1 < tMax);
+        }
+    } else if (isTriangle(kind)) {
+        countTraversal(kTraversalClassShadow, kTraversalTestTriangle);
+        float t;
+        vec3 weights;
+        crossings = uint(triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, tMax, t, weights));
+    } else if (isCone(kind)) {
+        countTraversal(kTraversalClassShadow, kTraversalTestCone);
+        float t0, t1;
+        bvec2 valid;
+        if (coneRoots(p, r.origin, r.direction, t0, t1, valid)) {
+            crossings = uint(valid.x && t0 > 0.0f && t0 < tMax) + uint(valid.y && t1 > 0.0f && t1 < tMax);
+        }
+    }
+    return crossings;
+}
+
 // Multiplies `transmittance` by the filter of every surface crossed in (0, tMax) in one leaf.
 void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) {
     uint end = bvhLeafFirst(ref) + bvhLeafCount(ref);
     for (uint i = bvhLeafFirst(ref); i < end; ++i) {
         countLoopIteration();
         Primitive p = primitiveAt(i);
-        uint kind = primitiveKind(p);
-        uint crossings = 0u;
-        if (isSphere(kind)) {
-            countTraversal(kTraversalClassShadow, kTraversalTestSphere);
-            float t0, t1;
-            if (sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) {
-                crossings = uint(t0 > 0.0f && t0 < tMax) + uint(t1 > 0.0f && t1 < tMax);
-            }
-        } else if (isTriangle(kind)) {
-            countTraversal(kTraversalClassShadow, kTraversalTestTriangle);
-            float t;
-            vec3 weights;
-            crossings = uint(triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, tMax, t, weights));
-        } else if (isCone(kind)) {
-            countTraversal(kTraversalClassShadow, kTraversalTestCone);
-            float t0, t1;
-            bvec2 valid;
-            if (coneRoots(p, r.origin, r.direction, t0, t1, valid)) {
-                crossings = uint(valid.x && t0 > 0.0f && t0 < tMax) +
-                            uint(valid.y && t1 > 0.0f && t1 < tMax);
-            }
-        }
+        uint crossings = shadowCrossings(p, r, tMax);
         for (uint k = 0u; k < crossings; ++k) {
             countLoopIteration();
             transmittance *= crossingFilter(primitiveMaterial(p.tag));
         }
-        if (!kTransparentShadows && crossings > 0u) return;
+        if (crossings > 0u && transmittance == vec3(0.0f)) {
+            rememberOccluder(i);
+            return;
+        }
     }
+}
+
+// The light's cached occluder (occluder_cache.glsl) blocks this shadow ray completely.
+bool cachedOccluderBlocks(TraversalRay r, float tMax) {
+    uint i = cachedOccluder();
+    if (i == kNoOccluder) return false;
+    Primitive p = primitiveAt(i);
+    if (shadowCrossings(p, r, tMax) == 0u || crossingFilter(primitiveMaterial(p.tag)) != vec3(0.0f)) return false;
+    countOccluderCacheHit();
+    return true;
 }
 
 // Fraction of light (per channel) that reaches o + tMax d from o: every surface crossing in
@@ -297,6 +316,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     }
     if (frame.bvhNodeCount == 0u) return transmittance;
     TraversalRay r = traversalRay(o, d);
+    if (cachedOccluderBlocks(r, tMax)) return vec3(0.0f);
     if (naive(kNaiveBruteForce)) {
         for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
             countLoopIteration();

@@ -3,8 +3,10 @@ include(GoogleTest)
 
 add_executable(eclair_tests
     antialiasing_test.cpp
+    bench_spd_test.cpp
     binary_runner.cpp
     bvh_invariants.cpp
+    bvh_references_test.cpp
     bvh_test.cpp
     camera_basis_test.cpp
     cli_test.cpp

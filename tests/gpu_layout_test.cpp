@@ -111,7 +111,7 @@ TEST(GpuLayout, PackSceneTagsEveryPrimitiveKind) {
             ASSERT_EQ(kind, gpu::kPrimitiveCone);
             EXPECT_EQ(p.tag & gpu::kPrimitiveMaterialMask, 1u);
             EXPECT_EQ(p.b, gpu::vec4(0, 0, 1, 2));        // unit axis, length
-            EXPECT_EQ(p.c, gpu::vec4(1, 0.5f, 0, 0));     // radii
+            EXPECT_EQ(p.c, gpu::vec4(1, 0.5f, 0, 2));     // radii, the whole axis (an axis-aligned cone is not split)
             seen |= 2;
         }
     }

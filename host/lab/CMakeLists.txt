@@ -7,6 +7,8 @@ add_library(eclair_lab STATIC
     bench_scenes.cpp
     bench_startup.cpp
     bench_counts.cpp
+    bench_spd.cpp
+    timed_process.cpp
     povray_statistics.cpp
     lab_options.cpp
     loglog_plot.cpp

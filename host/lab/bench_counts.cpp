@@ -80,7 +80,9 @@ int runCountsBench(const CountsBenchOptions& o) {
                     "all primitives | note |\n|---|---|---|---|---|---|---|---|---|---|\n");
         const RayCounts& c = r.rays;
         printEclairRow("camera", c.camera, r.traversal[0], "");
-        printEclairRow("shadow", c.shadow, r.traversal[1], "");
+        char cache[64];
+        std::snprintf(cache, sizeof cache, "occluder cache answered %.1f %%", 100.0 * perRay(r.occluderCacheHits, c.shadow));
+        printEclairRow("shadow", c.shadow, r.traversal[1], cache);
         printEclairRow("secondary", c.reflected + c.refracted, r.traversal[2], "");
         printEclairRow("all", c.total(), sum(r.traversal), std::to_string(int(r.renderSeconds * 1e3 + 0.5)) + " ms render, counters on");
         const fs::path pov = fs::path(o.povDir) / (fs::path(path).stem().string() + ".pov");

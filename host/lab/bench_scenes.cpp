@@ -45,6 +45,13 @@ std::string describeMachine() {
     return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 }
 
+std::string errorAgainstReference(const Image& tested, const Image& reference) {
+    const ImageComparison c = compareImages(tested, reference);
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3f %% > 1/255, max %.2g", 100.0 * c.fractionOver1(), c.maxAbsDiff);
+    return text;
+}
+
 std::string describeMachineAndDevice(const std::string& deviceName, const std::string& driver) {
     return "Machine: " + describeMachine() + "\nVulkan device: " + deviceName + " (" + driver + ")\n";
 }
@@ -81,10 +88,7 @@ int runSceneBench(const SceneBenchOptions& o) {
             if (o.cpu) {
                 CpuRenderer cpu(scene, threads);
                 RenderResult reference = bestOf(o.repeat, [&] { return cpu.render(); });
-                ImageComparison c = compareImages(fast.image, reference.image);
-                char text[96];
-                std::snprintf(text, sizeof text, "%.3f %% > 1/255, max %.2g", 100.0 * c.fractionOver1(), c.maxAbsDiff);
-                error = text;
+                error = errorAgainstReference(fast.image, reference.image);
                 printRow(name, variant, "Vulkan", scene, fast, error);
                 printRow(name, variant, "CPU", scene, reference, "reference");
             } else {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/image.h"
 #include "scene/scene_overrides.h"
 
 namespace eclair {
@@ -25,6 +26,10 @@ int runSceneBench(const SceneBenchOptions& options);
 
 // "AMD EPYC 7B13, 2 hardware threads" from /proc/cpuinfo (or what is known).
 std::string describeMachine();
+
+// "0.123 % > 1/255, max 0.045": the share of pixels of `tested` off by more than 1/255 from
+// `reference` in linear float, and the largest difference (the benchmarks' GPU-vs-CPU column).
+std::string errorAgainstReference(const Image& tested, const Image& reference);
 
 // "Machine: ...\nVulkan device: name (driver)\n": the first lines of every benchmark table.
 std::string describeMachineAndDevice(const std::string& deviceName, const std::string& driver);

@@ -1,4 +1,4 @@
-// lab_main.cpp — eclair-lab's entry point: the benchmarks (`bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-aa`)
+// lab_main.cpp — eclair-lab's entry point: the benchmarks (`bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-spd`, `bench-aa`)
 // and the stability suite (`stability`), apart from the product binary. Exit codes as eclair's.
 #include <exception>
 
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
             case LabCommand::GpuBench: return runGpuBench(cli.gpuBench);
             case LabCommand::StartupBench: return runStartupBench(cli.startupBench);
             case LabCommand::CountsBench: return runCountsBench(cli.countsBench);
+            case LabCommand::SpdBench: return runSpdBench(cli.spdBench);
             case LabCommand::AaBench: return runAaBench(cli.aaBench);
             case LabCommand::Stability: return runStability(cli.stability);
         }

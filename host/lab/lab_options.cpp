@@ -80,6 +80,17 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     countsBench->add_option("--pov-dir", cb.povDir, "Folder of the POV-Ray versions NAME.pov of the scenes (default ../shared/scenes/spd/pov)")->option_text("DIR");
     addDeviceOption(countsBench, cb.device);
 
+    SpdBenchOptions& sp = out.spdBench;
+    CLI::App* spdBench = cli.addCommand("bench-spd", "SPD scenes end to end (process start to PNG) with eclair render and POV-Ray 3.7 +WT2 -A, alternated: times, ratio, Mrays/s, GPU vs CPU error, geometric mean");
+    spdBench->add_option("DIR", sp.dir, "Folder of SPD scenes NAME.nff (e.g. ../shared/scenes/spd)")->required();
+    spdBench->add_option("--pov-dir", sp.povDir, "Folder of their POV-Ray versions NAME.pov (default DIR/pov)")->option_text("DIR");
+    addRepeatOption(spdBench, sp.repeat, 100, "runs of each renderer");
+    spdBench->add_option("--width", sp.width, "Image width, 1 to 16384 (default 512)")->check(CLI::Range(1, 16384).description(""))->option_text("W");
+    spdBench->add_option("--height", sp.height, "Image height, 1 to 16384 (default 512)")->check(CLI::Range(1, 16384).description(""))->option_text("H");
+    spdBench->add_option("--eclair", sp.eclair, "The eclair binary to time (default: the one beside eclair-lab)")->option_text("PATH");
+    spdBench->add_option("--baseline", sp.baseline, "Another eclair binary (before a change) to time alternately beside it, with its own ratio column")->option_text("PATH");
+    addDeviceOption(spdBench, sp.device);
+
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
     aaBench->add_option("SCENES", ab.scenes, "Scene files")->required();
@@ -114,6 +125,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
                   : gpuBench->parsed() ? LabCommand::GpuBench
                   : startupBench->parsed() ? LabCommand::StartupBench
                   : countsBench->parsed() ? LabCommand::CountsBench
+                  : spdBench->parsed() ? LabCommand::SpdBench
                   : aaBench->parsed() ? LabCommand::AaBench
                                       : LabCommand::Stability;
     return std::nullopt;

@@ -1,5 +1,5 @@
 // lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
-// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-aa` and `stability`.
+// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-spd`, `bench-aa` and `stability`.
 #pragma once
 
 #include <optional>
@@ -9,12 +9,13 @@
 #include "lab/bench_counts.h"
 #include "lab/bench_gpu.h"
 #include "lab/bench_scenes.h"
+#include "lab/bench_spd.h"
 #include "lab/bench_startup.h"
 #include "lab/stability_suite.h"
 
 namespace eclair {
 
-enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, AaBench, Stability };
+enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, SpdBench, AaBench, Stability };
 
 struct LabCommandLine {
     LabCommand command = LabCommand::Bench;
@@ -23,6 +24,7 @@ struct LabCommandLine {
     GpuBenchOptions gpuBench;
     StartupBenchOptions startupBench;
     CountsBenchOptions countsBench;
+    SpdBenchOptions spdBench;
     AaBenchOptions aaBench;
     StabilityOptions stability;
 };

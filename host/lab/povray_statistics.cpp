@@ -9,6 +9,8 @@
 
 #include <sys/wait.h>
 
+#include "lab/timed_process.h"
+
 namespace eclair {
 namespace {
 
@@ -46,16 +48,6 @@ std::string shellQuoted(const std::string& text) {
     return out + "'";
 }
 
-bool onPath(const std::string& program) {
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "");
-    std::error_code ec;
-    for (std::string dir; std::getline(dirs, dir, ':');) {
-        if (!dir.empty() && fs::exists(fs::path(dir) / program, ec)) return true;
-    }
-    return false;
-}
-
 }  // namespace
 
 std::optional<PovrayStatistics> parsePovrayStatistics(const std::string& text) {
@@ -91,7 +83,7 @@ std::optional<PovrayStatistics> parsePovrayStatistics(const std::string& text) {
 }
 
 std::optional<PovrayStatistics> runPovray(const std::string& pov, int width, int height, std::string& why) {
-    if (!onPath("povray")) {
+    if (!programOnPath("povray")) {
         why = "povray is not on PATH (Debian package povray)";
         return std::nullopt;
     }

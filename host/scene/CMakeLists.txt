@@ -3,6 +3,7 @@
 add_library(eclair_scene STATIC
     antialiasing.cpp
     bounded_primitives.cpp
+    bvh_references.cpp
     bvh_builder.cpp
     camera_basis.cpp
     camera_relative.cpp

@@ -79,6 +79,7 @@ struct RenderResult {
     // within 8 and within 64 float ulps of max|P_i| of their hit point P (docs/stability.md, S5).
     std::uint64_t spawnsWithin8Ulps = 0, spawnsWithin64Ulps = 0;
     std::array<TraversalCounts, 3> traversal{};  // the same, by TraversalClass; secondary: reflected + refracted
+    std::uint64_t occluderCacheHits = 0;    // Vulkan with countNodes: shadow rays the occluder cache answered
     std::vector<PixelProbe> probes;         // Vulkan with GpuRenderOptions::probe, row-major
     std::vector<std::string> notes;         // what the user should know (a pipeline cache file ignored)
     int warmPipelines = 0;                  // Vulkan: pipelines compiled from a pipeline cache file

@@ -18,6 +18,9 @@ struct GpuRenderOptions {
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
     std::uint32_t naive = 0;       // gpu::kNaive* bits: robust techniques swapped for naive ones
     bool countNodes = false;       // count BVH node visits into RenderResult::bvhNodeVisits
+    // Most BVH references a slanted cone is split into along its axis (scene/bvh_references.h);
+    // 1: none. The image is the same for any value.
+    std::uint32_t maxConePieces = 8;
     // Keep compiled pipelines in files under pipelineCacheDirectory() (vulkan/pipeline_cache.h);
     // ECLAIR_PIPELINE_CACHE=0 in the environment turns it off too.
     bool pipelineCache = true;

@@ -76,7 +76,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     checkFootprint(frameFootprint(recordArraysOf(scene, surfaceIds), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
     const PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
-    const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0);
+    const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     CommandRunner runner(context_);
@@ -113,6 +113,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     result.spawnsWithin8Ulps = counters.spawnsWithin8Ulps;
     result.spawnsWithin64Ulps = counters.spawnsWithin64Ulps;
     result.traversal = traversalOf(counters);
+    result.occluderCacheHits = counters.occluderCacheHits;
     checkLoopLimit(counters, device.name);
     result.renderSeconds = secondsSince(renderStart);
     return result;

@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "scene/bounded_primitives.h"
+#include "scene/bvh_references.h"
 #include "scene/camera_basis.h"
 #include "scene/camera_relative.h"
 #include "scene/errors.h"
@@ -46,12 +46,15 @@ gpu::uint tagOf(PrimitiveKind kind, std::uint32_t material, bool smooth) {
 }
 
 // The bounded primitives go into a BVH and are stored in its leaf order; planes stay outside.
-void packPrimitives(const Scene& scene, GpuSceneData& data) {
+void packPrimitives(const Scene& scene, std::uint32_t maxConePieces, GpuSceneData& data) {
     static_assert(static_cast<gpu::uint>(PrimitiveKind::Sphere) == gpu::kPrimitiveSphere);
     static_assert(static_cast<gpu::uint>(PrimitiveKind::Triangle) == gpu::kPrimitiveTriangle);
     static_assert(static_cast<gpu::uint>(PrimitiveKind::Cone) == gpu::kPrimitiveCone);
-    std::vector<PrimitiveRef> refs = boundedPrimitives(scene);
-    Bvh bvh = buildBvh(boundsOf(scene, refs));
+    const std::vector<BvhReference> refs = bvhReferences(scene, boundedPrimitives(scene), {.maxPieces = maxConePieces});
+    std::vector<Aabb> bounds;
+    bounds.reserve(refs.size());
+    for (const BvhReference& r : refs) bounds.push_back(r.bounds);
+    Bvh bvh = buildBvh(bounds);
     if (bvh.stats.depth >= int(gpu::kBvhStackSize)) {
         throw UnsupportedError("BVH depth " + std::to_string(bvh.stats.depth) +
                                " exceeds the shader's traversal stack of " +
@@ -67,7 +70,8 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
     data.primitiveIds.reserve(refs.size());
     if (smoothScene) data.vertexNormals.resize(refs.size());
     for (std::uint32_t slot = 0; slot < bvh.order.size(); ++slot) {
-        PrimitiveRef ref = refs[bvh.order[slot]];
+        const BvhReference& piece = refs[bvh.order[slot]];
+        const PrimitiveRef ref = piece.primitive;
         gpu::Primitive g{};
         switch (ref.kind) {
         case PrimitiveKind::Sphere: {
@@ -95,7 +99,9 @@ void packPrimitives(const Scene& scene, GpuSceneData& data) {
             double length = glm::length(axis);
             g.a = toFloat(c.base);
             g.b = withW(axis / length, length);
-            g.c = gpu::vec4(toFloat(c.baseRadius), toFloat(c.apexRadius), 0.0f, 0.0f);
+            float start = 0.0f, end = 0.0f;
+            conePieceRange(g.b.w, piece.piece, piece.pieces, start, end);
+            g.c = gpu::vec4(toFloat(c.baseRadius), toFloat(c.apexRadius), start, end);
             g.tag = tagOf(ref.kind, c.material, false);
             break;
         }
@@ -176,11 +182,11 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
 
-GpuSceneData packScene(const Scene& world, bool relative) {
+GpuSceneData packScene(const Scene& world, bool relative, std::uint32_t maxConePieces) {
     const Scene scene = packedCoordinates(world, relative);
     GpuSceneData data;
     data.materials = packAll(scene.materials);
-    packPrimitives(scene, data);
+    packPrimitives(scene, maxConePieces, data);
     data.planes = packAll(scene.planes);
     data.pointLights = packAll(scene.pointLights);
     data.areaLights = packAll(scene.areaLights);
