@@ -1,8 +1,9 @@
-// occluder_cache.glsl — per invocation (one sample's ray tree), the primitive that last blocked
-// each light's shadow rays completely; shadowTransmittance tests it before any traversal
-// (POV-Ray's shadow cache). A cached primitive only answers when the ray really crosses it in
-// (0, tMax) with a filter of zero, which makes the whole product zero: the cache can save work,
-// never change a shadow. Compiled out with shadows off.
+// occluder_cache.glsl — per workgroup (a tile's neighbouring pixels), the primitive that last
+// blocked each light's shadow rays completely; shadowTransmittance tests it before any traversal
+// (POV-Ray's shadow cache, shared by a tile as POV-Ray's is by a thread's consecutive pixels).
+// A cached primitive only answers when the ray really crosses it in (0, tMax) with a filter of
+// zero, which makes the whole product zero: whichever invocation wrote the slot last, the cache
+// can save work, never change a shadow. Compiled out with shadows off.
 #ifndef ECLAIR_OCCLUDER_CACHE_GLSL
 #define ECLAIR_OCCLUDER_CACHE_GLSL
 
@@ -12,9 +13,15 @@ const uint kOccluderCacheSlots = 8u;  // point lights first, then area lights; l
 const uint kNoOccluder = 0xFFFFFFFFu;
 const bool kOccluderCache = kShadows;
 
-uint gOccluders[kOccluderCacheSlots] = uint[](kNoOccluder, kNoOccluder, kNoOccluder, kNoOccluder,
-                                             kNoOccluder, kNoOccluder, kNoOccluder, kNoOccluder);
+shared uint sOccluders[kOccluderCacheSlots];
 uint gOccluderSlot = kNoOccluder;  // the slot of the light whose shadow rays are traced next
+
+// Empties the workgroup's slots; called by every invocation at the top of main (a barrier).
+void clearOccluderCache() {
+    if (!kOccluderCache) return;
+    if (gl_LocalInvocationIndex < kOccluderCacheSlots) sOccluders[gl_LocalInvocationIndex] = kNoOccluder;
+    barrier();
+}
 
 // Called before the shadow rays of one light: point light i is slot i, area light i slot
 // pointLightCount + i.
@@ -24,12 +31,14 @@ void selectOccluderSlot(uint slot) {
 
 // The primitive (index into primitives[]) to test first, or kNoOccluder.
 uint cachedOccluder() {
-    return kOccluderCache && gOccluderSlot != kNoOccluder ? gOccluders[gOccluderSlot] : kNoOccluder;
+    if (!kOccluderCache || gOccluderSlot == kNoOccluder) return kNoOccluder;
+    uint i = sOccluders[gOccluderSlot];
+    return i < frame.primitiveCount ? i : kNoOccluder;
 }
 
 // Called with the primitive that made a shadow ray's transmittance zero.
 void rememberOccluder(uint primitive) {
-    if (kOccluderCache && gOccluderSlot != kNoOccluder) gOccluders[gOccluderSlot] = primitive;
+    if (kOccluderCache && gOccluderSlot != kNoOccluder) sOccluders[gOccluderSlot] = primitive;
 }
 
 #endif

@@ -243,6 +243,7 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
 // earlier dispatches gathered: one dispatch per sample index keeps every invocation's ray tree
 // small (see kLoopGuard) and the sums in ascending sample order, whatever the lists' order.
 void main() {
+    clearOccluderCache();
     uvec2 pixel, local;
     if (!assignment(pixel, local)) return;
     const uint s = tile.sampleIndex;
