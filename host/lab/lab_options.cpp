@@ -90,15 +90,25 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     addImageSizeOptions(embreeBench, eb.overrides, "the scene (the smaller size; the larger is twice each side)");
     addRepeatOption(embreeBench, eb.repeat, 100, "runs");
     embreeBench->add_option("--sample-stride", eb.sampleStride, "Check Embree against the CPU reference on every Nth pixel, 1 to 1000 (default 7)")
-        ->check(CLI::Range(1, 1000).description(""))
+        ->check(integerIn(1, 1000))
         ->option_text("N");
     embreeBench->add_option("--threads", eb.threads, "Embree and CPU reference threads, 1 to 256 (default 2)")
-        ->check(CLI::Range(1u, 256u).description(""))
+        ->check(integerIn(1, 256))
         ->option_text("N");
     embreeBench->add_option("--coherence", eb.coherence, "Eclair rows with these kCoherence bits: 1 Morton-ordered pixels, 2 packet traversal of camera rays (default: one row, the renderer's default)")
-        ->check(CLI::Range(0u, 3u).description(""))
+        ->check(integerIn(0, 3))
         ->option_text("BITS ...");
     addDeviceOption(embreeBench, eb.device);
+    SpdBenchOptions& sp = out.spdBench;
+    CLI::App* spdBench = cli.addCommand("bench-spd", "SPD scenes end to end (process start to PNG) with eclair render and POV-Ray 3.7 +WT2 -A, alternated: times, ratio, Mrays/s, GPU vs CPU error, geometric mean");
+    spdBench->add_option("DIR", sp.dir, "Folder of SPD scenes NAME.nff (e.g. ../shared/scenes/spd)")->required();
+    spdBench->add_option("--pov-dir", sp.povDir, "Folder of their POV-Ray versions NAME.pov (default DIR/pov)")->option_text("DIR");
+    addRepeatOption(spdBench, sp.repeat, 100, "runs of each renderer");
+    spdBench->add_option("--width", sp.width, "Image width, 1 to 16384 (default 512)")->check(integerIn(1, 16384))->option_text("W");
+    spdBench->add_option("--height", sp.height, "Image height, 1 to 16384 (default 512)")->check(integerIn(1, 16384))->option_text("H");
+    spdBench->add_option("--eclair", sp.eclair, "The eclair binary to time (default: the one beside eclair-lab)")->option_text("PATH");
+    spdBench->add_option("--baseline", sp.baseline, "Another eclair binary (before a change) to time alternately beside it, with its own ratio column")->option_text("PATH");
+    addDeviceOption(spdBench, sp.device);
 
     AaBenchOptions& ab = out.aaBench;
     CLI::App* aaBench = cli.addCommand("bench-aa", "Antialiasing report: every mode over a sweep against a cached ground truth; CSV, Markdown and PNG plots");
@@ -135,6 +145,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
                   : startupBench->parsed() ? LabCommand::StartupBench
                   : countsBench->parsed() ? LabCommand::CountsBench
                   : embreeBench->parsed() ? LabCommand::EmbreeBench
+                  : spdBench->parsed() ? LabCommand::SpdBench
                   : aaBench->parsed() ? LabCommand::AaBench
                                       : LabCommand::Stability;
     return std::nullopt;

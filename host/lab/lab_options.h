@@ -1,5 +1,5 @@
 // lab_options.h — the command line of `eclair-lab`, the benchmarks and the stability suite:
-// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-embree`, `bench-aa` and `stability`.
+// `bench`, `bench-scenes`, `bench-gpu`, `bench-startup`, `bench-counts`, `bench-embree`, `bench-spd`, `bench-aa` and `stability`.
 #pragma once
 
 #include <optional>
@@ -10,12 +10,13 @@
 #include "lab/bench_embree.h"
 #include "lab/bench_gpu.h"
 #include "lab/bench_scenes.h"
+#include "lab/bench_spd.h"
 #include "lab/bench_startup.h"
 #include "lab/stability_suite.h"
 
 namespace eclair {
 
-enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, EmbreeBench, AaBench, Stability };
+enum class LabCommand { Bench, SceneBench, GpuBench, StartupBench, CountsBench, EmbreeBench, SpdBench, AaBench, Stability };
 
 struct LabCommandLine {
     LabCommand command = LabCommand::Bench;
@@ -25,6 +26,7 @@ struct LabCommandLine {
     StartupBenchOptions startupBench;
     CountsBenchOptions countsBench;
     EmbreeBenchOptions embreeBench;
+    SpdBenchOptions spdBench;
     AaBenchOptions aaBench;
     StabilityOptions stability;
 };
