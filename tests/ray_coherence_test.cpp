@@ -19,8 +19,8 @@ namespace {
 // How many pixels of `tested` differ from `reference` in any channel, however little.
 long differingPixels(const Image& tested, const Image& reference) {
     long count = 0;
-    for (int y = 0; y < reference.height(); ++y) {
-        for (int x = 0; x < reference.width(); ++x) count += tested.at(x, y) != reference.at(x, y) ? 1 : 0;
+    for (int y = 0; y < reference.height; ++y) {
+        for (int x = 0; x < reference.width; ++x) count += tested.at(x, y) != reference.at(x, y) ? 1 : 0;
     }
     return count;
 }
