@@ -52,6 +52,7 @@ void ProgressBar::update(const RenderProgress& p) {
         firstTime_ = now;
         firstFraction_ = fraction;
         firstRays_ = p.rays;
+        lastShown_ = now;  // the interval counts from the render's first report, not from set-up
     }
     if (std::chrono::duration<double>(now - lastShown_).count() < interval_) return;
     lastShown_ = now;

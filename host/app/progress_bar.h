@@ -22,7 +22,8 @@ public:
     // $ECLAIR_PROGRESS_INTERVAL gives the seconds (for tests and logs).
     static ProgressBar forStderr();
 
-    // Shows `p` when the interval has passed since the last line (the first: since construction).
+    // Shows `p` when the interval has passed since the last line (the first: since the first
+    // report, so a slow set-up prints no line of its own).
     void update(const RenderProgress& p);
     // Ends the display: clears the bar's line on a terminal.
     void finish();
