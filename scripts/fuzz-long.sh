@@ -19,16 +19,19 @@ targets=("$@")
 
 workers="${WORKERS:-1}"
 
-# run TARGET WORKER: one process; worker 1 keeps the target's historic folder and log names.
+# worker_name TARGET WORKER: worker 1 keeps the target's historic folder and log names.
+worker_name() { if (($2 > 1)); then echo "$1-$2"; else echo "$1"; fi; }
+
+# run TARGET WORKER: one process, reading the other workers' corpus folders too.
 run() {
     local t=$1 w=$2 start=$SECONDS
-    local name=$t corpora=()
-    ((w > 1)) && name=$t-$w
+    local name corpora=()
+    name=$(worker_name "$t" "$w")
     mkdir -p "$out/corpus-$name"
     for ((k = 1; k <= workers; ++k)); do
         ((k == w)) && continue
-        local other=$t
-        ((k > 1)) && other=$t-$k
+        local other
+        other=$(worker_name "$t" "$k")
         mkdir -p "$out/corpus-$other"
         corpora+=("$out/corpus-$other")
     done

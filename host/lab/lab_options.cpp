@@ -104,8 +104,8 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     spdBench->add_option("DIR", sp.dir, "Folder of SPD scenes NAME.nff (e.g. ../shared/scenes/spd)")->required();
     spdBench->add_option("--pov-dir", sp.povDir, "Folder of their POV-Ray versions NAME.pov (default DIR/pov)")->option_text("DIR");
     addRepeatOption(spdBench, sp.repeat, 100, "runs of each renderer");
-    spdBench->add_option("--width", sp.width, "Image width, 1 to 16384 (default 512)")->check(integerIn(1, 16384))->option_text("W");
-    spdBench->add_option("--height", sp.height, "Image height, 1 to 16384 (default 512)")->check(integerIn(1, 16384))->option_text("H");
+    spdBench->add_option("--width", sp.width, "Image width, 1 to 16384 (default 512)")->check(integerIn(1, gpu::kMaxImageSide))->option_text("W");
+    spdBench->add_option("--height", sp.height, "Image height, 1 to 16384 (default 512)")->check(integerIn(1, gpu::kMaxImageSide))->option_text("H");
     spdBench->add_option("--eclair", sp.eclair, "The eclair binary to time (default: the one beside eclair-lab)")->option_text("PATH");
     spdBench->add_option("--baseline", sp.baseline, "Another eclair binary (before a change) to time alternately beside it, with its own ratio column")->option_text("PATH");
     addDeviceOption(spdBench, sp.device);
