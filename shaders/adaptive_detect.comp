@@ -6,7 +6,10 @@
 // channel or when their first samples' ray-tree hashes differ. A pixel is uncertain while the
 // standard error of its mean exceeds half the threshold in some sRGB channel.
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
-//     differ, or it disagrees with one of its 8 neighbours (both sides of an edge).
+//     differ, or it disagrees with one of its 8 neighbours (both sides of an edge). Each
+//     workgroup is one block of the image grid (render_limits.h): when it lists at least
+//     kDenseBlockListed pixels (and tile.denseSpp is not 0), every pixel of it is marked dense
+//     and listed; dense pixels are listed again only until they have tile.denseSpp samples.
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
 //     and below the next level's target (its own error decides how far it goes), and list the
 //     neighbours it now disagrees with that were never refined, or, when its own samples' hashes
@@ -21,6 +24,8 @@
 #include "srgb.glsl"
 
 layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
+
+shared uint blockListed;  // kDetectBase: pixels of this workgroup's block listed by the rules
 
 vec3 srgbMean(PixelSamples p) { return srgbEncode(p.sum / float(max(p.count, 1u))); }
 
@@ -40,43 +45,63 @@ uint outList() { return tile.mode == kDetectBase ? 0u : 1u - tile.listIn; }
 
 void list(uvec2 pixel, uint level) {
     uint index = pixel.y * frame.width + pixel.x;
+    if ((pixelSamples[index].flags & kPixelDense) != 0u && pixelSamples[index].count >= tile.denseSpp) return;
     if (atomicMax(pixelLevels[index], level) >= level) return;  // already listed this deep
     uint out_ = outList();
     uint slot = atomicAdd(adaptive.listCount[out_], 1u);
     workLists[out_ * frame.width * frame.height + slot] = (pixel.y << 16u) | pixel.x;
 }
 
+bool inside(ivec2 q, ivec2 low, ivec2 high) { return all(greaterThanEqual(q, low)) && all(lessThan(q, high)); }
+
+// kDetectBase: this invocation's pixel of its block (the blocks covering the region), listed by
+// the rules or because its block is dense. No early return: the block's count needs a barrier.
+void detectBase() {
+    const ivec2 low = ivec2(tile.origin), high = ivec2(tile.origin + tile.extent);
+    const ivec2 pixel = ivec2((tile.origin / uint(kDenseBlock)) * uint(kDenseBlock) + gl_GlobalInvocationID.xy);
+    const bool mine = inside(pixel, low, high);
+    bool refine = false;
+    if (mine) {
+        PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
+        refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
+        for (int dy = -1; dy <= 1 && !refine; ++dy) {
+            for (int dx = -1; dx <= 1 && !refine; ++dx) {
+                ivec2 q = pixel + ivec2(dx, dy);
+                if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
+                refine = disagree(self, pixelSamples[q.y * frame.width + q.x]);
+            }
+        }
+    }
+    if (gl_LocalInvocationIndex == 0u) blockListed = 0u;
+    memoryBarrierShared();
+    barrier();
+    if (refine) atomicAdd(blockListed, 1u);
+    memoryBarrierShared();
+    barrier();
+    if (!mine) return;
+    const bool dense = tile.denseSpp != 0u && blockListed >= uint(kDenseBlockListed);
+    if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
+    if (refine || dense) list(uvec2(pixel), 1u);
+}
+
 void main() {
+    if (tile.mode == kDetectBase) {
+        detectBase();
+        return;
+    }
     const ivec2 size = ivec2(frame.width, frame.height);
     const ivec2 low = ivec2(tile.origin), high = ivec2(tile.origin + tile.extent);
-    uvec2 pixel;
-    if (tile.mode == kDetectBase) {
-        if (any(greaterThanEqual(gl_GlobalInvocationID.xy, tile.extent))) return;
-        pixel = tile.origin + gl_GlobalInvocationID.xy;
-    } else {
-        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-        uint item = group * kListGroupSize + gl_LocalInvocationIndex;
-        if (item >= adaptive.listCount[tile.listIn]) return;
-        uint packed = workLists[tile.listIn * frame.width * frame.height + item];
-        pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
-    }
+    uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+    uint item = group * kListGroupSize + gl_LocalInvocationIndex;
+    if (item >= adaptive.listCount[tile.listIn]) return;
+    uint packed = workLists[tile.listIn * frame.width * frame.height + item];
+    uvec2 pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
     PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
     const uint next = tile.level + 1u;
 
-    if (tile.mode == kDetectBase) {
-        bool refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
-        for (int dy = -1; dy <= 1 && !refine; ++dy) {
-            for (int dx = -1; dx <= 1 && !refine; ++dx) {
-                ivec2 q = ivec2(pixel) + ivec2(dx, dy);
-                if ((dx == 0 && dy == 0) || any(lessThan(q, low)) || any(greaterThanEqual(q, high))) continue;
-                PixelSamples other = pixelSamples[q.y * size.x + q.x];
-                refine = disagree(self, other);
-            }
-        }
-        if (refine) list(pixel, next);
-        return;
-    }
-    if (uncertain(self) && self.count < tile.nextTarget) list(pixel, next);
+    // A dense pixel goes on to tile.denseSpp samples whatever its error; another while uncertain.
+    const bool dense = (self.flags & kPixelDense) != 0u;
+    if (dense ? self.count < tile.denseSpp : uncertain(self) && self.count < tile.nextTarget) list(pixel, next);
     // An unrefined neighbour is listed on any disagreement; one refined at an earlier level only
     // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
     // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.
@@ -84,7 +109,7 @@ void main() {
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
             ivec2 q = ivec2(pixel) + ivec2(dx, dy);
-            if ((dx == 0 && dy == 0) || any(lessThan(q, low)) || any(greaterThanEqual(q, high))) continue;
+            if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
             uint index = q.y * size.x + q.x;
             uint level = pixelLevels[index];
             if ((level == 0u || (feature && level < tile.level)) && disagree(self, pixelSamples[index])) {

@@ -139,6 +139,7 @@ ECLAIR_CONST uint kListGroupSize = 64u;
 
 // PixelSamples::flags
 ECLAIR_CONST uint kPixelHashMismatch = 1u;  // the samples' ray-tree hashes differ
+ECLAIR_CONST uint kPixelDense = 2u;         // in a dense block: sampled as uniform kDenseSpp
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.
@@ -344,7 +345,7 @@ ECLAIR_STRUCT(PixelSamples) {
     vec3 srgbSum;      // 16: sum of the samples' sRGB encodings
     uint hash;         // 28: ray-tree hash of sample 0
     vec3 srgbSquares;  // 32: sum of their squares
-    uint flags;        // 44: kPixelHashMismatch
+    uint flags;        // 44: kPixelHashMismatch, kPixelDense
 };
 ECLAIR_CHECK_SIZE(PixelSamples, 48)
 ECLAIR_CHECK_OFFSET(PixelSamples, count, 12)
@@ -458,10 +459,11 @@ ECLAIR_STRUCT(TilePush) {
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
     uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces
     uint nextTarget;     // 36: propagation: the samples of the level the list is built for
-    uint pad1;           // 40
+    uint denseSpp;       // 40: adaptive: a dense block's pixels' samples (0: no dense blocks)
     uint pad2;           // 44
 };
 ECLAIR_CHECK_SIZE(TilePush, 48)
+ECLAIR_CHECK_OFFSET(TilePush, denseSpp, 40)
 
 #ifdef __cplusplus
 }  // namespace gpu

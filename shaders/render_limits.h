@@ -19,6 +19,15 @@ ECLAIR_LIMIT kMaxImageSide = 16384;
 // 5 levels, plus at most 2 sweep-ups (antialiasing.h).
 ECLAIR_LIMIT kMaxAdaptiveLevels = 8;
 
+// Dense blocks (adaptive antialiasing, both backends): after the base pass, the pixels listed
+// for refinement are counted in each kDenseBlock x kDenseBlock block of the image grid (one
+// detection workgroup). A block with at least kDenseBlockListed of them is dense: all its pixels
+// are brought to min(kDenseSpp, max_spp) samples and no further (uniform 16's samples there),
+// which costs less than refining most of its pixels to max_spp.
+ECLAIR_LIMIT kDenseBlock = 8;
+ECLAIR_LIMIT kDenseBlockListed = 32;
+ECLAIR_LIMIT kDenseSpp = 16;
+
 #undef ECLAIR_LIMIT
 #ifdef __cplusplus
 }  // namespace gpu

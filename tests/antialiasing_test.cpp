@@ -55,6 +55,12 @@ TEST(Antialiasing, SettingsAreValidated) {
     EXPECT_EQ(adaptiveTarget(aa, 1), 8);
     EXPECT_EQ(adaptiveTarget(aa, 2), 32);
     EXPECT_EQ(adaptiveTarget(aa, 4), 32);
+    EXPECT_EQ(adaptiveDenseSpp(aa), 16);  // dense blocks: uniform 16's samples
+    aa.maxSpp = 8;
+    EXPECT_EQ(adaptiveDenseSpp(aa), 8);  // never above max_spp
+    aa.denseBlocks = false;
+    EXPECT_EQ(adaptiveDenseSpp(aa), 0);
+    aa = Antialiasing{};
     aa.maxSpp = 48;
     EXPECT_NE(antialiasingProblem(aa).find("power of 2"), std::string::npos);
     aa.maxSpp = 64;  // 2 -> 8 -> 32 -> 64: the last level doubles
@@ -165,6 +171,53 @@ TEST_P(Sampling, PropagationDoesNotChaseASmoothGradient) {
     std::cout << "\n";
     EXPECT_GT(r.adaptiveLevelPixels[0], 50u) << "the steep part disagrees with its neighbours";
     EXPECT_EQ(r.adaptiveLevelPixels[2] + r.adaptiveLevelPixels[3], 0u) << "nothing for the sweep-ups to find";
+}
+
+// A plane lit from close by at a threshold of 1/4096: every pair of neighbours and every
+// pixel's two base samples differ by more than it, so the base pass lists every pixel and every
+// block is dense.
+Scene everyPixelListedScene() {
+    Scene s = test::sceneFromJson(R"({
+      "camera": {"from": [0, 0, -3], "at": [0, 0, 0], "fov": 60},
+      "image": {"width": 40, "height": 36}, "ambient": [0.05, 0.05, 0.05],
+      "materials": {"matte": {"ka": 1, "kd": 0.8, "ks": 0}},
+      "lights": [{"type": "point", "position": [0.3, 0.2, -1.5], "intensity": [0.7, 0.7, 0.7]}],
+      "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, -1], "material": "matte"}]})");
+    s.render.aa.mode = AaMode::Adaptive;
+    s.render.aa.threshold = 1.0 / 4096.0;
+    return s;
+}
+
+TEST_P(Sampling, DenseBlocksGetExactlyUniform16sSamples) {
+    const Scene s = everyPixelListedScene();
+    const std::uint64_t pixels = 40 * 36;  // the last block row is 4 rows high: 32 pixels, all listed
+    RenderResult adaptive = render(s);
+    ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), 4u);
+    EXPECT_EQ(adaptive.adaptiveLevelPixels[0], pixels) << "every pixel listed, every block dense";
+    EXPECT_EQ(adaptive.adaptiveLevelPixels[1], pixels) << "every pixel on to 16 samples";
+    EXPECT_EQ(adaptive.adaptiveLevelPixels[2] + adaptive.adaptiveLevelPixels[3], 0u) << "and no further";
+    EXPECT_EQ(adaptive.rays.camera, 16 * pixels);
+    RenderResult uniform = render(withAa(s, AaMode::Uniform, 16));
+    EXPECT_EQ(adaptive.image.pixels, uniform.image.pixels) << "uniform 16's samples, summed in the same order";
+
+    Scene off = s;
+    off.render.aa.denseBlocks = false;  // the rules alone refine these pixels to 32
+    RenderResult refined = render(off);
+    std::cout << "[ dense    ] camera rays per pixel: dense blocks " << double(adaptive.rays.camera) / double(pixels)
+              << ", without " << double(refined.rays.camera) / double(pixels) << "\n";
+    EXPECT_GT(refined.rays.camera, 24 * pixels);
+}
+
+TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
+    // The silhouette and shadow edges list a few pixels a row in the blocks they cross, fewer than
+    // kDenseBlockListed: dense blocks change nothing.
+    Scene s = withAa(edgeScene(), AaMode::Adaptive);
+    RenderResult with = render(s);
+    s.render.aa.denseBlocks = false;
+    RenderResult without = render(s);
+    EXPECT_EQ(with.adaptiveLevelPixels, without.adaptiveLevelPixels);
+    EXPECT_EQ(with.rays.camera, without.rays.camera);
+    EXPECT_EQ(with.image.pixels, without.image.pixels);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Sampling, ::testing::Values(Backend::Cpu, Backend::Vulkan),

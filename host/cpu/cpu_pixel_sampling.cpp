@@ -29,6 +29,7 @@ struct PixelState {
     Vec3 srgbSum{0.0}, srgbSquares{0.0};  // of the samples' sRGB encodings
     std::uint32_t hash = 0;  // of sample 0
     bool mismatch = false;   // some sample's hash differs from sample 0's
+    bool dense = false;      // in a dense block: sampled to denseSpp, no further
     int level = 0;           // highest refinement level this pixel was listed for
 
     Vec3 srgbMean() const { return srgb(sum / double(std::max(count, 1))); }
@@ -160,7 +161,9 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // below the next target), and so are the neighbours it now disagrees with that were never
 // refined, or, when its samples' hashes differ, were refined at an earlier level. A window is
 // refined over its region (the window grown by adaptiveHalo), pixels outside which count as
-// outside the image.
+// outside the image. Dense blocks (render_limits.h): after the base pass, an 8 x 8 block of the
+// image grid with at least kDenseBlockListed listed pixels (counted inside the region) has all
+// its pixels listed and brought to denseSpp samples, and none further.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -218,8 +221,9 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
     // Lists hold pixels in the order they were found; each pixel's result depends only on its
     // own samples, so the order does not matter.
     std::vector<std::pair<int, int>> list;
+    const int denseSpp = adaptiveDenseSpp(aa);
     auto enlist = [&](int x, int y, int level, std::vector<std::pair<int, int>>& into) {
-        if (at(x, y).level >= level) return;
+        if (at(x, y).level >= level || (at(x, y).dense && at(x, y).count >= denseSpp)) return;
         at(x, y).level = level;
         into.emplace_back(x, y);
     };
@@ -233,17 +237,41 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
             if (refine) enlist(x, y, 1, list);
         }
     }
+    if (denseSpp > 0) {
+        const int b = kDenseBlock;
+        for (int by = region.y0 / b * b; by < region.y1; by += b) {
+            for (int bx = region.x0 / b * b; bx < region.x1; bx += b) {
+                const int x0 = std::max(bx, region.x0), x1 = std::min(bx + b, region.x1);
+                const int y0 = std::max(by, region.y0), y1 = std::min(by + b, region.y1);
+                int listed = 0;
+                for (int y = y0; y < y1; ++y) {
+                    for (int x = x0; x < x1; ++x) listed += at(x, y).level == 1;
+                }
+                if (listed < kDenseBlockListed) continue;
+                for (int y = y0; y < y1; ++y) {
+                    for (int x = x0; x < x1; ++x) {
+                        at(x, y).dense = true;
+                        enlist(x, y, 1, list);
+                    }
+                }
+            }
+        }
+    }
     for (int k = 1; k <= levels; ++k) {
         result.adaptiveLevelPixels.push_back(list.size());
         const int target = adaptiveTarget(aa, k);
         forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
-            addSamples(list[i].first, list[i].second, target, tally);
+            const PixelState& p = at(list[i].first, list[i].second);
+            addSamples(list[i].first, list[i].second, p.dense ? std::min(target, denseSpp) : target, tally);
         }, {&progress, k, levels + 1});
         if (k == levels) break;
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
-            if (uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) enlist(x, y, k + 1, nextList);
+            // A dense pixel goes on to denseSpp samples whatever its error; another while uncertain.
+            if (self.dense ? self.count < denseSpp : uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) {
+                enlist(x, y, k + 1, nextList);
+            }
             // Never-refined neighbours on any disagreement; earlier-refined ones only when this
             // pixel holds a discontinuity (a feature their samples may have missed, not a gradient).
             forNeighbours(x, y, [&](int qx, int qy) {

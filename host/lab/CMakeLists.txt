@@ -3,6 +3,7 @@
 add_library(eclair_lab STATIC
     bench.cpp
     bench_aa.cpp
+    bench_aa_povray.cpp
     bench_gpu.cpp
     bench_scenes.cpp
     bench_startup.cpp

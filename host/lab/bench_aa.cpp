@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "io/scene_loader.h"
 #include "io/text_file.h"
+#include "lab/bench_aa_povray.h"
 #include "lab/bench_scenes.h"
 #include "lab/best_of.h"
 #include "lab/loglog_plot.h"
@@ -65,29 +66,32 @@ struct Row {
     Run run;
     double ms = 0, detectMs = -1, meanSpp = 0;
     std::uint64_t cameraRays = 0, totalRays = 0;
+    double listedFraction = -1;  // adaptive: share of the pixels the base pass listed
     ErrorMetrics error;
 };
 
-Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps) {
+Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = true) {
     Antialiasing aa;
     aa.mode = AaMode::Adaptive;
     aa.baseSpp = base;
     aa.threshold = 1.0 / inverse;
     aa.maxSpp = maxSpp;
     aa.sweepUps = sweepUps;
+    aa.denseBlocks = dense;
     return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp) +
-                            ", sweep " + std::to_string(sweepUps), aa};
+                            ", sweep " + std::to_string(sweepUps) + (dense ? "" : ", dense off"), aa};
 }
 
-// "BASE:INVERSE:MAX[:SWEEP]" -> an adaptive run; throws SceneError naming the option on a bad value.
+// "BASE:INVERSE:MAX[:SWEEP[:DENSE]]" -> an adaptive run; throws SceneError naming the option on a bad value.
 Run parseAdaptiveSetting(const std::string& text) {
-    int base = 0, inverse = 0, maxSpp = 0, sweepUps = Antialiasing{}.sweepUps;
+    int base = 0, inverse = 0, maxSpp = 0, sweepUps = Antialiasing{}.sweepUps, dense = 1;
     char tail = 0;
-    const int fields = std::sscanf(text.c_str(), "%d:%d:%d:%d%c", &base, &inverse, &maxSpp, &sweepUps, &tail);
-    if ((fields != 3 && fields != 4) || inverse < 1) {
-        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP], e.g. 2:32:32:2 (threshold 1/32)");
+    const int fields = std::sscanf(text.c_str(), "%d:%d:%d:%d:%d%c", &base, &inverse, &maxSpp, &sweepUps, &dense, &tail);
+    if (fields < 3 || fields > 5 || inverse < 1 || (dense != 0 && dense != 1)) {
+        throw SceneError("--adaptive \"" + text +
+                         "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE]], e.g. 2:32:32:2 (threshold 1/32) or 2:32:32:2:0 (dense blocks off)");
     }
-    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps);
+    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps, dense == 1);
     if (const std::string problem = antialiasingProblem(run.aa); !problem.empty()) {
         throw SceneError("--adaptive \"" + text + "\": " + problem);
     }
@@ -97,13 +101,15 @@ Run parseAdaptiveSetting(const std::string& text) {
 // An adaptive run's family: the settings a threshold sweep keeps ("adaptive b2 m32 s0").
 std::string familyOf(const Run& run) {
     return "adaptive b" + std::to_string(run.aa.baseSpp) + " m" + std::to_string(run.aa.maxSpp) + " s" +
-           std::to_string(run.aa.sweepUps);
+           std::to_string(run.aa.sweepUps) + (run.aa.denseBlocks ? "" : " nd");
 }
 
-std::vector<Run> sweep(const std::vector<std::string>& adaptive) {
+std::vector<Run> sweep(const std::vector<std::string>& adaptive, std::vector<int> uniformSpp) {
     std::vector<Run> runs;
     runs.push_back({"none", "centre", Antialiasing{}});
-    for (int spp : {1, 4, 16, 64}) {
+    if (std::find(uniformSpp.begin(), uniformSpp.end(), 16) == uniformSpp.end()) uniformSpp.push_back(16);
+    std::sort(uniformSpp.begin(), uniformSpp.end());
+    for (int spp : uniformSpp) {
         Antialiasing aa;
         aa.mode = AaMode::Uniform;
         aa.spp = spp;
@@ -122,6 +128,7 @@ std::vector<Run> sweep(const std::vector<std::string>& adaptive) {
                       {2, 32, 32, 2}, {2, 64, 32, 2}, {1, 32, 32, 2}, {4, 32, 64, 2}}) {
         runs.push_back(adaptiveRun(s.base, s.inverse, s.maxSpp, s.sweepUps));
     }
+    runs.push_back(adaptiveRun(2, 32, 32, 2, false));  // the default without dense blocks
     return runs;
 }
 
@@ -207,12 +214,14 @@ std::string general(double v) {
 }  // namespace
 
 int runAaBench(const AaBenchOptions& o) {
-    const std::vector<Run> runs = sweep(o.adaptive);  // bad settings fail before any rendering
+    const std::vector<Run> runs = sweep(o.adaptive, o.uniform);  // bad settings fail before any rendering
     VulkanContext context({.device = o.device});
     GpuRenderer gpu(context);
     fs::create_directories(o.outDir);
     std::ofstream csv(fs::path(o.outDir) / "aa-report.csv");
-    csv << "scene,mode,setting,mean_spp,camera_rays,total_rays,ms,detect_ms,rmse,psnr_srgb,max_error_srgb,pct_over_1_255\n";
+    csv << "scene,mode,setting,mean_spp,camera_rays,total_rays,ms,detect_ms,rmse,psnr_srgb,max_error_srgb,pct_over_1_255,"
+           "pct_listed_by_base,mrays_per_s\n";
+    std::ostringstream corpus;  // one line per scene: the default against uniform 16
     std::ostringstream md;
     md << "Machine: " << describeMachine() << "; Vulkan device: " << context.info().name << " ("
        << context.info().driver << "); " << o.width << "x" << o.height << "; times are the best of " << o.repeat
@@ -228,24 +237,30 @@ int runAaBench(const AaBenchOptions& o) {
         const std::string name = fs::path(path).stem().string();
         md << "\n### " << name << "\n\nReference: mean of two uniform " << o.referenceSpp
            << "-spp renders (" << 2 * o.referenceSpp << " spp); its estimated RMSE " << general(referenceRmse)
-           << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | detect ms | RMSE | PSNR dB | max err | > 1/255 |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+           << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | Mrays/s | listed by base | detect ms | RMSE | PSNR dB | max err | > 1/255 |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::vector<Row> rows;
         for (const Run& run : runs) {
             SceneOverrides antialiasing;
             antialiasing.setAntialiasing(run.aa);
-            const Scene s = withOverrides(scene, antialiasing);
+            Scene s = withOverrides(scene, antialiasing);
+            s.render.aa.denseBlocks = run.aa.denseBlocks;  // not a scene or command-line setting
             RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s); });
-            Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3,
-                    double(best.rays.camera) / double(s.width * s.height), best.rays.camera, best.rays.total(),
+            const double pixels = double(s.width) * double(s.height);
+            Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3, double(best.rays.camera) / pixels,
+                    best.rays.camera, best.rays.total(),
+                    best.adaptiveLevelPixels.empty() ? -1.0 : double(best.adaptiveLevelPixels[0]) / pixels,
                     measure(best.image, reference)};
+            const double mrays = double(row.totalRays) / (row.ms * 1e3);
             rows.push_back(row);
             csv << name << "," << run.mode << ",\"" << run.setting << "\"," << row.meanSpp << "," << row.cameraRays << ","
                 << row.totalRays << "," << row.ms << "," << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "") << ","
                 << row.error.rmse << "," << row.error.psnr << "," << row.error.maxError << ","
-                << 100.0 * row.error.fractionOver1 << "\n";
+                << 100.0 * row.error.fractionOver1 << "," << (row.listedFraction >= 0 ? fixed(100.0 * row.listedFraction, 2) : "")
+                << "," << mrays << "\n";
             md << "| " << run.mode << " | " << run.setting << " | " << fixed(row.meanSpp, 2) << " | " << row.cameraRays
-               << " | " << row.totalRays << " | " << fixed(row.ms, 1) << " | "
+               << " | " << row.totalRays << " | " << fixed(row.ms, 1) << " | " << fixed(mrays, 2) << " | "
+               << (row.listedFraction >= 0 ? fixed(100.0 * row.listedFraction, 1) + " %" : "-") << " | "
                << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "-") << " | " << general(row.error.rmse) << " | "
                << fixed(row.error.psnr, 1) << " | " << fixed(row.error.maxError, 3) << " | "
                << fixed(100.0 * row.error.fractionOver1, 2) << " % |\n";
@@ -260,12 +275,13 @@ int runAaBench(const AaBenchOptions& o) {
         }
         const Row* cheapest = nullptr;  // adaptive with RMSE <= uniform 16's, fewest camera rays
         const Row* defaults = nullptr;  // adaptive at the default settings
+        const Row* withoutDense = nullptr;  // the same without dense blocks (the default before them)
         for (const Row& r : rows) {
             if (r.run.mode != "adaptive") continue;
             const Antialiasing d{};
             if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp &&
                 r.run.aa.sweepUps == d.sweepUps) {
-                defaults = &r;
+                (r.run.aa.denseBlocks ? defaults : withoutDense) = &r;
             }
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;
         }
@@ -311,6 +327,41 @@ int runAaBench(const AaBenchOptions& o) {
                << fixed(100.0 * defaults->detectMs / defaults->ms, 2) << " % (target <= 10 %).\n";
         }
 
+        corpus << "| " << name << " | " << fixed(u16->ms, 0) << " | ";
+        for (const Row* r : {defaults, withoutDense}) {
+            if (!r) {
+                corpus << "- | - | ";
+                continue;
+            }
+            corpus << fixed(r->ms / u16->ms, 2) << " (" << fixed(100.0 * r->listedFraction, 0) << " % listed) | "
+                   << fixed(r->error.rmse / u16->error.rmse, 2) << ", max " << fixed(r->error.maxError, 3) << " | ";
+        }
+        corpus << fixed(u16->error.maxError, 3) << " |\n";
+        if (!o.povrayDir.empty()) {
+            const fs::path pov = fs::path(o.povrayDir) / (name + ".pov");
+            std::string why;
+            std::vector<PovrayAaPoint> curve;
+            if (!fs::exists(pov)) {
+                why = "no " + pov.string();
+            } else {
+                const fs::path cacheDir = o.cacheDir.empty() ? fs::path(o.outDir) / "cache" : fs::path(o.cacheDir);
+                curve = povrayAaCurve(pov.string(), scene.width, scene.height, cacheDir.string(), why);
+            }
+            if (curve.empty()) {
+                md << "\nPOV-Ray's curve skipped: " << why << ".\n";
+            } else {
+                md << "\nPOV-Ray 3.7 on " << pov.string() << " (+WT2), against its own reference (+AM1 +A0.0 +R9, 81 "
+                   << "jittered samples a pixel); linear 16-bit PNG values, so its RMSE compares with POV-Ray's rows only:\n\n"
+                   << "| POV-Ray setting | trace s | RMSE | max err (linear) |\n|---|---|---|---|\n";
+                for (const PovrayAaPoint& p : curve) {
+                    md << "| " << p.setting << " | " << fixed(p.seconds, 3) << " | " << general(p.rmse) << " | "
+                       << fixed(p.maxError, 3) << " |\n";
+                    csv << name << ",povray,\"" << p.setting << "\",,,," << p.seconds * 1e3 << ",," << p.rmse << ",,"
+                        << p.maxError << ",,,\n";
+                }
+            }
+        }
+
         // The plot: error against time and against total rays, one curve per mode, adaptive split
         // into its families so that each curve is one threshold sweep.
         auto family = [](const Run& run) { return run.mode == "adaptive" ? familyOf(run) : run.mode; };
@@ -335,6 +386,11 @@ int runAaBench(const AaBenchOptions& o) {
         }
         writeImage((fs::path(o.outDir) / (name + ".png")).string(), plotLogLog(panels));
     }
+    md << "\n### The default against uniform 16 spp, per scene\n\nTime and RMSE as ratios to uniform 16 spp's, "
+       << "side by side in this run (listed: the pixels the base pass lists); max: largest sRGB channel error.\n\n"
+       << "| scene | uniform 16 ms | default: time | default: RMSE | dense blocks off: time | dense blocks off: RMSE | "
+          "uniform 16 max err |\n|---|---|---|---|---|---|---|\n"
+       << corpus.str();
     std::ofstream(fs::path(o.outDir) / "aa-report.md") << md.str();
     std::printf("%s", md.str().c_str());
     std::printf("\nWrote %s/aa-report.csv, aa-report.md and one PNG per scene.\n", o.outDir.c_str());

@@ -92,8 +92,12 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     aaBench->add_option("--out", ab.outDir, "Folder for aa-report.csv, aa-report.md and the plots (default: aa-report)")->option_text("DIR");
     addRepeatOption(aaBench, ab.repeat, 20, "renders");
     addDeviceOption(aaBench, ab.device);
-    aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX[:SWEEP] (base_spp, 1/threshold, max_spp, sweep_ups), e.g. 2:32:32:2; repeatable")
-        ->option_text("B:I:M[:S]");
+    aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX[:SWEEP[:DENSE]] (base_spp, 1/threshold, max_spp, sweep_ups, dense blocks 1 or 0), e.g. 2:32:32:2; repeatable")
+        ->option_text("B:I:M[:S[:D]]");
+    aaBench->add_option("--uniform", ab.uniform, "Uniform samples per pixel measured, 1 to 4096 (default 1 4 16 64; 16 is always measured)")
+        ->check(CLI::Range(1, 4096).description(""))->option_text("SPP ...");
+    aaBench->add_option("--povray", ab.povrayDir, "Also POV-Ray's own curve (+AM1, +AM2) for each scene with a <name>.pov in DIR, against POV-Ray's reference; skipped with a message where povray is missing")
+        ->option_text("DIR");
 
     CLI::App* stability = cli.addCommand("stability", "The hard numerical cases S1-S19 on both backends against exact answers and gates, then robustness against speed (docs/stability.md)");
     addDeviceOption(stability, out.stability.device);

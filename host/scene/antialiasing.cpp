@@ -44,4 +44,6 @@ int adaptiveTarget(const Antialiasing& aa, int level) {
     return std::min(n, aa.maxSpp);
 }
 
+int adaptiveDenseSpp(const Antialiasing& aa) { return aa.denseBlocks ? std::min(gpu::kDenseSpp, aa.maxSpp) : 0; }
+
 }  // namespace eclair

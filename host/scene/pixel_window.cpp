@@ -59,6 +59,9 @@ PixelWindow grownWindow(const PixelWindow& w, int margin, int width, int height)
             std::min(height, w.y1 + margin)};
 }
 
-int adaptiveHalo(const Antialiasing& aa) { return aa.mode == AaMode::Adaptive ? adaptiveLevels(aa) : 0; }
+int adaptiveHalo(const Antialiasing& aa) {
+    if (aa.mode != AaMode::Adaptive) return 0;
+    return adaptiveLevels(aa) + (aa.denseBlocks ? kDenseBlock : 0);
+}
 
 }  // namespace eclair

@@ -38,7 +38,8 @@ PixelWindow grownWindow(const PixelWindow& w, int margin, int width, int height)
 // Pixels around a window whose adaptive decisions reach into it (0 unless adaptive): a pixel's
 // listing for level k depends on pixels up to k away (each detection reads the 8 neighbours and
 // their listings), so a region grown by the number of levels, with pixels outside it treated as
-// outside the image, refines every pixel of the window as the full render does.
+// outside the image, refines every pixel of the window as the full render does; with dense
+// blocks, kDenseBlock more, so that every block those pixels lie in is counted whole.
 int adaptiveHalo(const Antialiasing& aa);
 
 }  // namespace eclair

@@ -36,6 +36,7 @@ struct Antialiasing {
     int maxSpp = 32;             // adaptive: most samples a pixel gets, a power of 2 above baseSpp
     double threshold = 1.0 / 32.0;  // adaptive: sRGB difference (per channel) that refines
     int sweepUps = 2;            // adaptive: levels at maxSpp for what propagation finds late, 0 to 2
+    bool denseBlocks = true;     // adaptive: blocks mostly listed by the base pass go uniform 16 (antialiasing.h)
     std::uint32_t seed = 0;      // scrambles the sample positions (independent renders)
 };
 

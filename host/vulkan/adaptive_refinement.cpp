@@ -69,8 +69,13 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
     // Detection sees the region only: pixels outside it count as outside the image.
     const PixelWindow& r = f.plan.region;
     const gpu::uvec2 origin{gpu::uint(r.x0), gpu::uint(r.y0)}, extent{gpu::uint(r.width()), gpu::uint(r.height())};
-    dispatch(cmd, *f.detector, gpu::TilePush{.origin = origin, .extent = extent, .level = 0, .mode = gpu::kDetectBase},
-             groupsFor(extent.x), groupsFor(extent.y));
+    // One workgroup per block of the image grid (dense blocks), the blocks covering the region.
+    static_assert(gpu::kDenseBlock == int(gpu::kWorkgroupSize), "a detection workgroup is one dense block");
+    const gpu::uint denseSpp = gpu::uint(adaptiveDenseSpp(aa)), block = gpu::uint(gpu::kDenseBlock);
+    const gpu::uvec2 blocksFrom = (origin / block) * block;
+    dispatch(cmd, *f.detector,
+             gpu::TilePush{.origin = origin, .extent = extent, .level = 0, .mode = gpu::kDetectBase, .denseSpp = denseSpp},
+             groupsFor(origin.x + extent.x - blocksFrom.x), groupsFor(origin.y + extent.y - blocksFrom.y));
     for (int k = 1; k <= levels; ++k) {
         const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
         // Barrier to ensure the list and its count are written before the arguments are made.
@@ -84,7 +89,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
-        gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k)};
+        gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp};
         // One dispatch per sample index: a listed pixel traces index s when it has s samples.
         const int target = adaptiveTarget(aa, k);
         for (int s = aa.baseSpp; s < target; ++s) {
