@@ -208,10 +208,17 @@ TEST_P(Sampling, DenseBlocksGetExactlyUniform16sSamples) {
     EXPECT_GT(refined.rays.camera, 24 * pixels);
 }
 
+// The pole scene of OnePixelThinPoleIsFound: a 0.12-px pole lists two or three columns of the
+// blocks it crosses, fewer than kDenseBlockListed of their 64 pixels: dense blocks change nothing.
+// (The edge scene at 48 x 36 is not sparse enough: its silhouette and shadow make dense blocks.)
 TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
-    // The silhouette and shadow edges list a few pixels a row in the blocks they cross, fewer than
-    // kDenseBlockListed: dense blocks change nothing.
-    Scene s = withAa(edgeScene(), AaMode::Adaptive);
+    Scene s = test::sceneFromJson(R"({
+      "camera": {"from": [0, 0, -5], "at": [0, 0, 0], "fov": 40},
+      "image": {"width": 40, "height": 40}, "ambient": [1, 1, 1], "background": [0, 0, 0],
+      "materials": {"white": {"ka": 1, "kd": 0, "ks": 0, "diffuse": [1, 1, 1]}},
+      "objects": [{"type": "cylinder", "base": [0.013, -1.2, 0], "apex": [0.013, 1.2, 0], "radius": 0.0055,
+                   "material": "white"}]})");
+    s = withAa(s, AaMode::Adaptive);
     RenderResult with = render(s);
     s.render.aa.denseBlocks = false;
     RenderResult without = render(s);
