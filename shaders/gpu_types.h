@@ -91,7 +91,8 @@ ECLAIR_CONST uint kSpecRecordTree = 23u;        // bool: record one sample's ray
 ECLAIR_CONST uint kSpecRecordPixel = 24u;       // uint: kSpecRecordTree's pixel, y << 16 | x
 ECLAIR_CONST uint kSpecRecordSample = 25u;      // uint: kSpecRecordTree's sample index
 ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how coherent rays are traced
-ECLAIR_CONST uint kSpecCount = 27u;
+ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their light's cached occluder first
+ECLAIR_CONST uint kSpecCount = 28u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
 // 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl).
 ECLAIR_CONST uint kCoherenceMorton = 1u;

@@ -3,7 +3,9 @@
 // (POV-Ray's shadow cache, shared by a tile as POV-Ray's is by a thread's consecutive pixels).
 // A cached primitive only answers when the ray really crosses it in (0, tMax) with a filter of
 // zero, which makes the whole product zero: whichever invocation wrote the slot last, the cache
-// can save work, never change a shadow. Compiled out with shadows off.
+// can save work, never change a shadow (OccluderCache.ChangesNoPixelAndNoRayCount compares a
+// render with it to one without, bit for bit). Compiled out with shadows off or
+// kSpecOccluderCache false (GpuRenderOptions::occluderCache).
 #ifndef ECLAIR_OCCLUDER_CACHE_GLSL
 #define ECLAIR_OCCLUDER_CACHE_GLSL
 
@@ -11,7 +13,7 @@
 
 const uint kOccluderCacheSlots = 8u;  // point lights first, then area lights; later lights go uncached
 const uint kNoOccluder = 0xFFFFFFFFu;
-const bool kOccluderCache = kShadows;
+const bool kOccluderCache = kShadows && kOccluderCacheOn;
 
 shared uint sOccluders[kOccluderCacheSlots];
 uint gOccluderSlot = kNoOccluder;  // the slot of the light whose shadow rays are traced next

@@ -34,6 +34,7 @@ layout(constant_id = kSpecRecordSample) const uint kRecordSample = 0u;
 layout(constant_id = kSpecCoherence) const uint kCoherence = 0u;
 const bool kPacketTraversal = (kCoherence & kCoherencePacket) != 0u;
 const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
+layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };

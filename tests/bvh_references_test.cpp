@@ -137,5 +137,38 @@ TEST(OccluderCache, AnswersShadowRaysWithoutChangingAShadow) {
     EXPECT_LE(c.fractionOver1(), 0.001) << c.summary();
 }
 
+// The cache may save work and nothing else: with it compiled out (kSpecOccluderCache false) every
+// pixel and every ray count must be the same, bit for bit, for opaque occluders, for occluders that
+// let half the light through beside opaque ones (only a zero transmittance is cached), and for an
+// area light (a slot of its own, one cached primitive for all its samples). A cached primitive
+// trusted without its crossing test (planted) changes 46 %, 53 % and 57 % of these pixels.
+TEST(OccluderCache, ChangesNoPixelAndNoRayCount) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    GpuRenderer gpu(*test::vulkanContext());
+    Scene opaque = rings(64);
+    opaque.render.maxDepth = 1;
+    Scene mixed = opaque;
+    for (std::size_t i = 0; i < mixed.materials.size(); i += 2) {
+        mixed.materials[i].kt = 0.5;
+        mixed.materials[i].ior = 1.0;
+    }
+    Scene area = opaque;
+    const PointLight first = area.pointLights.front();
+    area.pointLights.erase(area.pointLights.begin());
+    area.areaLights.push_back({.corner = first.position - Vec3(0.5, 0.5, 0.0), .edgeU = Vec3(1, 0, 0), .edgeV = Vec3(0, 1, 0),
+                               .samplesU = 3, .samplesV = 3, .intensity = first.intensity});
+    for (const auto& [s, what] : {std::pair{&opaque, "opaque"}, {&mixed, "half transparent"}, {&area, "area light"}}) {
+        const RenderResult on = gpu.render(*s, {.countNodes = true});
+        const RenderResult off = gpu.render(*s, {.countNodes = true, .occluderCache = false});
+        std::cout << "[ cache    ] " << what << ": " << on.occluderCacheHits << " of " << on.rays.shadow
+                  << " shadow rays answered by the cache\n";
+        EXPECT_GT(on.occluderCacheHits, on.rays.shadow / 40) << what;
+        EXPECT_EQ(off.occluderCacheHits, 0u) << what;
+        EXPECT_EQ(on.rays.total(), off.rays.total()) << what;
+        EXPECT_EQ(on.rays.shadow, off.rays.shadow) << what;
+        expectSameImage(on.image, off.image, what);
+    }
+}
+
 }  // namespace
 }  // namespace eclair

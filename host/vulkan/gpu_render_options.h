@@ -39,6 +39,9 @@ struct GpuRenderOptions {
     // gpu::kCoherence* bits (Morton-ordered pixels, packet traversal of camera rays where the
     // device has subgroup vote and ballot); unset: none.
     std::optional<std::uint32_t> coherence;
+    // Shadow rays test the primitive that last blocked their light in the same workgroup before
+    // any traversal (occluder_cache.glsl); false compiles the cache out. The image is the same.
+    bool occluderCache = true;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 

@@ -48,6 +48,7 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecLayer] = options.layer;
     const gpu::uint coherence = options.coherence.value_or(0u);
     values[gpu::kSpecCoherence] = device.subgroupVote ? coherence : coherence & ~gpu::kCoherencePacket;
+    values[gpu::kSpecOccluderCache] = options.occluderCache;
     if (options.recordTree) {
         values[gpu::kSpecRecordTree] = 1;
         values[gpu::kSpecRecordPixel] = gpu::uint(options.recordTree->y) << 16 | gpu::uint(options.recordTree->x);
