@@ -17,10 +17,17 @@ TEST(EmbreeBench, TinyRunPrintsEveryRowAndEmbreeAgreesWithTheCpuReference) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     const test::RunResult r = test::runBinary(
         ECLAIR_LAB_BINARY, "bench-embree " + test::sourcePath("scenes/meshes/icosphere.obj") +
-                               " --width 24 --height 16 --repeat 1 --sample-stride 1 --coherence 0 3");
+                               " --width 24 --height 16 --repeat 1 --sample-stride 1 --coherence 0 3 --bvh 4:1:2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_NE(r.output.find("| whitted.comp, coherence 0 | "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("| whitted.comp, coherence 3 | "), std::string::npos) << r.output;
+    // A row's last column: its images' error against the CPU reference.
+    const auto errorOf = [&](const std::string& name) {
+        const std::size_t at = r.output.find("| whitted.comp, " + name + " | ");
+        if (at == std::string::npos) return std::string("no row ") + name;
+        const std::string row = r.output.substr(at, r.output.find('\n', at) - at - 2);
+        return row.substr(row.rfind(" | ") + 3);
+    };
+    EXPECT_EQ(errorOf("coherence 3"), errorOf("coherence 0")) << r.output;
+    EXPECT_EQ(errorOf("BVH 4:1:2"), errorOf("coherence 0")) << "another tree, the same hits\n" << r.output;
     for (const std::string mode : {"| rtcIntersect1, rtcOccluded1 | ", "| rtcIntersect8 (4x2 pixels), rtcOccluded8 | "}) {
         const std::size_t at = r.output.find(mode);
         ASSERT_NE(at, std::string::npos) << r.output;

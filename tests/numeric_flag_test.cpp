@@ -126,6 +126,10 @@ TEST(NumericFlags, EveryBadListValueIsRefusedNamingTheFlagAndItsForm) {
         {true, "bench-aa " + scene, "--adaptive", "expected BASE:INVERSE:MAX[:SWEEP[:DENSE]], integers, INVERSE in [1, 1048576], DENSE 0 or 1",
          {"2:0:32", "2:-32:32", "2:32", "2:32:32:2:2", "2:32:32:2:-1", "2:32:32:2:1:0", "2:32:32:2:1x", "2:2147483648:32", "2:18446744073709551616:32", "2:1e400:32",
           "2:nan:32", "2:32:32x", "2:32.5:32", "-2:32:32"}},
+        {true, "bench-embree " + test::sourcePath("scenes/meshes/icosphere.obj"), "--bvh",
+         "expected TRAV:INT:LEAF, costs in [0.01, 100] and a leaf size in [1, 16]",
+         {"1:1", "1:1:8:8", "0:1:8", "1:1e3:8", "nan:1:8", "1:inf:8", "1:1:0", "1:1:17", "1:1:8.5", "1:1:8x", "x:1:8",
+          "1:1:18446744073709551616", "1e400:1:8"}},
     };
     int checked = 0;
     for (const ListFlag& f : flags) {
@@ -134,13 +138,13 @@ TEST(NumericFlags, EveryBadListValueIsRefusedNamingTheFlagAndItsForm) {
             SCOPED_TRACE((f.lab ? "eclair-lab " : "eclair ") + arguments);
             const RunResult r = f.lab ? test::runLab(arguments) : test::run(arguments);
             const std::string program = f.lab ? "eclair-lab" : "eclair";
-            const std::string quoted = f.flag == "--adaptive" ? "\"" + value + "\"" : value;
+            const std::string quoted = f.flag == "--adaptive" || f.flag == "--bvh" ? "\"" + value + "\"" : value;
             EXPECT_EQ(r.exitCode, 1) << r.output;
             EXPECT_EQ(r.output.rfind(program + ": error: " + f.flag + " " + quoted + ": " + f.form, 0), 0u) << r.output;
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 46);
+    EXPECT_EQ(checked, 59);
 }
 
 }  // namespace

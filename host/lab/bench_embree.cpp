@@ -8,9 +8,13 @@
 #include <ctime>
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 
+#include "bvh_layout.h"
+#include "cli/number_check.h"
 #include "cpu/cpu_renderer.h"
 #include "io/scene_loader.h"
 #include "lab/bench_scenes.h"
@@ -134,6 +138,30 @@ std::string describe(const SampleCheck& c, int stride) {
     return out;
 }
 
+// "TRAV:INT:LEAF" -> the builder's settings; throws SceneError naming --bvh on a bad value.
+BvhSettings bvhSettingsFrom(const std::string& text) {
+    std::vector<std::string_view> fields;
+    for (std::size_t start = 0;;) {
+        const std::size_t colon = std::min(text.find(':', start), text.size());
+        fields.push_back(std::string_view(text).substr(start, colon - start));
+        if (colon == text.size()) break;
+        start = colon + 1;
+    }
+    const std::optional<double> trav = fields.size() == 3 ? wholeNumber(fields[0]) : std::nullopt;
+    const std::optional<double> inter = fields.size() == 3 ? wholeNumber(fields[1]) : std::nullopt;
+    const std::optional<long long> leaf = fields.size() == 3 ? wholeInteger(fields[2]) : std::nullopt;
+    const auto cost = [](const std::optional<double>& c) { return c && *c >= 0.01 && *c <= 100.0; };
+    if (!cost(trav) || !cost(inter) || !leaf || *leaf < 1 || *leaf > long(gpu::kBvhMaxLeafSize)) {
+        throw SceneError("--bvh \"" + text + "\": expected TRAV:INT:LEAF, costs in [0.01, 100] and a leaf size in [1, " +
+                         std::to_string(gpu::kBvhMaxLeafSize) + "], e.g. 1:1:8");
+    }
+    BvhSettings s;
+    s.traversalCost = *trav;
+    s.intersectionCost = *inter;
+    s.maxLeafSize = std::uint32_t(*leaf);
+    return s;
+}
+
 Scene sized(const Scene& s, int width, int height, bool shadows) {
     SceneOverrides o;
     o.width = width;
@@ -147,6 +175,7 @@ Scene sized(const Scene& s, int width, int height, bool shadows) {
 }  // namespace
 
 int runEmbreeBench(const EmbreeBenchOptions& o) {
+    for (const std::string& text : o.bvh) bvhSettingsFrom(text);  // bad settings fail before any work
     Scene loaded = loadScene(o.scene);
     applyOverrides(loaded, o.overrides);
     if (loaded.pointLights.size() > 32) throw SceneError(o.scene + ": bench-embree traces shadow rays to at most 32 point lights");
@@ -195,6 +224,11 @@ int runEmbreeBench(const EmbreeBenchOptions& o) {
         GpuRenderOptions options;
         options.coherence = bits;
         variants.push_back({options, "coherence " + std::to_string(bits)});
+    }
+    for (const std::string& text : o.bvh) {
+        GpuRenderOptions options;
+        options.bvh = bvhSettingsFrom(text);
+        variants.push_back({options, "BVH " + text});
     }
     // Warm-up renders, which are also the images checked.
     const RenderResult cpuCamera = cpuSmall.render(), cpuShadow = cpuShadowed.render();

@@ -22,6 +22,9 @@ struct EmbreeBenchOptions {
     // Eclair rows, each with these gpu::kCoherence* bits (GpuRenderOptions::coherence); empty:
     // one row with the renderer's default.
     std::vector<std::uint32_t> coherence;
+    // More Eclair rows, each with these BVH builder settings "TRAV:INT:LEAF" (BvhSettings'
+    // traversalCost, intersectionCost, maxLeafSize): the SAH tuned to the kernel.
+    std::vector<std::string> bvh;
     int sampleStride = 7;      // Embree checked against the CPU reference on every Nth pixel
     std::string device;
     unsigned threads = 2;      // Embree's threads and the CPU reference's

@@ -98,6 +98,8 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     embreeBench->add_option("--coherence", eb.coherence, "Eclair rows with these kCoherence bits: 1 Morton-ordered pixels, 2 packet traversal of camera rays (default: one row, the renderer's default)")
         ->check(integerIn(0, 3))
         ->option_text("BITS ...");
+    embreeBench->add_option("--bvh", eb.bvh, "Eclair rows with these BVH builder settings, each TRAV:INT:LEAF (C_trav and C_int of the SAH, numbers in [0.01, 100]; largest leaf, 1 to 16), e.g. 1:1:8, the default")
+        ->option_text("T:I:L ...");
     addDeviceOption(embreeBench, eb.device);
     SpdBenchOptions& sp = out.spdBench;
     CLI::App* spdBench = cli.addCommand("bench-spd", "SPD scenes end to end (process start to PNG) with eclair render and POV-Ray 3.7 +WT2 -A, alternated: times, ratio, Mrays/s, GPU vs CPU error, geometric mean");

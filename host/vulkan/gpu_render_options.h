@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "scene/bvh_builder.h"
 #include "scene/pixel_window.h"
 #include "scene/render_progress.h"
 
@@ -21,6 +22,9 @@ struct GpuRenderOptions {
     // Most BVH references a slanted cone is split into along its axis (scene/bvh_references.h);
     // 1: none. The image is the same for any value.
     std::uint32_t maxConePieces = 8;
+    // The BVH builder's settings (bins, largest leaf, SAH costs), for the lab to tune them against
+    // the kernel; the hits are the same for any, up to exact ties (the CPU reference keeps the defaults).
+    BvhSettings bvh;
     // Keep compiled pipelines in files under pipelineCacheDirectory() (vulkan/pipeline_cache.h);
     // ECLAIR_PIPELINE_CACHE=0 in the environment turns it off too.
     bool pipelineCache = true;

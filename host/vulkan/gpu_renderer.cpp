@@ -77,7 +77,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     checkFootprint(frameFootprint(recordArraysOf(scene, surfaceIds), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
     const PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
-    const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces);
+    const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces, options.bvh);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     CommandRunner runner(context_);

@@ -46,7 +46,7 @@ gpu::uint tagOf(PrimitiveKind kind, std::uint32_t material, bool smooth) {
 }
 
 // The bounded primitives go into a BVH and are stored in its leaf order; planes stay outside.
-void packPrimitives(const Scene& scene, std::uint32_t maxConePieces, GpuSceneData& data) {
+void packPrimitives(const Scene& scene, std::uint32_t maxConePieces, const BvhSettings& settings, GpuSceneData& data) {
     static_assert(static_cast<gpu::uint>(PrimitiveKind::Sphere) == gpu::kPrimitiveSphere);
     static_assert(static_cast<gpu::uint>(PrimitiveKind::Triangle) == gpu::kPrimitiveTriangle);
     static_assert(static_cast<gpu::uint>(PrimitiveKind::Cone) == gpu::kPrimitiveCone);
@@ -54,7 +54,7 @@ void packPrimitives(const Scene& scene, std::uint32_t maxConePieces, GpuSceneDat
     std::vector<Aabb> bounds;
     bounds.reserve(refs.size());
     for (const BvhReference& r : refs) bounds.push_back(r.bounds);
-    Bvh bvh = buildBvh(bounds);
+    Bvh bvh = buildBvh(bounds, settings);
     if (bvh.stats.depth >= int(gpu::kBvhStackSize)) {
         throw UnsupportedError("BVH depth " + std::to_string(bvh.stats.depth) +
                                " exceeds the shader's traversal stack of " +
@@ -182,11 +182,11 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
 
-GpuSceneData packScene(const Scene& world, bool relative, std::uint32_t maxConePieces) {
+GpuSceneData packScene(const Scene& world, bool relative, std::uint32_t maxConePieces, const BvhSettings& bvh) {
     const Scene scene = packedCoordinates(world, relative);
     GpuSceneData data;
     data.materials = packAll(scene.materials);
-    packPrimitives(scene, maxConePieces, data);
+    packPrimitives(scene, maxConePieces, bvh, data);
     data.planes = packAll(scene.planes);
     data.pointLights = packAll(scene.pointLights);
     data.areaLights = packAll(scene.areaLights);

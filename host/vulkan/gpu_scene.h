@@ -27,8 +27,10 @@ struct GpuSceneData {
 // index does not fit the primitive tag. cameraRelative (the default): the records hold the scene
 // translated in double so that the camera sits at the origin (camera_relative.h), and the BVH is
 // built over that; false (gpu::kNaiveWorldCoordinates): world coordinates, rounded as given.
-// maxConePieces: the most BVH references a slanted cone is split into (scene/bvh_references.h).
-GpuSceneData packScene(const Scene& scene, bool cameraRelative = true, std::uint32_t maxConePieces = 8);
+// maxConePieces: the most BVH references a slanted cone is split into (scene/bvh_references.h);
+// bvh: the builder's settings (bins, leaf size, SAH costs).
+GpuSceneData packScene(const Scene& scene, bool cameraRelative = true, std::uint32_t maxConePieces = 8,
+                       const BvhSettings& bvh = {});
 
 // The scene in the coordinates packScene(scene, cameraRelative) rounds to float: what the
 // records, the frame's eye and a probe's rays and points refer to.
