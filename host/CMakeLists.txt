@@ -5,9 +5,10 @@
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(cpu)
-# A fuzz tree (ECLAIR_FUZZ, Clang) needs only the readers, the scene model and the CPU reference.
+# A fuzz tree (ECLAIR_FUZZ, Clang) needs the readers, the scene model, the CPU reference and, for
+# the sanitized test subset's lavapipe renders (tests/sanitized), the Vulkan backend.
+add_subdirectory(vulkan)
 if(NOT ECLAIR_FUZZ)
-    add_subdirectory(vulkan)
     add_subdirectory(cli)
     add_subdirectory(app)
     add_subdirectory(lab)

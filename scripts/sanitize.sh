@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# sanitize.sh — the whole test suite again, built with AddressSanitizer and
-# UndefinedBehaviorSanitizer into build-sanitize/ (lavapipe included), then a bounded run of each
-# libFuzzer target (tests/fuzz), built with Clang into build-fuzz/. Any sanitizer report fails the
-# test that caused it. FUZZ_SECONDS (default 30) sets the length of each fuzz run;
-# SANITIZE_TESTS and SANITIZE_EXCLUDE (ctest -R and -E regular expressions, default: every test)
-# pick the ASan/UBSan tests. Each stage prints its time. ccache is used when it is installed.
-# Usage: scripts/sanitize.sh [suite] [fuzz]   (default: both, the suite first)
+# sanitize.sh — the test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in stages:
+#   suite   the whole suite again, built with GCC's sanitizers into build-sanitize/ (lavapipe
+#           included; about 8 minutes to build and 7 to run on 2 cores);
+#   fuzz    a bounded run of each libFuzzer target (tests/fuzz), built with Clang into build-fuzz/;
+#   subset  the sanitized subset (tests/sanitized: readers, validation, BVH, triangulation, the
+#           CPU reference, the limits and their lavapipe renders), built in the same build-fuzz/
+#           against the same sanitized libraries, so it costs only its own test files and the
+#           Vulkan backend.
+# Any sanitizer report fails the test that caused it. FUZZ_SECONDS (default 30) sets the length of
+# each fuzz run; SANITIZE_TESTS and SANITIZE_EXCLUDE (ctest -R and -E regular expressions,
+# default: every test) pick the suite's tests. Each stage prints its time. ccache is used when it
+# is installed.
+# Usage: scripts/sanitize.sh [suite] [fuzz] [subset]   (default: suite and fuzz, in that order)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -35,8 +41,14 @@ stage "ASan/UBSan suite" ctest --test-dir build-sanitize --output-on-failure -j2
     -E "${SANITIZE_EXCLUDE:-^$}"
 fi
 
+if [[ $stages == *" fuzz "* || $stages == *" subset "* ]]; then
+stage "Clang ASan/UBSan build (fuzz targets, sanitized subset)" eval 'cmake -S . -B build-fuzz -G Ninja \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DECLAIR_FUZZ=ON \
+      -DECLAIR_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" "${launcher[@]}" && cmake --build build-fuzz'
+fi
 if [[ $stages == *" fuzz "* ]]; then
-stage "fuzz build" eval 'cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DECLAIR_FUZZ=ON -DECLAIR_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" "${launcher[@]}" && cmake --build build-fuzz'
 stage "fuzz runs" ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz
+fi
+if [[ $stages == *" subset "* ]]; then
+stage "sanitized subset" ctest --test-dir build-fuzz --output-on-failure -j2 -L sanitized
 fi

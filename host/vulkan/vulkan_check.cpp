@@ -36,10 +36,9 @@ const char* toString(VkResult result) {
     }
 }
 
-void checkVulkan(VkResult result, const char* call, std::source_location at) {
+void checkVulkan(VkResult result, const char* call, CallSite at) {
     if (result == VK_SUCCESS) return;
-    std::string where = std::filesystem::path(at.file_name()).filename().string() + ":" +
-                        std::to_string(at.line());
+    std::string where = std::filesystem::path(at.file).filename().string() + ":" + std::to_string(at.line);
     std::string what = std::string(call) + " failed with " + toString(result) + " (" +
                        std::to_string(static_cast<int>(result)) + ") at " + where;
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {

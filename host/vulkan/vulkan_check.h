@@ -2,7 +2,6 @@
 // the result and the source location, in release builds too.
 #pragma once
 
-#include <source_location>
 #include <string>
 
 #include <vulkan/vulkan.h>
@@ -18,9 +17,16 @@ struct VulkanError : DeviceError {
 
 const char* toString(VkResult result);
 
-void checkVulkan(VkResult result, const char* call,
-                 std::source_location at = std::source_location::current());
+// Where a checked call is written. (__FILE__ and __LINE__ rather than std::source_location:
+// Debian's Clang 14, which builds the sanitized test subset, lacks it.)
+struct CallSite {
+    const char* file;
+    int line;
+};
+#define ECLAIR_CALL_SITE (::eclair::CallSite{__FILE__, __LINE__})
 
-#define VK_CHECK(call) ::eclair::checkVulkan((call), #call)
+void checkVulkan(VkResult result, const char* call, CallSite at);
+
+#define VK_CHECK(call) ::eclair::checkVulkan((call), #call, ECLAIR_CALL_SITE)
 
 }  // namespace eclair

@@ -3,7 +3,6 @@
 // construction.
 #pragma once
 
-#include <source_location>
 #include <utility>
 
 #include <vulkan/vulkan.h>
@@ -59,12 +58,12 @@ using QueryPoolHandle = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
 // names `call` and the caller's line), and hands it to its owner.
 template <typename Owner, typename Info, typename Object>
 Owner createOwned(VkDevice device, VkResult (*create)(VkDevice, const Info*, const VkAllocationCallbacks*, Object*),
-                  const Info& info, const char* call, std::source_location at = std::source_location::current()) {
+                  const Info& info, const char* call, CallSite at) {
     Object object = VK_NULL_HANDLE;
     checkVulkan(create(device, &info, nullptr, &object), call, at);
     return Owner(device, object);
 }
 
-#define VK_CREATE(Owner, create, device, info) ::eclair::createOwned<Owner>((device), (create), (info), #create)
+#define VK_CREATE(Owner, create, device, info) ::eclair::createOwned<Owner>((device), (create), (info), #create, ECLAIR_CALL_SITE)
 
 }  // namespace eclair
