@@ -18,11 +18,13 @@ const bool kOccluderCache = kShadows && kOccluderCacheOn;
 shared uint sOccluders[kOccluderCacheSlots];
 uint gOccluderSlot = kNoOccluder;  // the slot of the light whose shadow rays are traced next
 
-// Empties the workgroup's slots; called by every invocation at the top of main (a barrier).
+// Empties the workgroup's slots; called by every invocation at the top of main. No barrier: a
+// slot read before it is cleared, or while another invocation writes it, holds some uint, which
+// is at worst a primitive tested in vain (cachedOccluder checks the index, the caller the
+// crossing), and lavapipe runs a workgroup with a barrier as coroutines switched at each one,
+// which cost the bunny's shadow rays a third of their speed.
 void clearOccluderCache() {
-    if (!kOccluderCache) return;
-    if (gl_LocalInvocationIndex < kOccluderCacheSlots) sOccluders[gl_LocalInvocationIndex] = kNoOccluder;
-    barrier();
+    if (kOccluderCache && gl_LocalInvocationIndex < kOccluderCacheSlots) sOccluders[gl_LocalInvocationIndex] = kNoOccluder;
 }
 
 // Called before the shadow rays of one light: point light i is slot i, area light i slot
