@@ -18,6 +18,7 @@ include(Sanitizers)
 
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(Threads REQUIRED)
+find_package(SPIRV-Tools-opt REQUIRED)  # Debian spirv-tools: freezing specialization constants (host/vulkan/specialized_spirv.h)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)

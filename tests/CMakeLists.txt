@@ -47,6 +47,7 @@ add_executable(eclair_tests
     scene_merge_test.cpp
     scene_parity_test.cpp
     scene_validation_test.cpp
+    specialized_spirv_test.cpp
     stability_test.cpp
     exact_oracle_test.cpp
     stats_json_test.cpp
@@ -58,7 +59,7 @@ add_executable(eclair_tests
     surface_id_test.cpp
     test_support.cpp
     vulkan_context_test.cpp)
-target_link_libraries(eclair_tests PRIVATE eclair_app eclair_cli eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout
+target_link_libraries(eclair_tests PRIVATE eclair_app eclair_cli eclair_lab eclair_io eclair_cpu eclair_vulkan eclair_shaders eclair_scene eclair_gpu_layout
                                            GTest::gtest_main eclair_warnings)
 target_compile_definitions(eclair_tests PRIVATE
     ECLAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

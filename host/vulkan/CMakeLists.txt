@@ -4,6 +4,7 @@
 # checked against the device, and the renderer in its steps (frame, tiles, adaptive refinement).
 add_library(eclair_vulkan STATIC
     adaptive_refinement.cpp
+    cache_file_io.cpp
     compute_pipeline.cpp
     device_description.cpp
     device_memory.cpp
@@ -23,9 +24,10 @@ add_library(eclair_vulkan STATIC
     record_layout.cpp
     recorded_ray_tree.cpp
     record_upload.cpp
+    specialized_spirv.cpp
     tile_tracer.cpp
     vulkan_check.cpp
     vulkan_context.cpp)
 target_link_libraries(eclair_vulkan
     PUBLIC eclair_scene eclair_gpu_layout Vulkan::Vulkan
-    PRIVATE eclair_shaders eclair_warnings)
+    PRIVATE eclair_shaders eclair_warnings SPIRV-Tools-opt)

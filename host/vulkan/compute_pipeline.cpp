@@ -4,6 +4,7 @@
 
 #include "scene/errors.h"
 #include "vulkan/pipeline_cache.h"
+#include "vulkan/specialized_spirv.h"
 #include "vulkan/vulkan_check.h"
 
 namespace eclair {
@@ -40,14 +41,22 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
     };
     layout_ = VK_CREATE(PipelineLayoutHandle, vkCreatePipelineLayout, device_, layoutInfo);
 
+    SpecializedSpirv module;
+    if (desc.freezeSpecialization) {
+        module = specializedSpirv(desc.spirv, desc.specialization, desc.pipelineCacheDirectory);
+        frozen_ = module.specialized;
+        notes_ = module.notes;
+    }
+    const std::span<const std::uint32_t> code = desc.freezeSpecialization ? std::span<const std::uint32_t>(module.words) : desc.spirv;
     VkShaderModuleCreateInfo moduleInfo{
         .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
-        .codeSize = desc.spirv.size_bytes(),
-        .pCode = desc.spirv.data(),
+        .codeSize = code.size_bytes(),
+        .pCode = code.data(),
     };
     const ShaderModuleHandle shader = VK_CREATE(ShaderModuleHandle, vkCreateShaderModule, device_, moduleInfo);
 
-    // Specialization: constant_id i reads 4 bytes at offset 4 i (VkBool32 or uint).
+    // Specialization: constant_id i reads 4 bytes at offset 4 i (VkBool32 or uint). A frozen module
+    // has no constant_id left; its entries then name none, which Vulkan allows.
     std::vector<VkSpecializationMapEntry> entries(desc.specialization.size());
     for (std::uint32_t i = 0; i < entries.size(); ++i) {
         entries[i] = {.constantID = i, .offset = 4 * i, .size = 4};
@@ -68,14 +77,14 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
         .layout = layout_.get(),
     };
     PersistentPipelineCache cache(context,
-                                  pipelineKeyOf(desc.spirv, desc.specialization, bufferCount_, desc.pushConstantBytes),
+                                  pipelineKeyOf(code, desc.specialization, bufferCount_, desc.pushConstantBytes),
                                   desc.pipelineCacheDirectory);
     VkPipeline pipeline = VK_NULL_HANDLE;
     VK_CHECK(vkCreateComputePipelines(device_, cache.handle(), 1, &pipelineInfo, nullptr, &pipeline));
     pipeline_ = PipelineHandle(device_, pipeline);
     cache.save();
     warmCache_ = cache.warm();
-    notes_ = cache.notes();
+    notes_.insert(notes_.end(), cache.notes().begin(), cache.notes().end());
 
     VkDescriptorPoolSize poolSize{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                   .descriptorCount = bufferCount_};

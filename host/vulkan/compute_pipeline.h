@@ -19,6 +19,9 @@ struct ComputePipelineDesc {
     std::uint32_t pushConstantBytes = 0;
     std::span<const std::uint32_t> specialization;  // value of constant_id i at index i
     std::string pipelineCacheDirectory;             // "": no cache file (pipelineCacheDirectory())
+    // Create the module from specializedSpirv(spirv, specialization) (vulkan/specialized_spirv.h,
+    // kept in the same folder), not from spirv as built.
+    bool freezeSpecialization = false;
 };
 
 class ComputePipeline {
@@ -32,6 +35,7 @@ public:
     VkPipelineLayout layout() const { return layout_.get(); }
     VkDescriptorSet descriptorSet() const { return set_; }
     bool warmCache() const { return warmCache_; }  // its cache file held the compiled pipeline
+    bool frozen() const { return frozen_; }        // created from frozen, reduced SPIR-V
     const std::vector<std::string>& notes() const { return notes_; }  // about the cache file
 
 private:
@@ -43,6 +47,7 @@ private:
     DescriptorPoolHandle pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with the pool
     bool warmCache_ = false;
+    bool frozen_ = false;
     std::vector<std::string> notes_;
 };
 

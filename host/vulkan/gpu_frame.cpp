@@ -122,7 +122,8 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
                                          .storageBufferCount = gpu::kBindingCount,
                                          .pushConstantBytes = sizeof(gpu::TilePush),
                                          .specialization = specialization,
-                                         .pipelineCacheDirectory = cacheDirectory}));
+                                         .pipelineCacheDirectory = cacheDirectory,
+                                         .freezeSpecialization = values.frozen}));
         f.pipelines.back()->bindBuffers(bindings);
         return f.pipelines.back().get();
     };

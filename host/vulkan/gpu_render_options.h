@@ -17,6 +17,10 @@ struct GpuRenderOptions {
     // small tiles reuse their output memory, 8.1 vs 6.8 Mrays/s at 256 on the bunny), 512 on a GPU.
     std::uint32_t tileSize = 0;
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
+    // The specialization constants frozen into the SPIR-V and the code they switch off removed
+    // before the driver compiles it (vulkan/specialized_spirv.h: lavapipe's setup 4x shorter);
+    // false: the module as built, specialized by the driver. The image is the same.
+    bool freezeSpirv = true;
     std::uint32_t naive = 0;       // gpu::kNaive* bits: robust techniques swapped for naive ones
     bool countNodes = false;       // count BVH node visits into RenderResult::bvhNodeVisits
     // Most BVH references a slanted cone is split into along its axis (scene/bvh_references.h);

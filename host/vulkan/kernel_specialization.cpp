@@ -64,7 +64,8 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
     auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, options, device, pass); };
     return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
             .refiner = forPass(gpu::kPassAdaptiveRefine),
-            .lists = forPass(gpu::kPassImage)};
+            .lists = forPass(gpu::kPassImage),
+            .frozen = options.freezeSpirv};
 }
 
 }  // namespace eclair

@@ -30,6 +30,9 @@ struct PipelineSpecializations {
     SpecializationValues tracer;   // kPassImage, or kPassAdaptiveBase with adaptive antialiasing
     SpecializationValues refiner;  // kPassAdaptiveRefine (used with adaptive antialiasing only)
     SpecializationValues lists;    // adaptive_detect.comp and adaptive_args.comp: kPassImage
+    // The values frozen into the SPIR-V before the driver sees it (vulkan/specialized_spirv.h);
+    // false: the module as built with VkSpecializationInfo only (GpuRenderOptions::freezeSpirv).
+    bool frozen = true;
 };
 
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
