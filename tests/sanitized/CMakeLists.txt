@@ -1,5 +1,6 @@
 # The sanitized subset (ECLAIR_FUZZ trees only): the tests of the readers, scene validation, the
-# BVH, polygon triangulation, the CPU reference and the numeric limits, with their lavapipe
+# BVH, polygon triangulation, the CPU reference, the numeric limits and the frozen specialization
+# of the kernel (SPIRV-Tools and its cache files), with their lavapipe
 # renders (Illumination/Vulkan, SceneAtTheBounds/Vulkan, ExactOracle), compiled with Clang against
 # the fuzz tree's ASan/UBSan libraries, so CI pays for these test files and the Vulkan backend
 # only. .ci/run runs it by default; scripts/sanitize.sh suite runs every test under GCC's
@@ -24,6 +25,7 @@ set(sources
     scene_loader_test.cpp
     scene_merge_test.cpp
     scene_validation_test.cpp
+    specialized_spirv_test.cpp
     test_support.cpp
     text_file_test.cpp)
 list(TRANSFORM sources PREPEND "${PROJECT_SOURCE_DIR}/tests/")
@@ -32,7 +34,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(eclair_sanitized_tests ${sources})
 target_include_directories(eclair_sanitized_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
-target_link_libraries(eclair_sanitized_tests PRIVATE eclair_io eclair_cpu eclair_vulkan eclair_scene eclair_gpu_layout
+target_link_libraries(eclair_sanitized_tests PRIVATE eclair_io eclair_cpu eclair_vulkan eclair_shaders eclair_scene eclair_gpu_layout
                                                      GTest::gtest_main eclair_warnings)
 target_compile_definitions(eclair_sanitized_tests PRIVATE ECLAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(eclair_sanitized_tests
