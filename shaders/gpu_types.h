@@ -469,10 +469,11 @@ ECLAIR_STRUCT(TilePush) {
     uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces
     uint nextTarget;     // 36: propagation: the samples of the level the list is built for
     uint denseSpp;       // 40: adaptive: a dense block's pixels' samples (0: no dense blocks)
-    uint pad2;           // 44
+    uint levelTarget;    // 44: refinement: the level's samples for a pixel outside dense blocks
 };
 ECLAIR_CHECK_SIZE(TilePush, 48)
 ECLAIR_CHECK_OFFSET(TilePush, denseSpp, 40)
+ECLAIR_CHECK_OFFSET(TilePush, levelTarget, 44)
 
 #ifdef __cplusplus
 }  // namespace gpu

@@ -257,7 +257,8 @@ void main() {
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
     if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
     if (kPass == kPassAdaptiveRefine && p.count != s) return;  // not at this sample yet, or done
-    if (kPass == kPassAdaptiveRefine && (p.flags & kPixelDense) != 0u && s >= tile.denseSpp) return;  // dense: done
+    // A dense pixel goes to tile.denseSpp within level 1, another to the level's target.
+    if (kPass == kPassAdaptiveRefine && s >= ((p.flags & kPixelDense) != 0u ? tile.denseSpp : tile.levelTarget)) return;
 
     RayCounts rays = RayCounts(uvec3(0u), 0u);
     vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);

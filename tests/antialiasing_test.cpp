@@ -194,8 +194,8 @@ TEST_P(Sampling, DenseBlocksGetExactlyUniform16sSamples) {
     RenderResult adaptive = render(s);
     ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), 4u);
     EXPECT_EQ(adaptive.adaptiveLevelPixels[0], pixels) << "every pixel listed, every block dense";
-    EXPECT_EQ(adaptive.adaptiveLevelPixels[1], pixels) << "every pixel on to 16 samples";
-    EXPECT_EQ(adaptive.adaptiveLevelPixels[2] + adaptive.adaptiveLevelPixels[3], 0u) << "and no further";
+    EXPECT_EQ(adaptive.adaptiveLevelPixels[1] + adaptive.adaptiveLevelPixels[2] + adaptive.adaptiveLevelPixels[3], 0u)
+        << "every pixel at its 16 samples after level 1, and no further";
     EXPECT_EQ(adaptive.rays.camera, 16 * pixels);
     RenderResult uniform = render(withAa(s, AaMode::Uniform, 16));
     EXPECT_EQ(adaptive.image.pixels, uniform.image.pixels) << "uniform 16's samples, summed in the same order";

@@ -163,7 +163,7 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // refined over its region (the window grown by adaptiveHalo), pixels outside which count as
 // outside the image. Dense blocks (render_limits.h): after the base pass, an 8 x 8 block of the
 // image grid with at least kDenseBlockListed listed pixels (counted inside the region) has all
-// its pixels listed and brought to denseSpp samples, and none further.
+// its pixels listed and brought to denseSpp samples in level 1, and none further.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -262,7 +262,8 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         const int target = adaptiveTarget(aa, k);
         forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
             const PixelState& p = at(list[i].first, list[i].second);
-            addSamples(list[i].first, list[i].second, p.dense ? std::min(target, denseSpp) : target, tally);
+            // A dense pixel gets its denseSpp samples in level 1, as on the GPU.
+            addSamples(list[i].first, list[i].second, p.dense ? denseSpp : target, tally);
         }, {&progress, k, levels + 1});
         if (k == levels) break;
         std::vector<std::pair<int, int>> nextList;

@@ -89,10 +89,14 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
-        gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp};
-        // One dispatch per sample index: a listed pixel traces index s when it has s samples.
+        // One dispatch per sample index: a listed pixel traces index s when it has s samples. Dense
+        // pixels get all their samples in level 1, so that later levels' lists hold none of them
+        // (a dispatch where most lanes of a list group were done cost as much as a full one).
         const int target = adaptiveTarget(aa, k);
-        for (int s = aa.baseSpp; s < target; ++s) {
+        const int last = k == 1 ? std::max(target, int(denseSpp)) : target;
+        gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp,
+                             .levelTarget = gpu::uint(target)};
+        for (int s = aa.baseSpp; s < last; ++s) {
             // Barrier to ensure the previous sample's sums are written before this one adds.
             if (s > aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
             refine.sampleIndex = gpu::uint(s);
