@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
     cmake ninja-build g++ pkg-config           # build tools
-    libvulkan-dev glslang-tools spirv-tools    # Vulkan loader and headers, GLSL -> SPIR-V
+    libvulkan-dev glslang-tools spirv-tools    # Vulkan loader and headers, GLSL -> SPIR-V, SPIRV-Tools (frozen specialization)
     mesa-vulkan-drivers                        # lavapipe, the CPU Vulkan device
     vulkan-validationlayers vulkan-tools       # validation in tests, vulkaninfo
     libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libgtest-dev
