@@ -135,14 +135,19 @@ TEST_P(Sampling, EdgesAreRefinedAndMatchUniformSampling) {
     EXPECT_LT(c.maxAbsDiff, 0.05) << c.summary();
 }
 
-TEST_P(Sampling, OnePixelThinPoleIsFound) {
-    // A pole 0.12 pixels wide: the base samples hit it in some pixels only; propagation finds the rest.
-    Scene s = test::sceneFromJson(R"({
+// A pole 0.12 pixels wide, white on black, 40 x 40.
+Scene thinPoleScene() {
+    return test::sceneFromJson(R"({
       "camera": {"from": [0, 0, -5], "at": [0, 0, 0], "fov": 40},
       "image": {"width": 40, "height": 40}, "ambient": [1, 1, 1], "background": [0, 0, 0],
       "materials": {"white": {"ka": 1, "kd": 0, "ks": 0, "diffuse": [1, 1, 1]}},
       "objects": [{"type": "cylinder", "base": [0.013, -1.2, 0], "apex": [0.013, 1.2, 0], "radius": 0.0055,
                    "material": "white"}]})");
+}
+
+TEST_P(Sampling, OnePixelThinPoleIsFound) {
+    // A pole 0.12 pixels wide: the base samples hit it in some pixels only; propagation finds the rest.
+    Scene s = thinPoleScene();
     RenderResult adaptive = render(withAa(s, AaMode::Adaptive));
     RenderResult uniform = render(withAa(s, AaMode::Uniform, 64));
     double adaptiveSum = 0, uniformSum = 0;
@@ -212,12 +217,7 @@ TEST_P(Sampling, DenseBlocksGetExactlyUniform16sSamples) {
 // blocks it crosses, fewer than kDenseBlockListed of their 64 pixels: dense blocks change nothing.
 // (The edge scene at 48 x 36 is not sparse enough: its silhouette and shadow make dense blocks.)
 TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
-    Scene s = test::sceneFromJson(R"({
-      "camera": {"from": [0, 0, -5], "at": [0, 0, 0], "fov": 40},
-      "image": {"width": 40, "height": 40}, "ambient": [1, 1, 1], "background": [0, 0, 0],
-      "materials": {"white": {"ka": 1, "kd": 0, "ks": 0, "diffuse": [1, 1, 1]}},
-      "objects": [{"type": "cylinder", "base": [0.013, -1.2, 0], "apex": [0.013, 1.2, 0], "radius": 0.0055,
-                   "material": "white"}]})");
+    Scene s = thinPoleScene();
     s = withAa(s, AaMode::Adaptive);
     RenderResult with = render(s);
     s.render.aa.denseBlocks = false;
