@@ -1,5 +1,6 @@
 #include "cli/number_check.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +32,16 @@ std::optional<long long> wholeInteger(std::string_view text) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
     return value;
+}
+
+std::vector<std::string_view> splitFields(std::string_view text, char separator) {
+    std::vector<std::string_view> fields;
+    for (std::size_t start = 0;;) {
+        const std::size_t end = std::min(text.find(separator, start), text.size());
+        fields.push_back(text.substr(start, end - start));
+        if (end == text.size()) return fields;
+        start = end + 1;
+    }
 }
 
 std::optional<double> wholeNumber(std::string_view text) {

@@ -17,6 +17,9 @@ namespace eclair {
 std::optional<long long> wholeInteger(std::string_view text);
 // `text` whole as a finite decimal number ("1.5", "-2e3"); never NaN or infinite.
 std::optional<double> wholeNumber(std::string_view text);
+// The fields of a list flag's text between `separator`s ("2:32:32" -> "2", "32", "32"); an empty
+// text is one empty field.
+std::vector<std::string_view> splitFields(std::string_view text, char separator);
 
 // An integer in [min, max].
 CLI::Validator integerIn(long long min, long long max);

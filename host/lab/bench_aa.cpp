@@ -90,12 +90,9 @@ Run parseAdaptiveSetting(const std::string& text) {
     // Three to five whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
     // the fifth, DENSE, is 0 or 1.
     std::vector<int> fields;
-    for (std::size_t start = 0;;) {
-        const std::size_t colon = std::min(text.find(':', start), text.size());
-        const std::optional<long long> v = wholeInteger(std::string_view(text).substr(start, colon - start));
+    for (const std::string_view field : splitFields(text, ':')) {
+        const std::optional<long long> v = wholeInteger(field);
         fields.push_back(v && *v >= 0 && *v <= (1 << 20) ? int(*v) : -1);
-        if (colon == text.size()) break;
-        start = colon + 1;
     }
     const bool valid = fields.size() >= 3 && fields.size() <= 5 && std::ranges::find(fields, -1) == fields.end();
     if (!valid || fields[1] < 1 || (fields.size() == 5 && fields[4] > 1)) {

@@ -140,13 +140,7 @@ std::string describe(const SampleCheck& c, int stride) {
 
 // "TRAV:INT:LEAF" -> the builder's settings; throws SceneError naming --bvh on a bad value.
 BvhSettings bvhSettingsFrom(const std::string& text) {
-    std::vector<std::string_view> fields;
-    for (std::size_t start = 0;;) {
-        const std::size_t colon = std::min(text.find(':', start), text.size());
-        fields.push_back(std::string_view(text).substr(start, colon - start));
-        if (colon == text.size()) break;
-        start = colon + 1;
-    }
+    const std::vector<std::string_view> fields = splitFields(text, ':');
     const std::optional<double> trav = fields.size() == 3 ? wholeNumber(fields[0]) : std::nullopt;
     const std::optional<double> inter = fields.size() == 3 ? wholeNumber(fields[1]) : std::nullopt;
     const std::optional<long long> leaf = fields.size() == 3 ? wholeInteger(fields[2]) : std::nullopt;
