@@ -330,26 +330,39 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
         return transmittance;
     }
 
+    // The closest-hit loop's shape: leaves tested as soon as their box is entered, of two interior
+    // children the one the ray enters first visited next and the other pushed (an occluder near
+    // the shading point is found sooner, and one push per node instead of two).
     uint stack[kBvhStackSize];
-    uint stackSize = 1u;
-    stack[0] = 0u;
-    while (stackSize > 0u) {
+    uint stackSize = 0u;
+    uint node = 0u;
+    while (true) {
         countLoopIteration();
-        BvhNode n = bvhNodeAt(stack[--stackSize]);
+        BvhNode n = bvhNodeAt(node);
         countTraversal(kTraversalClassShadow, kTraversalTestNode);
-        if (childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax) < kInfinity) {
-            if (bvhIsLeaf(n.leftRef)) {
-                filterLeaf(n.leftRef, r, tMax, transmittance);
-                if (transmittance == vec3(0.0f)) return transmittance;
-            } else {
-                stack[stackSize++] = n.leftRef;
-            }
+        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
+        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
+        bool left = tLeft < kInfinity, right = tRight < kInfinity;
+        if (left && bvhIsLeaf(n.leftRef)) {
+            filterLeaf(n.leftRef, r, tMax, transmittance);
+            if (transmittance == vec3(0.0f)) return transmittance;
+            left = false;
         }
-        if (childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax) < kInfinity) {
-            if (bvhIsLeaf(n.rightRef)) filterLeaf(n.rightRef, r, tMax, transmittance);
-            else stack[stackSize++] = n.rightRef;
+        if (right && bvhIsLeaf(n.rightRef)) {
+            filterLeaf(n.rightRef, r, tMax, transmittance);
+            if (transmittance == vec3(0.0f)) return transmittance;
+            right = false;
         }
-        if (transmittance == vec3(0.0f)) return transmittance;
+        if (left && right) {
+            bool leftFirst = tLeft <= tRight;
+            stack[stackSize++] = leftFirst ? n.rightRef : n.leftRef;
+            node = leftFirst ? n.leftRef : n.rightRef;
+        } else if (left || right) {
+            node = left ? n.leftRef : n.rightRef;
+        } else {
+            if (stackSize == 0u) break;
+            node = stack[--stackSize];
+        }
     }
     return transmittance;
 }

@@ -127,7 +127,7 @@ TEST(OccluderCache, AnswersShadowRaysWithoutChangingAShadow) {
     GpuRenderer gpu(*test::vulkanContext());
     Scene s = rings(96);
     s.render.maxDepth = 1;
-    const RenderResult r = gpu.render(s, {.countNodes = true});
+    const RenderResult r = gpu.render(s, {.countNodes = true, .occluderCache = true});
     const RenderResult reference = test::renderWith(Backend::Cpu, s);
     const ImageComparison c = compareImages(r.image, reference.image);
     std::cout << "[ cache    ] " << r.occluderCacheHits << " of " << r.rays.shadow << " shadow rays answered; GPU vs CPU "
@@ -158,7 +158,7 @@ TEST(OccluderCache, ChangesNoPixelAndNoRayCount) {
     area.areaLights.push_back({.corner = first.position - Vec3(0.5, 0.5, 0.0), .edgeU = Vec3(1, 0, 0), .edgeV = Vec3(0, 1, 0),
                                .samplesU = 3, .samplesV = 3, .intensity = first.intensity});
     for (const auto& [s, what] : {std::pair{&opaque, "opaque"}, {&mixed, "half transparent"}, {&area, "area light"}}) {
-        const RenderResult on = gpu.render(*s, {.countNodes = true});
+        const RenderResult on = gpu.render(*s, {.countNodes = true, .occluderCache = true});
         const RenderResult off = gpu.render(*s, {.countNodes = true, .occluderCache = false});
         std::cout << "[ cache    ] " << what << ": " << on.occluderCacheHits << " of " << on.rays.shadow
                   << " shadow rays answered by the cache\n";

@@ -49,7 +49,10 @@ struct GpuRenderOptions {
     std::optional<std::uint32_t> coherence;
     // Shadow rays test the primitive that last blocked their light in the same workgroup before
     // any traversal (occluder_cache.glsl); false compiles the cache out. The image is the same.
-    bool occluderCache = true;
+    // Off by default: on a quiet lavapipe it saved node fetches but no time (SPD rings, balls,
+    // gears, mount within 2 %) and cost 13-15 % where it rarely answers (the showcase's area
+    // light, the bunny's shadow rays); docs/performance.md, "The occluder cache, measured quiet".
+    bool occluderCache = false;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 
