@@ -463,7 +463,8 @@ ECLAIR_STRUCT(TilePush) {
     uvec2 origin;        //  0: first pixel (x, y) of the tile
     uvec2 extent;        //  8: tile size in pixels
     uint listIn;         // 16: refinement / propagation: the work list read (0 or 1)
-    uint pad0;           // 20
+    uint groupRowStride; // 20: whitted.comp tiles: workgroup row r covers row (r * stride) % rows, a stride
+                         //     coprime to the rows (frame_plan.h, groupRowStride); 0 or 1: in order
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
     uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces
@@ -472,6 +473,7 @@ ECLAIR_STRUCT(TilePush) {
     uint levelTarget;    // 44: refinement: the level's samples for a pixel outside dense blocks
 };
 ECLAIR_CHECK_SIZE(TilePush, 48)
+ECLAIR_CHECK_OFFSET(TilePush, groupRowStride, 20)
 ECLAIR_CHECK_OFFSET(TilePush, denseSpp, 40)
 ECLAIR_CHECK_OFFSET(TilePush, levelTarget, 44)
 

@@ -235,11 +235,15 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         local = uvec2(0u);
         return true;
     }
+    // Rows of workgroups spread over the tile where the host asks (a CPU device's threads each
+    // take a contiguous run of workgroups: in order, one would get the sky and one the scene).
+    uvec2 group = gl_WorkGroupID.xy;
+    if (tile.groupRowStride > 1u) group.y = group.y * tile.groupRowStride % gl_NumWorkGroups.y;
     // Morton order: invocation bits 0, 2, 4 give x and bits 1, 3, 5 give y within the group.
     uint i = gl_LocalInvocationIndex;
-    local = kMortonPixels ? gl_WorkGroupID.xy * kWorkgroupSize +
-                                uvec2((i & 1u) | (i >> 1u & 2u) | (i >> 2u & 4u), (i >> 1u & 1u) | (i >> 2u & 2u) | (i >> 3u & 4u))
-                          : gl_GlobalInvocationID.xy;
+    local = group * kWorkgroupSize +
+            (kMortonPixels ? uvec2((i & 1u) | (i >> 1u & 2u) | (i >> 2u & 4u), (i >> 1u & 1u) | (i >> 2u & 2u) | (i >> 3u & 4u))
+                           : gl_LocalInvocationID.xy);
     if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
     pixel = tile.origin + local;
     return true;

@@ -96,7 +96,7 @@ TEST_F(CommandLine, HelpShowsDefaultsAndNoParserInternals) {
     RunResult r = run("render --help");
     const std::string unwrapped = std::regex_replace(r.output, std::regex("\\s+"), " ");
     for (const char* shown : {"--backend vulkan|cpu", "--aa none|uniform|adaptive", "--spp N", "-o,--output PATH",
-                              "(default: 128 on CPU devices, 512 on GPUs)", "(default: the scene's render.aa.spp, else 16)",
+                              "one submit per tile (default: 512)", "(default: the scene's render.aa.spp, else 16)",
                               "--stats-json PATH", "--scale F", "--seed N"}) {
         EXPECT_TRUE(contains(unwrapped, shown)) << shown << ":\n" << r.output;
     }

@@ -1,7 +1,10 @@
 // frame_footprint_test.cpp — the Vulkan frame's buffers computed from record counts and checked
 // against a device before any long work: record layouts (whole or chunked), the refusals for a
 // heap, a binding or a buffer too small (fake devices), and tile sides clamped to the device.
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -167,18 +170,53 @@ TEST(FrameFootprint, RefusesAdaptivePixelSamplesBeyondTheRange) {
     EXPECT_NE(message.find("the adaptive pixel samples buffer needs 12.0 GiB"), std::string::npos) << message;
 }
 
+// lavapipe hands each of its T threads one contiguous run of a dispatch's workgroups. With the
+// rows in groupRowStride's order, every run of every thread count up to 16 must draw its rows from
+// each half and each quarter of the tile in proportion, within 4 rows plus 1/32 of the run (the
+// golden-ratio stride's discrepancy, worst at 56 rows: stride 37, 10 of 28 in a half). Rows in
+// order (stride 1) give a run one quarter only and fail this on every size.
+TEST(FramePlan, GroupRowStrideSpreadsEveryThreadsRunOverTheTile) {
+    for (std::uint32_t rows = 1; rows <= 512; ++rows) {
+        const std::uint32_t stride = groupRowStride(rows);
+        ASSERT_LT(stride, std::max(rows, 2u)) << rows;
+        std::vector<std::uint32_t> order(rows);
+        std::vector<bool> seen(rows, false);
+        for (std::uint32_t r = 0; r < rows; ++r) {
+            order[r] = std::uint32_t(std::uint64_t(r) * stride % rows);
+            ASSERT_FALSE(seen[order[r]]) << rows << " rows, stride " << stride << ": row " << order[r] << " twice";
+            seen[order[r]] = true;
+        }
+        for (std::uint32_t threads : {2u, 3u, 4u, 8u, 16u}) {
+            if (rows < 4 * threads) continue;
+            for (std::uint32_t t = 0; t < threads; ++t) {
+                const std::uint32_t begin = t * rows / threads, end = (t + 1) * rows / threads, n = end - begin;
+                for (std::uint32_t parts : {2u, 4u}) {
+                    for (std::uint32_t q = 0; q < parts; ++q) {
+                        long inPart = 0;
+                        for (std::uint32_t r = begin; r < end; ++r) {
+                            inPart += order[r] * parts >= q * rows && order[r] * parts < (q + 1) * rows ? 1 : 0;
+                        }
+                        EXPECT_LE(std::abs(double(inPart) - double(n) / parts), 4.0 + n / 32.0)
+                            << rows << " rows, stride " << stride << ", thread " << t << " of " << threads << ": "
+                            << inPart << " of its " << n << " rows in part " << q << " of " << parts;
+                    }
+                }
+            }
+        }
+    }
+}
+
 TEST(FramePlan, TileSideFitsTheImageAndTheBindingRange) {
     const std::uint64_t range = 128 * kMiB, radiance = 16, probe = 32;
-    EXPECT_EQ(tileSideFor(4096, true, 48, 40, radiance, range), 48u);
-    EXPECT_EQ(tileSideFor(4096, true, 45, 40, radiance, range), 48u);  // whole workgroups
-    EXPECT_EQ(tileSideFor(0, true, 48, 40, radiance, range), 48u);
-    EXPECT_EQ(tileSideFor(0, true, 4000, 3000, radiance, range), 128u);
-    EXPECT_EQ(tileSideFor(0, false, 4000, 3000, radiance, range), 512u);
-    EXPECT_EQ(tileSideFor(16, true, 4000, 3000, radiance, range), 16u);
+    EXPECT_EQ(tileSideFor(4096, 48, 40, radiance, range), 48u);
+    EXPECT_EQ(tileSideFor(4096, 45, 40, radiance, range), 48u);  // whole workgroups
+    EXPECT_EQ(tileSideFor(0, 48, 40, radiance, range), 48u);
+    EXPECT_EQ(tileSideFor(0, 4000, 3000, radiance, range), 512u);
+    EXPECT_EQ(tileSideFor(16, 4000, 3000, radiance, range), 16u);
     // 2896^2 vec4 records fit 128 MiB (2896 = 8 * 362, 2904^2 * 16 > 2^27); probes are 32 bytes.
-    EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, radiance, range), 2896u);
-    EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, probe, range), 2048u);
-    EXPECT_EQ(tileSideFor(4096, true, 16384, 16384, 0, range), 4096u);  // adaptive: nothing per tile
+    EXPECT_EQ(tileSideFor(4096, 16384, 16384, radiance, range), 2896u);
+    EXPECT_EQ(tileSideFor(4096, 16384, 16384, probe, range), 2048u);
+    EXPECT_EQ(tileSideFor(4096, 16384, 16384, 0, range), 4096u);  // adaptive: nothing per tile
 }
 
 // The bytes of every buffer a GpuFrame allocates, by its members.

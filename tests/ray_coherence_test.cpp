@@ -1,7 +1,8 @@
-// The kCoherence modes (Morton-ordered pixels, packet traversal of camera rays) change which
-// invocation traces which pixel and in which order a subgroup visits the BVH, never a pixel: on
-// meshes, on a scene of every primitive kind with mirrors and glass, and in an adaptive render,
-// each mode's image is the default's, bit for bit.
+// The kCoherence modes (Morton-ordered pixels, packet traversal of camera rays) and the spread
+// order of workgroup rows (TilePush::groupRowStride) change which invocation traces which pixel
+// and in which order a subgroup visits the BVH, never a pixel: on meshes, on a scene of every
+// primitive kind with mirrors and glass, and in an adaptive render, each mode's image is the
+// one traced in order, bit for bit, in one tile and in several.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -28,13 +29,15 @@ long differingPixels(const Image& tested, const Image& reference) {
 void expectSameImageInEveryMode(const Scene& scene) {
     VulkanContext& context = *test::vulkanContext();
     GpuRenderer gpu(context);
-    const RenderResult reference = gpu.render(scene);
-    for (std::uint32_t bits : {gpu::kCoherenceMorton, gpu::kCoherencePacket, gpu::kCoherenceMorton | gpu::kCoherencePacket}) {
-        GpuRenderOptions options;
-        options.coherence = bits;
-        const RenderResult r = gpu.render(scene, options);
-        EXPECT_EQ(differingPixels(r.image, reference.image), 0) << scene.sourcePath << ", coherence " << bits;
-        EXPECT_EQ(r.rays.total(), reference.rays.total()) << scene.sourcePath << ", coherence " << bits;
+    const RenderResult reference = gpu.render(scene, {.spreadGroupRows = false});
+    for (std::uint32_t bits : {0u, gpu::kCoherenceMorton, gpu::kCoherencePacket, gpu::kCoherenceMorton | gpu::kCoherencePacket}) {
+        // Tile 0: the image in one tile (5 or 6 rows of workgroups); 32: tiles of 4 rows and fewer.
+        for (std::uint32_t tile : {0u, 32u}) {
+            GpuRenderOptions options{.tileSize = tile, .coherence = bits, .spreadGroupRows = true};
+            const RenderResult r = gpu.render(scene, options);
+            EXPECT_EQ(differingPixels(r.image, reference.image), 0) << scene.sourcePath << ", coherence " << bits << ", tile " << tile;
+            EXPECT_EQ(r.rays.total(), reference.rays.total()) << scene.sourcePath << ", coherence " << bits << ", tile " << tile;
+        }
     }
     for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
 }

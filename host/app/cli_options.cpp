@@ -236,8 +236,8 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
     addThreadsOption(render, r.threads, "CPU backend: threads");
     std::string tile;
     render->add_option("--tile", tile,
-                       "N: Vulkan backend, tile side in pixels, 8 to 4096, one submit per tile (default: 128 on CPU devices, "
-                       "512 on GPUs). K/N: render piece K of N (row bands, 1 <= K <= N; both backends; for farms)")
+                       "N: Vulkan backend, tile side in pixels, 8 to 4096, one submit per tile (default: 512). "
+                       "K/N: render piece K of N (row bands, 1 <= K <= N; both backends; for farms)")
         ->option_text("N|K/N");
     render->add_option("--crop", r.crop,
                        "Render only the pixels x0 <= x < x1, y0 <= y < y1, each as the full render has it; the file "

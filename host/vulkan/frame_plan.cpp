@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "gpu_types.h"
 #include "scene/errors.h"
@@ -23,9 +24,16 @@ std::uint64_t sideWithin(std::uint64_t bytes, std::uint64_t recordBytes) {
 
 }  // namespace
 
-std::uint32_t tileSideFor(std::uint32_t requested, bool cpuDevice, std::uint32_t width, std::uint32_t height,
+std::uint32_t groupRowStride(std::uint32_t rows) {
+    if (rows < 3) return 1;
+    auto stride = static_cast<std::uint32_t>(std::lround(double(rows) * 0.6180339887498949));
+    while (std::gcd(stride, rows) != 1) ++stride;  // stride < rows: rows - 1 is coprime to rows
+    return stride;
+}
+
+std::uint32_t tileSideFor(std::uint32_t requested, std::uint32_t width, std::uint32_t height,
                           std::uint64_t recordBytes, std::uint64_t bindingRange) {
-    std::uint64_t side = requested != 0 ? requested : cpuDevice ? 128u : 512u;
+    std::uint64_t side = requested != 0 ? requested : kDefaultTileSide;
     side = std::min(side, wholeGroups(std::max(width, height)));
     if (recordBytes != 0) side = std::min(side, sideWithin(bindingRange, recordBytes));
     return static_cast<std::uint32_t>(std::max<std::uint64_t>(side, gpu::kWorkgroupSize));
@@ -52,8 +60,8 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     // What one tile writes: its probes, its radiance, or nothing per tile (adaptive: the whole
     // image's pixel samples, checked with the frame's other buffers).
     const std::uint64_t recordBytes = plan.probe ? sizeof(gpu::PixelProbe) : plan.adaptive ? 0 : sizeof(gpu::vec4);
-    plan.tile = tileSideFor(options.tileSize, device.type == VK_PHYSICAL_DEVICE_TYPE_CPU, plan.width, plan.height,
-                            recordBytes, bindingRange);
+    plan.tile = tileSideFor(options.tileSize, plan.width, plan.height, recordBytes, bindingRange);
+    plan.spreadGroupRows = options.spreadGroupRows.value_or(device.type == VK_PHYSICAL_DEVICE_TYPE_CPU);
     return plan;
 }
 

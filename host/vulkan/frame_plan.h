@@ -21,15 +21,25 @@ struct FramePlan {
     bool recordTree = false; // GpuRenderOptions::recordTree: a RayTreeLog in the probes buffer
     PixelWindow window;      // the pixels returned (GpuRenderOptions::window, else the whole image)
     PixelWindow region;      // the pixels traced: the window, grown by adaptiveHalo when adaptive
+    bool spreadGroupRows = false;  // tiles' workgroup rows dispatched out of order (groupRowStride)
 };
 
-// The requested side (0: 128 on a CPU device, 512 on a GPU), made no larger than the image's
+// The stride of TilePush::groupRowStride for a dispatch `rows` workgroups high: the integer
+// nearest rows / golden ratio that is coprime to rows (so r -> r * stride % rows is a
+// permutation), 1 below 3 rows. lavapipe gives each of its threads one contiguous run of a
+// dispatch's workgroups; with the rows in this order every run samples the whole tile, the way
+// a golden-ratio sequence covers an interval, instead of one thread drawing the sky.
+std::uint32_t groupRowStride(std::uint32_t rows);
+
+// The requested side (0: kDefaultTileSide), made no larger than the image's
 // longer side rounded up to whole workgroups, and no larger than the multiple of the workgroup
 // size whose square of `recordBytes` records (0: none) fits `bindingRange` bytes.
-std::uint32_t tileSideFor(std::uint32_t requested, bool cpuDevice, std::uint32_t width, std::uint32_t height,
+inline constexpr std::uint32_t kDefaultTileSide = 512;
+std::uint32_t tileSideFor(std::uint32_t requested, std::uint32_t width, std::uint32_t height,
                           std::uint64_t recordBytes, std::uint64_t bindingRange);
 
-// Throws UnsupportedError for probes with antialiasing or a window.
+// Throws UnsupportedError for probes with antialiasing or a window. spreadGroupRows follows
+// GpuRenderOptions::spreadGroupRows, else is on for a CPU device.
 FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device,
                     std::uint64_t bindingRange);
 

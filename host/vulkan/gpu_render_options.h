@@ -13,8 +13,8 @@
 namespace eclair {
 
 struct GpuRenderOptions {
-    // Pixels per tile side, one submit per tile; 0 = automatic: 128 on a CPU device (lavapipe:
-    // small tiles reuse their output memory, 8.1 vs 6.8 Mrays/s at 256 on the bunny), 512 on a GPU.
+    // Pixels per tile side, one submit per tile; 0 = automatic: 512 (frame_plan.h, tileSideFor;
+    // on lavapipe each submit costs its workers time: 128 was 5-50 % slower, docs/performance.md).
     std::uint32_t tileSize = 0;
     bool specialise = true;        // false: compile every feature in (to measure what that costs)
     // The specialization constants frozen into the SPIR-V and the code they switch off removed
@@ -53,6 +53,9 @@ struct GpuRenderOptions {
     // gears, mount within 2 %) and cost 13-15 % where it rarely answers (the showcase's area
     // light, the bunny's shadow rays); docs/performance.md, "The occluder cache, measured quiet".
     bool occluderCache = false;
+    // Tiles' workgroup rows dispatched in a spread order (TilePush::groupRowStride); the image is
+    // the same. Unset: on for CPU devices, whose threads each take a contiguous run of workgroups.
+    std::optional<bool> spreadGroupRows;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 
