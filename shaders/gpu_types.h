@@ -59,7 +59,16 @@ ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indir
 // Probes (`eclair stability`; one record unless kSpecProbe):
 ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
 ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: surfaceId (path_signature.h) [chunkable]
-ECLAIR_CONST uint kBindingCount = 16u;
+ECLAIR_CONST uint kBindingCount = 16u;         // storage buffers: bindings 0 .. kBindingCount - 1
+// The BVH nodes and the primitives once more, each as a uniform texel buffer of RGBA32UI texels
+// (kSpecRecordTexels; unchunked layouts only): lavapipe loads a storage buffer lane by lane, each
+// component behind a branch, but fetches texels as gathers, and the node and primitive fetches
+// are the traversal's hottest loads. Bindings kBindingCount and up.
+ECLAIR_CONST uint kBindingBvhNodeTexels = 16u;
+ECLAIR_CONST uint kBindingPrimitiveTexels = 17u;
+ECLAIR_CONST uint kTexelBindingCount = 2u;
+ECLAIR_CONST uint kTexelsPerBvhNode = 4u;    // sizeof(BvhNode) / 16
+ECLAIR_CONST uint kTexelsPerPrimitive = 3u;  // sizeof(Primitive) / 16
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -92,7 +101,8 @@ ECLAIR_CONST uint kSpecRecordPixel = 24u;       // uint: kSpecRecordTree's pixel
 ECLAIR_CONST uint kSpecRecordSample = 25u;      // uint: kSpecRecordTree's sample index
 ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how coherent rays are traced
 ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their light's cached occluder first
-ECLAIR_CONST uint kSpecCount = 28u;
+ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives fetched as texels
+ECLAIR_CONST uint kSpecCount = 29u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
 // 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl).
 ECLAIR_CONST uint kCoherenceMorton = 1u;
@@ -315,6 +325,10 @@ ECLAIR_CHECK_SIZE(BvhNode, 64)
 ECLAIR_CHECK_OFFSET(BvhNode, leftRef, 12)
 ECLAIR_CHECK_OFFSET(BvhNode, rightRef, 28)
 ECLAIR_CHECK_OFFSET(BvhNode, rightMax, 48)
+#ifdef __cplusplus
+static_assert(sizeof(BvhNode) == 16 * kTexelsPerBvhNode && sizeof(Primitive) == 16 * kTexelsPerPrimitive,
+              "scene_buffers.glsl reads BvhNode and Primitive as whole RGBA32UI texels");
+#endif
 
 // Traversal counts (kSpecCountNodes): per ray class, BVH nodes fetched and primitive tests by kind.
 // Secondary rays are the reflected and refracted ones.

@@ -35,6 +35,7 @@ layout(constant_id = kSpecCoherence) const uint kCoherence = 0u;
 const bool kPacketTraversal = (kCoherence & kCoherencePacket) != 0u;
 const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
 layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
+layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
@@ -79,9 +80,25 @@ layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Pr
 layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
 layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
 layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdBlock { uint primitiveIds[]; };
-Primitive primitiveAt(uint i) { return primitives[i]; }
+layout(binding = kBindingBvhNodeTexels) uniform usamplerBuffer bvhNodeTexels;
+layout(binding = kBindingPrimitiveTexels) uniform usamplerBuffer primitiveTexels;
+// With kRecordTexels every index fits the buffer views (nodeTexelsFor checks the counts on the host).
+Primitive primitiveAt(uint i) {
+    if (!kRecordTexels) return primitives[i];
+    const int first = int(i * kTexelsPerPrimitive);
+    uvec4 a = texelFetch(primitiveTexels, first), b = texelFetch(primitiveTexels, first + 1);
+    uvec4 c = texelFetch(primitiveTexels, first + 2);
+    return Primitive(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b), uintBitsToFloat(c));
+}
 VertexNormals vertexNormalsAt(uint i) { return vertexNormals[i]; }
-BvhNode bvhNodeAt(uint i) { return bvhNodes[i]; }
+BvhNode bvhNodeAt(uint i) {
+    if (!kRecordTexels) return bvhNodes[i];
+    const int first = int(i * kTexelsPerBvhNode);
+    uvec4 a = texelFetch(bvhNodeTexels, first), b = texelFetch(bvhNodeTexels, first + 1);
+    uvec4 c = texelFetch(bvhNodeTexels, first + 2), d = texelFetch(bvhNodeTexels, first + 3);
+    return BvhNode(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w, uintBitsToFloat(c.xyz), c.w,
+                   uintBitsToFloat(d.xyz), d.w);
+}
 uint primitiveIdAt(uint i) { return primitiveIds[i]; }
 #endif
 

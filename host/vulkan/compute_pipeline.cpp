@@ -10,8 +10,9 @@
 namespace eclair {
 
 ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipelineDesc& desc)
-    : device_(context.device()), bufferCount_(desc.storageBufferCount) {
-    // Descriptor set layout: one storage buffer per binding, visible to the compute stage.
+    : device_(context.device()), bufferCount_(desc.storageBufferCount), texelBufferCount_(desc.texelBufferCount) {
+    // Descriptor set layout: one storage buffer per binding, then the texel buffers, visible to
+    // the compute stage.
     std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount_);
     for (std::uint32_t i = 0; i < bufferCount_; ++i) {
         bindings[i] = {.binding = i,
@@ -19,9 +20,15 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
                        .descriptorCount = 1,
                        .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT};
     }
+    for (std::uint32_t i = 0; i < texelBufferCount_; ++i) {
+        bindings.push_back({.binding = bufferCount_ + i,
+                            .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                            .descriptorCount = 1,
+                            .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT});
+    }
     VkDescriptorSetLayoutCreateInfo setInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-        .bindingCount = bufferCount_,
+        .bindingCount = static_cast<std::uint32_t>(bindings.size()),
         .pBindings = bindings.data(),
     };
     setLayout_ = VK_CREATE(DescriptorSetLayoutHandle, vkCreateDescriptorSetLayout, device_, setInfo);
@@ -86,13 +93,13 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
     warmCache_ = cache.warm();
     notes_.insert(notes_.end(), cache.notes().begin(), cache.notes().end());
 
-    VkDescriptorPoolSize poolSize{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                  .descriptorCount = bufferCount_};
+    const VkDescriptorPoolSize poolSizes[] = {{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = bufferCount_},
+                                              {.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = texelBufferCount_}};
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
-        .poolSizeCount = 1,
-        .pPoolSizes = &poolSize,
+        .poolSizeCount = texelBufferCount_ != 0 ? 2u : 1u,
+        .pPoolSizes = poolSizes,
     };
     pool_ = VK_CREATE(DescriptorPoolHandle, vkCreateDescriptorPool, device_, poolInfo);
     VkDescriptorSetAllocateInfo allocInfo{
@@ -116,6 +123,20 @@ void ComputePipeline::bindBuffers(std::span<const VkBuffer> buffers) {
                      .descriptorCount = 1,
                      .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                      .pBufferInfo = &infos[i]};
+    }
+    vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+}
+
+void ComputePipeline::bindTexelBuffers(std::span<const VkBufferView> views) {
+    ensure(views.size() == texelBufferCount_, "bindTexelBuffers: wrong number of views");
+    std::vector<VkWriteDescriptorSet> writes(views.size());
+    for (std::uint32_t i = 0; i < views.size(); ++i) {
+        writes[i] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                     .dstSet = set_,
+                     .dstBinding = bufferCount_ + i,
+                     .descriptorCount = 1,
+                     .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                     .pTexelBufferView = &views[i]};
     }
     vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }

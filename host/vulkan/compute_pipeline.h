@@ -16,6 +16,7 @@ namespace eclair {
 struct ComputePipelineDesc {
     std::span<const std::uint32_t> spirv;
     std::uint32_t storageBufferCount = 0;           // bindings 0 .. count-1
+    std::uint32_t texelBufferCount = 0;             // then uniform texel buffers: bindings count .. count + this - 1
     std::uint32_t pushConstantBytes = 0;
     std::span<const std::uint32_t> specialization;  // value of constant_id i at index i
     std::string pipelineCacheDirectory;             // "": no cache file (pipelineCacheDirectory())
@@ -30,6 +31,8 @@ public:
 
     // Points binding i at buffers[i] (whole range).
     void bindBuffers(std::span<const VkBuffer> buffers);
+    // Points texel buffer binding storageBufferCount + i at views[i].
+    void bindTexelBuffers(std::span<const VkBufferView> views);
 
     VkPipeline pipeline() const { return pipeline_.get(); }
     VkPipelineLayout layout() const { return layout_.get(); }
@@ -41,6 +44,7 @@ public:
 private:
     VkDevice device_;
     std::uint32_t bufferCount_;
+    std::uint32_t texelBufferCount_;
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
     PipelineHandle pipeline_;

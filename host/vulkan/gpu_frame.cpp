@@ -47,7 +47,9 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     f.chunks.reserve(chunkCount);
     std::vector<RecordCopy> copies;
     auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
-        f.scene.emplace_back(context, bytes, kRecordUsage, MemoryUse::DeviceLocal);
+        const bool texels = binding == gpu::kBindingBvhNodes || binding == gpu::kBindingPrimitives;
+        f.scene.emplace_back(context, bytes, kRecordUsage | (texels ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0u),
+                             MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);
         copies.push_back({source, bytes, &f.scene.back()});
     };
@@ -75,6 +77,26 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     RecordUploader uploader(context, runner, total);
     for (const RecordCopy& c : copies) uploader.upload(c.source, c.bytes, *c.target);
     uploader.finish();
+}
+
+// The unchunked BVH nodes and primitives as RGBA32UI texels (kBindingBvhNodeTexels,
+// kBindingPrimitiveTexels), as many as one view holds: kSpecRecordTexels is off where that is not
+// all of them (kernel_specialization.h, recordTexelsFor).
+void makeRecordTexels(const VulkanContext& context, GpuFrame& f) {
+    if (f.layout.chunked) return;
+    for (gpu::uint binding : {gpu::kBindingBvhNodes, gpu::kBindingPrimitives}) {
+        const auto at = std::find(f.sceneBindings.begin(), f.sceneBindings.end(), binding);
+        ensure(at != f.sceneBindings.end(), "the BVH nodes and primitives have buffers");
+        const GpuBuffer& records = f.scene[std::size_t(at - f.sceneBindings.begin())];
+        constexpr VkDeviceSize kTexelBytes = 16;
+        const VkDeviceSize texels = std::min<VkDeviceSize>(records.size() / kTexelBytes, context.limits().maxTexelBufferElements);
+        VkBufferViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
+                                    .buffer = records.handle(),
+                                    .format = VK_FORMAT_R32G32B32A32_UINT,
+                                    .offset = 0,
+                                    .range = texels * kTexelBytes};
+        f.recordTexels.push_back(VK_CREATE(BufferViewHandle, vkCreateBufferView, context.device(), info));
+    }
 }
 
 // The radiance of one tile (no AA, uniform) or the whole image's pixel samples and work lists
@@ -116,15 +138,19 @@ std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
 void makePipelines(const VulkanContext& context, const PipelineSpecializations& values, const std::string& cacheDirectory,
                    GpuFrame& f) {
     const std::vector<VkBuffer> bindings = bindingsOf(f);
+    std::vector<VkBufferView> views;
+    for (const BufferViewHandle& v : f.recordTexels) views.push_back(v.get());
     auto pipeline = [&](std::span<const std::uint32_t> spirv, const SpecializationValues& specialization) {
         f.pipelines.push_back(std::make_unique<ComputePipeline>(
             context, ComputePipelineDesc{.spirv = spirv,
                                          .storageBufferCount = gpu::kBindingCount,
+                                         .texelBufferCount = f.layout.chunked ? 0u : gpu::kTexelBindingCount,
                                          .pushConstantBytes = sizeof(gpu::TilePush),
                                          .specialization = specialization,
                                          .pipelineCacheDirectory = cacheDirectory,
                                          .freezeSpecialization = values.frozen}));
         f.pipelines.back()->bindBuffers(bindings);
+        if (!f.layout.chunked) f.pipelines.back()->bindTexelBuffers(views);
         return f.pipelines.back().get();
     };
     const std::span<const std::uint32_t> whitted = f.layout.chunked ? whittedChunkedShaderSpirv() : whittedShaderSpirv();
@@ -144,6 +170,7 @@ GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const Gp
     : plan(framePlan), layout(recordLayout) {
     makeOutputs(context, *this);  // first: all the frame's buffers are alive at the scene's upload
     makeScene(context, runner, data, *this);
+    makeRecordTexels(context, *this);
     makePipelines(context, specializations, pipelineCacheDirectory, *this);
 }
 

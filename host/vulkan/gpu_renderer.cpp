@@ -76,10 +76,12 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const bool surfaceIds = plan.probe || plan.recordTree;  // the probes and the recorded tree name surfaces
     checkFootprint(frameFootprint(recordArraysOf(scene, surfaceIds), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
-    const PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
+    PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
     const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces, options.bvh);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
+    setRecordTexels(specializations, recordTexelsFor(options, device, footprint.layout.chunked, data.bvhNodes.size(),
+                                                     data.primitives.size(), context_.limits().maxTexelBufferElements));
     CommandRunner runner(context_);
     const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations,
                          options.pipelineCache ? pipelineCacheDirectory() : std::string());

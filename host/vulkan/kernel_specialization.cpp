@@ -68,4 +68,17 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
             .frozen = options.freezeSpirv};
 }
 
+bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout, std::uint64_t nodes,
+                     std::uint64_t primitives, std::uint64_t maxTexelBufferElements) {
+    const bool wanted = options.recordTexels.value_or(device.type == VK_PHYSICAL_DEVICE_TYPE_CPU);
+    return wanted && !chunkedLayout && nodes <= maxTexelBufferElements / gpu::kTexelsPerBvhNode &&
+           primitives <= maxTexelBufferElements / gpu::kTexelsPerPrimitive;
+}
+
+void setRecordTexels(PipelineSpecializations& specializations, bool on) {
+    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner, &specializations.lists}) {
+        (*v)[gpu::kSpecRecordTexels] = on ? 1u : 0u;
+    }
+}
+
 }  // namespace eclair

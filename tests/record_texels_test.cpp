@@ -1,0 +1,73 @@
+// record_texels_test.cpp — BVH nodes and primitives fetched as texels (kSpecRecordTexels) give
+// the storage buffers' image bit for bit, and the switch follows the device, the option, the
+// layout and the buffer views' limit. A primitive's texels read in the wrong order (planted: b and
+// c swapped) changes 264 to 2,281 pixels of each scene here.
+#include <gtest/gtest.h>
+
+#include "io/scene_loader.h"
+#include "scene/scene_overrides.h"
+#include "test_support.h"
+#include "vulkan/gpu_renderer.h"
+#include "vulkan/kernel_specialization.h"
+
+#include "gpu_types.h"
+
+namespace eclair {
+namespace {
+
+long differingPixels(const Image& tested, const Image& reference) {
+    long count = 0;
+    for (int y = 0; y < reference.height; ++y) {
+        for (int x = 0; x < reference.width; ++x) count += tested.at(x, y) != reference.at(x, y) ? 1 : 0;
+    }
+    return count;
+}
+
+Scene sized(Scene s, int width, int height) {
+    SceneOverrides o;
+    o.width = width;
+    o.height = height;
+    return withOverrides(std::move(s), o);
+}
+
+TEST(RecordTexels, GiveTheStorageBuffersImageBitForBit) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    VulkanContext& context = *test::vulkanContext();
+    GpuRenderer gpu(context);
+    Scene adaptive = sized(loadScene(test::sourcePath("scenes/meshes.json")), 40, 32);
+    adaptive.render.aa.mode = AaMode::Adaptive;
+    const Scene scenes[] = {sized(loadScene(test::sourcePath("scenes/showcase.json")), 64, 48),  // every primitive and ray kind
+                            sized(loadScene(test::sourcePath("scenes/meshes/icosphere.obj")), 45, 37),
+                            sized(loadScene(test::sourcePath("scenes/spd/rings-sf2.nff")), 48, 48),  // cones
+                            adaptive};
+    for (const Scene& s : scenes) {
+        const RenderResult buffers = gpu.render(s, {.recordTexels = false});
+        const RenderResult texels = gpu.render(s, {.recordTexels = true});
+        EXPECT_EQ(differingPixels(texels.image, buffers.image), 0) << s.sourcePath;
+        EXPECT_EQ(texels.rays.total(), buffers.rays.total()) << s.sourcePath;
+    }
+    for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
+}
+
+TEST(RecordTexels, FollowTheDeviceTheOptionTheLayoutAndTheViewLimit) {
+    const DeviceInfo cpu{.type = VK_PHYSICAL_DEVICE_TYPE_CPU}, gpu{.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU};
+    const std::uint64_t limit = 1u << 27;  // lavapipe's maxTexelBufferElements
+    EXPECT_TRUE(recordTexelsFor({}, cpu, false, 1000, 1000, limit));
+    EXPECT_FALSE(recordTexelsFor({}, gpu, false, 1000, 1000, limit));
+    EXPECT_TRUE(recordTexelsFor({.recordTexels = true}, gpu, false, 1000, 1000, limit));
+    EXPECT_FALSE(recordTexelsFor({.recordTexels = false}, cpu, false, 1000, 1000, limit));
+    EXPECT_FALSE(recordTexelsFor({}, cpu, true, 1000, 1000, limit));  // chunked: no views
+    // Exactly as many texels as a view holds, then one record more.
+    EXPECT_TRUE(recordTexelsFor({}, cpu, false, limit / gpu::kTexelsPerBvhNode, 1, limit));
+    EXPECT_FALSE(recordTexelsFor({}, cpu, false, limit / gpu::kTexelsPerBvhNode + 1, 1, limit));
+    EXPECT_TRUE(recordTexelsFor({}, cpu, false, 1, limit / gpu::kTexelsPerPrimitive, limit));
+    EXPECT_FALSE(recordTexelsFor({}, cpu, false, 1, limit / gpu::kTexelsPerPrimitive + 1, limit));
+
+    PipelineSpecializations p = pipelineSpecializations(Scene{}, {}, cpu);
+    EXPECT_EQ(p.tracer[gpu::kSpecRecordTexels], 0u);  // set once the layout is known
+    setRecordTexels(p, true);
+    for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) EXPECT_EQ((*v)[gpu::kSpecRecordTexels], 1u);
+}
+
+}  // namespace
+}  // namespace eclair
