@@ -60,15 +60,18 @@ ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indir
 ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
 ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: surfaceId (path_signature.h) [chunkable]
 ECLAIR_CONST uint kBindingCount = 16u;         // storage buffers: bindings 0 .. kBindingCount - 1
-// The BVH nodes and the primitives once more, each as a uniform texel buffer of RGBA32UI texels
-// (kSpecRecordTexels; unchunked layouts only): lavapipe loads a storage buffer lane by lane, each
-// component behind a branch, but fetches texels as gathers, and the node and primitive fetches
-// are the traversal's hottest loads. Bindings kBindingCount and up.
+// The BVH nodes, the primitives and the materials once more, each as a uniform texel buffer of
+// RGBA32UI texels (kSpecRecordTexels; unchunked layouts only): lavapipe loads a storage buffer
+// lane by lane, each component behind a branch, but fetches texels as gathers, and these are the
+// traversal's and the shading's hottest loads. Bindings kBindingCount and up. (kBindingFrame is a
+// uniform buffer: its members are read at offsets the same in every lane, one load each.)
 ECLAIR_CONST uint kBindingBvhNodeTexels = 16u;
 ECLAIR_CONST uint kBindingPrimitiveTexels = 17u;
-ECLAIR_CONST uint kTexelBindingCount = 2u;
+ECLAIR_CONST uint kBindingMaterialTexels = 18u;
+ECLAIR_CONST uint kTexelBindingCount = 3u;
 ECLAIR_CONST uint kTexelsPerBvhNode = 4u;    // sizeof(BvhNode) / 16
 ECLAIR_CONST uint kTexelsPerPrimitive = 3u;  // sizeof(Primitive) / 16
+ECLAIR_CONST uint kTexelsPerMaterial = 4u;   // sizeof(Material) / 16
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -209,7 +212,7 @@ ECLAIR_STRUCT(FrameUniforms) {
     float aaThreshold;    // 152: adaptive: sRGB per-channel difference that refines
     uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
 };
-ECLAIR_CHECK_SIZE(FrameUniforms, 160)
+ECLAIR_CHECK_SIZE(FrameUniforms, 160)  // no arrays or nested structs: std140 (its uniform block) is std430 here
 ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)
@@ -326,8 +329,9 @@ ECLAIR_CHECK_OFFSET(BvhNode, leftRef, 12)
 ECLAIR_CHECK_OFFSET(BvhNode, rightRef, 28)
 ECLAIR_CHECK_OFFSET(BvhNode, rightMax, 48)
 #ifdef __cplusplus
-static_assert(sizeof(BvhNode) == 16 * kTexelsPerBvhNode && sizeof(Primitive) == 16 * kTexelsPerPrimitive,
-              "scene_buffers.glsl reads BvhNode and Primitive as whole RGBA32UI texels");
+static_assert(sizeof(BvhNode) == 16 * kTexelsPerBvhNode && sizeof(Primitive) == 16 * kTexelsPerPrimitive &&
+                  sizeof(Material) == 16 * kTexelsPerMaterial,
+              "scene_buffers.glsl reads BvhNode, Primitive and Material as whole RGBA32UI texels");
 #endif
 
 // Traversal counts (kSpecCountNodes): per ray class, BVH nodes fetched and primitive tests by kind.

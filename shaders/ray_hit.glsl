@@ -247,7 +247,7 @@ SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
 
 // Filter colour of one crossing of a surface: kt * Sd, or black for an opaque occluder.
 vec3 crossingFilter(uint material) {
-    Material m = materials[material];
+    Material m = materialAt(material);
     return kTransparentShadows ? m.kt * m.diffuse : vec3(0.0f);
 }
 

@@ -37,7 +37,7 @@ const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
 layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
 layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
 
-layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
+layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
 layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
 layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };
@@ -75,6 +75,7 @@ Primitive primitiveAt(uint i) { return PrimitiveChunk(primitiveChunks[chunkOf(i)
 VertexNormals vertexNormalsAt(uint i) { return VertexNormalChunk(vertexNormalChunks[chunkOf(i)]).records[slotOf(i)]; }
 BvhNode bvhNodeAt(uint i) { return BvhNodeChunk(bvhNodeChunks[chunkOf(i)]).records[slotOf(i)]; }
 uint primitiveIdAt(uint i) { return PrimitiveIdChunk(primitiveIdChunks[chunkOf(i)]).records[slotOf(i)]; }
+Material materialAt(uint i) { return materials[i]; }
 #else
 layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Primitive primitives[]; };
 layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
@@ -91,6 +92,16 @@ Primitive primitiveAt(uint i) {
     return Primitive(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b), uintBitsToFloat(c));
 }
 VertexNormals vertexNormalsAt(uint i) { return vertexNormals[i]; }
+layout(binding = kBindingMaterialTexels) uniform usamplerBuffer materialTexels;
+Material materialAt(uint i) {
+    if (!kRecordTexels) return materials[i];
+    const int first = int(i * kTexelsPerMaterial);
+    uvec4 a = texelFetch(materialTexels, first), b = texelFetch(materialTexels, first + 1);
+    vec4 c = uintBitsToFloat(texelFetch(materialTexels, first + 2));
+    uvec4 d = texelFetch(materialTexels, first + 3);
+    return Material(uintBitsToFloat(a.xyz), uintBitsToFloat(a.w), uintBitsToFloat(b.xyz), uintBitsToFloat(b.w),
+                    c.x, c.y, c.z, c.w, uintBitsToFloat(d.x), uintBitsToFloat(d.y), d.z, d.w);
+}
 BvhNode bvhNodeAt(uint i) {
     if (!kRecordTexels) return bvhNodes[i];
     const int first = int(i * kTexelsPerBvhNode);

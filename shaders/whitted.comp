@@ -134,7 +134,7 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
         // (interpolated on smooth triangles) lights the point and bends the child rays, unless it
         // faces away from the viewer, where the geometric normal stands in.
         SurfaceHit surface = surfaceAt(hit, ray.origin, ray.direction);
-        Material m = materials[surface.material];
+        Material m = materialAt(surface.material);
         vec3 P = surface.point;
         bool entering = dot(ray.direction, surface.normal) < 0.0f;
         vec3 Ng = entering ? surface.normal : -surface.normal;

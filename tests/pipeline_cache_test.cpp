@@ -133,9 +133,10 @@ std::unique_ptr<ComputePipeline> argsPipeline(const VulkanContext& context, cons
       "image": {"width": 8, "height": 8}, "materials": {"m": {"diffuse": [1, 1, 1]}},
       "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]})");
     values = pipelineSpecializations(scene, GpuRenderOptions{}, context.info()).lists;
+    static const std::vector<VkDescriptorType> bindings = kernelBindings(true);
     return std::make_unique<ComputePipeline>(
         context, ComputePipelineDesc{.spirv = adaptiveArgsShaderSpirv(),
-                                     .storageBufferCount = gpu::kBindingCount,
+                                     .bindings = bindings,
                                      .pushConstantBytes = sizeof(gpu::TilePush),
                                      .specialization = values,
                                      .pipelineCacheDirectory = folder});

@@ -1,6 +1,9 @@
 #include "vulkan/compute_pipeline.h"
 
+#include <algorithm>
 #include <vector>
+
+#include "gpu_types.h"
 
 #include "scene/errors.h"
 #include "vulkan/pipeline_cache.h"
@@ -9,22 +12,19 @@
 
 namespace eclair {
 
+std::vector<VkDescriptorType> kernelBindings(bool texels) {
+    std::vector<VkDescriptorType> types(gpu::kBindingCount, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+    types[gpu::kBindingFrame] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    if (texels) types.resize(gpu::kBindingCount + gpu::kTexelBindingCount, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER);
+    return types;
+}
+
 ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipelineDesc& desc)
-    : device_(context.device()), bufferCount_(desc.storageBufferCount), texelBufferCount_(desc.texelBufferCount) {
-    // Descriptor set layout: one storage buffer per binding, then the texel buffers, visible to
-    // the compute stage.
-    std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount_);
-    for (std::uint32_t i = 0; i < bufferCount_; ++i) {
-        bindings[i] = {.binding = i,
-                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                       .descriptorCount = 1,
-                       .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT};
-    }
-    for (std::uint32_t i = 0; i < texelBufferCount_; ++i) {
-        bindings.push_back({.binding = bufferCount_ + i,
-                            .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                            .descriptorCount = 1,
-                            .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT});
+    : device_(context.device()), bindings_(desc.bindings.begin(), desc.bindings.end()) {
+    // Descriptor set layout: binding i of type bindings_[i], visible to the compute stage.
+    std::vector<VkDescriptorSetLayoutBinding> bindings(bindings_.size());
+    for (std::uint32_t i = 0; i < bindings.size(); ++i) {
+        bindings[i] = {.binding = i, .descriptorType = bindings_[i], .descriptorCount = 1, .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT};
     }
     VkDescriptorSetLayoutCreateInfo setInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
@@ -84,7 +84,8 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
         .layout = layout_.get(),
     };
     PersistentPipelineCache cache(context,
-                                  pipelineKeyOf(code, desc.specialization, bufferCount_, desc.pushConstantBytes),
+                                  pipelineKeyOf(code, desc.specialization, static_cast<std::uint32_t>(bindings_.size()),
+                                                desc.pushConstantBytes),
                                   desc.pipelineCacheDirectory);
     VkPipeline pipeline = VK_NULL_HANDLE;
     VK_CHECK(vkCreateComputePipelines(device_, cache.handle(), 1, &pipelineInfo, nullptr, &pipeline));
@@ -93,13 +94,17 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
     warmCache_ = cache.warm();
     notes_.insert(notes_.end(), cache.notes().begin(), cache.notes().end());
 
-    const VkDescriptorPoolSize poolSizes[] = {{.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = bufferCount_},
-                                              {.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = texelBufferCount_}};
+    std::vector<VkDescriptorPoolSize> poolSizes;
+    for (VkDescriptorType type : bindings_) {
+        auto same = std::find_if(poolSizes.begin(), poolSizes.end(), [&](const VkDescriptorPoolSize& p) { return p.type == type; });
+        if (same == poolSizes.end()) poolSizes.push_back({.type = type, .descriptorCount = 1});
+        else ++same->descriptorCount;
+    }
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
-        .poolSizeCount = texelBufferCount_ != 0 ? 2u : 1u,
-        .pPoolSizes = poolSizes,
+        .poolSizeCount = static_cast<std::uint32_t>(poolSizes.size()),
+        .pPoolSizes = poolSizes.data(),
     };
     pool_ = VK_CREATE(DescriptorPoolHandle, vkCreateDescriptorPool, device_, poolInfo);
     VkDescriptorSetAllocateInfo allocInfo{
@@ -112,32 +117,36 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, const ComputePipe
 }
 
 void ComputePipeline::bindBuffers(std::span<const VkBuffer> buffers) {
-    ensure(buffers.size() == bufferCount_, "bindBuffers: wrong number of buffers");
     std::vector<VkDescriptorBufferInfo> infos(buffers.size());
     std::vector<VkWriteDescriptorSet> writes(buffers.size());
     for (std::uint32_t i = 0; i < buffers.size(); ++i) {
+        ensure(i < bindings_.size() && bindings_[i] != VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, "bindBuffers: a buffer for each buffer binding");
         infos[i] = {.buffer = buffers[i], .offset = 0, .range = VK_WHOLE_SIZE};
         writes[i] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                      .dstSet = set_,
                      .dstBinding = i,
                      .descriptorCount = 1,
-                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                     .descriptorType = bindings_[i],
                      .pBufferInfo = &infos[i]};
     }
+    ensure(buffers.size() == bindings_.size() || bindings_[buffers.size()] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+           "bindBuffers: a buffer for each buffer binding");
     vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
 void ComputePipeline::bindTexelBuffers(std::span<const VkBufferView> views) {
-    ensure(views.size() == texelBufferCount_, "bindTexelBuffers: wrong number of views");
-    std::vector<VkWriteDescriptorSet> writes(views.size());
-    for (std::uint32_t i = 0; i < views.size(); ++i) {
-        writes[i] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                     .dstSet = set_,
-                     .dstBinding = bufferCount_ + i,
-                     .descriptorCount = 1,
-                     .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                     .pTexelBufferView = &views[i]};
+    std::vector<VkWriteDescriptorSet> writes;
+    for (std::uint32_t b = 0; b < bindings_.size(); ++b) {
+        if (bindings_[b] != VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) continue;
+        ensure(writes.size() < views.size(), "bindTexelBuffers: a view for each texel binding");
+        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                          .dstSet = set_,
+                          .dstBinding = b,
+                          .descriptorCount = 1,
+                          .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                          .pTexelBufferView = &views[writes.size()]});
     }
+    ensure(writes.size() == views.size(), "bindTexelBuffers: a view for each texel binding");
     vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 

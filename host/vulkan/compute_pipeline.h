@@ -15,8 +15,9 @@ namespace eclair {
 
 struct ComputePipelineDesc {
     std::span<const std::uint32_t> spirv;
-    std::uint32_t storageBufferCount = 0;           // bindings 0 .. count-1
-    std::uint32_t texelBufferCount = 0;             // then uniform texel buffers: bindings count .. count + this - 1
+    // The descriptor type of binding i: storage and uniform buffers (bindBuffers), then uniform
+    // texel buffers (bindTexelBuffers); kernelBindings() for the kernels' set.
+    std::span<const VkDescriptorType> bindings;
     std::uint32_t pushConstantBytes = 0;
     std::span<const std::uint32_t> specialization;  // value of constant_id i at index i
     std::string pipelineCacheDirectory;             // "": no cache file (pipelineCacheDirectory())
@@ -25,13 +26,18 @@ struct ComputePipelineDesc {
     bool freezeSpecialization = false;
 };
 
+// The descriptor types of the kernels' one set (the kBinding* of shaders/gpu_types.h): the frame
+// uniforms a uniform buffer, every other record array and output a storage buffer, then, for an
+// unchunked layout (`texels`), the kTexelBindingCount record texel views.
+std::vector<VkDescriptorType> kernelBindings(bool texels);
+
 class ComputePipeline {
 public:
     ComputePipeline(const VulkanContext& context, const ComputePipelineDesc& desc);
 
-    // Points binding i at buffers[i] (whole range).
+    // Points buffer binding i at buffers[i] (whole range), one buffer per buffer binding.
     void bindBuffers(std::span<const VkBuffer> buffers);
-    // Points texel buffer binding storageBufferCount + i at views[i].
+    // Points the i-th texel buffer binding at views[i].
     void bindTexelBuffers(std::span<const VkBufferView> views);
 
     VkPipeline pipeline() const { return pipeline_.get(); }
@@ -43,8 +49,7 @@ public:
 
 private:
     VkDevice device_;
-    std::uint32_t bufferCount_;
-    std::uint32_t texelBufferCount_;
+    std::vector<VkDescriptorType> bindings_;
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
     PipelineHandle pipeline_;

@@ -47,9 +47,12 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     f.chunks.reserve(chunkCount);
     std::vector<RecordCopy> copies;
     auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
-        const bool texels = binding == gpu::kBindingBvhNodes || binding == gpu::kBindingPrimitives;
-        f.scene.emplace_back(context, bytes, kRecordUsage | (texels ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0u),
-                             MemoryUse::DeviceLocal);
+        const bool texels = binding == gpu::kBindingBvhNodes || binding == gpu::kBindingPrimitives ||
+                            binding == gpu::kBindingMaterials;
+        const VkBufferUsageFlags usage = binding == gpu::kBindingFrame ? VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT
+                                         : texels                      ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT
+                                                                       : 0u;
+        f.scene.emplace_back(context, bytes, kRecordUsage | usage, MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);
         copies.push_back({source, bytes, &f.scene.back()});
     };
@@ -79,14 +82,14 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     uploader.finish();
 }
 
-// The unchunked BVH nodes and primitives as RGBA32UI texels (kBindingBvhNodeTexels,
-// kBindingPrimitiveTexels), as many as one view holds: kSpecRecordTexels is off where that is not
-// all of them (kernel_specialization.h, recordTexelsFor).
+// The unchunked BVH nodes, primitives and materials as RGBA32UI texels (kBindingBvhNodeTexels and
+// on), as many as one view holds: kSpecRecordTexels is off where that is not all of them
+// (kernel_specialization.h, recordTexelsFor).
 void makeRecordTexels(const VulkanContext& context, GpuFrame& f) {
     if (f.layout.chunked) return;
-    for (gpu::uint binding : {gpu::kBindingBvhNodes, gpu::kBindingPrimitives}) {
+    for (gpu::uint binding : {gpu::kBindingBvhNodes, gpu::kBindingPrimitives, gpu::kBindingMaterials}) {
         const auto at = std::find(f.sceneBindings.begin(), f.sceneBindings.end(), binding);
-        ensure(at != f.sceneBindings.end(), "the BVH nodes and primitives have buffers");
+        ensure(at != f.sceneBindings.end(), "the BVH nodes, primitives and materials have buffers");
         const GpuBuffer& records = f.scene[std::size_t(at - f.sceneBindings.begin())];
         constexpr VkDeviceSize kTexelBytes = 16;
         const VkDeviceSize texels = std::min<VkDeviceSize>(records.size() / kTexelBytes, context.limits().maxTexelBufferElements);
@@ -138,13 +141,13 @@ std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
 void makePipelines(const VulkanContext& context, const PipelineSpecializations& values, const std::string& cacheDirectory,
                    GpuFrame& f) {
     const std::vector<VkBuffer> bindings = bindingsOf(f);
+    const std::vector<VkDescriptorType> types = kernelBindings(!f.layout.chunked);
     std::vector<VkBufferView> views;
     for (const BufferViewHandle& v : f.recordTexels) views.push_back(v.get());
     auto pipeline = [&](std::span<const std::uint32_t> spirv, const SpecializationValues& specialization) {
         f.pipelines.push_back(std::make_unique<ComputePipeline>(
             context, ComputePipelineDesc{.spirv = spirv,
-                                         .storageBufferCount = gpu::kBindingCount,
-                                         .texelBufferCount = f.layout.chunked ? 0u : gpu::kTexelBindingCount,
+                                         .bindings = types,
                                          .pushConstantBytes = sizeof(gpu::TilePush),
                                          .specialization = specialization,
                                          .pipelineCacheDirectory = cacheDirectory,

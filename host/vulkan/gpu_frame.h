@@ -36,8 +36,8 @@ struct GpuFrame {
                                    // the device addresses of its chunks; bindings in sceneBindings
     std::vector<gpu::uint> sceneBindings;
     std::vector<GpuBuffer> chunks;         // chunked layout: every chunk of every chunkable array
-    std::vector<BufferViewHandle> recordTexels;  // unchunked layout: the BVH nodes' and primitives'
-                                                 // buffers as RGBA32UI texels (kTexelBindingCount)
+    std::vector<BufferViewHandle> recordTexels;  // unchunked layout: the BVH nodes', primitives' and
+                                                 // materials' buffers as RGBA32UI texels
     GpuBuffer radiance, radianceReadback;  // kPassImage: one tile of (sum, count)
     GpuBuffer probes, probesReadback;      // probe: one tile of PixelProbes
     GpuBuffer counters, countersReadback;

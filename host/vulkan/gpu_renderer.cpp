@@ -81,7 +81,8 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
     setRecordTexels(specializations, recordTexelsFor(options, device, footprint.layout.chunked, data.bvhNodes.size(),
-                                                     data.primitives.size(), context_.limits().maxTexelBufferElements));
+                                                     data.primitives.size(), data.materials.size(),
+                                                     context_.limits().maxTexelBufferElements));
     CommandRunner runner(context_);
     const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations,
                          options.pipelineCache ? pipelineCacheDirectory() : std::string());

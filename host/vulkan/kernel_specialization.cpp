@@ -69,10 +69,11 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
 }
 
 bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout, std::uint64_t nodes,
-                     std::uint64_t primitives, std::uint64_t maxTexelBufferElements) {
+                     std::uint64_t primitives, std::uint64_t materials, std::uint64_t maxTexelBufferElements) {
     const bool wanted = options.recordTexels.value_or(device.type == VK_PHYSICAL_DEVICE_TYPE_CPU);
     return wanted && !chunkedLayout && nodes <= maxTexelBufferElements / gpu::kTexelsPerBvhNode &&
-           primitives <= maxTexelBufferElements / gpu::kTexelsPerPrimitive;
+           primitives <= maxTexelBufferElements / gpu::kTexelsPerPrimitive &&
+           materials <= maxTexelBufferElements / gpu::kTexelsPerMaterial;
 }
 
 void setRecordTexels(PipelineSpecializations& specializations, bool on) {

@@ -38,11 +38,11 @@ struct PipelineSpecializations {
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
                                                 const DeviceInfo& device);
 
-// Whether the pipelines fetch BVH nodes and primitives as texels (kSpecRecordTexels):
+// Whether the pipelines fetch BVH nodes, primitives and materials as texels (kSpecRecordTexels):
 // options.recordTexels, else on for a CPU device; off for a chunked layout or an array of more
 // than maxTexelBufferElements texels.
 bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout, std::uint64_t nodes,
-                     std::uint64_t primitives, std::uint64_t maxTexelBufferElements);
+                     std::uint64_t primitives, std::uint64_t materials, std::uint64_t maxTexelBufferElements);
 
 // Sets kSpecRecordTexels in every pipeline's values.
 void setRecordTexels(PipelineSpecializations& specializations, bool on);
