@@ -63,8 +63,7 @@ ECLAIR_CONST uint kBindingCount = 16u;         // storage buffers: bindings 0 ..
 // The BVH nodes, the primitives and the materials once more, each as a uniform texel buffer of
 // RGBA32UI texels (kSpecRecordTexels; unchunked layouts only): lavapipe loads a storage buffer
 // lane by lane, each component behind a branch, but fetches texels as gathers, and these are the
-// traversal's and the shading's hottest loads. Bindings kBindingCount and up. (kBindingFrame is a
-// uniform buffer: its members are read at offsets the same in every lane, one load each.)
+// traversal's and the shading's hottest loads. Bindings kBindingCount and up.
 ECLAIR_CONST uint kBindingBvhNodeTexels = 16u;
 ECLAIR_CONST uint kBindingPrimitiveTexels = 17u;
 ECLAIR_CONST uint kBindingMaterialTexels = 18u;
@@ -144,10 +143,13 @@ ECLAIR_CONST uint kNaiveWorldCoordinates = 512u;  // host: records in world coor
 ECLAIR_CONST uint kLoopGuardLimit = 60000u;
 
 // Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
-// adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list).
+// adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list), and
+// level 1's dense blocks (the region as tiles: a dense block is one workgroup, traced whole, the
+// way a uniform pass is, while the others return at once).
 ECLAIR_CONST uint kPassImage = 0u;
 ECLAIR_CONST uint kPassAdaptiveBase = 1u;
 ECLAIR_CONST uint kPassAdaptiveRefine = 2u;
+ECLAIR_CONST uint kPassAdaptiveDense = 3u;
 
 // Modes of adaptive_detect.comp (push constant `mode`).
 ECLAIR_CONST uint kDetectBase = 0u;       // every pixel after the base pass
@@ -212,7 +214,7 @@ ECLAIR_STRUCT(FrameUniforms) {
     float aaThreshold;    // 152: adaptive: sRGB per-channel difference that refines
     uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
 };
-ECLAIR_CHECK_SIZE(FrameUniforms, 160)  // no arrays or nested structs: std140 (its uniform block) is std430 here
+ECLAIR_CHECK_SIZE(FrameUniforms, 160)
 ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)

@@ -37,7 +37,7 @@ const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
 layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
 layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
 
-layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
+layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
 layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
 layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };

@@ -259,10 +259,16 @@ void main() {
     const uint s = tile.sampleIndex;
     const uint index = pixel.y * frame.width + pixel.x;
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
+    // One word first (lavapipe loads lane by lane): the dense pass skips a pixel outside dense
+    // blocks, the lists one inside them.
+    if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
+    if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
     if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
-    if (kPass == kPassAdaptiveRefine && p.count != s) return;  // not at this sample yet, or done
-    // A dense pixel goes to tile.denseSpp within level 1, another to the level's target.
-    if (kPass == kPassAdaptiveRefine && s >= ((p.flags & kPixelDense) != 0u ? tile.denseSpp : tile.levelTarget)) return;
+    // Not at this sample yet, or done.
+    if ((kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense) && p.count != s) return;
+    // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
+    // another from the lists, to the level's target.
+    if (kPass == kPassAdaptiveRefine && s >= tile.levelTarget) return;
 
     RayCounts rays = RayCounts(uvec3(0u), 0u);
     vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);

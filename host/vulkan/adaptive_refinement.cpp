@@ -90,17 +90,28 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
         // One dispatch per sample index: a listed pixel traces index s when it has s samples. Dense
-        // pixels get all their samples in level 1, so that later levels' lists hold none of them
-        // (a dispatch where most lanes of a list group were done cost as much as a full one).
+        // pixels get all their samples in level 1 from the dense pass, a tile dispatch over the
+        // region in which a dense block is one whole workgroup (in the lists they shared list
+        // groups with pixels that were done: lanes idle, and a sample cost 1.5 a uniform pass's),
+        // so that later levels' lists hold none of them.
         const int target = adaptiveTarget(aa, k);
-        const int last = k == 1 ? std::max(target, int(denseSpp)) : target;
         gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp,
                              .levelTarget = gpu::uint(target)};
-        for (int s = aa.baseSpp; s < last; ++s) {
+        for (int s = aa.baseSpp; s < target; ++s) {
             // Barrier to ensure the previous sample's sums are written before this one adds.
             if (s > aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
             refine.sampleIndex = gpu::uint(s);
             dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
+        }
+        if (k == 1 && denseSpp != 0) {
+            gpu::TilePush dense = refine;
+            if (f.plan.spreadGroupRows) dense.groupRowStride = groupRowStride(groupsFor(extent.y));
+            for (int s = aa.baseSpp; s < int(denseSpp); ++s) {
+                // Barrier to ensure the previous dispatch's sums are written before this one adds.
+                computeBarrier(cmd, f.pixelSamples.handle());
+                dense.sampleIndex = gpu::uint(s);
+                dispatch(cmd, *f.denseTracer, dense, groupsFor(extent.x), groupsFor(extent.y));
+            }
         }
         if (k == levels) break;
         // Barrier to ensure the refined samples are written before detection reads them.

@@ -14,7 +14,6 @@ namespace eclair {
 
 std::vector<VkDescriptorType> kernelBindings(bool texels) {
     std::vector<VkDescriptorType> types(gpu::kBindingCount, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-    types[gpu::kBindingFrame] = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     if (texels) types.resize(gpu::kBindingCount + gpu::kTexelBindingCount, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER);
     return types;
 }

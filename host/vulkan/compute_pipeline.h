@@ -26,9 +26,10 @@ struct ComputePipelineDesc {
     bool freezeSpecialization = false;
 };
 
-// The descriptor types of the kernels' one set (the kBinding* of shaders/gpu_types.h): the frame
-// uniforms a uniform buffer, every other record array and output a storage buffer, then, for an
-// unchunked layout (`texels`), the kTexelBindingCount record texel views.
+// The descriptor types of the kernels' one set (the kBinding* of shaders/gpu_types.h): every record
+// array and output a storage buffer, then, for an unchunked layout (`texels`), the
+// kTexelBindingCount record texel views. (The frame uniforms as a uniform buffer, tried: one load
+// per member on lavapipe, but adaptive renders took 17-21 % longer, docs/performance.md.)
 std::vector<VkDescriptorType> kernelBindings(bool texels);
 
 class ComputePipeline {

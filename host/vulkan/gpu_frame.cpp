@@ -49,10 +49,8 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
         const bool texels = binding == gpu::kBindingBvhNodes || binding == gpu::kBindingPrimitives ||
                             binding == gpu::kBindingMaterials;
-        const VkBufferUsageFlags usage = binding == gpu::kBindingFrame ? VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT
-                                         : texels                      ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT
-                                                                       : 0u;
-        f.scene.emplace_back(context, bytes, kRecordUsage | usage, MemoryUse::DeviceLocal);
+        f.scene.emplace_back(context, bytes, kRecordUsage | (texels ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0u),
+                             MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);
         copies.push_back({source, bytes, &f.scene.back()});
     };
@@ -160,6 +158,7 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
     f.tracer = pipeline(whitted, values.tracer);
     if (f.plan.adaptive) {
         f.refiner = pipeline(whitted, values.refiner);
+        f.denseTracer = pipeline(whitted, values.dense);
         f.detector = pipeline(adaptiveDetectShaderSpirv(), values.lists);
         f.arguments = pipeline(adaptiveArgsShaderSpirv(), values.lists);
     }

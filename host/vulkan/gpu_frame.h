@@ -46,6 +46,7 @@ struct GpuFrame {
     std::vector<std::unique_ptr<ComputePipeline>> pipelines;  // the roles below, in this order
     ComputePipeline* tracer = nullptr;    // kPassImage or kPassAdaptiveBase
     ComputePipeline* refiner = nullptr;   // kPassAdaptiveRefine
+    ComputePipeline* denseTracer = nullptr;  // kPassAdaptiveDense
     ComputePipeline* detector = nullptr;  // adaptive_detect.comp
     ComputePipeline* arguments = nullptr; // adaptive_args.comp
 };

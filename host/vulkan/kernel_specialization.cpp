@@ -64,6 +64,7 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
     auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, options, device, pass); };
     return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
             .refiner = forPass(gpu::kPassAdaptiveRefine),
+            .dense = forPass(gpu::kPassAdaptiveDense),
             .lists = forPass(gpu::kPassImage),
             .frozen = options.freezeSpirv};
 }
@@ -77,7 +78,7 @@ bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, 
 }
 
 void setRecordTexels(PipelineSpecializations& specializations, bool on) {
-    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner, &specializations.lists}) {
+    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner, &specializations.dense, &specializations.lists}) {
         (*v)[gpu::kSpecRecordTexels] = on ? 1u : 0u;
     }
 }

@@ -29,6 +29,7 @@ SpecializationValues specializationFor(const SceneFeatures& features, const Rend
 struct PipelineSpecializations {
     SpecializationValues tracer;   // kPassImage, or kPassAdaptiveBase with adaptive antialiasing
     SpecializationValues refiner;  // kPassAdaptiveRefine (used with adaptive antialiasing only)
+    SpecializationValues dense;    // kPassAdaptiveDense (adaptive antialiasing only)
     SpecializationValues lists;    // adaptive_detect.comp and adaptive_args.comp: kPassImage
     // The values frozen into the SPIR-V before the driver sees it (vulkan/specialized_spirv.h);
     // false: the module as built with VkSpecializationInfo only (GpuRenderOptions::freezeSpirv).
