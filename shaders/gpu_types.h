@@ -60,17 +60,22 @@ ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indir
 ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
 ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: surfaceId (path_signature.h) [chunkable]
 ECLAIR_CONST uint kBindingCount = 16u;         // storage buffers: bindings 0 .. kBindingCount - 1
-// The BVH nodes, the primitives and the materials once more, each as a uniform texel buffer of
-// RGBA32UI texels (kSpecRecordTexels; unchunked layouts only): lavapipe loads a storage buffer
-// lane by lane, each component behind a branch, but fetches texels as gathers, and these are the
-// traversal's and the shading's hottest loads. Bindings kBindingCount and up.
+// The BVH nodes, primitives, materials, point lights and planes once more, each as a uniform
+// texel buffer of RGBA32UI texels (kSpecRecordTexels; unchunked layouts only): lavapipe loads a
+// storage buffer lane by lane, each component behind a branch, but fetches texels as gathers, and
+// these are the traversal's and the shading's hottest loads. Bindings kBindingCount and up, in
+// this order.
 ECLAIR_CONST uint kBindingBvhNodeTexels = 16u;
 ECLAIR_CONST uint kBindingPrimitiveTexels = 17u;
 ECLAIR_CONST uint kBindingMaterialTexels = 18u;
-ECLAIR_CONST uint kTexelBindingCount = 3u;
-ECLAIR_CONST uint kTexelsPerBvhNode = 4u;    // sizeof(BvhNode) / 16
-ECLAIR_CONST uint kTexelsPerPrimitive = 3u;  // sizeof(Primitive) / 16
-ECLAIR_CONST uint kTexelsPerMaterial = 4u;   // sizeof(Material) / 16
+ECLAIR_CONST uint kBindingPointLightTexels = 19u;
+ECLAIR_CONST uint kBindingPlaneTexels = 20u;
+ECLAIR_CONST uint kTexelBindingCount = 5u;
+ECLAIR_CONST uint kTexelsPerBvhNode = 4u;     // sizeof(BvhNode) / 16
+ECLAIR_CONST uint kTexelsPerPrimitive = 3u;   // sizeof(Primitive) / 16
+ECLAIR_CONST uint kTexelsPerMaterial = 4u;    // sizeof(Material) / 16
+ECLAIR_CONST uint kTexelsPerPointLight = 3u;  // sizeof(PointLight) / 16
+ECLAIR_CONST uint kTexelsPerPlane = 2u;       // sizeof(Plane) / 16
 
 // ---- Specialization constants: the scene's feature set --------------------------------------
 // A feature the scene does not use is compiled out of the pipeline (the branch folds away).
@@ -332,8 +337,9 @@ ECLAIR_CHECK_OFFSET(BvhNode, rightRef, 28)
 ECLAIR_CHECK_OFFSET(BvhNode, rightMax, 48)
 #ifdef __cplusplus
 static_assert(sizeof(BvhNode) == 16 * kTexelsPerBvhNode && sizeof(Primitive) == 16 * kTexelsPerPrimitive &&
-                  sizeof(Material) == 16 * kTexelsPerMaterial,
-              "scene_buffers.glsl reads BvhNode, Primitive and Material as whole RGBA32UI texels");
+                  sizeof(Material) == 16 * kTexelsPerMaterial && sizeof(PointLight) == 16 * kTexelsPerPointLight &&
+                  sizeof(Plane) == 16 * kTexelsPerPlane,
+              "scene_buffers.glsl reads these records as whole RGBA32UI texels");
 #endif
 
 // Traversal counts (kSpecCountNodes): per ray class, BVH nodes fetched and primitive tests by kind.

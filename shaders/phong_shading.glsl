@@ -76,7 +76,7 @@ vec3 localColour(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, inout Sh
     if (kPointLights) {
         for (uint i = 0u; i < frame.pointLightCount; ++i) {
             countLoopIteration();
-            PointLight light = pointLights[i];
+            PointLight light = pointLightAt(i);
             recordLightBegin(i, false);
             selectOccluderSlot(i);
             colour += lightContribution(P, shadowOrigin, N, V, m, light.position, light.intensity,

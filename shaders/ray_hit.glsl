@@ -183,7 +183,7 @@ bool closestHit(vec3 o, vec3 d, bool packet, out HitRecord hit) {
     for (uint i = 0u; i < frame.planeCount; ++i) {
         countLoopIteration();
         countClosestHitTest(kTraversalTestPlane);
-        float t = planeDistance(planes[i], o, d);
+        float t = planeDistance(planeAt(i), o, d);
         if (t > 0.0f && t < hit.t) {
             hit.t = t;
             hit.kind = kSurfacePlane;
@@ -197,10 +197,11 @@ bool closestHit(vec3 o, vec3 d, bool packet, out HitRecord hit) {
 SurfaceHit surfaceAt(HitRecord hit, vec3 o, vec3 d) {
     SurfaceHit s;
     if (hit.kind == kSurfacePlane) {
-        s.point = planeHitPoint(planes[hit.index], o + hit.t * d, s.error);
-        s.normal = normalize(planes[hit.index].normal);
+        const Plane plane = planeAt(hit.index);
+        s.point = planeHitPoint(plane, o + hit.t * d, s.error);
+        s.normal = normalize(plane.normal);
         s.shadingNormal = s.normal;
-        s.material = planes[hit.index].material;
+        s.material = plane.material;
         return s;
     }
     Primitive p = primitiveAt(hit.index);
@@ -312,9 +313,9 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     for (uint i = 0u; i < frame.planeCount; ++i) {
         countLoopIteration();
         countTraversal(kTraversalClassShadow, kTraversalTestPlane);
-        float t = planeDistance(planes[i], o, d);
+        float t = planeDistance(planeAt(i), o, d);
         if (t > 0.0f && t < tMax) {
-            transmittance *= crossingFilter(planes[i].material);
+            transmittance *= crossingFilter(planeAt(i).material);
             if (transmittance == vec3(0.0f)) return transmittance;
         }
     }

@@ -76,6 +76,8 @@ VertexNormals vertexNormalsAt(uint i) { return VertexNormalChunk(vertexNormalChu
 BvhNode bvhNodeAt(uint i) { return BvhNodeChunk(bvhNodeChunks[chunkOf(i)]).records[slotOf(i)]; }
 uint primitiveIdAt(uint i) { return PrimitiveIdChunk(primitiveIdChunks[chunkOf(i)]).records[slotOf(i)]; }
 Material materialAt(uint i) { return materials[i]; }
+PointLight pointLightAt(uint i) { return pointLights[i]; }
+Plane planeAt(uint i) { return planes[i]; }
 #else
 layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Primitive primitives[]; };
 layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
@@ -93,6 +95,21 @@ Primitive primitiveAt(uint i) {
 }
 VertexNormals vertexNormalsAt(uint i) { return vertexNormals[i]; }
 layout(binding = kBindingMaterialTexels) uniform usamplerBuffer materialTexels;
+layout(binding = kBindingPointLightTexels) uniform usamplerBuffer pointLightTexels;
+layout(binding = kBindingPlaneTexels) uniform usamplerBuffer planeTexels;
+PointLight pointLightAt(uint i) {
+    if (!kRecordTexels) return pointLights[i];
+    const int first = int(i * kTexelsPerPointLight);
+    vec4 a = uintBitsToFloat(texelFetch(pointLightTexels, first)), b = uintBitsToFloat(texelFetch(pointLightTexels, first + 1));
+    vec4 c = uintBitsToFloat(texelFetch(pointLightTexels, first + 2));
+    return PointLight(a.xyz, a.w, b.xyz, b.w, c.xyz, c.w);
+}
+Plane planeAt(uint i) {
+    if (!kRecordTexels) return planes[i];
+    const int first = int(i * kTexelsPerPlane);
+    uvec4 a = texelFetch(planeTexels, first), b = texelFetch(planeTexels, first + 1);
+    return Plane(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w));
+}
 Material materialAt(uint i) {
     if (!kRecordTexels) return materials[i];
     const int first = int(i * kTexelsPerMaterial);

@@ -1,4 +1,4 @@
-// record_texels_test.cpp — BVH nodes, primitives and materials fetched as texels (kSpecRecordTexels) give
+// record_texels_test.cpp — BVH nodes, primitives, materials, point lights and planes fetched as texels (kSpecRecordTexels) give
 // the storage buffers' image bit for bit, and the switch follows the device, the option, the
 // layout and the buffer views' limit. A primitive's texels read in the wrong order (planted: b and
 // c swapped) changes 264 to 2,281 pixels of each scene here.
@@ -52,18 +52,29 @@ TEST(RecordTexels, GiveTheStorageBuffersImageBitForBit) {
 TEST(RecordTexels, FollowTheDeviceTheOptionTheLayoutAndTheViewLimit) {
     const DeviceInfo cpu{.type = VK_PHYSICAL_DEVICE_TYPE_CPU}, gpu{.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU};
     const std::uint64_t limit = 1u << 27;  // lavapipe's maxTexelBufferElements
-    EXPECT_TRUE(recordTexelsFor({}, cpu, false, 1000, 1000, 10, limit));
-    EXPECT_FALSE(recordTexelsFor({}, gpu, false, 1000, 1000, 10, limit));
-    EXPECT_TRUE(recordTexelsFor({.recordTexels = true}, gpu, false, 1000, 1000, 10, limit));
-    EXPECT_FALSE(recordTexelsFor({.recordTexels = false}, cpu, false, 1000, 1000, 10, limit));
-    EXPECT_FALSE(recordTexelsFor({}, cpu, true, 1000, 1000, 10, limit));  // chunked: no views
-    // Exactly as many texels as a view holds, then one record more.
-    EXPECT_TRUE(recordTexelsFor({}, cpu, false, limit / gpu::kTexelsPerBvhNode, 1, 1, limit));
-    EXPECT_FALSE(recordTexelsFor({}, cpu, false, limit / gpu::kTexelsPerBvhNode + 1, 1, 1, limit));
-    EXPECT_TRUE(recordTexelsFor({}, cpu, false, 1, limit / gpu::kTexelsPerPrimitive, 1, limit));
-    EXPECT_FALSE(recordTexelsFor({}, cpu, false, 1, limit / gpu::kTexelsPerPrimitive + 1, 1, limit));
-    EXPECT_TRUE(recordTexelsFor({}, cpu, false, 1, 1, limit / gpu::kTexelsPerMaterial, limit));
-    EXPECT_FALSE(recordTexelsFor({}, cpu, false, 1, 1, limit / gpu::kTexelsPerMaterial + 1, limit));
+    EXPECT_TRUE(recordTexelsFor({}, cpu, false, 4000, limit));
+    EXPECT_FALSE(recordTexelsFor({}, gpu, false, 4000, limit));
+    EXPECT_TRUE(recordTexelsFor({.recordTexels = true}, gpu, false, 4000, limit));
+    EXPECT_FALSE(recordTexelsFor({.recordTexels = false}, cpu, false, 4000, limit));
+    EXPECT_FALSE(recordTexelsFor({}, cpu, true, 4000, limit));  // chunked: no views
+    EXPECT_TRUE(recordTexelsFor({}, cpu, false, limit, limit));  // exactly as many texels as a view holds
+    EXPECT_FALSE(recordTexelsFor({}, cpu, false, limit + 1, limit));
+    // The largest array decides, in its own texels per record.
+    GpuSceneData data;
+    data.bvhNodes.resize(10);    // 40 texels
+    data.primitives.resize(11);  // 33
+    data.materials.resize(3);    // 12
+    data.pointLights.resize(2);  // 6
+    data.planes.resize(1);       // 2
+    EXPECT_EQ(largestRecordTexels(data), 40u);
+    data.primitives.resize(14);  // 42
+    EXPECT_EQ(largestRecordTexels(data), 42u);
+    data.materials.resize(11);   // 44
+    EXPECT_EQ(largestRecordTexels(data), 44u);
+    data.pointLights.resize(15); // 45
+    EXPECT_EQ(largestRecordTexels(data), 45u);
+    data.planes.resize(23);      // 46
+    EXPECT_EQ(largestRecordTexels(data), 46u);
 
     PipelineSpecializations p = pipelineSpecializations(Scene{}, {}, cpu);
     EXPECT_EQ(p.tracer[gpu::kSpecRecordTexels], 0u);  // set once the layout is known

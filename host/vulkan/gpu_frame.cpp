@@ -8,6 +8,7 @@
 #include "scene/errors.h"
 #include "shader_sources.h"
 #include "vulkan/kernel_dispatch.h"
+#include "vulkan/kernel_specialization.h"
 #include "vulkan/record_upload.h"
 
 namespace eclair {
@@ -47,8 +48,8 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     f.chunks.reserve(chunkCount);
     std::vector<RecordCopy> copies;
     auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
-        const bool texels = binding == gpu::kBindingBvhNodes || binding == gpu::kBindingPrimitives ||
-                            binding == gpu::kBindingMaterials;
+        const auto& arrays = kTexelRecordArrays;
+        const bool texels = std::find(arrays.begin(), arrays.end(), binding) != arrays.end();
         f.scene.emplace_back(context, bytes, kRecordUsage | (texels ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0u),
                              MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);
@@ -80,14 +81,14 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     uploader.finish();
 }
 
-// The unchunked BVH nodes, primitives and materials as RGBA32UI texels (kBindingBvhNodeTexels and
-// on), as many as one view holds: kSpecRecordTexels is off where that is not all of them
+// The unchunked record arrays of kTexelRecordArrays as RGBA32UI texels (kBindingBvhNodeTexels
+// and on), as many as one view holds: kSpecRecordTexels is off where that is not all of them
 // (kernel_specialization.h, recordTexelsFor).
 void makeRecordTexels(const VulkanContext& context, GpuFrame& f) {
     if (f.layout.chunked) return;
-    for (gpu::uint binding : {gpu::kBindingBvhNodes, gpu::kBindingPrimitives, gpu::kBindingMaterials}) {
+    for (gpu::uint binding : kTexelRecordArrays) {
         const auto at = std::find(f.sceneBindings.begin(), f.sceneBindings.end(), binding);
-        ensure(at != f.sceneBindings.end(), "the BVH nodes, primitives and materials have buffers");
+        ensure(at != f.sceneBindings.end(), "every texel record array has a buffer");
         const GpuBuffer& records = f.scene[std::size_t(at - f.sceneBindings.begin())];
         constexpr VkDeviceSize kTexelBytes = 16;
         const VkDeviceSize texels = std::min<VkDeviceSize>(records.size() / kTexelBytes, context.limits().maxTexelBufferElements);

@@ -80,8 +80,7 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces, options.bvh);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
-    setRecordTexels(specializations, recordTexelsFor(options, device, footprint.layout.chunked, data.bvhNodes.size(),
-                                                     data.primitives.size(), data.materials.size(),
+    setRecordTexels(specializations, recordTexelsFor(options, device, footprint.layout.chunked, largestRecordTexels(data),
                                                      context_.limits().maxTexelBufferElements));
     CommandRunner runner(context_);
     const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations,

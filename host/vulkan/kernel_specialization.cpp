@@ -69,12 +69,18 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
             .frozen = options.freezeSpirv};
 }
 
-bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout, std::uint64_t nodes,
-                     std::uint64_t primitives, std::uint64_t materials, std::uint64_t maxTexelBufferElements) {
+std::uint64_t largestRecordTexels(const GpuSceneData& data) {
+    return std::max({std::uint64_t(data.bvhNodes.size()) * gpu::kTexelsPerBvhNode,
+                     std::uint64_t(data.primitives.size()) * gpu::kTexelsPerPrimitive,
+                     std::uint64_t(data.materials.size()) * gpu::kTexelsPerMaterial,
+                     std::uint64_t(data.pointLights.size()) * gpu::kTexelsPerPointLight,
+                     std::uint64_t(data.planes.size()) * gpu::kTexelsPerPlane});
+}
+
+bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout,
+                     std::uint64_t largestTexels, std::uint64_t maxTexelBufferElements) {
     const bool wanted = options.recordTexels.value_or(device.type == VK_PHYSICAL_DEVICE_TYPE_CPU);
-    return wanted && !chunkedLayout && nodes <= maxTexelBufferElements / gpu::kTexelsPerBvhNode &&
-           primitives <= maxTexelBufferElements / gpu::kTexelsPerPrimitive &&
-           materials <= maxTexelBufferElements / gpu::kTexelsPerMaterial;
+    return wanted && !chunkedLayout && largestTexels <= maxTexelBufferElements;
 }
 
 void setRecordTexels(PipelineSpecializations& specializations, bool on) {

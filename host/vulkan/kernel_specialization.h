@@ -10,6 +10,7 @@
 #include "scene/scene.h"
 #include "scene/scene_features.h"
 #include "vulkan/gpu_render_options.h"
+#include "vulkan/gpu_scene.h"
 #include "vulkan/vulkan_context.h"
 
 namespace eclair {
@@ -39,11 +40,19 @@ struct PipelineSpecializations {
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
                                                 const DeviceInfo& device);
 
-// Whether the pipelines fetch BVH nodes, primitives and materials as texels (kSpecRecordTexels):
-// options.recordTexels, else on for a CPU device; off for a chunked layout or an array of more
-// than maxTexelBufferElements texels.
-bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout, std::uint64_t nodes,
-                     std::uint64_t primitives, std::uint64_t materials, std::uint64_t maxTexelBufferElements);
+// The record arrays (their kBinding*) read as texels through kBindingBvhNodeTexels and on, in
+// that order.
+inline constexpr std::array<gpu::uint, gpu::kTexelBindingCount> kTexelRecordArrays{
+    gpu::kBindingBvhNodes, gpu::kBindingPrimitives, gpu::kBindingMaterials, gpu::kBindingPointLights, gpu::kBindingPlanes};
+
+// Texels of the largest of those arrays in `data`.
+std::uint64_t largestRecordTexels(const GpuSceneData& data);
+
+// Whether the pipelines fetch those arrays as texels (kSpecRecordTexels): options.recordTexels,
+// else on for a CPU device; off for a chunked layout or an array of more than
+// maxTexelBufferElements texels.
+bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout,
+                     std::uint64_t largestTexels, std::uint64_t maxTexelBufferElements);
 
 // Sets kSpecRecordTexels in every pipeline's values.
 void setRecordTexels(PipelineSpecializations& specializations, bool on);
