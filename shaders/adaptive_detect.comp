@@ -78,8 +78,13 @@ void detectBase() {
     if (refine) atomicAdd(blockListed, 1u);
     memoryBarrierShared();
     barrier();
-    if (!mine) return;
     const bool dense = tile.denseSpp != 0u && blockListed >= uint(kDenseBlockListed);
+    if (dense && gl_LocalInvocationIndex == 0u) {  // the block list, after both work lists
+        uvec2 block = tile.origin / uint(kDenseBlock) + gl_WorkGroupID.xy;
+        uint slot = atomicAdd(adaptive.denseBlocks, 1u);
+        workLists[2u * frame.width * frame.height + slot] = (block.y << 16u) | block.x;
+    }
+    if (!mine) return;
     if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
     if (refine || dense) list(uvec2(pixel), 1u);
 }

@@ -149,8 +149,8 @@ ECLAIR_CONST uint kLoopGuardLimit = 60000u;
 
 // Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
 // adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list), and
-// level 1's dense blocks (the region as tiles: a dense block is one workgroup, traced whole, the
-// way a uniform pass is, while the others return at once).
+// level 1's dense blocks (the block list: one workgroup per dense block, traced whole, the way a
+// uniform pass is).
 ECLAIR_CONST uint kPassImage = 0u;
 ECLAIR_CONST uint kPassAdaptiveBase = 1u;
 ECLAIR_CONST uint kPassAdaptiveRefine = 2u;
@@ -390,16 +390,22 @@ ECLAIR_CHECK_OFFSET(PixelSamples, flags, 44)
 // Adaptive work-list counts and the indirect dispatch over the current list, 64 bytes.
 ECLAIR_STRUCT(AdaptiveControl) {
     uint listCount[2];    //  0: items in work list 0 and 1
-    uint pad0;            //  8
+    uint denseBlocks;     //  8: dense blocks the base detection listed (after both work lists)
     uint pad1;            // 12
     uint dispatchX;       // 16: a VkDispatchIndirectCommand over the list just built
     uint dispatchY;       // 20
     uint dispatchZ;       // 24
     uint pad2;            // 28
     uint levelPixels[kMaxAdaptiveLevels];  // 32: pixels listed for refinement level 1, 2, ...
+    uint denseDispatchX;  // 64: a VkDispatchIndirectCommand over the dense blocks, a workgroup each
+    uint denseDispatchY;  // 68
+    uint denseDispatchZ;  // 72
+    uint pad3;            // 76
 };
-ECLAIR_CHECK_SIZE(AdaptiveControl, 64)
+ECLAIR_CHECK_SIZE(AdaptiveControl, 80)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, denseBlocks, 8)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatchX, 64)
 
 // What the stability suite reads of a pixel's centre ray instead of its colour, 32 bytes: the
 // camera ray as the shader built it, the distance and point of its closest hit as the shader

@@ -235,6 +235,15 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         local = uvec2(0u);
         return true;
     }
+    if (kPass == kPassAdaptiveDense) {
+        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+        if (group >= adaptive.denseBlocks) return false;
+        uint packed = workLists[2u * frame.width * frame.height + group];
+        pixel = uvec2(packed & 0xFFFFu, packed >> 16u) * uint(kDenseBlock) + gl_LocalInvocationID.xy;
+        local = uvec2(0u);
+        // A block at the region's edge: only its pixels inside the region were detected.
+        return all(greaterThanEqual(pixel, tile.origin)) && all(lessThan(pixel, tile.origin + tile.extent));
+    }
     // Rows of workgroups spread over the tile where the host asks (a CPU device's threads each
     // take a contiguous run of workgroups: in order, one would get the sky and one the scene).
     uvec2 group = gl_WorkGroupID.xy;
@@ -259,9 +268,7 @@ void main() {
     const uint s = tile.sampleIndex;
     const uint index = pixel.y * frame.width + pixel.x;
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
-    // One word first (lavapipe loads lane by lane): the dense pass skips a pixel outside dense
-    // blocks, the lists one inside them.
-    if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
+    // One word first (lavapipe loads lane by lane): the lists skip a pixel of a dense block.
     if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
     if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
     // Not at this sample yet, or done.

@@ -90,10 +90,9 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
         // One dispatch per sample index: a listed pixel traces index s when it has s samples. Dense
-        // pixels get all their samples in level 1 from the dense pass, a tile dispatch over the
-        // region in which a dense block is one whole workgroup (in the lists they shared list
-        // groups with pixels that were done: lanes idle, and a sample cost 1.5 a uniform pass's),
-        // so that later levels' lists hold none of them.
+        // pixels get all their samples in level 1 from the dense pass, a workgroup per block of the
+        // dense block list (in the work lists they shared list groups with pixels that were done:
+        // lanes idle, and a sample cost 1.5 a uniform pass's), so that later lists hold none.
         const int target = adaptiveTarget(aa, k);
         gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp,
                              .levelTarget = gpu::uint(target)};
@@ -105,12 +104,11 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         }
         if (k == 1 && denseSpp != 0) {
             gpu::TilePush dense = refine;
-            if (f.plan.spreadGroupRows) dense.groupRowStride = groupRowStride(groupsFor(extent.y));
             for (int s = aa.baseSpp; s < int(denseSpp); ++s) {
                 // Barrier to ensure the previous dispatch's sums are written before this one adds.
                 computeBarrier(cmd, f.pixelSamples.handle());
                 dense.sampleIndex = gpu::uint(s);
-                dispatch(cmd, *f.denseTracer, dense, groupsFor(extent.x), groupsFor(extent.y));
+                dispatchIndirect(cmd, *f.denseTracer, dense, f.adaptive.handle(), true);
             }
         }
         if (k == levels) break;

@@ -23,9 +23,11 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
     vkCmdDispatch(cmd, x, y, 1);
 }
 
-void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args) {
+void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
+                      bool denseBlocks) {
     bindForDispatch(cmd, p, push);
-    vkCmdDispatchIndirect(cmd, args, offsetof(gpu::AdaptiveControl, dispatchX));
+    vkCmdDispatchIndirect(cmd, args, denseBlocks ? offsetof(gpu::AdaptiveControl, denseDispatchX)
+                                                 : offsetof(gpu::AdaptiveControl, dispatchX));
 }
 
 }  // namespace eclair

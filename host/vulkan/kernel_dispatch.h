@@ -17,7 +17,9 @@ std::uint32_t groupsFor(std::uint32_t n);
 void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, std::uint32_t x,
               std::uint32_t y);
 
-// Over the work list just built: the arguments adaptive_args.comp wrote into AdaptiveControl.
-void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args);
+// Over the work list just built: the arguments adaptive_args.comp wrote into AdaptiveControl
+// (`denseBlocks`: over the dense blocks, AdaptiveControl::denseDispatchX).
+void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
+                      bool denseBlocks = false);
 
 }  // namespace eclair
