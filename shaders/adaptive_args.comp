@@ -2,7 +2,7 @@
 // adaptive_args.comp — one invocation: turns the count of the work list just built into the
 // indirect dispatch over it (64 items per workgroup, split over y beyond 65,535 groups), records
 // the count for the statistics, and empties the other list for the next detection pass; at level
-// 1 also the dispatch over the dense blocks (a workgroup each).
+// 1 also the dense pass's dispatch (a workgroup per dense block, or the region's tiles).
 #extension GL_GOOGLE_include_directive : require
 
 #include "scene_buffers.glsl"
@@ -17,10 +17,16 @@ void main() {
     adaptive.dispatchY = groups == 0u ? 1u : (groups + 65534u) / 65535u;
     adaptive.dispatchZ = 1u;
     if (tile.level >= 1u && tile.level <= 8u) adaptive.levelPixels[tile.level - 1u] = count;
-    if (tile.level == 1u) {  // level 1's dense pass: a workgroup per dense block
+    if (tile.level == 1u) {
+        // Level 1's dense pass: a workgroup per listed dense block, or, where half the region's
+        // blocks or more are dense, the region as tiles (rows spread as a tile pass's are), the
+        // blocks that are not dense returning at once.
         uint blocks = adaptive.denseBlocks;
-        adaptive.denseDispatchX = min(blocks, 65535u);
-        adaptive.denseDispatchY = blocks == 0u ? 1u : (blocks + 65534u) / 65535u;
+        uvec2 groups = (tile.extent + uvec2(kWorkgroupSize - 1u)) / kWorkgroupSize;
+        bool byRegion = blocks != 0u && 2u * blocks >= groups.x * groups.y;
+        adaptive.denseByRegion = byRegion ? 1u : 0u;
+        adaptive.denseDispatchX = byRegion ? groups.x : min(blocks, 65535u);
+        adaptive.denseDispatchY = byRegion ? groups.y : (blocks == 0u ? 1u : (blocks + 65534u) / 65535u);
         adaptive.denseDispatchZ = 1u;
     }
     adaptive.listCount[1u - built] = 0u;

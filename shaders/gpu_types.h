@@ -391,19 +391,20 @@ ECLAIR_CHECK_OFFSET(PixelSamples, flags, 44)
 ECLAIR_STRUCT(AdaptiveControl) {
     uint listCount[2];    //  0: items in work list 0 and 1
     uint denseBlocks;     //  8: dense blocks the base detection listed (after both work lists)
-    uint pad1;            // 12
+    uint denseByRegion;   // 12: the dense pass covers the region as tiles (most blocks dense), else the list
     uint dispatchX;       // 16: a VkDispatchIndirectCommand over the list just built
     uint dispatchY;       // 20
     uint dispatchZ;       // 24
     uint pad2;            // 28
     uint levelPixels[kMaxAdaptiveLevels];  // 32: pixels listed for refinement level 1, 2, ...
-    uint denseDispatchX;  // 64: a VkDispatchIndirectCommand over the dense blocks, a workgroup each
+    uint denseDispatchX;  // 64: a VkDispatchIndirectCommand of the dense pass: the region's tiles or the listed blocks
     uint denseDispatchY;  // 68
     uint denseDispatchZ;  // 72
     uint pad3;            // 76
 };
 ECLAIR_CHECK_SIZE(AdaptiveControl, 80)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseBlocks, 8)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, denseByRegion, 12)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatchX, 64)
 

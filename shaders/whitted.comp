@@ -235,7 +235,7 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         local = uvec2(0u);
         return true;
     }
-    if (kPass == kPassAdaptiveDense) {
+    if (kPass == kPassAdaptiveDense && adaptive.denseByRegion == 0u) {
         uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
         if (group >= adaptive.denseBlocks) return false;
         uint packed = workLists[2u * frame.width * frame.height + group];
@@ -268,8 +268,10 @@ void main() {
     const uint s = tile.sampleIndex;
     const uint index = pixel.y * frame.width + pixel.x;
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
-    // One word first (lavapipe loads lane by lane): the lists skip a pixel of a dense block.
+    // One word first (lavapipe loads lane by lane): the lists skip a pixel of a dense block, the
+    // dense pass over the region one outside them.
     if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
+    if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
     if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
     // Not at this sample yet, or done.
     if ((kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense) && p.count != s) return;

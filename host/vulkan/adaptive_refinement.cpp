@@ -82,7 +82,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         computeBarrier(cmd, f.workLists.handle());
         computeBarrier(cmd, f.adaptive.handle());
         computeBarrier(cmd, f.pixelLevels.handle());
-        dispatch(cmd, *f.arguments, gpu::TilePush{.listIn = built, .level = gpu::uint(k)}, 1, 1);
+        dispatch(cmd, *f.arguments, gpu::TilePush{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k)}, 1, 1);
         // Barrier to ensure the indirect arguments are written before the dispatches read them.
         bufferBarrier(cmd, f.adaptive.handle(), VK_ACCESS_SHADER_WRITE_BIT,
                       VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
@@ -103,7 +103,8 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
             dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
         }
         if (k == 1 && denseSpp != 0) {
-            gpu::TilePush dense = refine;
+            gpu::TilePush dense = refine;  // over the region: rows spread as traceTiles spreads them
+            if (f.plan.spreadGroupRows) dense.groupRowStride = groupRowStride(groupsFor(extent.y));
             for (int s = aa.baseSpp; s < int(denseSpp); ++s) {
                 // Barrier to ensure the previous dispatch's sums are written before this one adds.
                 computeBarrier(cmd, f.pixelSamples.handle());
