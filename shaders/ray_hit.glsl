@@ -129,6 +129,27 @@ void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
     }
 }
 
+// The node stack of closestPrimitiveHit and shadowTransmittance (one walk at a time).
+uint gTraversalStack[kBvhStackSize];
+uint gTraversalStackSize = 0u;
+
+// One step of both walks, after a node whose children the ray enters (`left`, `right`, leaves
+// among them already tested): of two interior children the one visited first (`leftFirst`)
+// becomes `node` and the other is pushed, one becomes `node`, or the next is popped. False when
+// the stack is empty: the walk is done.
+bool nextNode(BvhNode n, bool left, bool right, bool leftFirst, inout uint node) {
+    if (left && right) {
+        gTraversalStack[gTraversalStackSize++] = leftFirst ? n.rightRef : n.leftRef;
+        node = leftFirst ? n.leftRef : n.rightRef;
+    } else if (left || right) {
+        node = left ? n.leftRef : n.rightRef;
+    } else {
+        if (gTraversalStackSize == 0u) return false;
+        node = gTraversalStack[--gTraversalStackSize];
+    }
+    return true;
+}
+
 // Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
 // children the nearer is visited first and the farther is pushed. Camera rays (`packet`) go as
 // one packet per subgroup where kPacketTraversal (packet_traversal.glsl).
@@ -142,8 +163,7 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
         }
         return;
     }
-    uint stack[kBvhStackSize];
-    uint stackSize = 0u;
+    gTraversalStackSize = 0u;
     uint node = 0u;
     while (true) {
         countLoopIteration();
@@ -160,16 +180,7 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
             if (tRight < kInfinity) hitLeaf(n.rightRef, r, hit);
             right = false;
         }
-        if (left && right) {
-            bool leftFirst = traversalLeftFirst(tLeft, tRight, packet);
-            stack[stackSize++] = leftFirst ? n.rightRef : n.leftRef;
-            node = leftFirst ? n.leftRef : n.rightRef;
-        } else if (left || right) {
-            node = left ? n.leftRef : n.rightRef;
-        } else {
-            if (stackSize == 0u) break;
-            node = stack[--stackSize];
-        }
+        if (!nextNode(n, left, right, left && right && traversalLeftFirst(tLeft, tRight, packet), node)) break;
     }
 }
 
@@ -334,8 +345,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     // The closest-hit loop's shape: leaves tested as soon as their box is entered, of two interior
     // children the one the ray enters first visited next and the other pushed (an occluder near
     // the shading point is found sooner, and one push per node instead of two).
-    uint stack[kBvhStackSize];
-    uint stackSize = 0u;
+    gTraversalStackSize = 0u;
     uint node = 0u;
     while (true) {
         countLoopIteration();
@@ -354,16 +364,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
             if (transmittance == vec3(0.0f)) return transmittance;
             right = false;
         }
-        if (left && right) {
-            bool leftFirst = tLeft <= tRight;
-            stack[stackSize++] = leftFirst ? n.rightRef : n.leftRef;
-            node = leftFirst ? n.leftRef : n.rightRef;
-        } else if (left || right) {
-            node = left ? n.leftRef : n.rightRef;
-        } else {
-            if (stackSize == 0u) break;
-            node = stack[--stackSize];
-        }
+        if (!nextNode(n, left, right, tLeft <= tRight, node)) break;
     }
     return transmittance;
 }

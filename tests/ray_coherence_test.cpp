@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include "io/scene_loader.h"
-#include "scene/scene_overrides.h"
 #include "test_support.h"
 #include "vulkan/gpu_renderer.h"
 
@@ -16,15 +15,6 @@
 
 namespace eclair {
 namespace {
-
-// How many pixels of `tested` differ from `reference` in any channel, however little.
-long differingPixels(const Image& tested, const Image& reference) {
-    long count = 0;
-    for (int y = 0; y < reference.height; ++y) {
-        for (int x = 0; x < reference.width; ++x) count += tested.at(x, y) != reference.at(x, y) ? 1 : 0;
-    }
-    return count;
-}
 
 void expectSameImageInEveryMode(const Scene& scene) {
     VulkanContext& context = *test::vulkanContext();
@@ -35,34 +25,27 @@ void expectSameImageInEveryMode(const Scene& scene) {
         for (std::uint32_t tile : {0u, 32u}) {
             GpuRenderOptions options{.tileSize = tile, .coherence = bits, .spreadGroupRows = true};
             const RenderResult r = gpu.render(scene, options);
-            EXPECT_EQ(differingPixels(r.image, reference.image), 0) << scene.sourcePath << ", coherence " << bits << ", tile " << tile;
+            EXPECT_EQ(test::differingPixels(r.image, reference.image), 0) << scene.sourcePath << ", coherence " << bits << ", tile " << tile;
             EXPECT_EQ(r.rays.total(), reference.rays.total()) << scene.sourcePath << ", coherence " << bits << ", tile " << tile;
         }
     }
     for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
 }
 
-Scene sized(Scene s, int width, int height) {
-    SceneOverrides o;
-    o.width = width;
-    o.height = height;
-    return withOverrides(std::move(s), o);
-}
-
 TEST(RayCoherence, EveryModeGivesTheDefaultImageOnAMesh) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     // 45 x 37: partial workgroups at the right and bottom edges.
-    expectSameImageInEveryMode(sized(loadScene(test::sourcePath("scenes/meshes/icosphere.obj")), 45, 37));
+    expectSameImageInEveryMode(test::sized(loadScene(test::sourcePath("scenes/meshes/icosphere.obj")), 45, 37));
 }
 
 TEST(RayCoherence, EveryModeGivesTheDefaultImageWithEveryPrimitiveAndRayKind) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
-    expectSameImageInEveryMode(sized(loadScene(test::sourcePath("scenes/showcase.json")), 64, 48));
+    expectSameImageInEveryMode(test::sized(loadScene(test::sourcePath("scenes/showcase.json")), 64, 48));
 }
 
 TEST(RayCoherence, EveryModeGivesTheDefaultImageInAnAdaptiveRender) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
-    Scene s = sized(loadScene(test::sourcePath("scenes/meshes.json")), 40, 32);
+    Scene s = test::sized(loadScene(test::sourcePath("scenes/meshes.json")), 40, 32);
     s.render.aa.mode = AaMode::Adaptive;
     expectSameImageInEveryMode(s);
 }

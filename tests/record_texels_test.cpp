@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "io/scene_loader.h"
-#include "scene/scene_overrides.h"
 #include "test_support.h"
 #include "vulkan/gpu_renderer.h"
 #include "vulkan/kernel_specialization.h"
@@ -15,35 +14,20 @@
 namespace eclair {
 namespace {
 
-long differingPixels(const Image& tested, const Image& reference) {
-    long count = 0;
-    for (int y = 0; y < reference.height; ++y) {
-        for (int x = 0; x < reference.width; ++x) count += tested.at(x, y) != reference.at(x, y) ? 1 : 0;
-    }
-    return count;
-}
-
-Scene sized(Scene s, int width, int height) {
-    SceneOverrides o;
-    o.width = width;
-    o.height = height;
-    return withOverrides(std::move(s), o);
-}
-
 TEST(RecordTexels, GiveTheStorageBuffersImageBitForBit) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     VulkanContext& context = *test::vulkanContext();
     GpuRenderer gpu(context);
-    Scene adaptive = sized(loadScene(test::sourcePath("scenes/meshes.json")), 40, 32);
+    Scene adaptive = test::sized(loadScene(test::sourcePath("scenes/meshes.json")), 40, 32);
     adaptive.render.aa.mode = AaMode::Adaptive;
-    const Scene scenes[] = {sized(loadScene(test::sourcePath("scenes/showcase.json")), 64, 48),  // every primitive and ray kind
-                            sized(loadScene(test::sourcePath("scenes/meshes/icosphere.obj")), 45, 37),
-                            sized(loadScene(test::sourcePath("scenes/spd/rings-sf2.nff")), 48, 48),  // cones
+    const Scene scenes[] = {test::sized(loadScene(test::sourcePath("scenes/showcase.json")), 64, 48),  // every primitive and ray kind
+                            test::sized(loadScene(test::sourcePath("scenes/meshes/icosphere.obj")), 45, 37),
+                            test::sized(loadScene(test::sourcePath("scenes/spd/rings-sf2.nff")), 48, 48),  // cones
                             adaptive};
     for (const Scene& s : scenes) {
         const RenderResult buffers = gpu.render(s, {.recordTexels = false});
         const RenderResult texels = gpu.render(s, {.recordTexels = true});
-        EXPECT_EQ(differingPixels(texels.image, buffers.image), 0) << s.sourcePath;
+        EXPECT_EQ(test::differingPixels(texels.image, buffers.image), 0) << s.sourcePath;
         EXPECT_EQ(texels.rays.total(), buffers.rays.total()) << s.sourcePath;
     }
     for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;

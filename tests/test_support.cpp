@@ -5,6 +5,7 @@
 
 #include "cpu/cpu_renderer.h"
 #include "io/scene_loader.h"
+#include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
 
 namespace eclair::test {
@@ -69,6 +70,21 @@ Material blankMaterial(const std::string& name) {
 std::uint32_t addMaterial(Scene& s, Material m) {
     s.materials.push_back(std::move(m));
     return static_cast<std::uint32_t>(s.materials.size() - 1);
+}
+
+long differingPixels(const Image& tested, const Image& reference) {
+    long count = 0;
+    for (int y = 0; y < reference.height; ++y) {
+        for (int x = 0; x < reference.width; ++x) count += tested.at(x, y) != reference.at(x, y) ? 1 : 0;
+    }
+    return count;
+}
+
+Scene sized(Scene s, int width, int height) {
+    SceneOverrides o;
+    o.width = width;
+    o.height = height;
+    return withOverrides(std::move(s), o);
 }
 
 }  // namespace eclair::test

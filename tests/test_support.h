@@ -33,6 +33,11 @@ Material blankMaterial(const std::string& name = "");
 // Appends `m` to the scene's materials; returns its index.
 std::uint32_t addMaterial(Scene& s, Material m);
 
+// How many pixels of `tested` differ from `reference` in any channel, however little.
+long differingPixels(const Image& tested, const Image& reference);
+// The scene with its image size overridden (SceneOverrides).
+Scene sized(Scene s, int width, int height);
+
 }  // namespace eclair::test
 
 // Skips (or fails, under ECLAIR_REQUIRE_VULKAN=1) a test that needs Vulkan when none exists.
