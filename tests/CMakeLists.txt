@@ -70,6 +70,9 @@ target_compile_definitions(eclair_tests PRIVATE
     ECLAIR_VERSION="${PROJECT_VERSION}"
     CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(eclair_tests eclair eclair-lab eclair_help_pages eclair-lab_help_pages)
+if(ECLAIR_SANITIZE)
+    target_sources(eclair_tests PRIVATE keep_drivers_loaded.cpp)  # LeakSanitizer names lavapipe's frames
+endif()
 
 # Each TEST is its own CTest entry. GPU tests run on lavapipe unless ECLAIR_TEST_DEVICE says
 # otherwise; ECLAIR_REQUIRE_VULKAN=1 (set by .ci/run) turns "no Vulkan device" from a skip

@@ -16,6 +16,7 @@ set(sources
     illumination_test.cpp
     image_file_test.cpp
     image_io_test.cpp
+    keep_drivers_loaded.cpp
     limits_test.cpp
     nff_reader_test.cpp
     obj_reader_test.cpp
