@@ -9,12 +9,15 @@
 
 layout(local_size_x = 1, local_size_y = 1, local_size_z = 1) in;
 
+// A dispatch of `groups` workgroups over a list, as x by y (x at most 65,535); listGroup() counts them.
+uvec2 overList(uint groups) { return uvec2(min(groups, 65535u), groups == 0u ? 1u : (groups + 65534u) / 65535u); }
+
 void main() {
     uint built = tile.listIn;  // here: the list just built
     uint count = adaptive.listCount[built];
-    uint groups = (count + kListGroupSize - 1u) / kListGroupSize;
-    adaptive.dispatchX = min(groups, 65535u);
-    adaptive.dispatchY = groups == 0u ? 1u : (groups + 65534u) / 65535u;
+    uvec2 list = overList((count + kListGroupSize - 1u) / kListGroupSize);
+    adaptive.dispatchX = list.x;
+    adaptive.dispatchY = list.y;
     adaptive.dispatchZ = 1u;
     if (tile.level >= 1u && tile.level <= 8u) adaptive.levelPixels[tile.level - 1u] = count;
     if (tile.level == 1u) {
@@ -22,11 +25,12 @@ void main() {
         // blocks or more are dense, the region as tiles (rows spread as a tile pass's are), the
         // blocks that are not dense returning at once.
         uint blocks = adaptive.denseBlocks;
-        uvec2 groups = (tile.extent + uvec2(kWorkgroupSize - 1u)) / kWorkgroupSize;
-        bool byRegion = blocks != 0u && 2u * blocks >= groups.x * groups.y;
+        uvec2 region = (tile.extent + uvec2(kWorkgroupSize - 1u)) / kWorkgroupSize;
+        bool byRegion = blocks != 0u && 2u * blocks >= region.x * region.y;
+        uvec2 dense = byRegion ? region : overList(blocks);
         adaptive.denseByRegion = byRegion ? 1u : 0u;
-        adaptive.denseDispatchX = byRegion ? groups.x : min(blocks, 65535u);
-        adaptive.denseDispatchY = byRegion ? groups.y : (blocks == 0u ? 1u : (blocks + 65534u) / 65535u);
+        adaptive.denseDispatchX = dense.x;
+        adaptive.denseDispatchY = dense.y;
         adaptive.denseDispatchZ = 1u;
     }
     adaptive.listCount[1u - built] = 0u;

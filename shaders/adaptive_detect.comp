@@ -49,7 +49,7 @@ void list(uvec2 pixel, uint level) {
     if (atomicMax(pixelLevels[index], level) >= level) return;  // already listed this deep
     uint out_ = outList();
     uint slot = atomicAdd(adaptive.listCount[out_], 1u);
-    workLists[out_ * frame.width * frame.height + slot] = (pixel.y << 16u) | pixel.x;
+    workLists[workListSlot(out_, slot)] = (pixel.y << 16u) | pixel.x;
 }
 
 bool inside(ivec2 q, ivec2 low, ivec2 high) { return all(greaterThanEqual(q, low)) && all(lessThan(q, high)); }
@@ -82,7 +82,7 @@ void detectBase() {
     if (dense && gl_LocalInvocationIndex == 0u) {  // the block list, after both work lists
         uvec2 block = tile.origin / uint(kDenseBlock) + gl_WorkGroupID.xy;
         uint slot = atomicAdd(adaptive.denseBlocks, 1u);
-        workLists[2u * frame.width * frame.height + slot] = (block.y << 16u) | block.x;
+        workLists[workListSlot(kDenseBlockList, slot)] = (block.y << 16u) | block.x;
     }
     if (!mine) return;
     if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
@@ -96,10 +96,9 @@ void main() {
     }
     const ivec2 size = ivec2(frame.width, frame.height);
     const ivec2 low = ivec2(tile.origin), high = ivec2(tile.origin + tile.extent);
-    uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-    uint item = group * kListGroupSize + gl_LocalInvocationIndex;
+    uint item = listGroup() * kListGroupSize + gl_LocalInvocationIndex;
     if (item >= adaptive.listCount[tile.listIn]) return;
-    uint packed = workLists[tile.listIn * frame.width * frame.height + item];
+    uint packed = workLists[workListSlot(tile.listIn, item)];
     uvec2 pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
     PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
     const uint next = tile.level + 1u;

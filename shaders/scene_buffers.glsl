@@ -53,6 +53,13 @@ layout(std430, binding = kBindingProbes) writeonly buffer RayTreeBlock { RayTree
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 
+// workLists holds, one after another, work list 0 and 1 (a pixel each item, y << 16 | x) and the
+// dense block list (a block each, in blocks of kDenseBlock pixels), each room for every pixel.
+const uint kDenseBlockList = 2u;
+uint workListSlot(uint list, uint item) { return list * frame.width * frame.height + item; }
+// This workgroup's place in a dispatch over a list (adaptive_args.comp: x by y groups).
+uint listGroup() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }
+
 // The record arrays that may exceed one binding (host/vulkan/record_layout.h), read through
 // primitiveAt, vertexNormalsAt, bvhNodeAt and primitiveIdAt. Built with ECLAIR_RECORD_CHUNKS
 // (the chunked variant of whitted.comp), each array is split into chunks of
@@ -85,7 +92,7 @@ layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bv
 layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdBlock { uint primitiveIds[]; };
 layout(binding = kBindingBvhNodeTexels) uniform usamplerBuffer bvhNodeTexels;
 layout(binding = kBindingPrimitiveTexels) uniform usamplerBuffer primitiveTexels;
-// With kRecordTexels every index fits the buffer views (nodeTexelsFor checks the counts on the host).
+// With kRecordTexels every index fits the buffer views (recordTexelsFor checks the counts on the host).
 Primitive primitiveAt(uint i) {
     if (!kRecordTexels) return primitives[i];
     const int first = int(i * kTexelsPerPrimitive);

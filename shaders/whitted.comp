@@ -227,18 +227,17 @@ void reportRayCounts(RayCounts rays) {
 // Which pixel this invocation serves: a pixel of the tile, or an item of the work list.
 bool assignment(out uvec2 pixel, out uvec2 local) {
     if (kPass == kPassAdaptiveRefine) {
-        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-        uint item = group * kListGroupSize + gl_LocalInvocationIndex;
+        uint item = listGroup() * kListGroupSize + gl_LocalInvocationIndex;
         if (item >= adaptive.listCount[tile.listIn]) return false;
-        uint packed = workLists[tile.listIn * frame.width * frame.height + item];
+        uint packed = workLists[workListSlot(tile.listIn, item)];
         pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
         local = uvec2(0u);
         return true;
     }
     if (kPass == kPassAdaptiveDense && adaptive.denseByRegion == 0u) {
-        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+        uint group = listGroup();
         if (group >= adaptive.denseBlocks) return false;
-        uint packed = workLists[2u * frame.width * frame.height + group];
+        uint packed = workLists[workListSlot(kDenseBlockList, group)];
         pixel = uvec2(packed & 0xFFFFu, packed >> 16u) * uint(kDenseBlock) + gl_LocalInvocationID.xy;
         local = uvec2(0u);
         // A block at the region's edge: only its pixels inside the region were detected.

@@ -206,6 +206,15 @@ TEST(FramePlan, GroupRowStrideSpreadsEveryThreadsRunOverTheTile) {
     }
 }
 
+TEST(FramePlan, GroupRowStrideForFollowsThePlan) {
+    FramePlan plan;
+    EXPECT_EQ(groupRowStrideFor(plan, 512), 0u);  // rows in order
+    plan.spreadGroupRows = true;
+    EXPECT_EQ(groupRowStrideFor(plan, 512), groupRowStride(64));
+    EXPECT_EQ(groupRowStrideFor(plan, 505), groupRowStride(64));  // a partial row of workgroups counts
+    EXPECT_EQ(groupRowStrideFor(plan, 8), 1u);
+}
+
 TEST(FramePlan, TileSideFitsTheImageAndTheBindingRange) {
     const std::uint64_t range = 128 * kMiB, radiance = 16, probe = 32;
     EXPECT_EQ(tileSideFor(4096, 48, 40, radiance, range), 48u);

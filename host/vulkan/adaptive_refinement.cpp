@@ -104,7 +104,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         }
         if (k == 1 && denseSpp != 0) {
             gpu::TilePush dense = refine;  // over the region: rows spread as traceTiles spreads them
-            if (f.plan.spreadGroupRows) dense.groupRowStride = groupRowStride(groupsFor(extent.y));
+            dense.groupRowStride = groupRowStrideFor(f.plan, extent.y);
             for (int s = aa.baseSpp; s < int(denseSpp); ++s) {
                 // Barrier to ensure the previous dispatch's sums are written before this one adds.
                 computeBarrier(cmd, f.pixelSamples.handle());

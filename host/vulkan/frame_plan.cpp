@@ -31,6 +31,10 @@ std::uint32_t groupRowStride(std::uint32_t rows) {
     return stride;
 }
 
+std::uint32_t groupRowStrideFor(const FramePlan& plan, std::uint32_t height) {
+    return plan.spreadGroupRows ? groupRowStride((height + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize) : 0;
+}
+
 std::uint32_t tileSideFor(std::uint32_t requested, std::uint32_t width, std::uint32_t height,
                           std::uint64_t recordBytes, std::uint64_t bindingRange) {
     std::uint64_t side = requested != 0 ? requested : kDefaultTileSide;

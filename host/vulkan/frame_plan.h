@@ -38,6 +38,10 @@ inline constexpr std::uint32_t kDefaultTileSide = 512;
 std::uint32_t tileSideFor(std::uint32_t requested, std::uint32_t width, std::uint32_t height,
                           std::uint64_t recordBytes, std::uint64_t bindingRange);
 
+// TilePush::groupRowStride of a tile dispatch `height` pixels high under `plan`: groupRowStride of
+// its rows of workgroups where plan.spreadGroupRows, else 0 (in order).
+std::uint32_t groupRowStrideFor(const FramePlan& plan, std::uint32_t height);
+
 // Throws UnsupportedError for probes with antialiasing or a window. spreadGroupRows follows
 // GpuRenderOptions::spreadGroupRows, else is on for a CPU device.
 FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device,

@@ -36,8 +36,8 @@ struct GpuFrame {
                                    // the device addresses of its chunks; bindings in sceneBindings
     std::vector<gpu::uint> sceneBindings;
     std::vector<GpuBuffer> chunks;         // chunked layout: every chunk of every chunkable array
-    std::vector<BufferViewHandle> recordTexels;  // unchunked layout: the BVH nodes', primitives' and
-                                                 // materials' buffers as RGBA32UI texels
+    std::vector<BufferViewHandle> recordTexels;  // unchunked layout: the kTexelRecordArrays' buffers
+                                                 // as RGBA32UI texels, in that order
     GpuBuffer radiance, radianceReadback;  // kPassImage: one tile of (sum, count)
     GpuBuffer probes, probesReadback;      // probe: one tile of PixelProbes
     GpuBuffer counters, countersReadback;

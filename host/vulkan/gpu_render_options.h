@@ -56,8 +56,8 @@ struct GpuRenderOptions {
     // Tiles' workgroup rows dispatched in a spread order (TilePush::groupRowStride); the image is
     // the same. Unset: on for CPU devices, whose threads each take a contiguous run of workgroups.
     std::optional<bool> spreadGroupRows;
-    // BVH nodes and primitives fetched as texels of uniform texel buffers (kSpecRecordTexels), not
-    // from their storage buffers; the image is the same. Unset: on for CPU devices (lavapipe loads
+    // BVH nodes, primitives, materials, point lights and planes fetched as texels of uniform texel
+    // buffers (kSpecRecordTexels, kTexelRecordArrays), not from their storage buffers; the image is the same. Unset: on for CPU devices (lavapipe loads
     // a storage buffer lane by lane); never for a chunked layout or more records than a view holds.
     std::optional<bool> recordTexels;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.

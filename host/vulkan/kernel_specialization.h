@@ -44,6 +44,10 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
 // that order.
 inline constexpr std::array<gpu::uint, gpu::kTexelBindingCount> kTexelRecordArrays{
     gpu::kBindingBvhNodes, gpu::kBindingPrimitives, gpu::kBindingMaterials, gpu::kBindingPointLights, gpu::kBindingPlanes};
+static_assert(gpu::kBindingBvhNodeTexels == gpu::kBindingCount + 0 && gpu::kBindingPrimitiveTexels == gpu::kBindingCount + 1 &&
+                  gpu::kBindingMaterialTexels == gpu::kBindingCount + 2 && gpu::kBindingPointLightTexels == gpu::kBindingCount + 3 &&
+                  gpu::kBindingPlaneTexels == gpu::kBindingCount + 4,
+              "kTexelRecordArrays[i] is read through binding kBindingCount + i");
 
 // Texels of the largest of those arrays in `data`.
 std::uint64_t largestRecordTexels(const GpuSceneData& data);

@@ -64,7 +64,7 @@ void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& lo
     for (std::uint32_t y0 = std::uint32_t(region.y0); y0 < y1; y0 += tile) {
         for (std::uint32_t x0 = std::uint32_t(region.x0); x0 < x1; x0 += tile) {
             gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, x1 - x0), std::min(tile, y1 - y0)}};
-            if (frame.plan.spreadGroupRows) push.groupRowStride = groupRowStride(groupsFor(push.extent.y));
+            push.groupRowStride = groupRowStrideFor(frame.plan, push.extent.y);
             VkCommandBuffer cmd = runner.begin();
             for (std::uint32_t s = 0; s < loop.samples; ++s) {
                 // Barrier to ensure the previous sample's sums are written before this one adds.
