@@ -11,5 +11,6 @@ eclair_compile_shader(TARGET eclair_shaders SOURCE whitted.comp NAME whitted_spv
 eclair_compile_shader(TARGET eclair_shaders SOURCE whitted.comp NAME whitted_chunked_spv DEFINES ECLAIR_RECORD_CHUNKS)
 eclair_compile_shader(TARGET eclair_shaders SOURCE adaptive_detect.comp NAME adaptive_detect_spv)
 eclair_compile_shader(TARGET eclair_shaders SOURCE adaptive_args.comp NAME adaptive_args_spv)
+eclair_compile_shader(TARGET eclair_shaders SOURCE camera_hit_args.comp NAME camera_hit_args_spv)
 target_include_directories(eclair_shaders PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(eclair_shaders PRIVATE eclair_warnings)

@@ -9,9 +9,6 @@
 
 layout(local_size_x = 1, local_size_y = 1, local_size_z = 1) in;
 
-// A dispatch of `groups` workgroups over a list, as x by y (x at most 65,535); listGroup() counts them.
-uvec2 overList(uint groups) { return uvec2(min(groups, 65535u), groups == 0u ? 1u : (groups + 65534u) / 65535u); }
-
 void main() {
     uint built = tile.listIn;  // here: the list just built
     uint count = adaptive.listCount[built];

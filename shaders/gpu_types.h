@@ -59,17 +59,19 @@ ECLAIR_CONST uint kBindingAdaptive = 13u;      // AdaptiveControl (counts, indir
 // Probes (`eclair stability`; one record unless kSpecProbe):
 ECLAIR_CONST uint kBindingProbes = 14u;        // PixelProbe[] of one tile, row-major
 ECLAIR_CONST uint kBindingPrimitiveIds = 15u;  // uint[], indexed like Primitive[]: surfaceId (path_signature.h) [chunkable]
-ECLAIR_CONST uint kBindingCount = 16u;         // storage buffers: bindings 0 .. kBindingCount - 1
+// The image pass in two (kPassCameraHits, kPassShadeHits): one tile's camera hits (CameraHitList).
+ECLAIR_CONST uint kBindingCameraHits = 16u;
+ECLAIR_CONST uint kBindingCount = 17u;         // storage buffers: bindings 0 .. kBindingCount - 1
 // The BVH nodes, primitives, materials, point lights and planes once more, each as a uniform
 // texel buffer of RGBA32UI texels (kSpecRecordTexels; unchunked layouts only): lavapipe loads a
 // storage buffer lane by lane, each component behind a branch, but fetches texels as gathers, and
 // these are the traversal's and the shading's hottest loads. Bindings kBindingCount and up, in
 // this order.
-ECLAIR_CONST uint kBindingBvhNodeTexels = 16u;
-ECLAIR_CONST uint kBindingPrimitiveTexels = 17u;
-ECLAIR_CONST uint kBindingMaterialTexels = 18u;
-ECLAIR_CONST uint kBindingPointLightTexels = 19u;
-ECLAIR_CONST uint kBindingPlaneTexels = 20u;
+ECLAIR_CONST uint kBindingBvhNodeTexels = 17u;
+ECLAIR_CONST uint kBindingPrimitiveTexels = 18u;
+ECLAIR_CONST uint kBindingMaterialTexels = 19u;
+ECLAIR_CONST uint kBindingPointLightTexels = 20u;
+ECLAIR_CONST uint kBindingPlaneTexels = 21u;
 ECLAIR_CONST uint kTexelBindingCount = 5u;
 ECLAIR_CONST uint kTexelsPerBvhNode = 4u;     // sizeof(BvhNode) / 16
 ECLAIR_CONST uint kTexelsPerPrimitive = 3u;   // sizeof(Primitive) / 16
@@ -109,7 +111,8 @@ ECLAIR_CONST uint kSpecRecordSample = 25u;      // uint: kSpecRecordTree's sampl
 ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how coherent rays are traced
 ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their light's cached occluder first
 ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives fetched as texels
-ECLAIR_CONST uint kSpecCount = 29u;
+ECLAIR_CONST uint kSpecPlanes = 29u;          // bool: the scene has planes (their loops run masked on lavapipe)
+ECLAIR_CONST uint kSpecCount = 30u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
 // 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl).
 ECLAIR_CONST uint kCoherenceMorton = 1u;
@@ -155,6 +158,14 @@ ECLAIR_CONST uint kPassImage = 0u;
 ECLAIR_CONST uint kPassAdaptiveBase = 1u;
 ECLAIR_CONST uint kPassAdaptiveRefine = 2u;
 ECLAIR_CONST uint kPassAdaptiveDense = 3u;
+// kPassImage in two dispatches where the host asks (GpuRenderOptions::cameraHitsFirst; CPU
+// devices): the camera rays of the tile, each miss stored as kPassImage stores it and each hit
+// listed (CameraHitList), then, over the list, the rest of each hit pixel's ray tree. lavapipe
+// runs both sides of every branch for all 8 lanes of a subgroup (masked, no jump), so in one
+// dispatch a pixel of sky pays for the shading and the shadow rays of its neighbours; split,
+// it pays for a camera ray only. The image is kPassImage's, bit for bit.
+ECLAIR_CONST uint kPassCameraHits = 4u;
+ECLAIR_CONST uint kPassShadeHits = 5u;
 
 // Modes of adaptive_detect.comp (push constant `mode`).
 ECLAIR_CONST uint kDetectBase = 0u;       // every pixel after the base pass
@@ -407,6 +418,40 @@ ECLAIR_CHECK_OFFSET(AdaptiveControl, denseBlocks, 8)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseByRegion, 12)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatchX, 64)
+
+// One camera ray of kPassCameraHits that hit, 48 bytes: its direction and closest hit, as
+// kPassShadeHits takes them up, and the pixel's slot in the tile (y * extent.x + x).
+ECLAIR_STRUCT(CameraHit) {
+    vec3 direction;  //  0: the camera ray's unit direction (origin FrameUniforms::eye)
+    float t;         // 12: closest-hit distance
+    vec3 weights;    // 16: barycentric weights of a triangle hit
+    uint slot;       // 28: the pixel in the tile, row-major
+    uint kind;       // 32: kPrimitive* or kSurfacePlane
+    uint index;      // 36: into primitives[] or planes[]
+    uint pad0;       // 40
+    uint pad1;       // 44
+};
+ECLAIR_CHECK_SIZE(CameraHit, 48)
+ECLAIR_CHECK_OFFSET(CameraHit, slot, 28)
+ECLAIR_CHECK_OFFSET(CameraHit, kind, 32)
+
+// The head of the camera hit list (binding kBindingCameraHits, followed by the CameraHit
+// records): kPassCameraHits appends at `count`; camera_hit_args.comp turns it into the indirect
+// dispatch over the list, moves it to `listed` (what kPassShadeHits reads) and empties the list
+// for the next sample.
+ECLAIR_STRUCT(CameraHitHead) {
+    uint dispatchX;  //  0: a VkDispatchIndirectCommand over the listed hits
+    uint dispatchY;  //  4
+    uint dispatchZ;  //  8
+    uint count;      // 12: hits appended by the camera pass running now
+    uint listed;     // 16: hits of the list the shading pass reads
+    uint pad0;       // 20
+    uint pad1;       // 24
+    uint pad2;       // 28
+};
+ECLAIR_CHECK_SIZE(CameraHitHead, 32)
+ECLAIR_CHECK_OFFSET(CameraHitHead, count, 12)
+ECLAIR_CHECK_OFFSET(CameraHitHead, listed, 16)
 
 // What the stability suite reads of a pixel's centre ray instead of its colour, 32 bytes: the
 // camera ray as the shader built it, the distance and point of its closest hit as the shader

@@ -88,10 +88,12 @@ bool isSphere(uint kind) { return kSpheres && (kind == kPrimitiveSphere || (!kTr
 bool isTriangle(uint kind) { return kTriangles && (kind == kPrimitiveTriangle || (!kSpheres && !kCones)); }
 bool isCone(uint kind) { return kCones && (kind == kPrimitiveCone || (!kSpheres && !kTriangles)); }
 
-void hitLeaf(uint ref, TraversalRay r, inout HitRecord hit) {
-    uint end = bvhLeafFirst(ref) + bvhLeafCount(ref);
-    for (uint i = bvhLeafFirst(ref); i < end; ++i) {
+// The primitives of up to two leaves, `first` (`count` of them) then `second` (`count2`), in one
+// loop: lavapipe runs every loop body at least once, masked, so one loop per node, not two.
+void hitLeaves(uint first, uint count, uint second, uint count2, TraversalRay r, inout HitRecord hit) {
+    for (uint k = 0u; k < count + count2; ++k) {
         countLoopIteration();
+        uint i = k < count ? first + k : second + (k - count);
         Primitive p = primitiveAt(i);
         uint kind = primitiveKind(p);
         if (isSphere(kind)) {
@@ -159,7 +161,8 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
     if (naive(kNaiveBruteForce)) {
         for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
             countLoopIteration();
-            hitLeaf(bruteForceLeaf(first), r, hit);
+            uint leaf = bruteForceLeaf(first);
+            hitLeaves(bvhLeafFirst(leaf), bvhLeafCount(leaf), 0u, 0u, r, hit);
         }
         return;
     }
@@ -172,14 +175,13 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, hit.t);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, hit.t);
         bool left = traversalEnters(tLeft < kInfinity, packet), right = traversalEnters(tRight < kInfinity, packet);
-        if (left && bvhIsLeaf(n.leftRef)) {
-            if (tLeft < kInfinity) hitLeaf(n.leftRef, r, hit);
-            left = false;
-        }
-        if (right && bvhIsLeaf(n.rightRef)) {
-            if (tRight < kInfinity) hitLeaf(n.rightRef, r, hit);
-            right = false;
-        }
+        // The leaves among the entered children, left then right, tested in one loop.
+        bool leftLeaf = left && bvhIsLeaf(n.leftRef), rightLeaf = right && bvhIsLeaf(n.rightRef);
+        uint leftCount = leftLeaf && tLeft < kInfinity ? bvhLeafCount(n.leftRef) : 0u;
+        uint rightCount = rightLeaf && tRight < kInfinity ? bvhLeafCount(n.rightRef) : 0u;
+        hitLeaves(bvhLeafFirst(n.leftRef), leftCount, bvhLeafFirst(n.rightRef), rightCount, r, hit);
+        left = left && !leftLeaf;
+        right = right && !rightLeaf;
         if (!nextNode(n, left, right, left && right && traversalLeftFirst(tLeft, tRight, packet), node)) break;
     }
 }
@@ -191,7 +193,7 @@ bool closestHit(vec3 o, vec3 d, bool packet, out HitRecord hit) {
     hit.index = 0u;
     hit.weights = vec3(0.0f);
     closestPrimitiveHit(traversalRay(o, d), packet, hit);
-    for (uint i = 0u; i < frame.planeCount; ++i) {
+    for (uint i = 0u; kPlanes && i < frame.planeCount; ++i) {
         countLoopIteration();
         countClosestHitTest(kTraversalTestPlane);
         float t = planeDistance(planeAt(i), o, d);
@@ -290,13 +292,15 @@ uint shadowCrossings(Primitive p, TraversalRay r, float tMax) {
 }
 
 // Multiplies `transmittance` by the filter of every surface crossed in (0, tMax) in one leaf.
-void filterLeaf(uint ref, TraversalRay r, float tMax, inout vec3 transmittance) {
-    uint end = bvhLeafFirst(ref) + bvhLeafCount(ref);
-    for (uint i = bvhLeafFirst(ref); i < end; ++i) {
+void filterLeaves(uint first, uint count, uint second, uint count2, TraversalRay r, float tMax,
+                  inout vec3 transmittance) {
+    for (uint k = 0u; k < count + count2; ++k) {
         countLoopIteration();
+        uint i = k < count ? first + k : second + (k - count);
         Primitive p = primitiveAt(i);
         uint crossings = shadowCrossings(p, r, tMax);
-        for (uint k = 0u; k < crossings; ++k) {
+        if (!kTransparentShadows && crossings > 0u) transmittance = vec3(0.0f);  // no loop to run masked
+        for (uint c = 0u; kTransparentShadows && c < crossings; ++c) {
             countLoopIteration();
             transmittance *= crossingFilter(primitiveMaterial(p.tag));
         }
@@ -321,7 +325,7 @@ bool cachedOccluderBlocks(TraversalRay r, float tMax) {
 // (0, tMax) multiplies by its filter; once nothing gets through the search ends (any hit).
 vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     vec3 transmittance = vec3(1.0f);
-    for (uint i = 0u; i < frame.planeCount; ++i) {
+    for (uint i = 0u; kPlanes && i < frame.planeCount; ++i) {
         countLoopIteration();
         countTraversal(kTraversalClassShadow, kTraversalTestPlane);
         float t = planeDistance(planeAt(i), o, d);
@@ -336,7 +340,8 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     if (naive(kNaiveBruteForce)) {
         for (uint first = 0u; first < frame.primitiveCount; first += kBvhMaxLeafSize) {
             countLoopIteration();
-            filterLeaf(bruteForceLeaf(first), r, tMax, transmittance);
+            uint leaf = bruteForceLeaf(first);
+            filterLeaves(bvhLeafFirst(leaf), bvhLeafCount(leaf), 0u, 0u, r, tMax, transmittance);
             if (transmittance == vec3(0.0f)) return transmittance;
         }
         return transmittance;
@@ -354,16 +359,12 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
         float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
         float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
         bool left = tLeft < kInfinity, right = tRight < kInfinity;
-        if (left && bvhIsLeaf(n.leftRef)) {
-            filterLeaf(n.leftRef, r, tMax, transmittance);
-            if (transmittance == vec3(0.0f)) return transmittance;
-            left = false;
-        }
-        if (right && bvhIsLeaf(n.rightRef)) {
-            filterLeaf(n.rightRef, r, tMax, transmittance);
-            if (transmittance == vec3(0.0f)) return transmittance;
-            right = false;
-        }
+        bool leftLeaf = left && bvhIsLeaf(n.leftRef), rightLeaf = right && bvhIsLeaf(n.rightRef);
+        filterLeaves(bvhLeafFirst(n.leftRef), leftLeaf ? bvhLeafCount(n.leftRef) : 0u,
+                     bvhLeafFirst(n.rightRef), rightLeaf ? bvhLeafCount(n.rightRef) : 0u, r, tMax, transmittance);
+        if (transmittance == vec3(0.0f)) return transmittance;
+        left = left && !leftLeaf;
+        right = right && !rightLeaf;
         if (!nextNode(n, left, right, tLeft <= tRight, node)) break;
     }
     return transmittance;

@@ -36,6 +36,7 @@ const bool kPacketTraversal = (kCoherence & kCoherencePacket) != 0u;
 const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
 layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
 layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
+layout(constant_id = kSpecPlanes) const bool kPlanes = true;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
@@ -51,14 +52,21 @@ layout(std430, binding = kBindingAdaptive) buffer AdaptiveBlock { AdaptiveContro
 layout(std430, binding = kBindingProbes) writeonly buffer ProbeBlock { PixelProbe probes[]; };
 layout(std430, binding = kBindingProbes) writeonly buffer RayTreeBlock { RayTreeLog rayTree; };  // kRecordTree
 
+layout(std430, binding = kBindingCameraHits) buffer CameraHitBlock {
+    CameraHitHead hitHead;
+    CameraHit cameraHits[];
+};
+
 layout(push_constant) uniform TileBlock { TilePush tile; };
 
 // workLists holds, one after another, work list 0 and 1 (a pixel each item, y << 16 | x) and the
 // dense block list (a block each, in blocks of kDenseBlock pixels), each room for every pixel.
 const uint kDenseBlockList = 2u;
 uint workListSlot(uint list, uint item) { return list * frame.width * frame.height + item; }
-// This workgroup's place in a dispatch over a list (adaptive_args.comp: x by y groups).
+// This workgroup's place in a dispatch over a list (overList: x by y groups).
 uint listGroup() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }
+// A dispatch of `groups` workgroups over a list, as x by y (x at most 65,535); listGroup() counts them.
+uvec2 overList(uint groups) { return uvec2(min(groups, 65535u), groups == 0u ? 1u : (groups + 65534u) / 65535u); }
 
 // The record arrays that may exceed one binding (host/vulkan/record_layout.h), read through
 // primitiveAt, vertexNormalsAt, bvhNodeAt and primitiveIdAt. Built with ECLAIR_RECORD_CHUNKS

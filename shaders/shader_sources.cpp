@@ -3,6 +3,7 @@
 
 #include "shaders/adaptive_args_spv.h"
 #include "shaders/adaptive_detect_spv.h"
+#include "shaders/camera_hit_args_spv.h"
 #include "shaders/whitted_chunked_spv.h"
 #include "shaders/whitted_spv.h"
 
@@ -22,6 +23,10 @@ std::span<const std::uint32_t> adaptiveDetectShaderSpirv() {
 
 std::span<const std::uint32_t> adaptiveArgsShaderSpirv() {
     return {adaptive_args_spv, sizeof(adaptive_args_spv) / sizeof(adaptive_args_spv[0])};
+}
+
+std::span<const std::uint32_t> cameraHitArgsShaderSpirv() {
+    return {camera_hit_args_spv, sizeof(camera_hit_args_spv) / sizeof(camera_hit_args_spv[0])};
 }
 
 }  // namespace eclair

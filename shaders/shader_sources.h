@@ -15,5 +15,8 @@ std::span<const std::uint32_t> whittedChunkedShaderSpirv();
 // dispatch over the list built (adaptive_args.comp).
 std::span<const std::uint32_t> adaptiveDetectShaderSpirv();
 std::span<const std::uint32_t> adaptiveArgsShaderSpirv();
+// The split image pass (kPassCameraHits, kPassShadeHits): the indirect dispatch over the camera
+// hits listed (camera_hit_args.comp).
+std::span<const std::uint32_t> cameraHitArgsShaderSpirv();
 
 }  // namespace eclair

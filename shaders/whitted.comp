@@ -56,7 +56,11 @@ bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
 // The ray-tree hash of a sample (adaptive antialiasing): what it hit at every node, the branch
 // taken and the shadow-ray outcomes, so samples that see different things are told apart even
 // when their colours are close. Compiled out unless this is an adaptive pass.
-const bool kHashing = kPass != kPassImage;  // adaptive passes
+const bool kAdaptivePass = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
+const bool kHashing = kAdaptivePass;
+
+// kPassShadeHits: the camera ray's hit that kPassCameraHits listed for this invocation's pixel.
+CameraHit gCameraHit;
 void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
@@ -86,14 +90,19 @@ vec3 cameraTerm(vec3 P, vec3 shadowOrigin, vec3 N, vec3 V, Material m, ShadowRay
     return localColour(P, shadowOrigin, N, V, m, shadows, unused);
 }
 
-// Radiance along the camera ray through film position `film` (pixels, from the top-left corner).
-// Adds the rays it traces to `counts` and what they saw to `hash`; in layer passes, `layer` gets
-// the sample's kLayer value.
-vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3 layer) {
-    // Row 0 is the top of the image.
+// The unit direction of the camera ray through film position `film` (pixels, from the top-left
+// corner; row 0 is the top of the image).
+vec3 cameraDirection(vec2 film) {
     float sx = 2.0f * film.x / float(frame.width) - 1.0f;
     float sy = 1.0f - 2.0f * film.y / float(frame.height);
-    vec3 direction = normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
+    return normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
+}
+
+// Radiance along the camera ray through film position `film`. Adds the rays it traces to
+// `counts` and what they saw to `hash`; in layer passes, `layer` gets the sample's kLayer value.
+// kPassShadeHits: the camera ray and its hit are gCameraHit's (counted by kPassCameraHits).
+vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3 layer) {
+    vec3 direction = kPass == kPassShadeHits ? gCameraHit.direction : cameraDirection(film);
 
     PendingRay stack[kStackSize];
     uint stackSize = 1u;
@@ -106,14 +115,17 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
     while (stackSize > 0u) {
         countLoopIteration();
         PendingRay ray = stack[--stackSize];
-        ++counts.byKind[kindOf(ray)];
+        bool listedHit = kPass == kPassShadeHits && ray.kind == kKindCamera;
+        if (!listedHit) ++counts.byKind[kindOf(ray)];
 
         HitRecord hit;
         // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
         // cannot move the pixel by the threshold, so its edges need no refinement.
         bool hashed = kHashing && ray.weight >= frame.aaThreshold;
-        countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
-        if (!closestHit(ray.origin, ray.direction, kindOf(ray) == kKindCamera, hit)) {
+        if (!listedHit) countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
+        if (listedHit) {
+            hit = HitRecord(gCameraHit.t, gCameraHit.kind, gCameraHit.index, gCameraHit.weights);
+        } else if (!closestHit(ray.origin, ray.direction, kindOf(ray) == kKindCamera, hit)) {
             if (hashed) mixHash(hash, 0xFFFFFFFFu);
             probeMiss(ray.path);
             recordTreeNode(ray.origin, ray.direction, ray.weight, ray.coefficient, kindOf(ray), ray.depth, ray.path,
@@ -226,6 +238,14 @@ void reportRayCounts(RayCounts rays) {
 
 // Which pixel this invocation serves: a pixel of the tile, or an item of the work list.
 bool assignment(out uvec2 pixel, out uvec2 local) {
+    if (kPass == kPassShadeHits) {
+        uint item = listGroup() * kListGroupSize + gl_LocalInvocationIndex;
+        if (item >= hitHead.listed) return false;
+        gCameraHit = cameraHits[item];
+        local = uvec2(gCameraHit.slot % tile.extent.x, gCameraHit.slot / tile.extent.x);
+        pixel = tile.origin + local;
+        return true;
+    }
     if (kPass == kPassAdaptiveRefine) {
         uint item = listGroup() * kListGroupSize + gl_LocalInvocationIndex;
         if (item >= adaptive.listCount[tile.listIn]) return false;
@@ -257,6 +277,42 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
     return true;
 }
 
+// Tile-local sum of the samples so far (kPassImage; the host divides by their number).
+void addToTile(uvec2 local, vec3 stored) {
+    uint slot = local.y * tile.extent.x + local.x;
+    radiance[slot] = tile.sampleIndex == 0u ? vec4(stored, 1.0f) : radiance[slot] + vec4(stored, 1.0f);
+}
+
+// The next free items of the camera hit list for the lanes where `listed`: one atomic add per
+// subgroup where the device sums over subgroups (the lanes of one add are the subgroup's).
+uint appendCameraHit(bool listed) {
+    if (!kSubgroupCounters) return listed ? atomicAdd(hitHead.count, 1u) : 0u;
+    uint mine = listed ? 1u : 0u;
+    uint before = subgroupExclusiveAdd(mine), total = subgroupAdd(mine);
+    uint first = 0u;
+    if (subgroupElect() && total != 0u) first = atomicAdd(hitHead.count, total);
+    return subgroupMax(first) + before;
+}
+
+// kPassCameraHits: the camera ray of this sample; a miss is stored as kPassImage stores it (the
+// background, clamped alike), a hit listed for kPassShadeHits.
+void traceCameraHit(vec2 film, uvec2 local) {
+    vec3 direction = cameraDirection(film);
+    countRayClass(kTraversalClassCamera);
+    HitRecord hit;
+    bool found = closestHit(frame.eye.xyz, direction, true, hit);
+    uint item = appendCameraHit(found);
+    if (found) {
+        cameraHits[item] = CameraHit(direction, hit.t, hit.weights, local.y * tile.extent.x + local.x,
+                                     hit.kind, hit.index, 0u, 0u);
+    } else {
+        vec3 c = 1.0f * frame.background.rgb;  // the camera ray's coefficient, as traceCameraRay adds it
+        addToTile(local, kSampling ? clamp(c, 0.0f, 1.0f) : c);
+    }
+    reportInstruments();
+    reportRayCounts(RayCounts(uvec3(1u, 0u, 0u), 0u));
+}
+
 // Each invocation traces one sample, tile.sampleIndex, of its pixel and adds it to what the
 // earlier dispatches gathered: one dispatch per sample index keeps every invocation's ray tree
 // small (see kLoopGuard) and the sums in ascending sample order, whatever the lists' order.
@@ -271,7 +327,7 @@ void main() {
     // dense pass over the region one outside them.
     if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
     if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
-    if (kPass != kPassImage && s > 0u) p = pixelSamples[index];
+    if (kAdaptivePass && s > 0u) p = pixelSamples[index];
     // Not at this sample yet, or done.
     if ((kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense) && p.count != s) return;
     // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
@@ -280,6 +336,10 @@ void main() {
 
     RayCounts rays = RayCounts(uvec3(0u), 0u);
     vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
+    if (kPass == kPassCameraHits) {
+        traceCameraHit(vec2(pixel) + offset, local);
+        return;
+    }
     uint hash = 0u;
     vec3 layer;
     recordTreeFor(pixel, s);
@@ -295,10 +355,8 @@ void main() {
 
     if (kProbe) {
         storeProbe(local.y * tile.extent.x + local.x);
-    } else if (kPass == kPassImage) {
-        // Tile-local sum of the samples so far; the host divides by their number.
-        uint slot = local.y * tile.extent.x + local.x;
-        radiance[slot] = s == 0u ? vec4(stored, 1.0f) : radiance[slot] + vec4(stored, 1.0f);
+    } else if (kPass == kPassImage || kPass == kPassShadeHits) {
+        addToTile(local, stored);
     } else {
         vec3 e = srgbEncode(c);  // refinement follows the image in layer passes too
         p.sum += stored;

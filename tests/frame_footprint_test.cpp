@@ -236,7 +236,7 @@ std::uint64_t allocatedBytes(const GpuFrame& f) {
     }
     for (const GpuBuffer* b : {&f.radiance, &f.radianceReadback, &f.probes, &f.probesReadback, &f.counters,
                                &f.countersReadback, &f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive,
-                               &f.pixelsReadback, &f.adaptiveReadback}) {
+                               &f.pixelsReadback, &f.adaptiveReadback, &f.cameraHits}) {
         total += b->size();
     }
     return total;
@@ -245,11 +245,12 @@ std::uint64_t allocatedBytes(const GpuFrame& f) {
 TEST(FrameFootprint, CountsEveryBufferTheFrameAllocates) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     VulkanContext& context = *test::vulkanContext();
-    for (const bool probe : {false, true}) {
+    for (const char* mode : {"adaptive", "probe", "image in two passes"}) {
+        const bool probe = mode == std::string("probe");
         Scene s = sphereField(3000);
         s.triangles.push_back({.vertex = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, .smooth = true});
-        if (!probe) s.render.aa.mode = AaMode::Adaptive;
-        const GpuRenderOptions options{.probe = probe, .testRecordBufferBytes = 64 * 1024};
+        if (mode == std::string("adaptive")) s.render.aa.mode = AaMode::Adaptive;
+        const GpuRenderOptions options{.probe = probe, .cameraHitsFirst = true, .testRecordBufferBytes = 64 * 1024};
         const DeviceMemory memory = deviceMemoryOf(context, options);
         const FramePlan plan = planFrame(s, options, context.info(), memory.limits.bindingRange);
         const GpuSceneData data = packScene(s);
@@ -259,7 +260,8 @@ TEST(FrameFootprint, CountsEveryBufferTheFrameAllocates) {
         const GpuFrame frame(context, runner, data, plan, footprint.layout, pipelineSpecializations(s, options, context.info()), "");
         std::uint64_t staging = 0;  // freed once the records are uploaded
         for (const BufferNeed& b : footprint.buffers) staging += b.use == MemoryUse::Upload ? b.bytes : 0;
-        EXPECT_EQ(allocatedBytes(frame) + staging, totalBytes(footprint)) << (probe ? "probe" : "adaptive");
+        EXPECT_EQ(plan.cameraHitsFirst, mode == std::string("image in two passes"));
+        EXPECT_EQ(allocatedBytes(frame) + staging, totalBytes(footprint)) << mode;
         EXPECT_EQ(staging, footprint.uploadBytes);  // a small scene stages all of it at once
     }
     for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;

@@ -41,6 +41,18 @@ TEST(SceneFeatures, DepthZeroTurnsOffTheRayTree) {
     EXPECT_EQ(f.describe(), "point-lights spheres");
 }
 
+TEST(SceneFeatures, PlanesAreTheirOwnFeature) {
+    Scene s = test::sceneFromJson(R"({
+      "materials": {"m": {"ks": 0}},
+      "lights": [{"type": "point", "position": [0,5,0]}],
+      "objects": [{"type": "plane", "point": [0,-1,0], "normal": [0,1,0], "material": "m"}]})");
+    SceneFeatures f = deriveFeatures(s);
+    EXPECT_TRUE(f.planes);
+    EXPECT_EQ(f.describe(), "point-lights shadows planes");  // planes alone cast shadows
+    s.planes.clear();
+    EXPECT_FALSE(deriveFeatures(s).planes);
+}
+
 TEST(SceneFeatures, StackHoldsOneEntryPerLevelPlusOne) {
     EXPECT_EQ(stackSizeFor(0), 1u);
     EXPECT_EQ(stackSizeFor(1), 2u);

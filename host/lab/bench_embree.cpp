@@ -213,7 +213,12 @@ int runEmbreeBench(const EmbreeBenchOptions& o) {
         std::string error;
     };
     std::vector<EclairVariant> variants;
-    if (o.coherence.empty()) variants.push_back({{}, "default"});
+    if (o.coherence.empty() && o.cameraHitsFirst.empty()) variants.push_back({{}, "default"});
+    for (const std::string& split : o.cameraHitsFirst) {
+        GpuRenderOptions options;
+        options.cameraHitsFirst = split == "on";
+        variants.push_back({options, "camera hits first " + split});
+    }
     for (std::uint32_t bits : o.coherence) {
         GpuRenderOptions options;
         options.coherence = bits;

@@ -17,10 +17,11 @@ SceneFeatures deriveFeatures(const Scene& scene) {
     f.spheres = !scene.spheres.empty();
     f.triangles = !scene.triangles.empty();
     f.cones = !scene.cones.empty();
+    f.planes = !scene.planes.empty();
     f.smoothNormals = std::any_of(scene.triangles.begin(), scene.triangles.end(),
                                   [](const Triangle& t) { return t.smooth; });
     f.shadows = scene.render.shadows && (f.pointLights || f.areaLights) &&
-                (f.spheres || f.triangles || f.cones || !scene.planes.empty());
+                (f.spheres || f.triangles || f.cones || f.planes);
     f.transparentShadows = f.shadows && anyMaterial([](const Material& m) { return m.kt > 0.0; });
     f.reflection = secondary && anyMaterial([](const Material& m) { return m.kr > 0.0; });
     f.refraction = secondary && anyMaterial([](const Material& m) { return m.kt > 0.0; });
@@ -36,7 +37,7 @@ SceneFeatures deriveFeatures(const Scene& scene) {
 }
 
 SceneFeatures SceneFeatures::all() {
-    return {true, true, true, true, true, true, true, true, true, true, true, true, true, true};
+    return {true, true, true, true, true, true, true, true, true, true, true, true, true, true, true};
 }
 
 std::string SceneFeatures::describe() const {
@@ -60,6 +61,7 @@ std::string SceneFeatures::describe() const {
     add(triangles, "triangles");
     add(smoothNormals, "smooth-normals");
     add(cones, "cones");
+    add(planes, "planes");
     return out.empty() ? "ambient-only" : out;
 }
 

@@ -23,6 +23,7 @@ struct SceneFeatures {
     bool triangles = false;
     bool cones = false;
     bool smoothNormals = false;       // some triangle interpolates vertex normals
+    bool planes = false;              // the scene has (unbounded) planes
 
     // Every feature on: the unspecialised pipeline.
     static SceneFeatures all();

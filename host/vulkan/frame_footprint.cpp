@@ -51,6 +51,7 @@ FrameFootprint frameFootprint(const std::vector<RecordArray>& arrays, const Fram
     need("tile radiance readback", out.radiance, MemoryUse::Readback, false);
     need("tile probes", out.probes, MemoryUse::DeviceLocal, true);
     if (plan.probe || plan.recordTree) need("tile probes readback", out.probes, MemoryUse::Readback, false);
+    need("tile camera hits", out.cameraHits, MemoryUse::DeviceLocal, true);
     need("ray counters", sizeof(gpu::RayCounters), MemoryUse::DeviceLocal, true);
     need("ray counters readback", sizeof(gpu::RayCounters), MemoryUse::Readback, false);
     need("adaptive pixel samples", out.pixelSamples, MemoryUse::DeviceLocal, true);

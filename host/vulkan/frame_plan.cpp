@@ -63,9 +63,17 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     plan.region = grownWindow(w, adaptiveHalo(scene.render.aa), scene.width, scene.height);
     // What one tile writes: its probes, its radiance, or nothing per tile (adaptive: the whole
     // image's pixel samples, checked with the frame's other buffers).
-    const std::uint64_t recordBytes = plan.probe ? sizeof(gpu::PixelProbe) : plan.adaptive ? 0 : sizeof(gpu::vec4);
-    plan.tile = tileSideFor(options.tileSize, plan.width, plan.height, recordBytes, bindingRange);
-    plan.spreadGroupRows = options.spreadGroupRows.value_or(device.type == VK_PHYSICAL_DEVICE_TYPE_CPU);
+    const bool cpuDevice = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    plan.cameraHitsFirst = options.cameraHitsFirst.value_or(cpuDevice) && !plan.adaptive && !plan.probe &&
+                           !plan.recordTree && options.layer == gpu::kLayerImage;
+    // One tile's records must fit one binding: the camera hits (after their head) where split.
+    const std::uint64_t recordBytes = plan.probe              ? sizeof(gpu::PixelProbe)
+                                      : plan.adaptive         ? 0
+                                      : plan.cameraHitsFirst ? sizeof(gpu::CameraHit)
+                                                              : sizeof(gpu::vec4);
+    const std::uint64_t head = plan.cameraHitsFirst ? sizeof(gpu::CameraHitHead) : 0;
+    plan.tile = tileSideFor(options.tileSize, plan.width, plan.height, recordBytes, bindingRange - head);
+    plan.spreadGroupRows = options.spreadGroupRows.value_or(cpuDevice);
     return plan;
 }
 
@@ -78,7 +86,8 @@ FrameOutputBytes outputBytesOf(const FramePlan& plan) {
             .probes = plan.recordTree ? sizeof(gpu::RayTreeLog) : (plan.probe ? tilePixels : 1) * sizeof(gpu::PixelProbe),
             .pixelSamples = imagePixels * sizeof(gpu::PixelSamples),
             .pixelLevels = imagePixels * sizeof(gpu::uint),
-            .workLists = (2 * imagePixels + denseBlocks) * sizeof(gpu::uint)};
+            .workLists = (2 * imagePixels + denseBlocks) * sizeof(gpu::uint),
+            .cameraHits = sizeof(gpu::CameraHitHead) + (plan.cameraHitsFirst ? tilePixels : 1) * sizeof(gpu::CameraHit)};
 }
 
 }  // namespace eclair

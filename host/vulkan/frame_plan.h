@@ -22,6 +22,7 @@ struct FramePlan {
     PixelWindow window;      // the pixels returned (GpuRenderOptions::window, else the whole image)
     PixelWindow region;      // the pixels traced: the window, grown by adaptiveHalo when adaptive
     bool spreadGroupRows = false;  // tiles' workgroup rows dispatched out of order (groupRowStride)
+    bool cameraHitsFirst = false;  // the image pass split in two (GpuRenderOptions::cameraHitsFirst)
 };
 
 // The stride of TilePush::groupRowStride for a dispatch `rows` workgroups high: the integer
@@ -43,7 +44,8 @@ std::uint32_t tileSideFor(std::uint32_t requested, std::uint32_t width, std::uin
 std::uint32_t groupRowStrideFor(const FramePlan& plan, std::uint32_t height);
 
 // Throws UnsupportedError for probes with antialiasing or a window. spreadGroupRows follows
-// GpuRenderOptions::spreadGroupRows, else is on for a CPU device.
+// GpuRenderOptions::spreadGroupRows, else is on for a CPU device; cameraHitsFirst likewise, for
+// the plain image pass only (not adaptive, probes, a layer or a recorded tree).
 FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const DeviceInfo& device,
                     std::uint64_t bindingRange);
 
@@ -55,6 +57,7 @@ struct FrameOutputBytes {
     std::uint64_t pixelSamples = 0;  // adaptive: the whole image's PixelSamples
     std::uint64_t pixelLevels = 0;
     std::uint64_t workLists = 0;     // adaptive: two lists of pixels, then the dense block list
+    std::uint64_t cameraHits = 0;    // cameraHitsFirst: CameraHitHead and one tile of CameraHits
 };
 
 FrameOutputBytes outputBytesOf(const FramePlan& plan);

@@ -115,6 +115,7 @@ void makeOutputs(const VulkanContext& context, GpuFrame& f) {
     f.pixelLevels = storageBuffer(context, bytes.pixelLevels);
     f.workLists = storageBuffer(context, bytes.workLists);
     f.adaptive = storageBuffer(context, sizeof(gpu::AdaptiveControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    f.cameraHits = storageBuffer(context, bytes.cameraHits, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     if (f.plan.adaptive) {
         f.pixelsReadback = readbackBuffer(context, bytes.pixelSamples);
         f.adaptiveReadback = readbackBuffer(context, sizeof(gpu::AdaptiveControl));
@@ -132,6 +133,7 @@ std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
     bindings[gpu::kBindingWorkLists] = f.workLists.handle();
     bindings[gpu::kBindingAdaptive] = f.adaptive.handle();
     bindings[gpu::kBindingProbes] = f.probes.handle();
+    bindings[gpu::kBindingCameraHits] = f.cameraHits.handle();
     ensure(std::none_of(bindings.begin(), bindings.end(), [](VkBuffer b) { return b == VK_NULL_HANDLE; }),
            "every binding has a buffer");
     return bindings;
@@ -156,7 +158,13 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
         return f.pipelines.back().get();
     };
     const std::span<const std::uint32_t> whitted = f.layout.chunked ? whittedChunkedShaderSpirv() : whittedShaderSpirv();
-    f.tracer = pipeline(whitted, values.tracer);
+    if (f.plan.cameraHitsFirst) {
+        f.tracer = pipeline(whitted, values.cameraHits);
+        f.hitShader = pipeline(whitted, values.shadeHits);
+        f.hitArguments = pipeline(cameraHitArgsShaderSpirv(), values.lists);
+    } else {
+        f.tracer = pipeline(whitted, values.tracer);
+    }
     if (f.plan.adaptive) {
         f.refiner = pipeline(whitted, values.refiner);
         f.denseTracer = pipeline(whitted, values.dense);
@@ -179,9 +187,11 @@ GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const Gp
 
 void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {
     VkCommandBuffer cmd = runner.begin();
-    for (const GpuBuffer* b : {&frame.counters, &frame.pixelLevels, &frame.adaptive, &frame.probes}) {
+    for (const GpuBuffer* b : {&frame.counters, &frame.pixelLevels, &frame.adaptive, &frame.probes, &frame.cameraHits}) {
         if (b == &frame.probes && !frame.plan.recordTree) continue;  // the recorded tree's count starts at 0
-        vkCmdFillBuffer(cmd, b->handle(), 0, VK_WHOLE_SIZE, 0);
+        // The camera hit list's head: its count starts at 0.
+        const VkDeviceSize bytes = b == &frame.cameraHits ? sizeof(gpu::CameraHitHead) : VK_WHOLE_SIZE;
+        vkCmdFillBuffer(cmd, b->handle(), 0, bytes, 0);
         // Barrier to ensure the zeros are in place before any shader adds to them.
         bufferBarrier(cmd, b->handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);

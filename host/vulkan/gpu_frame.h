@@ -43,8 +43,11 @@ struct GpuFrame {
     GpuBuffer counters, countersReadback;
     GpuBuffer pixelSamples, pixelLevels, workLists, adaptive;  // adaptive: the whole image
     GpuBuffer pixelsReadback, adaptiveReadback;
+    GpuBuffer cameraHits;  // cameraHitsFirst: CameraHitHead, then one tile of CameraHits
     std::vector<std::unique_ptr<ComputePipeline>> pipelines;  // the roles below, in this order
-    ComputePipeline* tracer = nullptr;    // kPassImage or kPassAdaptiveBase
+    ComputePipeline* tracer = nullptr;    // kPassImage, kPassCameraHits (cameraHitsFirst) or kPassAdaptiveBase
+    ComputePipeline* hitShader = nullptr;  // cameraHitsFirst: kPassShadeHits
+    ComputePipeline* hitArguments = nullptr;  // cameraHitsFirst: camera_hit_args.comp
     ComputePipeline* refiner = nullptr;   // kPassAdaptiveRefine
     ComputePipeline* denseTracer = nullptr;  // kPassAdaptiveDense
     ComputePipeline* detector = nullptr;  // adaptive_detect.comp

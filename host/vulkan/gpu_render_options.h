@@ -60,6 +60,11 @@ struct GpuRenderOptions {
     // buffers (kSpecRecordTexels, kTexelRecordArrays), not from their storage buffers; the image is the same. Unset: on for CPU devices (lavapipe loads
     // a storage buffer lane by lane); never for a chunked layout or more records than a view holds.
     std::optional<bool> recordTexels;
+    // Each tile's image pass as two (kPassCameraHits, then kPassShadeHits over the pixels whose
+    // camera ray hit); the image is the same. Used for the plain image (no antialiasing or
+    // uniform, no probes, layers or recorded tree). Unset: on for CPU devices (lavapipe runs
+    // every branch for all lanes, so sky pixels beside the scene would pay for its shading).
+    std::optional<bool> cameraHitsFirst;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 

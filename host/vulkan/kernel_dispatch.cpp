@@ -25,9 +25,14 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
 
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
                       bool denseBlocks) {
+    dispatchIndirectAt(cmd, p, push, args,
+                       denseBlocks ? offsetof(gpu::AdaptiveControl, denseDispatchX) : offsetof(gpu::AdaptiveControl, dispatchX));
+}
+
+void dispatchIndirectAt(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
+                        VkDeviceSize offset) {
     bindForDispatch(cmd, p, push);
-    vkCmdDispatchIndirect(cmd, args, denseBlocks ? offsetof(gpu::AdaptiveControl, denseDispatchX)
-                                                 : offsetof(gpu::AdaptiveControl, dispatchX));
+    vkCmdDispatchIndirect(cmd, args, offset);
 }
 
 }  // namespace eclair

@@ -22,4 +22,8 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
                       bool denseBlocks = false);
 
+// Over the VkDispatchIndirectCommand at `offset` in `args` (CameraHitHead: offset 0).
+void dispatchIndirectAt(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
+                        VkDeviceSize offset);
+
 }  // namespace eclair

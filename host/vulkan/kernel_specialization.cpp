@@ -38,6 +38,7 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecTriangles] = f.triangles;
     values[gpu::kSpecCones] = f.cones;
     values[gpu::kSpecSmoothNormals] = f.smoothNormals;
+    values[gpu::kSpecPlanes] = f.planes;
     values[gpu::kSpecSubgroupCounters] = device.subgroupAdd;
     values[gpu::kSpecSampling] = render.aa.mode != AaMode::None;
     values[gpu::kSpecPass] = pass;
@@ -65,6 +66,8 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
     return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
             .refiner = forPass(gpu::kPassAdaptiveRefine),
             .dense = forPass(gpu::kPassAdaptiveDense),
+            .cameraHits = forPass(gpu::kPassCameraHits),
+            .shadeHits = forPass(gpu::kPassShadeHits),
             .lists = forPass(gpu::kPassImage),
             .frozen = options.freezeSpirv};
 }
@@ -84,7 +87,8 @@ bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, 
 }
 
 void setRecordTexels(PipelineSpecializations& specializations, bool on) {
-    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner, &specializations.dense, &specializations.lists}) {
+    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner, &specializations.dense,
+                                    &specializations.cameraHits, &specializations.shadeHits, &specializations.lists}) {
         (*v)[gpu::kSpecRecordTexels] = on ? 1u : 0u;
     }
 }

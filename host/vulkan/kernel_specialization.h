@@ -31,7 +31,9 @@ struct PipelineSpecializations {
     SpecializationValues tracer;   // kPassImage, or kPassAdaptiveBase with adaptive antialiasing
     SpecializationValues refiner;  // kPassAdaptiveRefine (used with adaptive antialiasing only)
     SpecializationValues dense;    // kPassAdaptiveDense (adaptive antialiasing only)
-    SpecializationValues lists;    // adaptive_detect.comp and adaptive_args.comp: kPassImage
+    SpecializationValues cameraHits;  // kPassCameraHits (FramePlan::cameraHitsFirst only)
+    SpecializationValues shadeHits;   // kPassShadeHits (FramePlan::cameraHitsFirst only)
+    SpecializationValues lists;    // adaptive_detect.comp, adaptive_args.comp, camera_hit_args.comp: kPassImage
     // The values frozen into the SPIR-V before the driver sees it (vulkan/specialized_spirv.h);
     // false: the module as built with VkSpecializationInfo only (GpuRenderOptions::freezeSpirv).
     bool frozen = true;

@@ -38,6 +38,25 @@ void scatterTile(const GpuBuffer& readback, const gpu::TilePush& push, std::vect
     }
 }
 
+// One sample index of a tile in the split image pass: the camera rays (misses stored, hits
+// listed), the indirect dispatch's arguments from the list, and the rest of the listed pixels'
+// ray trees.
+void traceSplitSample(VkCommandBuffer cmd, const GpuFrame& f, const gpu::TilePush& push) {
+    const VkBuffer hits = f.cameraHits.handle();
+    dispatch(cmd, *f.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+    // Barriers to ensure the list and its count are complete before the arguments are made from
+    // them, and the arguments before the indirect dispatch reads them.
+    computeBarrier(cmd, hits);
+    dispatch(cmd, *f.hitArguments, push, 1, 1);
+    bufferBarrier(cmd, hits, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                  VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    // Barrier to ensure the camera pass's misses are written before the shading pass writes the
+    // same tile (other pixels; ordered for the validation layer's hazard tracking).
+    computeBarrier(cmd, f.radiance.handle());
+    dispatchIndirectAt(cmd, *f.hitShader, push, hits, 0);
+}
+
 }  // namespace
 
 void recordProgressCounters(VkCommandBuffer cmd, const GpuFrame& frame, const RenderProgressCallback* progress) {
@@ -66,11 +85,18 @@ void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& lo
             gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, x1 - x0), std::min(tile, y1 - y0)}};
             push.groupRowStride = groupRowStrideFor(frame.plan, push.extent.y);
             VkCommandBuffer cmd = runner.begin();
+            const bool split = frame.plan.cameraHitsFirst && loop.output == TileOutput::Radiance;
             for (std::uint32_t s = 0; s < loop.samples; ++s) {
-                // Barrier to ensure the previous sample's sums are written before this one adds.
+                // Barrier to ensure the previous sample's sums are written before this one adds
+                // (and, split, its hit list read before this sample's camera pass lists anew).
                 if (s > 0) computeBarrier(cmd, target.accumulated);
+                if (s > 0 && split) computeBarrier(cmd, frame.cameraHits.handle());
                 push.sampleIndex = s;
-                dispatch(cmd, *frame.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+                if (split) {
+                    traceSplitSample(cmd, frame, push);
+                } else {
+                    dispatch(cmd, *frame.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+                }
             }
             if (target.output) {
                 readBack(cmd, *target.output, *target.readback,
