@@ -115,7 +115,8 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
     while (stackSize > 0u) {
         countLoopIteration();
         PendingRay ray = stack[--stackSize];
-        bool listedHit = kPass == kPassShadeHits && ray.kind == kKindCamera;
+        // (Without reflection or refraction the camera ray is the only one: no search is compiled in.)
+        bool listedHit = kPass == kPassShadeHits && (ray.kind == kKindCamera || (!kReflection && !kRefraction));
         if (!listedHit) ++counts.byKind[kindOf(ray)];
 
         HitRecord hit;

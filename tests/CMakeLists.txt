@@ -57,6 +57,7 @@ add_executable(eclair_tests
     ray_coherence_test.cpp
     record_texels_test.cpp
     camera_hits_test.cpp
+    screen_bounds_test.cpp
     scene_loader_test.cpp
     surface_id_test.cpp
     test_support.cpp

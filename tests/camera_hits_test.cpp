@@ -18,9 +18,10 @@
 namespace eclair {
 namespace {
 
-void expectSameRender(GpuRenderer& gpu, const Scene& s, std::uint32_t tile, const std::string& what) {
-    const RenderResult one = gpu.render(s, {.tileSize = tile, .cameraHitsFirst = false});
-    const RenderResult split = gpu.render(s, {.tileSize = tile, .cameraHitsFirst = true});
+void expectSameRender(GpuRenderer& gpu, const Scene& s, std::uint32_t tile, const std::string& what,
+                      CameraHitSplit mode = CameraHitSplit::Always) {
+    const RenderResult one = gpu.render(s, {.tileSize = tile, .cameraHitsFirst = CameraHitSplit::Never});
+    const RenderResult split = gpu.render(s, {.tileSize = tile, .cameraHitsFirst = mode});
     EXPECT_EQ(test::differingPixels(split.image, one.image), 0) << what << ", tile " << tile;
     EXPECT_EQ(split.rays.camera, one.rays.camera) << what;
     EXPECT_EQ(split.rays.shadow, one.rays.shadow) << what;
@@ -49,6 +50,31 @@ TEST(CameraHitsFirst, GivesTheOnePassImageAndRayCountsBitForBit) {
     for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
 }
 
+TEST(CameraHitsFirst, SplitsTheTilesTheSceneCoversAtMostHalfOf) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    VulkanContext& context = *test::vulkanContext();
+    GpuRenderer gpu(context);
+    // The icosphere in the middle of the frame: its corner tiles split, its middle ones do not,
+    // and a frame needs both kinds of pipeline.
+    const Scene s = test::sized(loadScene(test::sourcePath("scenes/meshes/icosphere.obj")), 64, 48);
+    const FramePlan plan = planFrame(s, {.tileSize = 16}, context.info(), context.limits().maxStorageBufferRange);
+    int split = 0, whole = 0;
+    for (const PixelWindow& t : tilesOf(plan)) (splitsTile(plan, t) ? split : whole) += 1;
+    EXPECT_GT(split, 0);
+    EXPECT_GT(whole, 0);
+    expectSameRender(gpu, s, 16, s.sourcePath, CameraHitSplit::WhereSparse);
+    // Tile by tile: at most half covered splits, more does not.
+    FramePlan p{.cameraHitsFirst = true, .covered = {0, 0, 8, 16}};
+    EXPECT_TRUE(splitsTile(p, {0, 0, 16, 16}));   // half
+    EXPECT_FALSE(splitsTile(p, {0, 0, 15, 16}));  // more than half
+    EXPECT_TRUE(splitsTile(p, {16, 0, 32, 16}));  // none
+    p.cameraHitsFirst = false;
+    EXPECT_FALSE(splitsTile(p, {16, 0, 32, 16}));
+    p = FramePlan{.cameraHitsFirst = true, .splitEveryTile = true, .covered = {0, 0, 16, 16}};
+    EXPECT_TRUE(splitsTile(p, {0, 0, 16, 16}));
+    for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
+}
+
 TEST(CameraHitsFirst, HandlesAnEmptyAndAFullList) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     VulkanContext& context = *test::vulkanContext();
@@ -61,7 +87,7 @@ TEST(CameraHitsFirst, HandlesAnEmptyAndAFullList) {
       "materials": {"m": {"kd": 0.8}},
       "lights": [{"type": "point", "position": [0, 5, 0]}],
       "objects": [{"type": "sphere", "center": [0, 0, 5], "radius": 1, "material": "m"}]})");
-    const RenderResult none = gpu.render(sky, {.cameraHitsFirst = true});
+    const RenderResult none = gpu.render(sky, {.cameraHitsFirst = CameraHitSplit::Always});
     EXPECT_EQ(none.rays.camera, 24u * 16u);
     EXPECT_EQ(none.rays.shadow, 0u);
     for (int y = 0; y < 16; ++y) {
@@ -74,10 +100,10 @@ TEST(CameraHitsFirst, HandlesAnEmptyAndAFullList) {
       "materials": {"m": {"kd": 0.8}},
       "lights": [{"type": "point", "position": [0, 5, 0]}],
       "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "m"}]})");
-    const RenderResult all = gpu.render(floor, {.cameraHitsFirst = true});
+    const RenderResult all = gpu.render(floor, {.cameraHitsFirst = CameraHitSplit::Always});
     EXPECT_EQ(all.rays.camera, 24u * 16u);
     EXPECT_EQ(all.rays.shadow, 24u * 16u);
-    EXPECT_EQ(test::differingPixels(all.image, gpu.render(floor, {.cameraHitsFirst = false}).image), 0);
+    EXPECT_EQ(test::differingPixels(all.image, gpu.render(floor, {.cameraHitsFirst = CameraHitSplit::Never}).image), 0);
     for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
 }
 
@@ -86,9 +112,11 @@ TEST(CameraHitsFirst, FollowsTheDeviceTheOptionAndThePass) {
     const std::uint64_t range = 1u << 27;
     Scene s = test::sized(Scene{}, 64, 48);
     EXPECT_TRUE(planFrame(s, {}, cpu, range).cameraHitsFirst);
+    EXPECT_FALSE(planFrame(s, {}, cpu, range).splitEveryTile);  // where sparse
+    EXPECT_TRUE(planFrame(s, {.cameraHitsFirst = CameraHitSplit::Always}, cpu, range).splitEveryTile);
     EXPECT_FALSE(planFrame(s, {}, gpu, range).cameraHitsFirst);
-    EXPECT_TRUE(planFrame(s, {.cameraHitsFirst = true}, gpu, range).cameraHitsFirst);
-    EXPECT_FALSE(planFrame(s, {.cameraHitsFirst = false}, cpu, range).cameraHitsFirst);
+    EXPECT_TRUE(planFrame(s, {.cameraHitsFirst = CameraHitSplit::Always}, gpu, range).cameraHitsFirst);
+    EXPECT_FALSE(planFrame(s, {.cameraHitsFirst = CameraHitSplit::Never}, cpu, range).cameraHitsFirst);
     // Only the plain image pass: not with probes, a recorded tree, a layer or adaptive sampling.
     EXPECT_FALSE(planFrame(s, {.probe = true}, cpu, range).cameraHitsFirst);
     EXPECT_FALSE(planFrame(s, {.recordTree = GpuRenderOptions::TreeSample{1, 1, -1}}, cpu, range).cameraHitsFirst);

@@ -250,7 +250,7 @@ TEST(FrameFootprint, CountsEveryBufferTheFrameAllocates) {
         Scene s = sphereField(3000);
         s.triangles.push_back({.vertex = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, .smooth = true});
         if (mode == std::string("adaptive")) s.render.aa.mode = AaMode::Adaptive;
-        const GpuRenderOptions options{.probe = probe, .cameraHitsFirst = true, .testRecordBufferBytes = 64 * 1024};
+        const GpuRenderOptions options{.probe = probe, .cameraHitsFirst = CameraHitSplit::Always, .testRecordBufferBytes = 64 * 1024};
         const DeviceMemory memory = deviceMemoryOf(context, options);
         const FramePlan plan = planFrame(s, options, context.info(), memory.limits.bindingRange);
         const GpuSceneData data = packScene(s);

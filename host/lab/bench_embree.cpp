@@ -216,7 +216,9 @@ int runEmbreeBench(const EmbreeBenchOptions& o) {
     if (o.coherence.empty() && o.cameraHitsFirst.empty()) variants.push_back({{}, "default"});
     for (const std::string& split : o.cameraHitsFirst) {
         GpuRenderOptions options;
-        options.cameraHitsFirst = split == "on";
+        options.cameraHitsFirst = split == "always"   ? CameraHitSplit::Always
+                                  : split == "sparse" ? CameraHitSplit::WhereSparse
+                                                      : CameraHitSplit::Never;
         variants.push_back({options, "camera hits first " + split});
     }
     for (std::uint32_t bits : o.coherence) {

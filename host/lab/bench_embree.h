@@ -25,7 +25,8 @@ struct EmbreeBenchOptions {
     // More Eclair rows, each with these BVH builder settings "TRAV:INT:LEAF" (BvhSettings'
     // traversalCost, intersectionCost, maxLeafSize): the SAH tuned to the kernel.
     std::vector<std::string> bvh;
-    // Eclair rows with the image pass split in two (GpuRenderOptions::cameraHitsFirst) "on" or "off".
+    // Eclair rows with tiles' image pass split in two (GpuRenderOptions::cameraHitsFirst):
+    // "always", "sparse" (CameraHitSplit::WhereSparse) or "never".
     std::vector<std::string> cameraHitsFirst;
     int sampleStride = 7;      // Embree checked against the CPU reference on every Nth pixel
     std::string device;

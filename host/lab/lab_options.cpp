@@ -100,9 +100,9 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
         ->option_text("BITS ...");
     embreeBench->add_option("--bvh", eb.bvh, "Eclair rows with these BVH builder settings, each TRAV:INT:LEAF (C_trav and C_int of the SAH, numbers in [0.01, 100]; largest leaf, 1 to 16), e.g. 1:1:8, the default")
         ->option_text("T:I:L ...");
-    embreeBench->add_option("--camera-hits-first", eb.cameraHitsFirst, "Eclair rows with each tile's image pass split in two, camera rays first and then the rest of the hit pixels' ray trees (on), or in one pass (off) (default: one row, the renderer's default: on for CPU devices)")
-        ->check(CLI::IsMember({"on", "off"}))
-        ->option_text("on|off ...");
+    embreeBench->add_option("--camera-hits-first", eb.cameraHitsFirst, "Eclair rows with tiles' image pass split in two, camera rays first and then the rest of the hit pixels' ray trees: in every tile (always), in tiles the scene covers at most half of (sparse), or in none (never) (default: one row, the renderer's default: sparse on CPU devices)")
+        ->check(CLI::IsMember({"always", "sparse", "never"}))
+        ->option_text("always|sparse|never ...");
     addDeviceOption(embreeBench, eb.device);
     SpdBenchOptions& sp = out.spdBench;
     CLI::App* spdBench = cli.addCommand("bench-spd", "SPD scenes end to end (process start to PNG) with eclair render and POV-Ray 3.7 +WT2 -A, alternated: times, ratio, Mrays/s, GPU vs CPU error, geometric mean");

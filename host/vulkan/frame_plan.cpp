@@ -6,6 +6,7 @@
 
 #include "gpu_types.h"
 #include "scene/errors.h"
+#include "scene/screen_bounds.h"
 
 namespace eclair {
 namespace {
@@ -64,8 +65,10 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     // What one tile writes: its probes, its radiance, or nothing per tile (adaptive: the whole
     // image's pixel samples, checked with the frame's other buffers).
     const bool cpuDevice = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    plan.cameraHitsFirst = options.cameraHitsFirst.value_or(cpuDevice) && !plan.adaptive && !plan.probe &&
-                           !plan.recordTree && options.layer == gpu::kLayerImage;
+    const CameraHitSplit split = options.cameraHitsFirst.value_or(cpuDevice ? CameraHitSplit::WhereSparse : CameraHitSplit::Never);
+    plan.cameraHitsFirst = split != CameraHitSplit::Never && !plan.adaptive && !plan.probe && !plan.recordTree &&
+                           options.layer == gpu::kLayerImage;
+    plan.splitEveryTile = plan.cameraHitsFirst && split == CameraHitSplit::Always;
     // One tile's records must fit one binding: the camera hits (after their head) where split.
     const std::uint64_t recordBytes = plan.probe              ? sizeof(gpu::PixelProbe)
                                       : plan.adaptive         ? 0
@@ -74,7 +77,25 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     const std::uint64_t head = plan.cameraHitsFirst ? sizeof(gpu::CameraHitHead) : 0;
     plan.tile = tileSideFor(options.tileSize, plan.width, plan.height, recordBytes, bindingRange - head);
     plan.spreadGroupRows = options.spreadGroupRows.value_or(cpuDevice);
+    plan.covered = plan.cameraHitsFirst ? coveredPixels(scene) : wholeImage(scene.width, scene.height);
     return plan;
+}
+
+std::vector<PixelWindow> tilesOf(const FramePlan& plan) {
+    std::vector<PixelWindow> tiles;
+    const PixelWindow& r = plan.region;
+    const int side = int(plan.tile);
+    for (int y0 = r.y0; y0 < r.y1; y0 += side) {
+        for (int x0 = r.x0; x0 < r.x1; x0 += side) {
+            tiles.push_back({.x0 = x0, .y0 = y0, .x1 = std::min(x0 + side, r.x1), .y1 = std::min(y0 + side, r.y1)});
+        }
+    }
+    return tiles;
+}
+
+bool splitsTile(const FramePlan& plan, const PixelWindow& tile) {
+    const long long pixels = (long long)tile.width() * tile.height();
+    return plan.cameraHitsFirst && (plan.splitEveryTile || 2 * overlapPixels(tile, plan.covered) <= pixels);
 }
 
 FrameOutputBytes outputBytesOf(const FramePlan& plan) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "scene/pixel_window.h"
 #include "scene/scene.h"
@@ -22,8 +23,19 @@ struct FramePlan {
     PixelWindow window;      // the pixels returned (GpuRenderOptions::window, else the whole image)
     PixelWindow region;      // the pixels traced: the window, grown by adaptiveHalo when adaptive
     bool spreadGroupRows = false;  // tiles' workgroup rows dispatched out of order (groupRowStride)
-    bool cameraHitsFirst = false;  // the image pass split in two (GpuRenderOptions::cameraHitsFirst)
+    bool cameraHitsFirst = false;  // tiles' image pass may be split in two (GpuRenderOptions::cameraHitsFirst)
+    bool splitEveryTile = false;   // CameraHitSplit::Always
+    PixelWindow covered;           // where cameraHitsFirst: the pixels the scene may cover (coveredPixels)
 };
+
+// The tiles of plan.region, row by row, each plan.tile square or smaller at the region's edges.
+std::vector<PixelWindow> tilesOf(const FramePlan& plan);
+
+// Whether `tile` is traced in two passes (kPassCameraHits, kPassShadeHits): plan.cameraHitsFirst
+// and every tile, or the scene covers at most half of the tile (CameraHitSplit::WhereSparse). Where more of it may be hit, listing the hits
+// costs more than the sky pixels save (docs/performance.md, "Camera hits first"); the image is the
+// same either way.
+bool splitsTile(const FramePlan& plan, const PixelWindow& tile);
 
 // The stride of TilePush::groupRowStride for a dispatch `rows` workgroups high: the integer
 // nearest rows / golden ratio that is coprime to rows (so r -> r * stride % rows is a

@@ -158,12 +158,14 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
         return f.pipelines.back().get();
     };
     const std::span<const std::uint32_t> whitted = f.layout.chunked ? whittedChunkedShaderSpirv() : whittedShaderSpirv();
-    if (f.plan.cameraHitsFirst) {
-        f.tracer = pipeline(whitted, values.cameraHits);
+    // Only the pipelines some tile needs (each costs the driver a compile).
+    const std::vector<PixelWindow> tiles = tilesOf(f.plan);
+    const auto split = [&](const PixelWindow& t) { return splitsTile(f.plan, t); };
+    if (!std::all_of(tiles.begin(), tiles.end(), split)) f.tracer = pipeline(whitted, values.tracer);
+    if (std::any_of(tiles.begin(), tiles.end(), split)) {
+        f.cameraTracer = pipeline(whitted, values.cameraHits);
         f.hitShader = pipeline(whitted, values.shadeHits);
         f.hitArguments = pipeline(cameraHitArgsShaderSpirv(), values.lists);
-    } else {
-        f.tracer = pipeline(whitted, values.tracer);
     }
     if (f.plan.adaptive) {
         f.refiner = pipeline(whitted, values.refiner);

@@ -45,9 +45,10 @@ struct GpuFrame {
     GpuBuffer pixelsReadback, adaptiveReadback;
     GpuBuffer cameraHits;  // cameraHitsFirst: CameraHitHead, then one tile of CameraHits
     std::vector<std::unique_ptr<ComputePipeline>> pipelines;  // the roles below, in this order
-    ComputePipeline* tracer = nullptr;    // kPassImage, kPassCameraHits (cameraHitsFirst) or kPassAdaptiveBase
-    ComputePipeline* hitShader = nullptr;  // cameraHitsFirst: kPassShadeHits
-    ComputePipeline* hitArguments = nullptr;  // cameraHitsFirst: camera_hit_args.comp
+    ComputePipeline* tracer = nullptr;    // kPassImage or kPassAdaptiveBase (none where every tile splits)
+    ComputePipeline* cameraTracer = nullptr;  // split tiles (splitsTile): kPassCameraHits
+    ComputePipeline* hitShader = nullptr;     // split tiles: kPassShadeHits
+    ComputePipeline* hitArguments = nullptr;  // split tiles: camera_hit_args.comp
     ComputePipeline* refiner = nullptr;   // kPassAdaptiveRefine
     ComputePipeline* denseTracer = nullptr;  // kPassAdaptiveDense
     ComputePipeline* detector = nullptr;  // adaptive_detect.comp

@@ -12,6 +12,10 @@
 
 namespace eclair {
 
+// GpuRenderOptions::cameraHitsFirst: no tile, the tiles the scene covers at most half of
+// (frame_plan.h, splitsTile), or every tile.
+enum class CameraHitSplit { Never, WhereSparse, Always };
+
 struct GpuRenderOptions {
     // Pixels per tile side, one submit per tile; 0 = automatic: 512 (frame_plan.h, tileSideFor;
     // on lavapipe each submit costs its workers time: 128 was 5-50 % slower, docs/performance.md).
@@ -60,11 +64,12 @@ struct GpuRenderOptions {
     // buffers (kSpecRecordTexels, kTexelRecordArrays), not from their storage buffers; the image is the same. Unset: on for CPU devices (lavapipe loads
     // a storage buffer lane by lane); never for a chunked layout or more records than a view holds.
     std::optional<bool> recordTexels;
-    // Each tile's image pass as two (kPassCameraHits, then kPassShadeHits over the pixels whose
-    // camera ray hit); the image is the same. Used for the plain image (no antialiasing or
-    // uniform, no probes, layers or recorded tree). Unset: on for CPU devices (lavapipe runs
-    // every branch for all lanes, so sky pixels beside the scene would pay for its shading).
-    std::optional<bool> cameraHitsFirst;
+    // Which tiles trace their image pass as two (kPassCameraHits, then kPassShadeHits over the
+    // pixels whose camera ray hit); the image is the same. Only the plain image (no antialiasing
+    // or uniform, no probes, layers or recorded tree). Unset: WhereSparse on CPU devices (lavapipe
+    // runs every branch for all lanes, so sky pixels beside the scene pay for its shading), Never
+    // on GPUs.
+    std::optional<CameraHitSplit> cameraHitsFirst;
     // gpu::kLayer*: the image holds that layer (`render --aov`) instead of the radiance.
     std::uint32_t layer = 0;
 

@@ -43,7 +43,7 @@ void scatterTile(const GpuBuffer& readback, const gpu::TilePush& push, std::vect
 // ray trees.
 void traceSplitSample(VkCommandBuffer cmd, const GpuFrame& f, const gpu::TilePush& push) {
     const VkBuffer hits = f.cameraHits.handle();
-    dispatch(cmd, *f.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
+    dispatch(cmd, *f.cameraTracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
     // Barriers to ensure the list and its count are complete before the arguments are made from
     // them, and the arguments before the indirect dispatch reads them.
     computeBarrier(cmd, hits);
@@ -78,37 +78,35 @@ void traceTiles(CommandRunner& runner, const GpuFrame& frame, const TileLoop& lo
                 const std::function<void(const gpu::TilePush&)>& done) {
     const TileTarget target = targetOf(frame, loop.output);
     const PixelWindow& region = frame.plan.region;
-    const std::uint32_t tile = frame.plan.tile, x1 = std::uint32_t(region.x1), y1 = std::uint32_t(region.y1);
     std::uint64_t pixelsDone = 0;
-    for (std::uint32_t y0 = std::uint32_t(region.y0); y0 < y1; y0 += tile) {
-        for (std::uint32_t x0 = std::uint32_t(region.x0); x0 < x1; x0 += tile) {
-            gpu::TilePush push{.origin = {x0, y0}, .extent = {std::min(tile, x1 - x0), std::min(tile, y1 - y0)}};
-            push.groupRowStride = groupRowStrideFor(frame.plan, push.extent.y);
-            VkCommandBuffer cmd = runner.begin();
-            const bool split = frame.plan.cameraHitsFirst && loop.output == TileOutput::Radiance;
-            for (std::uint32_t s = 0; s < loop.samples; ++s) {
-                // Barrier to ensure the previous sample's sums are written before this one adds
-                // (and, split, its hit list read before this sample's camera pass lists anew).
-                if (s > 0) computeBarrier(cmd, target.accumulated);
-                if (s > 0 && split) computeBarrier(cmd, frame.cameraHits.handle());
-                push.sampleIndex = s;
-                if (split) {
-                    traceSplitSample(cmd, frame, push);
-                } else {
-                    dispatch(cmd, *frame.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
-                }
+    for (const PixelWindow& t : tilesOf(frame.plan)) {
+        gpu::TilePush push{.origin = {std::uint32_t(t.x0), std::uint32_t(t.y0)},
+                           .extent = {std::uint32_t(t.width()), std::uint32_t(t.height())}};
+        push.groupRowStride = groupRowStrideFor(frame.plan, push.extent.y);
+        VkCommandBuffer cmd = runner.begin();
+        const bool split = loop.output == TileOutput::Radiance && splitsTile(frame.plan, t);
+        for (std::uint32_t s = 0; s < loop.samples; ++s) {
+            // Barrier to ensure the previous sample's sums are written before this one adds
+            // (and, split, its hit list read before this sample's camera pass lists anew).
+            if (s > 0) computeBarrier(cmd, target.accumulated);
+            if (s > 0 && split) computeBarrier(cmd, frame.cameraHits.handle());
+            push.sampleIndex = s;
+            if (split) {
+                traceSplitSample(cmd, frame, push);
+            } else {
+                dispatch(cmd, *frame.tracer, push, groupsFor(push.extent.x), groupsFor(push.extent.y));
             }
-            if (target.output) {
-                readBack(cmd, *target.output, *target.readback,
-                         VkDeviceSize(push.extent.x) * push.extent.y * target.recordBytes);
-            }
-            recordProgressCounters(cmd, frame, loop.progress);
-            runner.submitAndWait();
-            if (done) done(push);
-            pixelsDone += std::uint64_t(push.extent.x) * push.extent.y;
-            reportProgress(frame, loop.progress, 0, loop.passes,
-                           double(pixelsDone) / (double(region.width()) * region.height()));
         }
+        if (target.output) {
+            readBack(cmd, *target.output, *target.readback,
+                     VkDeviceSize(push.extent.x) * push.extent.y * target.recordBytes);
+        }
+        recordProgressCounters(cmd, frame, loop.progress);
+        runner.submitAndWait();
+        if (done) done(push);
+        pixelsDone += std::uint64_t(push.extent.x) * push.extent.y;
+        reportProgress(frame, loop.progress, 0, loop.passes,
+                       double(pixelsDone) / (double(region.width()) * region.height()));
     }
 }
 
