@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "io/scene_loader.h"
 #include "scene/aabb.h"
@@ -14,6 +15,9 @@
 
 namespace eclair {
 namespace {
+
+// Scenes the tests write into scenes/ begin so, and the sweep of shipped scenes passes them by.
+constexpr const char* kScratchPrefix = "loader_test_";
 
 // The SceneError message for `json`, or "" when it parses.
 std::string errorFor(const std::string& json) {
@@ -63,14 +67,22 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
     for (const auto& e : std::filesystem::recursive_directory_iterator(test::sourcePath("scenes"))) {
         std::string ext = e.path().extension().string();
         if (ext != ".json" && ext != ".nff" && ext != ".obj") continue;
+        if (e.path().filename().string().starts_with(kScratchPrefix)) continue;  // another test's
         EXPECT_NO_THROW(loadScene(e.path().string())) << e.path();
         ++scenes;
     }
     EXPECT_GE(scenes, 23);  // showcase, meshes, 14 feature scenes, 5 SPD scenes, 2 OBJ meshes
 }
 
+// A file name in scenes/ that no other test, nor another process of this suite (ctest runs
+// them two at a time), writes or removes: one test's file once vanished under the other's load.
+std::string scratchSceneName() {
+    return std::string(kScratchPrefix) + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+           std::to_string(::getpid()) + ".json";
+}
+
 // Scene text written next to the shipped scenes, so relative paths resolve into scenes/.
-Scene sceneInScenesFolder(const std::string& json, const std::string& name = "loader_test_scene.json") {
+Scene sceneInScenesFolder(const std::string& json, const std::string& name = scratchSceneName()) {
     const std::string path = test::sourcePath("scenes/" + name);
     std::ofstream(path) << json;
     struct Remove {
@@ -80,7 +92,7 @@ Scene sceneInScenesFolder(const std::string& json, const std::string& name = "lo
     return loadScene(path);
 }
 
-std::string loadError(const std::string& json, const std::string& name = "loader_test_scene.json") {
+std::string loadError(const std::string& json, const std::string& name = scratchSceneName()) {
     try {
         sceneInScenesFolder(json, name);
     } catch (const SceneError& e) {
@@ -149,7 +161,8 @@ TEST(SceneLoader, ImportErrorsNameTheObjectAndTheFile) {
                                          "transform": {"scale": [1, 2, 1]}}]})")
                   .find("objects[0].file: transform: a non-uniform scale cannot place spheres or cones"),
               std::string::npos);
-    EXPECT_NE(loadError(R"({"objects": [{"type": "include", "file": "loader_cycle.json"}]})", "loader_cycle.json")
+    const std::string cycle = scratchSceneName();
+    EXPECT_NE(loadError(R"({"objects": [{"type": "include", "file": ")" + cycle + R"("}]})", cycle)
                   .find("includes itself"), std::string::npos);
     EXPECT_NE(loadError(R"({"objects": [{"type": "mesh", "file": "meshes/icosphere.obj",
                                          "transform": {"rotate": {"axis": [0, 0, 0], "degrees": 5}}}]})")

@@ -59,6 +59,10 @@ TEST(VulkanContext, OpensLavapipeWithValidationAndNoMessages) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     VulkanContext* context = test::vulkanContext();
     EXPECT_TRUE(context->validationEnabled());
+    // Synchronization validation is what caught the adaptive refinement reading the pixels'
+    // dense flags without a barrier after detection wrote them (SamplingParity's adaptive tests
+    // fail with SYNC-HAZARD-READ-AFTER-WRITE on binding 10 when that barrier is taken out).
+    EXPECT_TRUE(context->synchronizationValidationEnabled());
     EXPECT_FALSE(context->info().name.empty());
     EXPECT_TRUE(context->takeValidationMessages().empty());
 }

@@ -253,7 +253,7 @@ std::optional<int> parseCommandLine(int argc, const char* const* argv, CommandLi
                        "Checkpoint the image into DIR band by band as each is done; run again with the same DIR to "
                        "continue an interrupted render (a folder of another scene or settings is refused; default: no checkpoints)")
         ->option_text("DIR");
-    render->add_flag("--validation", r.validation, "Vulkan backend: enable the validation layer; any message fails the render");
+    render->add_flag("--validation", r.validation, "Vulkan backend: enable the validation layer, synchronization validation included; any message fails the render");
     render->add_flag("--stats", r.stats, "Also print the BVH (build time, nodes, depth, leaf sizes, SAH cost) and Mrays/s by ray kind");
     render->add_option("--stats-json", r.statsJsonPath,
                        "Write the render's statistics as JSON (docs/stats-schema.md) to PATH, '-' for stdout")

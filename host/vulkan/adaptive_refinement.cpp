@@ -78,10 +78,12 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
              groupsFor(origin.x + extent.x - blocksFrom.x), groupsFor(origin.y + extent.y - blocksFrom.y));
     for (int k = 1; k <= levels; ++k) {
         const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
-        // Barrier to ensure the list and its count are written before the arguments are made.
+        // Barrier to ensure the list and its count are written before the arguments are made,
+        // and the pixels' dense flags (detection sets them) before the refinement reads them.
         computeBarrier(cmd, f.workLists.handle());
         computeBarrier(cmd, f.adaptive.handle());
         computeBarrier(cmd, f.pixelLevels.handle());
+        computeBarrier(cmd, f.pixelSamples.handle());
         dispatch(cmd, *f.arguments, gpu::TilePush{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k)}, 1, 1);
         // Barrier to ensure the indirect arguments are written before the dispatches read them.
         bufferBarrier(cmd, f.adaptive.handle(), VK_ACCESS_SHADER_WRITE_BIT,

@@ -34,6 +34,10 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags srcAccess
 // Shader writes to `buffer` done before later dispatches read or add to it (compute to compute).
 void computeBarrier(VkCommandBuffer cmd, VkBuffer buffer);
 
+// Every compute shader write before `cmd`'s next commands, visible to every compute shader
+// access and indirect-argument read after (a global memory barrier).
+void computeMemoryBarrier(VkCommandBuffer cmd);
+
 // Copies the first `bytes` of `from` (all of it by default) into the host-visible `to` at the
 // end of `cmd`, after every shader write to `from` and visible to the host once the fence signals.
 void readBack(VkCommandBuffer cmd, const GpuBuffer& from, const GpuBuffer& to, VkDeviceSize bytes = VK_WHOLE_SIZE);

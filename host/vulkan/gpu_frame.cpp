@@ -48,9 +48,10 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     f.chunks.reserve(chunkCount);
     std::vector<RecordCopy> copies;
     auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
-        const auto& arrays = kTexelRecordArrays;
-        const bool texels = std::find(arrays.begin(), arrays.end(), binding) != arrays.end();
-        f.scene.emplace_back(context, bytes, kRecordUsage | (texels ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : 0u),
+        const bool texels = std::find(kTexelRecordArrays.begin(), kTexelRecordArrays.end(), binding) !=
+                            kTexelRecordArrays.end();
+        const VkBufferUsageFlags texelUsage = texels ? VkBufferUsageFlags{VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT} : 0u;
+        f.scene.emplace_back(context, bytes, kRecordUsage | texelUsage,
                              MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);
         copies.push_back({source, bytes, &f.scene.back()});
@@ -203,7 +204,12 @@ void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {
 
 void warmUpPipelines(CommandRunner& runner, const GpuFrame& frame) {
     VkCommandBuffer cmd = runner.begin();
-    for (const auto& p : frame.pipelines) dispatch(cmd, *p, gpu::TilePush{.mode = gpu::kDetectPropagate}, 1, 1);
+    for (const auto& p : frame.pipelines) {
+        // Barrier to ensure each pipeline's accesses (none take place: the tile is empty, but the
+        // kernels declare them) are ordered after the one before.
+        if (p != frame.pipelines.front()) computeMemoryBarrier(cmd);
+        dispatch(cmd, *p, gpu::TilePush{.mode = gpu::kDetectPropagate}, 1, 1);
+    }
     runner.submitAndWait();
 }
 

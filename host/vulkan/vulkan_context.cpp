@@ -156,6 +156,17 @@ bool hasLayer(const char* name) {
                        [&](const VkLayerProperties& l) { return std::string(l.layerName) == name; });
 }
 
+// Whether the instance layer `layer` provides the instance extension `extension`.
+bool layerHasExtension(const char* layer, const char* extension) {
+    std::uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &count, nullptr));
+    std::vector<VkExtensionProperties> extensions(count);
+    VkResult r = vkEnumerateInstanceExtensionProperties(layer, &count, extensions.data());
+    if (r != VK_INCOMPLETE) VK_CHECK(r);
+    return std::any_of(extensions.begin(), extensions.begin() + count,
+                       [&](const VkExtensionProperties& e) { return std::string(e.extensionName) == extension; });
+}
+
 }  // namespace
 
 std::string DeviceInfo::typeName() const {
@@ -264,7 +275,20 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
-    instance_ = createInstance(layers, extensions, options.validation ? &messengerInfo : nullptr);
+    // With validation, synchronization validation too (missing barriers between dispatches are
+    // what lavapipe, which runs them one after another, never shows), where the layer offers it.
+    const VkValidationFeatureEnableEXT synchronization = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+    VkValidationFeaturesEXT features{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
+                                     .pNext = &messengerInfo,
+                                     .enabledValidationFeatureCount = 1,
+                                     .pEnabledValidationFeatures = &synchronization};
+    const bool checkSynchronization = options.validation && layerHasExtension(kValidationLayer, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+    if (checkSynchronization) extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+    synchronizationValidation_ = checkSynchronization;
+    const void* next = checkSynchronization ? static_cast<const void*>(&features)
+                       : options.validation ? static_cast<const void*>(&messengerInfo)
+                                            : nullptr;
+    instance_ = createInstance(layers, extensions, next);
     try {
         if (options.validation) {
             auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(

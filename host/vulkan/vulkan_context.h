@@ -68,6 +68,9 @@ public:
     // Validation-layer warnings and errors since the last call (empty without validation).
     std::vector<std::string> takeValidationMessages();
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+    // Whether validation includes synchronization validation (hazards between dispatches: the
+    // missing barriers that lavapipe, which runs dispatches one after another, never shows).
+    bool synchronizationValidationEnabled() const { return validationEnabled() && synchronizationValidation_; }
 
 private:
     void release() noexcept;
@@ -77,6 +80,7 @@ private:
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    bool synchronizationValidation_ = false;
     VkPhysicalDevice physical_ = VK_NULL_HANDLE;
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
