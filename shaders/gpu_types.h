@@ -114,9 +114,16 @@ ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives
 ECLAIR_CONST uint kSpecPlanes = 29u;          // bool: the scene has planes (their loops run masked on lavapipe)
 ECLAIR_CONST uint kSpecCount = 30u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
-// 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl).
+// 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl);
+// shadow rays' walks test the leaves they enter in batches, not in the node step that enters
+// them; closest-hit walks do too; batches are filled speculatively, until every lane of the
+// subgroup holds a leaf (ray_hit.glsl, "Leaves in batches"; needs subgroup vote).
 ECLAIR_CONST uint kCoherenceMorton = 1u;
 ECLAIR_CONST uint kCoherencePacket = 2u;
+ECLAIR_CONST uint kCoherenceShadowLeafBatches = 4u;
+ECLAIR_CONST uint kCoherenceSpeculativeLeaves = 8u;
+ECLAIR_CONST uint kCoherenceClosestLeafBatches = 16u;
+ECLAIR_CONST uint kCoherenceBits = 31u;  // every bit above
 
 // Layers a pass can render instead of the image (`render --aov`, scene/render_layers.h): the term
 // layers, which sum to the image (a clamped sample's terms scaled alike), then the camera ray's

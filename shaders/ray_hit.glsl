@@ -88,46 +88,50 @@ bool isSphere(uint kind) { return kSpheres && (kind == kPrimitiveSphere || (!kTr
 bool isTriangle(uint kind) { return kTriangles && (kind == kPrimitiveTriangle || (!kSpheres && !kCones)); }
 bool isCone(uint kind) { return kCones && (kind == kPrimitiveCone || (!kSpheres && !kTriangles)); }
 
-// The primitives of up to two leaves, `first` (`count` of them) then `second` (`count2`), in one
-// loop: lavapipe runs every loop body at least once, masked, so one loop per node, not two.
+// The closest of hit and primitive i's hits with t > 0.
+void hitPrimitive(uint i, TraversalRay r, inout HitRecord hit) {
+    Primitive p = primitiveAt(i);
+    uint kind = primitiveKind(p);
+    if (isSphere(kind)) {
+        countClosestHitTest(kTraversalTestSphere);
+        float t0, t1;
+        if (!sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) return;
+        float t = t0 > 0.0f ? t0 : t1;
+        if (t > 0.0f && t < hit.t) {
+            hit.t = t;
+            hit.kind = kPrimitiveSphere;
+            hit.index = i;
+        }
+    } else if (isTriangle(kind)) {
+        countClosestHitTest(kTraversalTestTriangle);
+        float t;
+        vec3 weights;
+        if (triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, hit.t, t, weights)) {
+            hit.t = t;
+            hit.kind = kPrimitiveTriangle;
+            hit.index = i;
+            hit.weights = weights;
+        }
+    } else if (isCone(kind)) {
+        countClosestHitTest(kTraversalTestCone);
+        float t0, t1;
+        bvec2 valid;
+        if (!coneRoots(p, r.origin, r.direction, t0, t1, valid)) return;
+        float t = valid.x && t0 > 0.0f ? t0 : (valid.y ? t1 : -1.0f);
+        if (t > 0.0f && t < hit.t) {
+            hit.t = t;
+            hit.kind = kPrimitiveCone;
+            hit.index = i;
+        }
+    }
+}
+
+// hitPrimitive over up to two leaves, `first` (`count` primitives) then `second` (`count2`), in
+// one loop: lavapipe runs every loop body at least once, masked, so one loop per node, not two.
 void hitLeaves(uint first, uint count, uint second, uint count2, TraversalRay r, inout HitRecord hit) {
     for (uint k = 0u; k < count + count2; ++k) {
         countLoopIteration();
-        uint i = k < count ? first + k : second + (k - count);
-        Primitive p = primitiveAt(i);
-        uint kind = primitiveKind(p);
-        if (isSphere(kind)) {
-            countClosestHitTest(kTraversalTestSphere);
-            float t0, t1;
-            if (!sphereRoots(p.a, p.b.x, r.origin, r.direction, t0, t1)) continue;
-            float t = t0 > 0.0f ? t0 : t1;
-            if (t > 0.0f && t < hit.t) {
-                hit.t = t;
-                hit.kind = kPrimitiveSphere;
-                hit.index = i;
-            }
-        } else if (isTriangle(kind)) {
-            countClosestHitTest(kTraversalTestTriangle);
-            float t;
-            vec3 weights;
-            if (triangleHit(p.a, p.b.xyz, p.c.xyz, r.origin, r.triangle, hit.t, t, weights)) {
-                hit.t = t;
-                hit.kind = kPrimitiveTriangle;
-                hit.index = i;
-                hit.weights = weights;
-            }
-        } else if (isCone(kind)) {
-            countClosestHitTest(kTraversalTestCone);
-            float t0, t1;
-            bvec2 valid;
-            if (!coneRoots(p, r.origin, r.direction, t0, t1, valid)) continue;
-            float t = valid.x && t0 > 0.0f ? t0 : (valid.y ? t1 : -1.0f);
-            if (t > 0.0f && t < hit.t) {
-                hit.t = t;
-                hit.kind = kPrimitiveCone;
-                hit.index = i;
-            }
-        }
+        hitPrimitive(k < count ? first + k : second + (k - count), r, hit);
     }
 }
 
@@ -152,6 +156,72 @@ bool nextNode(BvhNode n, bool left, bool right, bool leftFirst, inout uint node)
     return true;
 }
 
+// ---- Leaves in batches (kShadowLeafBatches, kClosestLeafBatches) -------------------------------
+// lavapipe runs every loop body at least once, masked: a walk that tests the leaves it enters in
+// the node step that enters them pays a (masked) primitive test in every step, 26 steps for 5
+// real tests on a bunny shadow ray. Batched, a walk takes node steps until the ray holds entered
+// leaves, then tests them in one loop. With kSpeculativeLeaves the steps go on until every lane
+// of the subgroup holds a leaf or is done, those holding leaves stepping on while they have room
+// (Aila and Laine's speculative while-while traversal, "Understanding the Efficiency of Ray
+// Traversal on GPUs", 2009), so the leaf loop runs once for the subgroup's leaves, not once for
+// each lane's. A shadow ray tests the same leaves in the same order as without (the same
+// transmittance, bit for bit); a closest-hit walk may enter more, as its hit distance shrinks
+// only between batches, and finds the same closest hit. On by default for shadow rays on CPU
+// devices in scenes of kLeafBatchMinPrimitives or more (kernel_specialization.cpp).
+
+// Leaves entered and not yet tested, in the order entered: up to four, as a step adds at most
+// two and a walk steps on only while it holds at most two.
+struct LeafBatch {
+    uvec4 first;  // each leaf's first primitive
+    uvec4 end;    // the batch's primitives up to and including each leaf; past size, all of them
+    uint size;
+};
+
+void addLeaf(inout LeafBatch b, uint ref) {
+    b.first[b.size] = bvhLeafFirst(ref);
+    b.end = mix(b.end, uvec4(b.end.w + bvhLeafCount(ref)), greaterThanEqual(uvec4(0u, 1u, 2u, 3u), uvec4(b.size)));
+    ++b.size;
+}
+
+// The k-th primitive of the batch, k < b.end.w.
+uint batchPrimitive(LeafBatch b, uint k) {
+    return k < b.end.x   ? b.first.x + k
+           : k < b.end.y ? b.first.y + (k - b.end.x)
+           : k < b.end.z ? b.first.z + (k - b.end.y)
+                         : b.first.w + (k - b.end.z);
+}
+
+// Node steps of a walk at `node` within [0, tMax] (counted as `rayClass`'s) until the ray holds
+// a leaf (or, kSpeculativeLeaves, until the subgroup's lanes do): the leaves entered, in order.
+// `walking` turns false when the stack runs out.
+LeafBatch nextLeafBatch(TraversalRay r, float tMax, uint rayClass, inout uint node, inout bool walking) {
+    LeafBatch batch = LeafBatch(uvec4(0u), uvec4(0u), 0u);
+    while (true) {
+        const bool hungry = walking && batch.size == 0u;
+        if (kSpeculativeLeaves ? !subgroupAny(hungry) : !hungry) break;
+        countLoopIteration();
+        if (!walking || batch.size > 2u) continue;
+        BvhNode n = bvhNodeAt(node);
+        countTraversal(rayClass, kTraversalTestNode);
+        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
+        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
+        bool left = tLeft < kInfinity, right = tRight < kInfinity;
+        bool leftLeaf = left && bvhIsLeaf(n.leftRef), rightLeaf = right && bvhIsLeaf(n.rightRef);
+        if (leftLeaf) addLeaf(batch, n.leftRef);
+        if (rightLeaf) addLeaf(batch, n.rightRef);
+        walking = nextNode(n, left && !leftLeaf, right && !rightLeaf, tLeft <= tRight, node);
+    }
+    return batch;
+}
+
+// hitPrimitive over the batch's leaves in one loop.
+void hitLeafBatch(LeafBatch b, TraversalRay r, inout HitRecord hit) {
+    for (uint k = 0u; k < b.end.w; ++k) {
+        countLoopIteration();
+        hitPrimitive(batchPrimitive(b, k), r, hit);
+    }
+}
+
 // Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
 // children the nearer is visited first and the farther is pushed. Camera rays (`packet`) go as
 // one packet per subgroup where kPacketTraversal (packet_traversal.glsl).
@@ -168,6 +238,14 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
     }
     gTraversalStackSize = 0u;
     uint node = 0u;
+    if (kClosestLeafBatches && !packet) {
+        bool walking = true;
+        while (walking) {
+            countLoopIteration();
+            hitLeafBatch(nextLeafBatch(r, hit.t, gTraversalClass, node, walking), r, hit);
+        }
+        return;
+    }
     while (true) {
         countLoopIteration();
         BvhNode n = bvhNodeAt(node);
@@ -291,23 +369,39 @@ uint shadowCrossings(Primitive p, TraversalRay r, float tMax) {
     return crossings;
 }
 
-// Multiplies `transmittance` by the filter of every surface crossed in (0, tMax) in one leaf.
+// Multiplies `transmittance` by the filter of every crossing of primitive i in (0, tMax); true
+// once nothing gets through (and i is remembered as the light's occluder).
+bool filterPrimitive(uint i, TraversalRay r, float tMax, inout vec3 transmittance) {
+    Primitive p = primitiveAt(i);
+    uint crossings = shadowCrossings(p, r, tMax);
+    if (!kTransparentShadows && crossings > 0u) transmittance = vec3(0.0f);  // no loop to run masked
+    for (uint c = 0u; kTransparentShadows && c < crossings; ++c) {
+        countLoopIteration();
+        transmittance *= crossingFilter(primitiveMaterial(p.tag));
+    }
+    if (crossings > 0u && transmittance == vec3(0.0f)) {
+        rememberOccluder(i);
+        return true;
+    }
+    return false;
+}
+
+// filterPrimitive over up to two leaves, `first` (`count` primitives) then `second` (`count2`),
+// in one loop, until nothing gets through.
 void filterLeaves(uint first, uint count, uint second, uint count2, TraversalRay r, float tMax,
                   inout vec3 transmittance) {
     for (uint k = 0u; k < count + count2; ++k) {
         countLoopIteration();
         uint i = k < count ? first + k : second + (k - count);
-        Primitive p = primitiveAt(i);
-        uint crossings = shadowCrossings(p, r, tMax);
-        if (!kTransparentShadows && crossings > 0u) transmittance = vec3(0.0f);  // no loop to run masked
-        for (uint c = 0u; kTransparentShadows && c < crossings; ++c) {
-            countLoopIteration();
-            transmittance *= crossingFilter(primitiveMaterial(p.tag));
-        }
-        if (crossings > 0u && transmittance == vec3(0.0f)) {
-            rememberOccluder(i);
-            return;
-        }
+        if (filterPrimitive(i, r, tMax, transmittance)) return;
+    }
+}
+
+// filterPrimitive over the batch's leaves in one loop, until nothing gets through.
+void filterLeafBatch(LeafBatch b, TraversalRay r, float tMax, inout vec3 transmittance) {
+    for (uint k = 0u; k < b.end.w; ++k) {
+        countLoopIteration();
+        if (filterPrimitive(batchPrimitive(b, k), r, tMax, transmittance)) return;
     }
 }
 
@@ -347,11 +441,21 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
         return transmittance;
     }
 
+    gTraversalStackSize = 0u;
+    uint node = 0u;
+    if (kShadowLeafBatches) {
+        bool walking = true;
+        while (walking) {
+            countLoopIteration();
+            filterLeafBatch(nextLeafBatch(r, tMax, kTraversalClassShadow, node, walking), r, tMax, transmittance);
+            if (transmittance == vec3(0.0f)) return transmittance;
+        }
+        return transmittance;
+    }
+
     // The closest-hit loop's shape: leaves tested as soon as their box is entered, of two interior
     // children the one the ray enters first visited next and the other pushed (an occluder near
     // the shading point is found sooner, and one push per node instead of two).
-    gTraversalStackSize = 0u;
-    uint node = 0u;
     while (true) {
         countLoopIteration();
         BvhNode n = bvhNodeAt(node);

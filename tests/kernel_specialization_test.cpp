@@ -100,5 +100,29 @@ TEST(KernelSpecialization, CarriesTheRenderOptionsAndTheDevicesTraits) {
     EXPECT_EQ(onCpu[gpu::kSpecRefraction], 1u);
 }
 
+TEST(KernelSpecialization, ShadowRaysBatchTheirLeavesOnCpuDevicesInLargeScenesOnly) {
+    Scene small = sphereScene(R"({"mode": "none"})");
+    Scene large = small;
+    large.spheres.resize(kLeafBatchMinPrimitives, small.spheres[0]);
+    Scene justUnder = small;
+    justUnder.spheres.resize(kLeafBatchMinPrimitives - 1, small.spheres[0]);
+    const DeviceInfo lavapipe{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = true, .subgroupVote = true};
+    const DeviceInfo noVote{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = true, .subgroupVote = false};
+    const gpu::uint batches = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves;
+    EXPECT_EQ(defaultCoherence(large, lavapipe), batches);
+    EXPECT_EQ(defaultCoherence(justUnder, lavapipe), 0u);
+    EXPECT_EQ(defaultCoherence(large, gpuDevice()), 0u);  // not measured on a GPU
+    auto coherenceOf = [](const Scene& s, const GpuRenderOptions& o, const DeviceInfo& d) {
+        const PipelineSpecializations p = pipelineSpecializations(s, o, d);
+        EXPECT_EQ(p.tracer[gpu::kSpecCoherence], p.shadeHits[gpu::kSpecCoherence]);
+        return p.tracer[gpu::kSpecCoherence];
+    };
+    EXPECT_EQ(coherenceOf(large, {}, lavapipe), batches);
+    EXPECT_EQ(coherenceOf(large, {}, noVote), gpu::kCoherenceShadowLeafBatches);  // speculation needs subgroupAny
+    EXPECT_EQ(coherenceOf(large, {.coherence = 0u}, lavapipe), 0u);  // an explicit choice stands
+    EXPECT_EQ(coherenceOf(small, {.coherence = gpu::kCoherenceClosestLeafBatches}, lavapipe),
+              gpu::kCoherenceClosestLeafBatches);
+}
+
 }  // namespace
 }  // namespace eclair

@@ -1,6 +1,7 @@
-// The kCoherence modes (Morton-ordered pixels, packet traversal of camera rays) and the spread
-// order of workgroup rows (TilePush::groupRowStride) change which invocation traces which pixel
-// and in which order a subgroup visits the BVH, never a pixel: on meshes, on a scene of every
+// The kCoherence modes (Morton-ordered pixels, packet traversal of camera rays, leaves tested in
+// batches by shadow and closest-hit rays, filled speculatively or not) and the spread order of
+// workgroup rows (TilePush::groupRowStride) change which invocation traces which pixel and in
+// which order a subgroup visits the BVH and tests its leaves, never a pixel: on meshes, on a scene of every
 // primitive kind with mirrors and glass, and in an adaptive render, each mode's image is the
 // one traced in order, bit for bit, in one tile and in several.
 #include <string>
@@ -19,8 +20,18 @@ namespace {
 void expectSameImageInEveryMode(const Scene& scene) {
     VulkanContext& context = *test::vulkanContext();
     GpuRenderer gpu(context);
-    const RenderResult reference = gpu.render(scene, {.spreadGroupRows = false});
-    for (std::uint32_t bits : {0u, gpu::kCoherenceMorton, gpu::kCoherencePacket, gpu::kCoherenceMorton | gpu::kCoherencePacket}) {
+    const RenderResult reference = gpu.render(scene, {.coherence = 0u, .spreadGroupRows = false});
+    using namespace gpu;
+    const std::uint32_t modes[] = {0u,
+                                   kCoherenceMorton,
+                                   kCoherencePacket,
+                                   kCoherenceMorton | kCoherencePacket,
+                                   kCoherenceShadowLeafBatches,
+                                   kCoherenceShadowLeafBatches | kCoherenceSpeculativeLeaves,
+                                   kCoherenceClosestLeafBatches,
+                                   kCoherenceClosestLeafBatches | kCoherenceSpeculativeLeaves,
+                                   kCoherenceBits};
+    for (std::uint32_t bits : modes) {
         // Tile 0: the image in one tile (5 or 6 rows of workgroups); 32: tiles of 4 rows and fewer.
         for (std::uint32_t tile : {0u, 32u}) {
             GpuRenderOptions options{.tileSize = tile, .coherence = bits, .spreadGroupRows = true};

@@ -4,6 +4,7 @@
 
 #include "cli/number_check.h"
 #include "cli/program_command_line.h"
+#include "gpu_types.h"
 #include "render_limits.h"
 #include "vulkan/device_description.h"
 
@@ -95,8 +96,8 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     embreeBench->add_option("--threads", eb.threads, "Embree and CPU reference threads, 1 to 256 (default 2)")
         ->check(integerIn(1, 256))
         ->option_text("N");
-    embreeBench->add_option("--coherence", eb.coherence, "Eclair rows with these kCoherence bits: 1 Morton-ordered pixels, 2 packet traversal of camera rays (default: one row, the renderer's default)")
-        ->check(integerIn(0, 3))
+    embreeBench->add_option("--coherence", eb.coherence, "Eclair rows with these kCoherence bits: 1 Morton-ordered pixels, 2 packet traversal of camera rays, 4 shadow rays' leaves tested in batches, 8 batches filled speculatively, 16 closest-hit rays' leaves in batches (default: one row, the renderer's default)")
+        ->check(integerIn(0, int(gpu::kCoherenceBits)))
         ->option_text("BITS ...");
     embreeBench->add_option("--bvh", eb.bvh, "Eclair rows with these BVH builder settings, each TRAV:INT:LEAF (C_trav and C_int of the SAH, numbers in [0.01, 100]; largest leaf, 1 to 16), e.g. 1:1:8, the default")
         ->option_text("T:I:L ...");

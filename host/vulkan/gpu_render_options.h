@@ -48,8 +48,11 @@ struct GpuRenderOptions {
         int x = 0, y = 0, sample = -1;
     };
     std::optional<TreeSample> recordTree;
-    // gpu::kCoherence* bits (Morton-ordered pixels, packet traversal of camera rays where the
-    // device has subgroup vote and ballot); unset: none.
+    // gpu::kCoherence* bits: Morton-ordered pixels, packet traversal of camera rays, leaves
+    // tested in batches by shadow rays and by closest-hit rays, batches filled speculatively
+    // (packets and speculation only where the device has subgroup vote and ballot). Unset:
+    // defaultCoherence (kernel_specialization.h): shadow rays' speculative leaf batches on CPU
+    // devices in scenes of at least kLeafBatchMinPrimitives bounded primitives, else none.
     std::optional<std::uint32_t> coherence;
     // Shadow rays test the primitive that last blocked their light in the same workgroup before
     // any traversal (occluder_cache.glsl); false compiles the cache out. The image is the same.

@@ -48,7 +48,8 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecProbe] = options.probe;
     values[gpu::kSpecLayer] = options.layer;
     const gpu::uint coherence = options.coherence.value_or(0u);
-    values[gpu::kSpecCoherence] = device.subgroupVote ? coherence : coherence & ~gpu::kCoherencePacket;
+    values[gpu::kSpecCoherence] =
+        device.subgroupVote ? coherence : coherence & ~(gpu::kCoherencePacket | gpu::kCoherenceSpeculativeLeaves);
     values[gpu::kSpecOccluderCache] = options.occluderCache;
     if (options.recordTree) {
         values[gpu::kSpecRecordTree] = 1;
@@ -58,11 +59,21 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     return values;
 }
 
+gpu::uint defaultCoherence(const Scene& scene, const DeviceInfo& device) {
+    const std::size_t bounded = scene.spheres.size() + scene.triangles.size() + scene.cones.size();
+    const bool cpuDevice = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    return cpuDevice && bounded >= kLeafBatchMinPrimitives
+               ? gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves
+               : 0u;
+}
+
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
                                                 const DeviceInfo& device) {
     const SceneFeatures features = kernelFeatures(scene, options);
     const bool adaptive = scene.render.aa.mode == AaMode::Adaptive;
-    auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, options, device, pass); };
+    GpuRenderOptions resolved = options;
+    resolved.coherence = options.coherence.value_or(defaultCoherence(scene, device));
+    auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, resolved, device, pass); };
     return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
             .refiner = forPass(gpu::kPassAdaptiveRefine),
             .dense = forPass(gpu::kPassAdaptiveDense),
