@@ -156,6 +156,24 @@ bool nextNode(BvhNode n, bool left, bool right, bool leftFirst, inout uint node)
     return true;
 }
 
+// Where a ray enters node n's children within [0, tMax] (kInfinity: it does not), and which of
+// the entered ones are leaves.
+struct ChildEntries {
+    float tLeft, tRight;
+    bool left, right, leftLeaf, rightLeaf;
+};
+
+ChildEntries childEntries(BvhNode n, TraversalRay r, float tMax) {
+    ChildEntries e;
+    e.tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
+    e.tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
+    e.left = e.tLeft < kInfinity;
+    e.right = e.tRight < kInfinity;
+    e.leftLeaf = e.left && bvhIsLeaf(n.leftRef);
+    e.rightLeaf = e.right && bvhIsLeaf(n.rightRef);
+    return e;
+}
+
 // ---- Leaves in batches (kShadowLeafBatches, kClosestLeafBatches) -------------------------------
 // lavapipe runs every loop body at least once, masked: a walk that tests the leaves it enters in
 // the node step that enters them pays a (masked) primitive test in every step, 26 steps for 5
@@ -203,13 +221,10 @@ LeafBatch nextLeafBatch(TraversalRay r, float tMax, uint rayClass, inout uint no
         if (!walking || batch.size > 2u) continue;
         BvhNode n = bvhNodeAt(node);
         countTraversal(rayClass, kTraversalTestNode);
-        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
-        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
-        bool left = tLeft < kInfinity, right = tRight < kInfinity;
-        bool leftLeaf = left && bvhIsLeaf(n.leftRef), rightLeaf = right && bvhIsLeaf(n.rightRef);
-        if (leftLeaf) addLeaf(batch, n.leftRef);
-        if (rightLeaf) addLeaf(batch, n.rightRef);
-        walking = nextNode(n, left && !leftLeaf, right && !rightLeaf, tLeft <= tRight, node);
+        const ChildEntries e = childEntries(n, r, tMax);
+        if (e.leftLeaf) addLeaf(batch, n.leftRef);
+        if (e.rightLeaf) addLeaf(batch, n.rightRef);
+        walking = nextNode(n, e.left && !e.leftLeaf, e.right && !e.rightLeaf, e.tLeft <= e.tRight, node);
     }
     return batch;
 }
@@ -460,16 +475,11 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
         countLoopIteration();
         BvhNode n = bvhNodeAt(node);
         countTraversal(kTraversalClassShadow, kTraversalTestNode);
-        float tLeft = childEntry(n.leftRef, n.leftMin, n.leftMax, r, tMax);
-        float tRight = childEntry(n.rightRef, n.rightMin, n.rightMax, r, tMax);
-        bool left = tLeft < kInfinity, right = tRight < kInfinity;
-        bool leftLeaf = left && bvhIsLeaf(n.leftRef), rightLeaf = right && bvhIsLeaf(n.rightRef);
-        filterLeaves(bvhLeafFirst(n.leftRef), leftLeaf ? bvhLeafCount(n.leftRef) : 0u,
-                     bvhLeafFirst(n.rightRef), rightLeaf ? bvhLeafCount(n.rightRef) : 0u, r, tMax, transmittance);
+        const ChildEntries e = childEntries(n, r, tMax);
+        filterLeaves(bvhLeafFirst(n.leftRef), e.leftLeaf ? bvhLeafCount(n.leftRef) : 0u,
+                     bvhLeafFirst(n.rightRef), e.rightLeaf ? bvhLeafCount(n.rightRef) : 0u, r, tMax, transmittance);
         if (transmittance == vec3(0.0f)) return transmittance;
-        left = left && !leftLeaf;
-        right = right && !rightLeaf;
-        if (!nextNode(n, left, right, tLeft <= tRight, node)) break;
+        if (!nextNode(n, e.left && !e.leftLeaf, e.right && !e.rightLeaf, e.tLeft <= e.tRight, node)) break;
     }
     return transmittance;
 }
