@@ -184,8 +184,9 @@ ChildEntries childEntries(BvhNode n, TraversalRay r, float tMax) {
 // Traversal on GPUs", 2009), so the leaf loop runs once for the subgroup's leaves, not once for
 // each lane's. A shadow ray tests the same leaves in the same order as without (the same
 // transmittance, bit for bit); a closest-hit walk may enter more, as its hit distance shrinks
-// only between batches, and finds the same closest hit. On by default for shadow rays on CPU
-// devices in scenes of kLeafBatchMinPrimitives or more (kernel_specialization.cpp).
+// only between batches, and finds the same closest hit. On by default on CPU devices in scenes
+// of kLeafBatchMinPrimitives or more: for shadow rays, and for closest hits where the scene has
+// spheres or cones (defaultCoherence, kernel_specialization.h).
 
 // Leaves entered and not yet tested, in the order entered: up to four, as a step adds at most
 // two and a walk steps on only while it holds at most two.

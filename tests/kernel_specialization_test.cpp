@@ -100,16 +100,21 @@ TEST(KernelSpecialization, CarriesTheRenderOptionsAndTheDevicesTraits) {
     EXPECT_EQ(onCpu[gpu::kSpecRefraction], 1u);
 }
 
-TEST(KernelSpecialization, ShadowRaysBatchTheirLeavesOnCpuDevicesInLargeScenesOnly) {
+TEST(KernelSpecialization, WalksBatchTheirLeavesOnCpuDevicesInLargeScenesOnly) {
     Scene small = sphereScene(R"({"mode": "none"})");
     Scene large = small;
     large.spheres.resize(kLeafBatchMinPrimitives, small.spheres[0]);
     Scene justUnder = small;
     justUnder.spheres.resize(kLeafBatchMinPrimitives - 1, small.spheres[0]);
+    Scene triangles = small;
+    triangles.spheres.clear();
+    triangles.triangles.resize(kLeafBatchMinPrimitives, Triangle{});
     const DeviceInfo lavapipe{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = true, .subgroupVote = true};
     const DeviceInfo noVote{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = true, .subgroupVote = false};
-    const gpu::uint batches = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves;
-    EXPECT_EQ(defaultCoherence(large, lavapipe), batches);
+    const gpu::uint shadow = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves;
+    const gpu::uint batches = shadow | gpu::kCoherenceClosestLeafBatches;
+    EXPECT_EQ(defaultCoherence(large, lavapipe), batches);      // quadrics: closest hits too
+    EXPECT_EQ(defaultCoherence(triangles, lavapipe), shadow);  // triangles only: shadow rays only
     EXPECT_EQ(defaultCoherence(justUnder, lavapipe), 0u);
     EXPECT_EQ(defaultCoherence(large, gpuDevice()), 0u);  // not measured on a GPU
     auto coherenceOf = [](const Scene& s, const GpuRenderOptions& o, const DeviceInfo& d) {
@@ -118,7 +123,8 @@ TEST(KernelSpecialization, ShadowRaysBatchTheirLeavesOnCpuDevicesInLargeScenesOn
         return p.tracer[gpu::kSpecCoherence];
     };
     EXPECT_EQ(coherenceOf(large, {}, lavapipe), batches);
-    EXPECT_EQ(coherenceOf(large, {}, noVote), gpu::kCoherenceShadowLeafBatches);  // speculation needs subgroupAny
+    EXPECT_EQ(coherenceOf(large, {}, noVote),  // speculation needs subgroupAny
+              gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceClosestLeafBatches);
     EXPECT_EQ(coherenceOf(large, {.coherence = 0u}, lavapipe), 0u);  // an explicit choice stands
     EXPECT_EQ(coherenceOf(small, {.coherence = gpu::kCoherenceClosestLeafBatches}, lavapipe),
               gpu::kCoherenceClosestLeafBatches);

@@ -62,9 +62,10 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
 gpu::uint defaultCoherence(const Scene& scene, const DeviceInfo& device) {
     const std::size_t bounded = scene.spheres.size() + scene.triangles.size() + scene.cones.size();
     const bool cpuDevice = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    return cpuDevice && bounded >= kLeafBatchMinPrimitives
-               ? gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves
-               : 0u;
+    if (!cpuDevice || bounded < kLeafBatchMinPrimitives) return 0u;
+    const bool quadrics = !scene.spheres.empty() || !scene.cones.empty();
+    return gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves |
+           (quadrics ? gpu::kCoherenceClosestLeafBatches : 0u);
 }
 
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
