@@ -12,7 +12,9 @@
 #       (writing its JSON when the driver did not install one) and prints one table:
 #       `eclair-lab bench-gpu` on the bunny as glass over a mirror floor and on a generated
 #       1,000,000-triangle height field, at 1920x1080 and 3840x2160, tiles 256, 512 and 1024,
-#       with the GPU-vs-CPU-reference error on a 64x64 centre crop. Stopped after 7.5 minutes.
+#       each with the former BVH walk and with leaves in speculative batches (--coherence 0 28,
+#       unless the options name --coherence), with the GPU-vs-CPU-reference error on a 64x64
+#       centre crop. Stopped after 7.5 minutes.
 #   scripts/gpu-bench.sh --smoke [BUILD]      here: a bundle without packages, run on lavapipe at
 #       32x24 on a 2,000-triangle field (tests/CMakeLists.txt runs it as a test).
 set -euo pipefail
@@ -99,9 +101,13 @@ run_bench() {
     [ -f "$here/bunny-glass.json" ] && scenes+=("$here/bunny-glass.json")
     local limit=()
     command -v timeout >/dev/null && limit=(timeout 450)
+    # The former BVH walk (0) beside leaves in speculative batches for shadow and closest-hit rays
+    # (28; the default on CPU devices, not yet measured on a GPU), unless the caller picks modes.
+    local modes=(--coherence 0 28)
+    case " $* " in *" --coherence "*) modes=() ;; esac
     echo "## eclair-lab bench-gpu ($(date -u +%Y-%m-%dT%H:%MZ))"
     echo
-    "${limit[@]}" "$0" --lab-only bench-gpu "${scenes[@]}" "$@"
+    "${limit[@]}" "$0" --lab-only bench-gpu "${scenes[@]}" "${modes[@]}" "$@"
 }
 
 case "${1:-}" in

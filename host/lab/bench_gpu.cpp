@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include <glm/geometric.hpp>
@@ -25,11 +26,11 @@ struct Timed {
     int repeats = 1;
 };
 
-Timed timeRenders(GpuRenderer& gpu, const Scene& scene, std::uint32_t tile, int repeat) {
-    Timed t{gpu.render(scene, {.tileSize = tile}), 0.0, repeat};
+Timed timeRenders(GpuRenderer& gpu, const Scene& scene, const GpuRenderOptions& options, int repeat) {
+    Timed t{gpu.render(scene, options), 0.0, repeat};
     t.slowest = t.best.renderSeconds;
     for (int i = 1; i < repeat; ++i) {
-        RenderResult r = gpu.render(scene, {.tileSize = tile});
+        RenderResult r = gpu.render(scene, options);
         t.slowest = std::max(t.slowest, r.renderSeconds);
         if (r.renderSeconds < t.best.renderSeconds) t.best = std::move(r);
     }
@@ -134,8 +135,11 @@ int runGpuBench(const GpuBenchOptions& o) {
     std::vector<Scene> scenes;
     for (const std::string& path : o.scenes) scenes.push_back(loadScene(path));
     if (o.generatedTriangles > 0) scenes.push_back(generatedTerrain(o.generatedTriangles));
-    std::printf("| scene | triangles | size | tile | camera Mrays/s | shadow Mrays/s | secondary Mrays/s | "
-                "full render ms | GPU vs CPU on the centre crop |\n|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | triangles | size | tile | coherence | camera Mrays/s | shadow Mrays/s | secondary Mrays/s | "
+                "full render ms | GPU vs CPU on the centre crop |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    // The modes swept at each tile; nullopt: the renderer's default.
+    std::vector<std::optional<std::uint32_t>> modes(o.coherence.begin(), o.coherence.end());
+    if (modes.empty()) modes.push_back(std::nullopt);
     for (const Scene& loaded : scenes) {
         const std::string name = std::filesystem::path(loaded.sourcePath).filename().string();
         for (const auto& [width, height] : o.sizes) {
@@ -150,20 +154,24 @@ int runGpuBench(const GpuBenchOptions& o) {
             primary.shadows = false;
             const Scene camera = withOverrides(full, primary);
             for (std::size_t i = 0; i < o.tiles.size(); ++i) {
-                const std::uint32_t tile = o.tiles[i];
-                const Timed c = timeRenders(gpu, camera, tile, o.repeat);
-                const Timed s = timeRenders(gpu, shadowed, tile, o.repeat);
-                const Timed f = timeRenders(gpu, full, tile, o.repeat);
-                const RayCounts& rays = f.best.rays;
-                // The error once per size, on the last tile's image (tiles do not change pixels).
-                const std::string error =
-                    i + 1 == o.tiles.size() ? cropError(full, f.best.image, o.crop, threads) : std::string("-");
-                std::printf("| %s | %zu | %dx%d | %u | %s | %s | %s | %.1f | %s |\n", name.c_str(),
-                            loaded.triangles.size(), width, height, tile, rate(c.best.rays.camera, c, nullptr).c_str(),
-                            rate(s.best.rays.shadow, s, &c).c_str(),
-                            rate(rays.reflected + rays.refracted, f, &s).c_str(), f.best.renderSeconds * 1e3,
-                            error.c_str());
-                std::fflush(stdout);
+                for (std::size_t m = 0; m < modes.size(); ++m) {
+                    const GpuRenderOptions options{.tileSize = o.tiles[i], .coherence = modes[m]};
+                    const Timed c = timeRenders(gpu, camera, options, o.repeat);
+                    const Timed s = timeRenders(gpu, shadowed, options, o.repeat);
+                    const Timed f = timeRenders(gpu, full, options, o.repeat);
+                    const RayCounts& rays = f.best.rays;
+                    // The error once per size, on the last row's image (tiles and modes do not
+                    // change pixels).
+                    const bool last = i + 1 == o.tiles.size() && m + 1 == modes.size();
+                    const std::string error = last ? cropError(full, f.best.image, o.crop, threads) : std::string("-");
+                    const std::string mode = modes[m] ? std::to_string(*modes[m]) : std::string("default");
+                    std::printf("| %s | %zu | %dx%d | %u | %s | %s | %s | %s | %.1f | %s |\n", name.c_str(),
+                                loaded.triangles.size(), width, height, o.tiles[i], mode.c_str(),
+                                rate(c.best.rays.camera, c, nullptr).c_str(), rate(s.best.rays.shadow, s, &c).c_str(),
+                                rate(rays.reflected + rays.refracted, f, &s).c_str(), f.best.renderSeconds * 1e3,
+                                error.c_str());
+                    std::fflush(stdout);
+                }
             }
         }
     }

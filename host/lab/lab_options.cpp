@@ -65,6 +65,9 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     gpuBench->add_option("--tiles", gb.tiles, "Tile sides to sweep, each 8 to 4096 (default 256 512 1024)")
         ->check(integerIn(8, 4096))
         ->option_text("N ...");
+    gpuBench->add_option("--coherence", gb.coherence, "kCoherence modes to sweep at each tile, a row each: 1 Morton-ordered pixels, 2 packet traversal of camera rays, 4 shadow rays' leaves tested in batches, 8 batches filled speculatively, 16 closest-hit rays' leaves in batches (default: one row, the renderer's default)")
+        ->check(integerIn(0, int(gpu::kCoherenceBits)))
+        ->option_text("BITS ...");
     gpuBench->add_option("--crop", gb.crop, "Side of the centre crop rendered by the CPU reference, 1 to 1024 (default 64)")
         ->check(integerIn(1, 1024))
         ->option_text("N");
