@@ -218,8 +218,11 @@ LeafBatch nextLeafBatch(TraversalRay r, float tMax, uint rayClass, inout uint no
     while (true) {
         const bool hungry = walking && batch.size == 0u;
         if (kSpeculativeLeaves ? !subgroupAny(hungry) : !hungry) break;
-        countLoopIteration();
+        // Counted by the lanes that step only: a hungry lane always does, so each iteration the
+        // subgroup runs is counted at least once (kLoopGuardLimit's bound), and lanes waiting
+        // with a full batch do not inflate the subgroup's sum.
         if (!walking || batch.size > 2u) continue;
+        countLoopIteration();
         BvhNode n = bvhNodeAt(node);
         countTraversal(rayClass, kTraversalTestNode);
         const ChildEntries e = childEntries(n, r, tMax);

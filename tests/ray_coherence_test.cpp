@@ -4,13 +4,16 @@
 // which order a subgroup visits the BVH and tests its leaves, never a pixel: on meshes, on a scene of every
 // primitive kind with mirrors and glass, and in an adaptive render, each mode's image is the
 // one traced in order, bit for bit, in one tile and in several.
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "io/scene_loader.h"
 #include "test_support.h"
+#include "scene/errors.h"
 #include "vulkan/gpu_renderer.h"
+#include "vulkan/kernel_specialization.h"
 
 #include "gpu_types.h"
 
@@ -59,6 +62,48 @@ TEST(RayCoherence, EveryModeGivesTheDefaultImageInAnAdaptiveRender) {
     Scene s = test::sized(loadScene(test::sourcePath("scenes/meshes.json")), 40, 32);
     s.render.aa.mode = AaMode::Adaptive;
     expectSameImageInEveryMode(s);
+}
+
+// 289 spheres on a floor under a 25 x 25-sample area light, 8 x 8 pixels: each pixel's 625
+// shadow rays take short walks, most steps entering leaves, so leaf batches (one more loop
+// iteration per batch) bring the subgroups' loop counts near lavapipe's limit where the former
+// walk stays under it (at 25 samples; at 27 both are refused).
+Scene manyShortShadowWalks() {
+    std::string spheres;
+    for (int i = 0; i < 17; ++i) {
+        for (int j = 0; j < 17; ++j) {
+            spheres += R"(, {"type": "sphere", "center": [)" + std::to_string(i * 0.5 - 4) + ", -0.8, " +
+                       std::to_string(j * 0.5 - 4) + R"(], "radius": 0.2, "material": "m"})";
+        }
+    }
+    return test::sceneFromJson(R"({
+      "image": {"width": 8, "height": 8}, "camera": {"from": [0, 3, -6], "at": [0, -1, 0], "fov": 50},
+      "render": {"max_depth": 1}, "materials": {"m": {"kd": 0.8}},
+      "lights": [{"type": "area", "corner": [-2, 6, -2], "edge_u": [4, 0, 0], "edge_v": [0, 0, 4], "samples": [25, 25]}],
+      "objects": [{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "m"})" + spheres + "]}");
+}
+
+TEST(RayCoherence, LeafBatchesNearTheLoopLimitFallBackToTheFormerWalk) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    VulkanContext& context = *test::vulkanContext();
+    if (context.info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) GTEST_SKIP() << "not a CPU device";
+    const Scene s = manyShortShadowWalks();
+    ASSERT_NE(defaultCoherence(s, context.info()) & gpu::kCoherenceShadowLeafBatches, 0u);
+    GpuRenderer gpu(context);
+    // Chosen explicitly, the batches are refused (came near the limit), not rendered wrong.
+    EXPECT_THROW(gpu.render(s, {.coherence = defaultCoherence(s, context.info())}), UnsupportedError);
+    auto tracedAgain = [](const RenderResult& r) {
+        return std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+            return n.find("traced again with the former BVH walk") != std::string::npos;
+        });
+    };
+    const RenderResult former = gpu.render(s, {.coherence = 0u});
+    EXPECT_FALSE(tracedAgain(former));
+    // By default: traced again with the former walk, and said so.
+    const RenderResult r = gpu.render(s);
+    EXPECT_EQ(test::differingPixels(r.image, former.image), 0);
+    EXPECT_TRUE(tracedAgain(r));
+    for (const std::string& m : context.takeValidationMessages()) ADD_FAILURE() << m;
 }
 
 }  // namespace

@@ -57,9 +57,9 @@ std::array<TraversalCounts, 3> traversalOf(const gpu::RayCounters& counters) {
 
 // Throws UnsupportedError when some invocations came near the device's loop limit (counted only
 // with kSpecLoopGuard): past it the device cuts loops short and the image would be wrong.
-void checkLoopLimit(const gpu::RayCounters& counters, const std::string& device) {
-    if (counters.loopLimit == 0) return;
-    throw UnsupportedError(std::to_string(counters.loopLimit) + " subgroup(s) of shader invocations came near " + device +
+void checkLoopLimit(std::uint32_t subgroups, const std::string& device) {
+    if (subgroups == 0) return;
+    throw UnsupportedError(std::to_string(subgroups) + " subgroup(s) of shader invocations came near " + device +
                            "'s limit of 65,535 loop iterations, past which it cuts loops short: "
                            "the image would be wrong. Use --backend cpu, fewer area-light samples, or a smaller "
                            "max_depth");
@@ -68,6 +68,24 @@ void checkLoopLimit(const gpu::RayCounters& counters, const std::string& device)
 }  // namespace
 
 RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& options) {
+    const DeviceInfo& device = context_.info();
+    Attempt attempt = trace(scene, options);
+    const gpu::uint batches = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceClosestLeafBatches;
+    const gpu::uint chosen = defaultCoherence(scene, device);
+    if (attempt.loopLimitSubgroups != 0 && !options.coherence && (chosen & batches) != 0) {
+        // Each batch adds an iteration of the walk's outer loop: where the counts come near the
+        // limit, the former walk may stay under it.
+        GpuRenderOptions former = options;
+        former.coherence = chosen & ~(batches | gpu::kCoherenceSpeculativeLeaves);
+        attempt = trace(scene, former);
+        attempt.result.notes.push_back("leaf batches came near " + device.name +
+                                       "'s loop limit; traced again with the former BVH walk");
+    }
+    checkLoopLimit(attempt.loopLimitSubgroups, device.name);
+    return std::move(attempt.result);
+}
+
+GpuRenderer::Attempt GpuRenderer::trace(const Scene& scene, const GpuRenderOptions& options) {
     const DeviceInfo& device = context_.info();
     const DeviceMemory memory = deviceMemoryOf(context_, options);
     const FramePlan plan = planFrame(scene, options, device, memory.limits.bindingRange);
@@ -118,10 +136,9 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
     result.spawnsWithin64Ulps = counters.spawnsWithin64Ulps;
     result.traversal = traversalOf(counters);
     result.occluderCacheHits = counters.occluderCacheHits;
-    checkLoopLimit(counters, device.name);
     result.renderSeconds = secondsSince(renderStart);
     result.renderCpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-    return result;
+    return {std::move(result), counters.loopLimit};
 }
 
 }  // namespace eclair
