@@ -139,8 +139,8 @@ void hitLeaves(uint first, uint count, uint second, uint count2, TraversalRay r,
 uint gTraversalStack[kBvhStackSize];
 uint gTraversalStackSize = 0u;
 
-// One step of both walks, after a node whose children the ray enters (`left`, `right`, leaves
-// among them already tested): of two interior children the one visited first (`leftFirst`)
+// One step of every walk, after a node whose interior children the ray enters (`left`, `right`;
+// the leaves among its children tested or batched): of two the one visited first (`leftFirst`)
 // becomes `node` and the other is pushed, one becomes `node`, or the next is popped. False when
 // the stack is empty: the walk is done.
 bool nextNode(BvhNode n, bool left, bool right, bool leftFirst, inout uint node) {
