@@ -11,6 +11,11 @@
 namespace eclair {
 namespace {
 
+// What each gpu::kCoherence* bit of --coherence does (bench-gpu, bench-embree).
+constexpr const char* kCoherenceBitsHelp =
+    "1 Morton-ordered pixels, 2 packet traversal of camera rays, 4 shadow rays' leaves tested in batches, "
+    "8 batches filled speculatively, 16 closest-hit rays' leaves in batches (default: one row, the renderer's default)";
+
 CLI::Option* addRepeatOption(CLI::App* command, int& repeat, int most, const std::string& what) {
     return command->add_option("--repeat", repeat, "Best of N " + what + " for each timing, 1 to " + std::to_string(most) +
                                                        " (default " + std::to_string(repeat) + ")")
@@ -65,7 +70,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     gpuBench->add_option("--tiles", gb.tiles, "Tile sides to sweep, each 8 to 4096 (default 256 512 1024)")
         ->check(integerIn(8, 4096))
         ->option_text("N ...");
-    gpuBench->add_option("--coherence", gb.coherence, "kCoherence modes to sweep at each tile, a row each: 1 Morton-ordered pixels, 2 packet traversal of camera rays, 4 shadow rays' leaves tested in batches, 8 batches filled speculatively, 16 closest-hit rays' leaves in batches (default: one row, the renderer's default)")
+    gpuBench->add_option("--coherence", gb.coherence, std::string("kCoherence modes to sweep at each tile, a row each: ") + kCoherenceBitsHelp)
         ->check(integerIn(0, int(gpu::kCoherenceBits)))
         ->option_text("BITS ...");
     gpuBench->add_option("--crop", gb.crop, "Side of the centre crop rendered by the CPU reference, 1 to 1024 (default 64)")
@@ -99,7 +104,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     embreeBench->add_option("--threads", eb.threads, "Embree and CPU reference threads, 1 to 256 (default 2)")
         ->check(integerIn(1, 256))
         ->option_text("N");
-    embreeBench->add_option("--coherence", eb.coherence, "Eclair rows with these kCoherence bits: 1 Morton-ordered pixels, 2 packet traversal of camera rays, 4 shadow rays' leaves tested in batches, 8 batches filled speculatively, 16 closest-hit rays' leaves in batches (default: one row, the renderer's default)")
+    embreeBench->add_option("--coherence", eb.coherence, std::string("Eclair rows with these kCoherence bits: ") + kCoherenceBitsHelp)
         ->check(integerIn(0, int(gpu::kCoherenceBits)))
         ->option_text("BITS ...");
     embreeBench->add_option("--bvh", eb.bvh, "Eclair rows with these BVH builder settings, each TRAV:INT:LEAF (C_trav and C_int of the SAH, numbers in [0.01, 100]; largest leaf, 1 to 16), e.g. 1:1:8, the default")

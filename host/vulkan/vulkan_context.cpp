@@ -61,14 +61,24 @@ std::optional<std::uint32_t> computeFamily(VkPhysicalDevice device) {
     return std::nullopt;
 }
 
-bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+// Whether `name` is among the extensions that `enumerate` (a vkEnumerate*ExtensionProperties
+// call, named `call` in errors, taking the count and the array) lists. A list that grew between
+// the two calls (VK_INCOMPLETE) is searched as far as it was written.
+template <typename Enumerate>
+bool listsExtension(Enumerate enumerate, const char* call, const char* name) {
     std::uint32_t count = 0;
-    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
+    checkVulkan(enumerate(&count, nullptr), call, ECLAIR_CALL_SITE);
     std::vector<VkExtensionProperties> extensions(count);
-    VkResult r = vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
-    if (r != VK_INCOMPLETE) VK_CHECK(r);
+    const VkResult r = enumerate(&count, extensions.data());
+    if (r != VK_INCOMPLETE) checkVulkan(r, call, ECLAIR_CALL_SITE);
     return std::any_of(extensions.begin(), extensions.begin() + count,
                        [&](const VkExtensionProperties& e) { return std::string(e.extensionName) == name; });
+}
+
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+    return listsExtension([&](std::uint32_t* count, VkExtensionProperties* properties) {
+        return vkEnumerateDeviceExtensionProperties(device, nullptr, count, properties);
+    }, "vkEnumerateDeviceExtensionProperties", name);
 }
 
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
@@ -158,13 +168,9 @@ bool hasLayer(const char* name) {
 
 // Whether the instance layer `layer` provides the instance extension `extension`.
 bool layerHasExtension(const char* layer, const char* extension) {
-    std::uint32_t count = 0;
-    VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &count, nullptr));
-    std::vector<VkExtensionProperties> extensions(count);
-    VkResult r = vkEnumerateInstanceExtensionProperties(layer, &count, extensions.data());
-    if (r != VK_INCOMPLETE) VK_CHECK(r);
-    return std::any_of(extensions.begin(), extensions.begin() + count,
-                       [&](const VkExtensionProperties& e) { return std::string(e.extensionName) == extension; });
+    return listsExtension([&](std::uint32_t* count, VkExtensionProperties* properties) {
+        return vkEnumerateInstanceExtensionProperties(layer, count, properties);
+    }, "vkEnumerateInstanceExtensionProperties", extension);
 }
 
 }  // namespace
