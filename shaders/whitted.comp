@@ -57,7 +57,10 @@ bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
 // taken and the shadow-ray outcomes, so samples that see different things are told apart even
 // when their colours are close. Compiled out unless this is an adaptive pass.
 const bool kAdaptivePass = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
-const bool kHashing = kAdaptivePass;
+// The dense pass leaves it out too: a dense pixel's later samples feed only its mean (detection
+// never tests a pixel of a dense block again, and its neighbours read its sum, count and the hash
+// of sample 0), so that pass adds to the sum and the count alone.
+const bool kHashing = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine;
 
 // kPassShadeHits: the camera ray's hit that kPassCameraHits listed for this invocation's pixel.
 CameraHit gCameraHit;
@@ -328,7 +331,12 @@ void main() {
     // dense pass over the region one outside them.
     if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
     if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
-    if (kAdaptivePass && s > 0u) p = pixelSamples[index];
+    if (kPass == kPassAdaptiveDense) {
+        p.sum = pixelSamples[index].sum;
+        p.count = pixelSamples[index].count;
+    } else if (kAdaptivePass && s > 0u) {
+        p = pixelSamples[index];
+    }
     // Not at this sample yet, or done.
     if ((kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense) && p.count != s) return;
     // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
@@ -358,6 +366,9 @@ void main() {
         storeProbe(local.y * tile.extent.x + local.x);
     } else if (kPass == kPassImage || kPass == kPassShadeHits) {
         addToTile(local, stored);
+    } else if (kPass == kPassAdaptiveDense) {
+        pixelSamples[index].sum = p.sum + stored;
+        pixelSamples[index].count = s + 1u;
     } else {
         vec3 e = srgbEncode(c);  // refinement follows the image in layer passes too
         p.sum += stored;
