@@ -153,9 +153,14 @@ ECLAIR_CONST uint kNaiveScaledOffset = 256u;  // the former spawn offset kRayEps
 ECLAIR_CONST uint kNaiveWorldCoordinates = 512u;  // host: records in world coordinates, not camera-relative
 
 // A subgroup whose lanes' loop iterations add up to this many is reported: lavapipe ends all
-// loops of the lanes it runs in lock step once their shared count reaches 65,535, and the sum
-// of the lanes' own counts bounds that shared count from above.
+// loops of the lanes it runs in lock step once their shared count reaches 65,535. The lanes'
+// own counts miss the loop bodies lavapipe runs with every lane masked, so this sum alone can
+// let a cut-short tree through; the canary loop (instruments.glsl, loopLimiterSpent) is the
+// exact check, this one the margin for a device whose limit is not one shared count.
 ECLAIR_CONST uint kLoopGuardLimit = 60000u;
+// The canary's length, FrameUniforms::loopCanary: a loop that must run this many times and that
+// lavapipe, its limiter spent, ends after one.
+ECLAIR_CONST uint kLoopCanaryIterations = 2u;
 
 // Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
 // adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list), and
@@ -236,8 +241,13 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint sampleSeed;      // 148: scrambles the sample positions
     float aaThreshold;    // 152: adaptive: sRGB per-channel difference that refines
     uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
+    uint loopCanary;      // 160: kLoopCanaryIterations, read at run time so that no compiler unrolls the canary
+    uint pad0;            // 164
+    uint pad1;            // 168
+    uint pad2;            // 172
 };
-ECLAIR_CHECK_SIZE(FrameUniforms, 160)
+ECLAIR_CHECK_SIZE(FrameUniforms, 176)
+ECLAIR_CHECK_OFFSET(FrameUniforms, loopCanary, 160)
 ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)

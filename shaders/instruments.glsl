@@ -169,10 +169,22 @@ void storeProbe(uint slot) {
     probes[slot] = gProbe;
 }
 
+// Whether lavapipe's loop limiter ran out for this invocation: from then on every loop of it ends
+// after its first iteration, so a loop that must run twice and ran once is the proof. Called
+// after all the invocation's tracing. Its length is read from the frame, so no compiler can
+// unroll it into straight code, which the limiter would not see.
+bool loopLimiterSpent() {
+    uint iterations = 0u;
+    for (uint i = 0u; i < frame.loopCanary; ++i) ++iterations;
+    return iterations != frame.loopCanary;
+}
+
 // At the invocation's end: adds the counts to RayCounters, summed per subgroup first where the
-// device can. The loop limiter is shared by the lanes that run in lock step, and a loop iteration
-// runs when any of them needs it: the sum of the lanes' own counts bounds the shared count from
-// above (never under-reports; may refuse a render that would just have fitted).
+// device can. The loop limiter is shared by the lanes that run in lock step and counts every loop
+// body it runs, those it runs with all lanes masked too (a loop reached in a branch no lane took
+// runs once): the lanes' own counts miss those, so a subgroup is reported when its sum comes near
+// the limit or when the canary finds the limiter spent (exact: a tree cut short is never let
+// through, and the margin may refuse a render that would just have fitted).
 void reportInstruments() {
     if (kProbe) {
         uvec2 spawns = kSubgroupCounters ? subgroupAdd(gSpawnsWithin) : gSpawnsWithin;
@@ -183,12 +195,14 @@ void reportInstruments() {
     }
     if (!kLoopGuard && !kCountNodes) return;
     uint loops = gLoopIterations;
+    bool spent = kLoopGuard && loopLimiterSpent();
     uint nodes = 0u;
     for (uint c = 0u; kCountNodes && c < kTraversalClassCount; ++c) {
         nodes += gTraversalTests[c * kTraversalTestCount + kTraversalTestNode];
     }
     if (kSubgroupCounters) {
         if (kLoopGuard) loops = subgroupAdd(loops);
+        if (kLoopGuard) spent = subgroupMax(spent ? 1u : 0u) != 0u;
         if (kCountNodes) nodes = subgroupAdd(nodes);
         if (kCountNodes) gOccluderCacheHits = subgroupAdd(gOccluderCacheHits);
         for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {
@@ -198,7 +212,7 @@ void reportInstruments() {
     } else if (kLoopGuard) {
         loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
     }
-    if (kLoopGuard && loops >= kLoopGuardLimit) atomicAdd(counters.loopLimit, 1u);
+    if (kLoopGuard && (loops >= kLoopGuardLimit || spent)) atomicAdd(counters.loopLimit, 1u);
     if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
     if (kCountNodes && gOccluderCacheHits != 0u) atomicAdd(counters.occluderCacheHits, gOccluderCacheHits);
     for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {

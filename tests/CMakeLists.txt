@@ -55,6 +55,7 @@ add_executable(eclair_tests
     traversal_counts_test.cpp
     embree_bench_test.cpp
     ray_coherence_test.cpp
+    loop_limit_test.cpp
     record_texels_test.cpp
     camera_hits_test.cpp
     screen_bounds_test.cpp

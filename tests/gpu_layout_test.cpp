@@ -16,7 +16,7 @@ namespace eclair {
 namespace {
 
 TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
-    EXPECT_EQ(sizeof(gpu::FrameUniforms), 160u);
+    EXPECT_EQ(sizeof(gpu::FrameUniforms), 176u);
     EXPECT_EQ(sizeof(gpu::PixelSamples), 48u);
     EXPECT_EQ(sizeof(gpu::AdaptiveControl), 80u);
     EXPECT_EQ(sizeof(gpu::TilePush), 48u);

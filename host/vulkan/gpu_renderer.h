@@ -16,8 +16,8 @@ class GpuRenderer {
 public:
     explicit GpuRenderer(VulkanContext& context) : context_(context) {}
 
-    // Throws UnsupportedError where some invocations came near lavapipe's loop limit (the image
-    // would be wrong). With options.coherence unset and leaf batches chosen by default
+    // Throws UnsupportedError where some invocations came near lavapipe's loop limit or reached
+    // it (the image would be wrong). With options.coherence unset and leaf batches chosen by default
     // (defaultCoherence), such a render is first traced again with the former BVH walk, which
     // runs one loop iteration fewer per batch, and says so in RenderResult::notes.
     RenderResult render(const Scene& scene, const GpuRenderOptions& options = {});

@@ -177,7 +177,8 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
             .bvhNodeCount = bvhNodeCount,
             .samplesPerPixel = static_cast<gpu::uint>(samples),
             .sampleSeed = aa.seed,
-            .aaThreshold = toFloat(aa.threshold)};
+            .aaThreshold = toFloat(aa.threshold),
+            .loopCanary = gpu::kLoopCanaryIterations};
 }
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
