@@ -195,14 +195,12 @@ void reportInstruments() {
     }
     if (!kLoopGuard && !kCountNodes) return;
     uint loops = gLoopIterations;
-    bool spent = kLoopGuard && loopLimiterSpent();
     uint nodes = 0u;
     for (uint c = 0u; kCountNodes && c < kTraversalClassCount; ++c) {
         nodes += gTraversalTests[c * kTraversalTestCount + kTraversalTestNode];
     }
     if (kSubgroupCounters) {
         if (kLoopGuard) loops = subgroupAdd(loops);
-        if (kLoopGuard) spent = subgroupMax(spent ? 1u : 0u) != 0u;
         if (kCountNodes) nodes = subgroupAdd(nodes);
         if (kCountNodes) gOccluderCacheHits = subgroupAdd(gOccluderCacheHits);
         for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {
@@ -212,7 +210,9 @@ void reportInstruments() {
     } else if (kLoopGuard) {
         loops *= kWorkgroupSize * kWorkgroupSize;  // without subgroup sums: every lane alike
     }
-    if (kLoopGuard && (loops >= kLoopGuardLimit || spent)) atomicAdd(counters.loopLimit, 1u);
+    // The canary after the election: the limiter is the subgroup's, so one lane's canary reads it
+    // for all (one loop of one lane: its cost is per subgroup either way, without a reduction).
+    if (kLoopGuard && (loops >= kLoopGuardLimit || loopLimiterSpent())) atomicAdd(counters.loopLimit, 1u);
     if (kCountNodes && nodes != 0u) atomicAdd(counters.nodes, nodes);
     if (kCountNodes && gOccluderCacheHits != 0u) atomicAdd(counters.occluderCacheHits, gOccluderCacheHits);
     for (uint i = 0u; kCountNodes && i < kTraversalClassCount * kTraversalTestCount; ++i) {

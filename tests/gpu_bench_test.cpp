@@ -1,5 +1,6 @@
 // scripts/gpu-bench.sh in its --smoke mode (the bundle path, on lavapipe at 32x24) and the
-// generated scene it measures.
+// generated scene it measures; scripts/kernel-instructions.sh's usage and its refusals (a
+// counted render runs under valgrind for a minute or more: measured by hand, not here).
 #include <string>
 
 #include <gtest/gtest.h>
@@ -35,6 +36,16 @@ TEST(GpuBenchScript, SmokeRunPrintsEveryRowAndTheCropAgreesWithTheCpuReference) 
     ASSERT_NE(last, std::string::npos) << r.output;
     const std::string row = r.output.substr(last, r.output.find('\n', last) - last);
     EXPECT_NE(row.find("| 4x4: 0.000 % > 1/255"), std::string::npos) << row;
+}
+
+TEST(KernelInstructionsScript, NamesWhatIsMissingAndExitsWithStatus2) {
+    const std::string script = std::string(ECLAIR_SOURCE_DIR) + "/scripts/kernel-instructions.sh";
+    const test::RunResult usage = test::runBinary(script, "");
+    EXPECT_EQ(usage.exitCode, 2);
+    EXPECT_NE(usage.output.find("usage: kernel-instructions.sh [--eclair PATH] SCENE"), std::string::npos) << usage.output;
+    const test::RunResult missing = test::runBinary(script, "--eclair /nonexistent/eclair scene.json");
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.output.find("/nonexistent/eclair: not an executable"), std::string::npos) << missing.output;
 }
 
 }  // namespace
