@@ -174,9 +174,10 @@ void storeProbe(uint slot) {
 // after all the invocation's tracing. Its length is read from the frame, so no compiler can
 // unroll it into straight code, which the limiter would not see.
 bool loopLimiterSpent() {
+    const uint length = frame.loopCanary;
     uint iterations = 0u;
-    for (uint i = 0u; i < frame.loopCanary; ++i) ++iterations;
-    return iterations != frame.loopCanary;
+    for (uint i = 0u; i < length; ++i) ++iterations;
+    return iterations != length;
 }
 
 // At the invocation's end: adds the counts to RayCounters, summed per subgroup first where the
