@@ -42,7 +42,8 @@ TEST(KernelInstructionsScript, NamesWhatIsMissingAndExitsWithStatus2) {
     const std::string script = std::string(ECLAIR_SOURCE_DIR) + "/scripts/kernel-instructions.sh";
     const test::RunResult usage = test::runBinary(script, "");
     EXPECT_EQ(usage.exitCode, 2);
-    EXPECT_NE(usage.output.find("usage: kernel-instructions.sh [--eclair PATH] SCENE"), std::string::npos) << usage.output;
+    EXPECT_NE(usage.output.find("usage: kernel-instructions.sh [--eclair PATH] SCENE"), std::string::npos)
+        << usage.output;
     const test::RunResult missing = test::runBinary(script, "--eclair /nonexistent/eclair scene.json");
     EXPECT_EQ(missing.exitCode, 2);
     EXPECT_NE(missing.output.find("/nonexistent/eclair: not an executable"), std::string::npos) << missing.output;

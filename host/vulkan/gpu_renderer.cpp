@@ -55,12 +55,12 @@ std::array<TraversalCounts, 3> traversalOf(const gpu::RayCounters& counters) {
     return out;
 }
 
-// Throws UnsupportedError when some invocations came near the device's loop limit or reached it (checked only
-// with kSpecLoopGuard): past it the device cuts loops short and the image would be wrong.
+// Throws UnsupportedError when some invocations came near the device's loop limit or reached it
+// (checked only with kSpecLoopGuard): past it the device cuts loops short and the image would be wrong.
 void checkLoopLimit(std::uint32_t subgroups, const std::string& device) {
     if (subgroups == 0) return;
-    throw UnsupportedError(std::to_string(subgroups) + " subgroup(s) of shader invocations came near or reached " + device +
-                           "'s limit of 65,535 loop iterations, past which it cuts loops short: "
+    throw UnsupportedError(std::to_string(subgroups) + " subgroup(s) of shader invocations came near or reached " +
+                           device + "'s limit of 65,535 loop iterations, past which it cuts loops short: "
                            "the image would be wrong. Use --backend cpu, fewer area-light samples, or a smaller "
                            "max_depth");
 }
