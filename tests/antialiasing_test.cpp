@@ -271,6 +271,23 @@ TEST(SamplingParity, TilingDoesNotChangeSampledImages) {
     EXPECT_TRUE(test::vulkanContext()->takeValidationMessages().empty());
 }
 
+TEST(SamplingParity, EachAdaptiveLevelIsTimedWithinTheRender) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const Scene s = withAa(edgeScene(), AaMode::Adaptive);
+    const RenderResult r = test::renderWith(Backend::Vulkan, s);
+    if (r.adaptiveDetectSeconds < 0.0) GTEST_SKIP() << "the device cannot time compute";
+    ASSERT_EQ(r.adaptiveLevelSeconds.size(), r.adaptiveLevelPixels.size());
+    double levels = 0.0;
+    for (double seconds : r.adaptiveLevelSeconds) {
+        EXPECT_GE(seconds, 0.0);
+        levels += seconds;
+    }
+    EXPECT_GT(r.adaptiveLevelSeconds[0], 0.0) << "level 1 refines the edges";
+    EXPECT_LE(levels + r.adaptiveDetectSeconds, r.renderSeconds);
+    EXPECT_TRUE(test::renderWith(Backend::Cpu, s).adaptiveLevelSeconds.empty());
+    test::vulkanContext()->takeValidationMessages();
+}
+
 TEST(SamplingParity, LavapipeLoopLimitIsRefusedNotRenderedWrong) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     if (test::vulkanContext()->info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) GTEST_SKIP() << "not a CPU device";

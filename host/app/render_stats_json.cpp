@@ -39,7 +39,8 @@ json antialiasingJson(const Antialiasing& aa, const RenderResult& r) {
         levels.push_back({{"level", level},
                           {"target_spp", adaptiveTarget(aa, level)},
                           {"sweep_up", level > adaptiveLevels(aa) - aa.sweepUps},
-                          {"pixels", r.adaptiveLevelPixels[k]}});
+                          {"pixels", r.adaptiveLevelPixels[k]},
+                          {"refine_seconds", k < r.adaptiveLevelSeconds.size() ? json(r.adaptiveLevelSeconds[k]) : json(nullptr)}});
     }
     out["levels"] = levels;
     return out;

@@ -28,6 +28,10 @@ std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) 
             std::snprintf(text, sizeof text, " %d spp%s %llu", adaptiveTarget(aa, int(k) + 1), sweepUp ? " (sweep-up)" : "",
                           count(r.adaptiveLevelPixels[k]));
             out += text;
+            if (k < r.adaptiveLevelSeconds.size()) {
+                std::snprintf(text, sizeof text, " (%.1f ms)", r.adaptiveLevelSeconds[k] * 1e3);
+                out += text;
+            }
         }
         if (r.adaptiveDetectSeconds >= 0.0) {
             std::snprintf(text, sizeof text, "; detection and lists %.1f ms", r.adaptiveDetectSeconds * 1e3);

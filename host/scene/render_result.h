@@ -75,6 +75,8 @@ struct RenderResult {
     BvhStats bvh;               // the tree the backend traced (build time included)
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
+    // Vulkan adaptive AA: each level's refinement dispatches, from GPU timestamps (empty: not timed)
+    std::vector<double> adaptiveLevelSeconds;
     std::uint64_t bvhNodeVisits = 0;      // Vulkan with GpuRenderOptions::countNodes
     // Vulkan with GpuRenderOptions::probe: spawned rays (shadow, mirror, refracted) that start
     // within 8 and within 64 float ulps of max|P_i| of their hit point P (docs/stability.md, S5).

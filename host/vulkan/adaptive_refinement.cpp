@@ -15,14 +15,16 @@
 namespace eclair {
 namespace {
 
-// Timestamps bracketing each detection + list-building step (the refinement's overhead): query
-// 2 i at its start, 2 i + 1 at its end. Records nothing where the device cannot time compute.
-class DetectionTimer {
+// Timestamps bracketing each detection + list-building step (the refinement's overhead) and each
+// level's refinement: query 2 i at the start of detection i (0: after the base pass), 2 i + 1 at
+// its end, where level i + 1's refinement starts, which ends at query 2 i + 2. Records nothing
+// where the device cannot time compute.
+class RefinementTimer {
 public:
-    DetectionTimer(const VulkanContext& context, int levels)
+    RefinementTimer(const VulkanContext& context, int levels)
         : context_(context),
           timed_(context.limits().timestampComputeAndGraphics && context.limits().timestampPeriod > 0.0f),
-          queries_(2u * std::uint32_t(levels)) {
+          queries_(2u * std::uint32_t(levels) + 1u) {
         if (!timed_) return;
         VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
                                    .queryType = VK_QUERY_TYPE_TIMESTAMP,
@@ -40,14 +42,19 @@ public:
         if (timed_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool_.get(), query);
     }
 
-    // The bracketed steps' total, once the submit that recorded them is done.
-    double seconds() const {
+    // Once the submits that recorded them are done: the detection steps' total into
+    // adaptiveDetectSeconds, each level's refinement into adaptiveLevelSeconds.
+    void read(RenderResult& result) const {
         std::vector<std::uint64_t> ticks(queries_);
         VK_CHECK(vkGetQueryPoolResults(context_.device(), pool_.get(), 0, queries_, ticks.size() * sizeof(std::uint64_t),
                                        ticks.data(), sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-        double sum = 0.0;
-        for (std::uint32_t q = 0; q + 1 < queries_; q += 2) sum += double(ticks[q + 1] - ticks[q]);
-        return sum * double(context_.limits().timestampPeriod) * 1e-9;
+        const double toSeconds = double(context_.limits().timestampPeriod) * 1e-9;
+        double detection = 0.0;
+        for (std::uint32_t q = 0; q + 1 < queries_; q += 2) {
+            detection += double(ticks[q + 1] - ticks[q]);
+            result.adaptiveLevelSeconds.push_back(double(ticks[q + 2] - ticks[q + 1]) * toSeconds);
+        }
+        result.adaptiveDetectSeconds = detection * toSeconds;
     }
 
 private:
@@ -62,7 +69,7 @@ private:
 // and (but for the last level) detection over the refined pixels building the next list, then
 // levelDone(k) (which may submit `cmd` and begin another).
 void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasing& aa, int levels,
-                      const DetectionTimer& timer, const std::function<void(int)>& levelDone) {
+                      const RefinementTimer& timer, const std::function<void(int)>& levelDone) {
     timer.reset(cmd);
     timer.stamp(cmd, 0);
     for (const GpuBuffer* b : {&f.pixelSamples, &f.pixelLevels, &f.workLists, &f.adaptive}) computeBarrier(cmd, b->handle());
@@ -114,10 +121,10 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                 dispatchIndirect(cmd, *f.denseTracer, dense, f.adaptive.handle(), true);
             }
         }
+        timer.stamp(cmd, 2u * std::uint32_t(k));
         if (k == levels) break;
         // Barrier to ensure the refined samples are written before detection reads them.
         computeBarrier(cmd, f.pixelSamples.handle());
-        timer.stamp(cmd, 2u * std::uint32_t(k));
         gpu::TilePush detect = refine;
         detect.mode = gpu::kDetectPropagate;
         detect.nextTarget = gpu::uint(adaptiveTarget(aa, k + 1));
@@ -148,7 +155,7 @@ void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const Gp
     ensure(levels <= kMaxAdaptiveLevels, "adaptive levels fit AdaptiveControl::levelPixels");
     traceTiles(runner, frame,
                {.samples = baseSamples, .output = TileOutput::PixelSamples, .progress = progress, .passes = levels + 1});
-    const DetectionTimer timer(context, levels);
+    const RefinementTimer timer(context, levels);
     VkCommandBuffer cmd = runner.begin();
     // Without progress reports every level goes into one submit; with them, each into its own.
     recordRefinement(cmd, frame, aa, levels, timer, [&](int k) {
@@ -168,7 +175,7 @@ void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const Gp
     gpu::AdaptiveControl control{};
     frame.adaptiveReadback.read(&control, sizeof control);
     for (int k = 0; k < levels; ++k) result.adaptiveLevelPixels.push_back(control.levelPixels[k]);
-    if (timer.timed()) result.adaptiveDetectSeconds = timer.seconds();
+    if (timer.timed()) timer.read(result);
 }
 
 }  // namespace eclair

@@ -16,7 +16,7 @@
 namespace eclair {
 
 // Fills result.image, result.adaptiveLevelPixels and, where the device has compute timestamps,
-// result.adaptiveDetectSeconds. `baseSamples` is FrameUniforms::samplesPerPixel.
+// result.adaptiveDetectSeconds and result.adaptiveLevelSeconds. `baseSamples` is FrameUniforms::samplesPerPixel.
 void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const GpuFrame& frame, const Antialiasing& aa,
                    std::uint32_t baseSamples, RenderResult& result, const RenderProgressCallback* progress = nullptr);
 
