@@ -1,8 +1,9 @@
 #version 450
 // adaptive_args.comp — one invocation: turns the count of the work list just built into the
-// indirect dispatch over it (64 items per workgroup, split over y beyond 65,535 groups), records
-// the count for the statistics, and empties the other list for the next detection pass; at level
-// 1 also the dense pass's dispatch (a workgroup per dense block, or the region's tiles).
+// indirect dispatches over it (64 invocations per workgroup, one an item, or kSampleLanes an item
+// for the refinement; split over y beyond 65,535 groups), records the count for the statistics,
+// and empties the other list for the next detection pass; at level 1 also the dense pass's
+// dispatch (a workgroup per dense block, or the region's tiles).
 #extension GL_GOOGLE_include_directive : require
 
 #include "scene_buffers.glsl"
@@ -16,6 +17,11 @@ void main() {
     adaptive.dispatchX = list.x;
     adaptive.dispatchY = list.y;
     adaptive.dispatchZ = 1u;
+    // The refinement's lanes: kSampleLanes per listed pixel, each tracing one of its samples.
+    uvec2 lanes = overList((count * kSampleLanes + kListGroupSize - 1u) / kListGroupSize);
+    adaptive.refineDispatchX = lanes.x;
+    adaptive.refineDispatchY = lanes.y;
+    adaptive.refineDispatchZ = 1u;
     if (tile.level >= 1u && tile.level <= 8u) adaptive.levelPixels[tile.level - 1u] = count;
     if (tile.level == 1u) {
         // Level 1's dense pass: a workgroup per listed dense block, or, where half the region's

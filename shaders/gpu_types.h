@@ -112,7 +112,8 @@ ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how co
 ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their light's cached occluder first
 ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives fetched as texels
 ECLAIR_CONST uint kSpecPlanes = 29u;          // bool: the scene has planes (their loops run masked on lavapipe)
-ECLAIR_CONST uint kSpecCount = 30u;
+ECLAIR_CONST uint kSpecSampleLanes = 30u;     // uint: adaptive refinement: lanes that trace one pixel's consecutive samples (1: one)
+ECLAIR_CONST uint kSpecCount = 31u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
 // 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl);
 // shadow rays' walks test the leaves they enter in batches, not in the node step that enters
@@ -415,7 +416,7 @@ ECLAIR_CHECK_OFFSET(PixelSamples, count, 12)
 ECLAIR_CHECK_OFFSET(PixelSamples, hash, 28)
 ECLAIR_CHECK_OFFSET(PixelSamples, flags, 44)
 
-// Adaptive work-list counts and the indirect dispatch over the current list, 64 bytes.
+// Adaptive work-list counts and the indirect dispatches over the current list, 96 bytes.
 ECLAIR_STRUCT(AdaptiveControl) {
     uint listCount[2];    //  0: items in work list 0 and 1
     uint denseBlocks;     //  8: dense blocks the base detection listed (after both work lists)
@@ -429,12 +430,17 @@ ECLAIR_STRUCT(AdaptiveControl) {
     uint denseDispatchY;  // 68
     uint denseDispatchZ;  // 72
     uint pad3;            // 76
+    uint refineDispatchX; // 80: a VkDispatchIndirectCommand of the refinement: kSampleLanes invocations per listed pixel
+    uint refineDispatchY; // 84
+    uint refineDispatchZ; // 88
+    uint pad4;            // 92
 };
-ECLAIR_CHECK_SIZE(AdaptiveControl, 80)
+ECLAIR_CHECK_SIZE(AdaptiveControl, 96)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseBlocks, 8)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseByRegion, 12)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatchX, 64)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, refineDispatchX, 80)
 
 // One camera ray of kPassCameraHits that hit, 48 bytes: its direction and closest hit, as
 // kPassShadeHits takes them up, and the pixel's slot in the tile (y * extent.x + x).
@@ -562,7 +568,8 @@ ECLAIR_STRUCT(TilePush) {
                          //     coprime to the rows (frame_plan.h, groupRowStride); 0 or 1: in order
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
-    uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces
+    uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces (refinement: the first of
+                         //     its pixel's kSampleLanes consecutive samples, the invocation's lane adds)
     uint nextTarget;     // 36: propagation: the samples of the level the list is built for
     uint denseSpp;       // 40: adaptive: a dense block's pixels' samples (0: no dense blocks)
     uint levelTarget;    // 44: refinement: the level's samples for a pixel outside dense blocks

@@ -40,6 +40,7 @@ const bool kSpeculativeLeaves = (kCoherence & kCoherenceSpeculativeLeaves) != 0u
 layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
 layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
 layout(constant_id = kSpecPlanes) const bool kPlanes = true;
+layout(constant_id = kSpecSampleLanes) const uint kSampleLanes = 1u;
 
 layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };

@@ -13,6 +13,7 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_vote : require    // packet_traversal.glsl
 #extension GL_KHR_shader_subgroup_ballot : require  // packet_traversal.glsl
+#extension GL_KHR_shader_subgroup_shuffle : require  // refinement's sample lanes (kSampleLanes)
 
 #include "instruments.glsl"
 #include "path_signature.h"
@@ -64,6 +65,8 @@ const bool kHashing = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine
 
 // kPassShadeHits: the camera ray's hit that kPassCameraHits listed for this invocation's pixel.
 CameraHit gCameraHit;
+// kPassAdaptiveRefine: which of its pixel's kSampleLanes consecutive samples this invocation traces.
+uint gSampleLane = 0u;
 void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
@@ -251,7 +254,14 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         return true;
     }
     if (kPass == kPassAdaptiveRefine) {
-        uint item = listGroup() * kListGroupSize + gl_LocalInvocationIndex;
+        // kSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each: the
+        // rays of one pixel's samples go down the BVH together where those of pixels along an
+        // edge, or scattered over the image, part. Counted by subgroup so that a pixel's lanes
+        // share one (the host keeps kSampleLanes a divisor of the subgroup size).
+        uint lane = kSampleLanes > 1u ? gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID : gl_LocalInvocationIndex;
+        uint slot = listGroup() * kListGroupSize + lane;
+        uint item = slot / kSampleLanes;
+        gSampleLane = slot % kSampleLanes;
         if (item >= adaptive.listCount[tile.listIn]) return false;
         uint packed = workLists[workListSlot(tile.listIn, item)];
         pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
@@ -317,14 +327,37 @@ void traceCameraHit(vec2 film, uvec2 local) {
     reportRayCounts(RayCounts(uvec3(1u, 0u, 0u), 0u));
 }
 
-// Each invocation traces one sample, tile.sampleIndex, of its pixel and adds it to what the
-// earlier dispatches gathered: one dispatch per sample index keeps every invocation's ray tree
-// small (see kLoopGuard) and the sums in ascending sample order, whatever the lists' order.
+// kPassAdaptiveRefine with kSampleLanes > 1: the samples of a pixel's lanes added to it in
+// ascending sample order, as one dispatch per sample index adds them (the same sums, bit for bit),
+// and stored by its first lane. Every lane of the pixel runs the loop (the shuffles read its
+// lanes); `traced` is false where a lane had no sample to trace (the pixel had it, or the level
+// wants no more).
+void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c, uint hash) {
+    const uint first = gl_SubgroupInvocationID - gSampleLane;
+    const vec3 e = srgbEncode(c);
+    for (uint k = 0u; k < kSampleLanes; ++k) {
+        uint from = first + k;
+        if (!subgroupShuffle(traced, from)) continue;  // the same for every lane of the pixel
+        vec3 laneStored = subgroupShuffle(stored, from), laneSrgb = subgroupShuffle(e, from);
+        uint laneHash = subgroupShuffle(hash, from);
+        p.sum += laneStored;
+        p.count = tile.sampleIndex + k + 1u;
+        p.srgbSum += laneSrgb;
+        p.srgbSquares += laneSrgb * laneSrgb;
+        if (laneHash != p.hash) p.flags |= kPixelHashMismatch;
+    }
+    if (gSampleLane == 0u) pixelSamples[index] = p;
+}
+
+// Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement: sample
+// tile.sampleIndex + gSampleLane) and adds it to what the earlier dispatches gathered: one sample
+// per invocation keeps every invocation's ray tree small (see kLoopGuard), one dispatch per sample
+// index (per kSampleLanes of them) the sums in ascending sample order, whatever the lists' order.
 void main() {
     clearOccluderCache();
     uvec2 pixel, local;
     if (!assignment(pixel, local)) return;
-    const uint s = tile.sampleIndex;
+    const uint s = tile.sampleIndex + gSampleLane;
     const uint index = pixel.y * frame.width + pixel.x;
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
     // One word first (lavapipe loads lane by lane): the lists skip a pixel of a dense block, the
@@ -334,36 +367,45 @@ void main() {
     if (kPass == kPassAdaptiveDense) {
         p.sum = pixelSamples[index].sum;
         p.count = pixelSamples[index].count;
-    } else if (kAdaptivePass && s > 0u) {
+    } else if (kPass == kPassAdaptiveRefine || (kAdaptivePass && s > 0u)) {  // (lane 0 of a refined pixel may be at 0)
         p = pixelSamples[index];
     }
-    // Not at this sample yet, or done.
-    if ((kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense) && p.count != s) return;
+    // Not at this sample yet, or done (the refinement: a pixel not due for these lanes' samples;
+    // every lane of a pixel decides alike).
+    if (kPass == kPassAdaptiveRefine &&
+        (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + kSampleLanes)) return;
+    if (kPass == kPassAdaptiveDense && p.count != s) return;
     // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
     // another from the lists, to the level's target.
-    if (kPass == kPassAdaptiveRefine && s >= tile.levelTarget) return;
+    if (kPass == kPassAdaptiveRefine && p.count >= tile.levelTarget) return;
+    // A refinement lane traces its sample where the pixel has those before it and the level wants it.
+    const bool traces = kPass != kPassAdaptiveRefine || (s >= p.count && s < tile.levelTarget);
 
     RayCounts rays = RayCounts(uvec3(0u), 0u);
-    vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
-    if (kPass == kPassCameraHits) {
-        traceCameraHit(vec2(pixel) + offset, local);
-        return;
-    }
     uint hash = 0u;
-    vec3 layer;
-    recordTreeFor(pixel, s);
-    vec3 c = traceCameraRay(vec2(pixel) + offset, rays, hash, layer);
-    storeRecordedTree();
-    if (kSampling) {
-        vec3 clamped = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
-        // A clamped sample's terms are scaled as the clamp scaled it, so the layers still sum to it.
-        if (kLayer <= kLayerBackground) layer *= mix(vec3(1.0f), clamped / c, greaterThan(c, clamped));
-        c = clamped;
+    vec3 c = vec3(0.0f), layer = vec3(0.0f);
+    if (traces) {
+        vec2 offset = kSampling ? sampleOffset(pixel, s, frame.sampleSeed) : vec2(0.5f);
+        if (kPass == kPassCameraHits) {
+            traceCameraHit(vec2(pixel) + offset, local);
+            return;
+        }
+        recordTreeFor(pixel, s);
+        c = traceCameraRay(vec2(pixel) + offset, rays, hash, layer);
+        storeRecordedTree();
+        if (kSampling) {
+            vec3 clamped = clamp(c, 0.0f, 1.0f);  // the display-referred box-filter average
+            // A clamped sample's terms are scaled as the clamp scaled it, so the layers still sum to it.
+            if (kLayer <= kLayerBackground) layer *= mix(vec3(1.0f), clamped / c, greaterThan(c, clamped));
+            c = clamped;
+        }
     }
     const vec3 stored = kLayerPass ? layer : c;  // what the image accumulates
 
     if (kProbe) {
         storeProbe(local.y * tile.extent.x + local.x);
+    } else if (kPass == kPassAdaptiveRefine && kSampleLanes > 1u) {
+        addLaneSamples(p, index, traces, stored, c, hash);
     } else if (kPass == kPassImage || kPass == kPassShadeHits) {
         addToTile(local, stored);
     } else if (kPass == kPassAdaptiveDense) {

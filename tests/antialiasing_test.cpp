@@ -1,5 +1,6 @@
 // antialiasing_test.cpp — sample positions, uniform supersampling and adaptive refinement on
 // both backends, and lavapipe's loop limit refused rather than rendered wrong.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -258,6 +259,34 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
     ImageComparison c = compareImages(gpu.image, cpu.image);
     std::cout << "[ parity   ] adaptive showcase: " << c.summary() << "\n";
     EXPECT_TRUE(c.passes({})) << c.summary();
+}
+
+// The refinement's sample lanes (GpuRenderOptions::sampleLanes) trace a pixel's consecutive
+// samples side by side in one dispatch and add them in ascending order: the image, the levels'
+// lists and the rays are those of one dispatch per sample index, bit for bit, for base samples
+// that do (2) and do not (1, 3) start at a multiple of the lanes.
+TEST(SamplingParity, SampleLanesGiveTheImageOfOneDispatchPerSampleBitForBit) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    const DeviceInfo& device = test::vulkanContext()->info();
+    if (!device.subgroupShuffle || device.subgroupSize < 2) GTEST_SKIP() << "no subgroup shuffles";
+    GpuRenderer renderer(*test::vulkanContext());
+    Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
+    s.width = 80;
+    s.height = 60;
+    s = withAa(s, AaMode::Adaptive);
+    for (int base : {2, 1, 3}) {
+        s.render.aa.baseSpp = base;
+        const RenderResult one = renderer.render(s, {.sampleLanes = 1});
+        ASSERT_GT(one.adaptiveLevelPixels.at(1), 0u) << "a second level refines";
+        for (std::uint32_t lanes = 2; lanes <= std::min(8u, device.subgroupSize); lanes *= 2) {
+            const RenderResult r = renderer.render(s, {.sampleLanes = lanes});
+            EXPECT_EQ(r.image.pixels, one.image.pixels) << "base " << base << ", " << lanes << " lanes";
+            EXPECT_EQ(r.adaptiveLevelPixels, one.adaptiveLevelPixels) << "base " << base << ", " << lanes << " lanes";
+            EXPECT_EQ(r.rays.camera, one.rays.camera) << "base " << base << ", " << lanes << " lanes";
+            EXPECT_EQ(r.rays.total(), one.rays.total()) << "base " << base << ", " << lanes << " lanes";
+        }
+    }
+    EXPECT_TRUE(test::vulkanContext()->takeValidationMessages().empty());
 }
 
 TEST(SamplingParity, TilingDoesNotChangeSampledImages) {

@@ -247,7 +247,10 @@ TEST_F(Cli, BenchAaRefusesBadAdaptiveSettingsBeforeRendering) {
     std::string scene = write("ok.json", kSmallScene);
     RunResult r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:x:32");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("--adaptive \"2:x:32\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE]]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--adaptive \"2:x:32\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES]]]"), std::string::npos) << r.output;
+    r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:32:2:1:65");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("LANES 1 to 64"), std::string::npos) << r.output;
     r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:48");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("max_spp must be a power of 2"), std::string::npos) << r.output;

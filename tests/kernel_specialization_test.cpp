@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scene/errors.h"
 #include "test_support.h"
 #include "vulkan/gpu_scene.h"
 #include "vulkan/kernel_specialization.h"
@@ -128,6 +129,39 @@ TEST(KernelSpecialization, WalksBatchTheirLeavesOnCpuDevicesInLargeScenesOnly) {
     EXPECT_EQ(coherenceOf(large, {.coherence = 0u}, lavapipe), 0u);  // an explicit choice stands
     EXPECT_EQ(coherenceOf(small, {.coherence = gpu::kCoherenceClosestLeafBatches}, lavapipe),
               gpu::kCoherenceClosestLeafBatches);
+}
+
+// The refinement's sample lanes: 8 by default where subgroups of 8 or more can shuffle, the
+// subgroup's size where it is smaller, 1 without shuffles; a request the device cannot honour is
+// refused by name, not traced with lanes split over subgroups.
+TEST(KernelSpecialization, SampleLanesFitTheDevicesSubgroups) {
+    const DeviceInfo lavapipe{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = true, .subgroupSize = 8};
+    const DeviceInfo nvidia{.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, .subgroupShuffle = true, .subgroupSize = 32};
+    const DeviceInfo narrow{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = true, .subgroupSize = 4};
+    const DeviceInfo noShuffle{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = false, .subgroupSize = 8};
+    const DeviceInfo odd{.type = VK_PHYSICAL_DEVICE_TYPE_OTHER, .subgroupShuffle = true, .subgroupSize = 12};
+    EXPECT_EQ(sampleLanesFor({}, lavapipe), kDefaultSampleLanes);
+    EXPECT_EQ(sampleLanesFor({}, nvidia), kDefaultSampleLanes);
+    EXPECT_EQ(sampleLanesFor({}, narrow), 4u);
+    EXPECT_EQ(sampleLanesFor({}, noShuffle), 1u);
+    EXPECT_EQ(sampleLanesFor({}, odd), 1u);
+    EXPECT_EQ(sampleLanesFor({.sampleLanes = 32u}, nvidia), 32u);
+    EXPECT_EQ(sampleLanesFor({.sampleLanes = 1u}, noShuffle), 1u);
+    for (std::uint32_t bad : {0u, 3u, 16u}) {
+        EXPECT_THROW(sampleLanesFor({.sampleLanes = bad}, lavapipe), UnsupportedError) << bad;
+    }
+    EXPECT_THROW(sampleLanesFor({.sampleLanes = 2u}, noShuffle), UnsupportedError);
+    try {
+        sampleLanesFor({.sampleLanes = 16u}, lavapipe);
+    } catch (const UnsupportedError& e) {
+        EXPECT_NE(std::string(e.what()).find("sample lanes 16"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("subgroup size (8)"), std::string::npos) << e.what();
+    }
+    // The refiner and adaptive_args.comp (the lists' pipeline) read the same value.
+    const Scene s = sphereScene(R"({"mode": "adaptive"})");
+    const PipelineSpecializations p = pipelineSpecializations(s, {.sampleLanes = 4u}, lavapipe);
+    EXPECT_EQ(p.refiner[gpu::kSpecSampleLanes], 4u);
+    EXPECT_EQ(p.lists[gpu::kSpecSampleLanes], 4u);
 }
 
 }  // namespace

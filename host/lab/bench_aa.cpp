@@ -63,14 +63,17 @@ ErrorMetrics measure(const Image& test, const Image& reference) {
 struct Run {
     std::string mode, setting;
     Antialiasing aa;
+    std::optional<std::uint32_t> sampleLanes;  // GpuRenderOptions::sampleLanes; unset: the renderer's default
 };
 
 struct Row {
     Run run;
     double ms = 0, detectMs = -1, meanSpp = 0;
+
     std::uint64_t cameraRays = 0, totalRays = 0;
     double listedFraction = -1;  // adaptive: share of the pixels the base pass listed
     ErrorMetrics error;
+    std::string levelMs;  // adaptive, where the device times compute: each level's refinement, "63.1/12.7/..."
 };
 
 Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = true) {
@@ -85,24 +88,30 @@ Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = tr
                             ", sweep " + std::to_string(sweepUps) + (dense ? "" : ", dense off"), aa};
 }
 
-// "BASE:INVERSE:MAX[:SWEEP[:DENSE]]" -> an adaptive run; throws SceneError naming the option on a bad value.
+// "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES]]]" -> an adaptive run; throws SceneError naming the
+// option on a bad value.
 Run parseAdaptiveSetting(const std::string& text) {
-    // Three to five whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
-    // the fifth, DENSE, is 0 or 1.
+    // Three to six whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
+    // the fifth, DENSE, is 0 or 1; the sixth, LANES, 1 to 64 (the device decides which it takes).
     std::vector<int> fields;
     for (const std::string_view field : splitFields(text, ':')) {
         const std::optional<long long> v = wholeInteger(field);
         fields.push_back(v && *v >= 0 && *v <= (1 << 20) ? int(*v) : -1);
     }
-    const bool valid = fields.size() >= 3 && fields.size() <= 5 && std::ranges::find(fields, -1) == fields.end();
-    if (!valid || fields[1] < 1 || (fields.size() == 5 && fields[4] > 1)) {
-        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE]], integers, INVERSE in [1, 1048576], "
-                         "DENSE 0 or 1, e.g. 2:32:32:2 (threshold 1/32) or 2:32:32:2:0 (dense blocks off)");
+    const bool valid = fields.size() >= 3 && fields.size() <= 6 && std::ranges::find(fields, -1) == fields.end();
+    if (!valid || fields[1] < 1 || (fields.size() >= 5 && fields[4] > 1) || (fields.size() == 6 && (fields[5] < 1 || fields[5] > 64))) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES]]], integers, INVERSE in [1, 1048576], "
+                         "DENSE 0 or 1, LANES 1 to 64, e.g. 2:32:32:2 (threshold 1/32), 2:32:32:2:0 (dense blocks off) or "
+                         "2:32:32:2:1:1 (one sample lane per pixel)");
     }
     const int base = fields[0], inverse = fields[1], maxSpp = fields[2];
     const int sweepUps = fields.size() >= 4 ? fields[3] : Antialiasing{}.sweepUps;
     const bool dense = fields.size() == 5 ? fields[4] == 1 : Antialiasing{}.denseBlocks;
     Run run = adaptiveRun(base, inverse, maxSpp, sweepUps, dense);
+    if (fields.size() == 6) {
+        run.sampleLanes = std::uint32_t(fields[5]);
+        run.setting += ", lanes " + std::to_string(fields[5]);
+    }
     if (const std::string problem = antialiasingProblem(run.aa); !problem.empty()) {
         throw SceneError("--adaptive \"" + text + "\": " + problem);
     }
@@ -112,7 +121,8 @@ Run parseAdaptiveSetting(const std::string& text) {
 // An adaptive run's family: the settings a threshold sweep keeps ("adaptive b2 m32 s0").
 std::string familyOf(const Run& run) {
     return "adaptive b" + std::to_string(run.aa.baseSpp) + " m" + std::to_string(run.aa.maxSpp) + " s" +
-           std::to_string(run.aa.sweepUps) + (run.aa.denseBlocks ? "" : " nd");
+           std::to_string(run.aa.sweepUps) + (run.aa.denseBlocks ? "" : " nd") +
+           (run.sampleLanes ? " l" + std::to_string(*run.sampleLanes) : "");
 }
 
 std::vector<Run> sweep(const std::vector<std::string>& adaptive, std::vector<int> uniformSpp) {
@@ -231,7 +241,7 @@ int runAaBench(const AaBenchOptions& o) {
     fs::create_directories(o.outDir);
     std::ofstream csv(fs::path(o.outDir) / "aa-report.csv");
     csv << "scene,mode,setting,mean_spp,camera_rays,total_rays,ms,detect_ms,rmse,psnr_srgb,max_error_srgb,pct_over_1_255,"
-           "pct_listed_by_base,mrays_per_s\n";
+           "pct_listed_by_base,mrays_per_s,level_ms\n";
     std::ostringstream corpus;  // one line per scene: the default against uniform 16
     std::ostringstream md;
     md << "Machine: " << describeMachine() << "; Vulkan device: " << context.info().name << " ("
@@ -248,35 +258,41 @@ int runAaBench(const AaBenchOptions& o) {
         const std::string name = fs::path(path).stem().string();
         md << "\n### " << name << "\n\nReference: mean of two uniform " << o.referenceSpp
            << "-spp renders (" << 2 * o.referenceSpp << " spp); its estimated RMSE " << general(referenceRmse)
-           << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | Mrays/s | listed by base | detect ms | RMSE | PSNR dB | max err | > 1/255 |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | Mrays/s | listed by base | detect ms | levels ms | RMSE | PSNR dB | max err | > 1/255 |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::vector<Row> rows;
         for (const Run& run : runs) {
             SceneOverrides antialiasing;
             antialiasing.setAntialiasing(run.aa);
             Scene s = withOverrides(scene, antialiasing);
             s.render.aa.denseBlocks = run.aa.denseBlocks;  // not a scene or command-line setting
-            RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s); });
+            const GpuRenderOptions options{.sampleLanes = run.sampleLanes};
+            RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s, options); });
             const double pixels = double(s.width) * double(s.height);
             Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3, double(best.rays.camera) / pixels,
                     best.rays.camera, best.rays.total(),
                     best.adaptiveLevelPixels.empty() ? -1.0 : double(best.adaptiveLevelPixels[0]) / pixels,
                     measure(best.image, reference)};
+            for (double seconds : best.adaptiveLevelSeconds) {
+                row.levelMs += (row.levelMs.empty() ? "" : "/") + fixed(seconds * 1e3, 1);
+            }
             const double mrays = double(row.totalRays) / (row.ms * 1e3);
             rows.push_back(row);
             csv << name << "," << run.mode << ",\"" << run.setting << "\"," << row.meanSpp << "," << row.cameraRays << ","
                 << row.totalRays << "," << row.ms << "," << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "") << ","
                 << row.error.rmse << "," << row.error.psnr << "," << row.error.maxError << ","
                 << 100.0 * row.error.fractionOver1 << "," << (row.listedFraction >= 0 ? fixed(100.0 * row.listedFraction, 2) : "")
-                << "," << mrays << "\n";
+                << "," << mrays << "," << row.levelMs << "\n";
             md << "| " << run.mode << " | " << run.setting << " | " << fixed(row.meanSpp, 2) << " | " << row.cameraRays
                << " | " << row.totalRays << " | " << fixed(row.ms, 1) << " | " << fixed(mrays, 2) << " | "
                << (row.listedFraction >= 0 ? fixed(100.0 * row.listedFraction, 1) + " %" : "-") << " | "
-               << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "-") << " | " << general(row.error.rmse) << " | "
+               << (row.detectMs >= 0 ? fixed(row.detectMs, 2) : "-") << " | " << (row.levelMs.empty() ? "-" : row.levelMs)
+               << " | " << general(row.error.rmse) << " | "
                << fixed(row.error.psnr, 1) << " | " << fixed(row.error.maxError, 3) << " | "
                << fixed(100.0 * row.error.fractionOver1, 2) << " % |\n";
-            std::fprintf(stderr, "bench-aa: %s %s %s: %.1f ms, RMSE %.3g\n", name.c_str(), run.mode.c_str(),
-                         run.setting.c_str(), row.ms, row.error.rmse);
+            std::fprintf(stderr, "bench-aa: %s %s %s: %.1f ms%s%s, RMSE %.3g\n", name.c_str(), run.mode.c_str(),
+                         run.setting.c_str(), row.ms, row.levelMs.empty() ? "" : " (levels ", 
+                         row.levelMs.empty() ? "" : (row.levelMs + " ms)").c_str(), row.error.rmse);
         }
 
         // The targets: adaptive against uniform 16 spp.
@@ -291,7 +307,7 @@ int runAaBench(const AaBenchOptions& o) {
             if (r.run.mode != "adaptive") continue;
             const Antialiasing d{};
             if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp &&
-                r.run.aa.sweepUps == d.sweepUps) {
+                r.run.aa.sweepUps == d.sweepUps && !r.run.sampleLanes) {
                 (r.run.aa.denseBlocks ? defaults : withoutDense) = &r;
             }
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;

@@ -105,11 +105,15 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         const int target = adaptiveTarget(aa, k);
         gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp,
                              .levelTarget = gpu::uint(target)};
-        for (int s = aa.baseSpp; s < target; ++s) {
-            // Barrier to ensure the previous sample's sums are written before this one adds.
-            if (s > aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
+        // Each dispatch traces sample indices [s, s + sampleLanes) of the pixels due for them, a
+        // lane each: the pixel's first lanes idle where it already has those samples.
+        const int lanes = int(f.sampleLanes);
+        const int first = aa.baseSpp / lanes * lanes;
+        for (int s = first; s < target; s += lanes) {
+            // Barrier to ensure the previous samples' sums are written before these add.
+            if (s != first) computeBarrier(cmd, f.pixelSamples.handle());
             refine.sampleIndex = gpu::uint(s);
-            dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle());
+            dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle(), ListDispatch::SampleLanes);
         }
         if (k == 1 && denseSpp != 0) {
             gpu::TilePush dense = refine;  // over the region: rows spread as traceTiles spreads them
@@ -118,7 +122,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                 // Barrier to ensure the previous dispatch's sums are written before this one adds.
                 computeBarrier(cmd, f.pixelSamples.handle());
                 dense.sampleIndex = gpu::uint(s);
-                dispatchIndirect(cmd, *f.denseTracer, dense, f.adaptive.handle(), true);
+                dispatchIndirect(cmd, *f.denseTracer, dense, f.adaptive.handle(), ListDispatch::DenseBlocks);
             }
         }
         timer.stamp(cmd, 2u * std::uint32_t(k));
@@ -128,7 +132,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         gpu::TilePush detect = refine;
         detect.mode = gpu::kDetectPropagate;
         detect.nextTarget = gpu::uint(adaptiveTarget(aa, k + 1));
-        dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle());
+        dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle(), ListDispatch::Items);
         levelDone(k);
     }
 }

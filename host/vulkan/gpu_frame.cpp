@@ -186,6 +186,7 @@ GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const Gp
     makeScene(context, runner, data, *this);
     makeRecordTexels(context, *this);
     makePipelines(context, specializations, pipelineCacheDirectory, *this);
+    sampleLanes = std::max<gpu::uint>(1u, specializations.refiner[gpu::kSpecSampleLanes]);
 }
 
 void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {

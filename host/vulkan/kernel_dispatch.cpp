@@ -24,9 +24,11 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
 }
 
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
-                      bool denseBlocks) {
-    dispatchIndirectAt(cmd, p, push, args,
-                       denseBlocks ? offsetof(gpu::AdaptiveControl, denseDispatchX) : offsetof(gpu::AdaptiveControl, dispatchX));
+                      ListDispatch over) {
+    VkDeviceSize offset = offsetof(gpu::AdaptiveControl, dispatchX);
+    if (over == ListDispatch::SampleLanes) offset = offsetof(gpu::AdaptiveControl, refineDispatchX);
+    if (over == ListDispatch::DenseBlocks) offset = offsetof(gpu::AdaptiveControl, denseDispatchX);
+    dispatchIndirectAt(cmd, p, push, args, offset);
 }
 
 void dispatchIndirectAt(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,

@@ -17,10 +17,13 @@ std::uint32_t groupsFor(std::uint32_t n);
 void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, std::uint32_t x,
               std::uint32_t y);
 
-// Over the work list just built: the arguments adaptive_args.comp wrote into AdaptiveControl
-// (`denseBlocks`: over the dense blocks, AdaptiveControl::denseDispatchX).
+// Which of the dispatches adaptive_args.comp wrote into AdaptiveControl: an invocation per item
+// of the work list just built, kSampleLanes per item (the refinement), or a workgroup per dense block.
+enum class ListDispatch { Items, SampleLanes, DenseBlocks };
+
+// Over the work list just built, with the arguments adaptive_args.comp wrote for `over`.
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
-                      bool denseBlocks = false);
+                      ListDispatch over);
 
 // Over the VkDispatchIndirectCommand at `offset` in `args` (CameraHitHead: offset 0).
 void dispatchIndirectAt(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,

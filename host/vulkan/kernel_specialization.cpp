@@ -11,6 +11,31 @@ SceneFeatures kernelFeatures(const Scene& scene, const GpuRenderOptions& options
     return options.specialise ? deriveFeatures(scene) : SceneFeatures::all();
 }
 
+namespace {
+
+bool powerOfTwo(std::uint32_t n) { return n != 0 && (n & (n - 1)) == 0; }
+
+// Lanes of one pixel live in one subgroup and a workgroup's 64 invocations hold whole pixels.
+bool fitsSubgroups(std::uint32_t lanes, const DeviceInfo& device) {
+    return powerOfTwo(lanes) && lanes <= 64 && device.subgroupShuffle && powerOfTwo(device.subgroupSize) &&
+           device.subgroupSize <= 64 && device.subgroupSize % lanes == 0;
+}
+
+}  // namespace
+
+std::uint32_t sampleLanesFor(const GpuRenderOptions& options, const DeviceInfo& device) {
+    if (!options.sampleLanes) {
+        const std::uint32_t lanes = std::min(kDefaultSampleLanes, device.subgroupSize);
+        return fitsSubgroups(lanes, device) ? lanes : 1;
+    }
+    const std::uint32_t lanes = *options.sampleLanes;
+    if (lanes == 1 || fitsSubgroups(lanes, device)) return lanes;
+    throw UnsupportedError("sample lanes " + std::to_string(lanes) +
+                           ": the adaptive refinement's lanes per pixel must be a power of two dividing the device's "
+                           "subgroup size (" + std::to_string(device.subgroupSize) + (device.subgroupShuffle ? "" : ", and it has no subgroup shuffles") +
+                           "); 1 traces a sample index per dispatch");
+}
+
 SpecializationValues specializationFor(const SceneFeatures& f, const RenderSettings& render,
                                        const GpuRenderOptions& options, const DeviceInfo& device, gpu::uint pass) {
     const unsigned stack = stackSizeFor(render.maxDepth);
@@ -51,6 +76,7 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecCoherence] =
         device.subgroupVote ? coherence : coherence & ~(gpu::kCoherencePacket | gpu::kCoherenceSpeculativeLeaves);
     values[gpu::kSpecOccluderCache] = options.occluderCache;
+    values[gpu::kSpecSampleLanes] = sampleLanesFor(options, device);  // the refiner's and adaptive_args.comp's
     if (options.recordTree) {
         values[gpu::kSpecRecordTree] = 1;
         values[gpu::kSpecRecordPixel] = gpu::uint(options.recordTree->y) << 16 | gpu::uint(options.recordTree->x);

@@ -124,6 +124,9 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         const VkSubgroupFeatureFlags vote = VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT;
         info.subgroupVote = (subgroup.supportedOperations & vote) == vote &&
                             (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
+        info.subgroupShuffle = (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT) != 0 &&
+                               (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
+        info.subgroupSize = std::max(1u, subgroup.subgroupSize);
     } else {
         info.driver = "driver version " + std::to_string(basic.driverVersion);
     }
