@@ -200,6 +200,7 @@ TEST_P(Sampling, DenseBlocksGetExactlyUniform16sSamples) {
     RenderResult adaptive = render(s);
     ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), 4u);
     EXPECT_EQ(adaptive.adaptiveLevelPixels[0], pixels) << "every pixel listed, every block dense";
+    EXPECT_EQ(adaptive.adaptiveDenseBlocks, 5u * 5u) << "40 x 36: 5 x 5 blocks, the last row 4 pixels high";
     EXPECT_EQ(adaptive.adaptiveLevelPixels[1] + adaptive.adaptiveLevelPixels[2] + adaptive.adaptiveLevelPixels[3], 0u)
         << "every pixel at its 16 samples after level 1, and no further";
     EXPECT_EQ(adaptive.rays.camera, 16 * pixels);
@@ -224,6 +225,7 @@ TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
     s.render.aa.denseBlocks = false;
     RenderResult without = render(s);
     EXPECT_EQ(with.adaptiveLevelPixels, without.adaptiveLevelPixels);
+    EXPECT_EQ(with.adaptiveDenseBlocks, 0u);
     EXPECT_EQ(with.rays.camera, without.rays.camera);
     EXPECT_EQ(with.image.pixels, without.image.pixels);
 }
@@ -256,6 +258,9 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
         double a = double(gpu.adaptiveLevelPixels[k]), b = double(cpu.adaptiveLevelPixels[k]);
         EXPECT_LE(std::abs(a - b), 0.005 * b + 2) << "level " << k + 1 << ": " << a << " vs " << b;
     }
+    const double gpuDense = double(gpu.adaptiveDenseBlocks), cpuDense = double(cpu.adaptiveDenseBlocks);
+    EXPECT_GT(cpuDense, 0.0) << "the showcase's glass and shadows make dense blocks";
+    EXPECT_LE(std::abs(gpuDense - cpuDense), 0.02 * cpuDense + 1) << gpuDense << " vs " << cpuDense << " dense blocks";
     ImageComparison c = compareImages(gpu.image, cpu.image);
     std::cout << "[ parity   ] adaptive showcase: " << c.summary() << "\n";
     EXPECT_TRUE(c.passes({})) << c.summary();

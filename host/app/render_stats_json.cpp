@@ -43,6 +43,7 @@ json antialiasingJson(const Antialiasing& aa, const RenderResult& r) {
                           {"refine_seconds", k < r.adaptiveLevelSeconds.size() ? json(r.adaptiveLevelSeconds[k]) : json(nullptr)}});
     }
     out["levels"] = levels;
+    out["dense_blocks"] = r.adaptiveDenseBlocks;
     return out;
 }
 

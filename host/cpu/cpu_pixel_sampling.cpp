@@ -248,6 +248,7 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
                     for (int x = x0; x < x1; ++x) listed += at(x, y).level == 1;
                 }
                 if (listed < kDenseBlockListed) continue;
+                ++result.adaptiveDenseBlocks;
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
                         at(x, y).dense = true;

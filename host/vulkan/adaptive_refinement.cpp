@@ -179,6 +179,7 @@ void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const Gp
     gpu::AdaptiveControl control{};
     frame.adaptiveReadback.read(&control, sizeof control);
     for (int k = 0; k < levels; ++k) result.adaptiveLevelPixels.push_back(control.levelPixels[k]);
+    result.adaptiveDenseBlocks = control.denseBlocks;
     if (timer.timed()) timer.read(result);
 }
 
