@@ -36,6 +36,12 @@ TEST(GpuBenchScript, SmokeRunPrintsEveryRowAndTheCropAgreesWithTheCpuReference) 
     ASSERT_NE(last, std::string::npos) << r.output;
     const std::string row = r.output.substr(last, r.output.find('\n', last) - last);
     EXPECT_NE(row.find("| 4x4: 0.000 % > 1/255"), std::string::npos) << row;
+    // Adaptive antialiasing with one sample lane and with the device's default: the same image.
+    EXPECT_NE(r.output.find("| terrain-2048 (generated) | 1 | "), std::string::npos) << r.output;
+    const std::size_t lanes = r.output.find("| terrain-2048 (generated) | default | ");
+    ASSERT_NE(lanes, std::string::npos) << r.output;
+    const std::string lanesRow = r.output.substr(lanes, r.output.find('\n', lanes) - lanes);
+    EXPECT_NE(lanesRow.find("| same as 1 lane |"), std::string::npos) << lanesRow;
 }
 
 TEST(KernelInstructionsScript, NamesWhatIsMissingAndExitsWithStatus2) {

@@ -15,6 +15,7 @@
 #include "scene/image_compare.h"
 #include "scene/scene_overrides.h"
 #include "vulkan/gpu_renderer.h"
+#include "vulkan/kernel_specialization.h"
 
 namespace eclair {
 namespace {
@@ -77,6 +78,47 @@ std::string cropError(const Scene& scene, const Image& gpu, int side, unsigned t
     std::snprintf(text, sizeof text, "%dx%d: %.3f %% > 1/255, max %.2g", side, side, 100.0 * c.fractionOver1(),
                   c.maxAbsDiff);
     return text;
+}
+
+// Adaptive antialiasing at its defaults at the first size, the refinement with one sample lane
+// per pixel (a dispatch per sample index) beside the device's default lanes: their times, each
+// level's refinement time and whether the images are the same bit for bit, as they must be
+// (the lanes' sums are added in order through subgroup shuffles; a difference would show a
+// device whose lanes do not reconverge where the shader needs them to).
+void printAdaptiveLanes(GpuRenderer& gpu, const DeviceInfo& device, const std::vector<Scene>& scenes,
+                        const GpuBenchOptions& o) {
+    std::printf("\nAdaptive antialiasing (defaults) at %dx%d, tile default: the refinement with 1 sample lane per "
+                "pixel and with the default (%u on this device)\n\n"
+                "| scene | sample lanes | render ms | levels ms | camera rays | image |\n|---|---|---|---|---|---|\n",
+                o.sizes.front().first, o.sizes.front().second, sampleLanesFor({}, device));
+    for (const Scene& loaded : scenes) {
+        SceneOverrides size;
+        size.width = o.sizes.front().first;
+        size.height = o.sizes.front().second;
+        size.aaMode = AaMode::Adaptive;
+        const Scene adaptive = withOverrides(loaded, size);
+        const std::string name = std::filesystem::path(loaded.sourcePath).filename().string();
+        std::optional<Image> oneLane;
+        for (std::optional<std::uint32_t> lanes : {std::optional<std::uint32_t>(1u), std::optional<std::uint32_t>()}) {
+            const Timed t = timeRenders(gpu, adaptive, {.sampleLanes = lanes}, o.repeat);
+            std::string levels;
+            for (double seconds : t.best.adaptiveLevelSeconds) {
+                char text[32];
+                std::snprintf(text, sizeof text, "%s%.1f", levels.empty() ? "" : "/", seconds * 1e3);
+                levels += text;
+            }
+            std::string image = "-";
+            if (!oneLane) {
+                oneLane = t.best.image;
+            } else {
+                image = t.best.image.pixels == oneLane->pixels ? "same as 1 lane" : "DIFFERS from 1 lane";
+            }
+            std::printf("| %s | %s | %.1f | %s | %llu | %s |\n", name.c_str(), lanes ? "1" : "default",
+                        t.best.renderSeconds * 1e3, levels.empty() ? "-" : levels.c_str(),
+                        static_cast<unsigned long long>(t.best.rays.camera), image.c_str());
+            std::fflush(stdout);
+        }
+    }
 }
 
 }  // namespace
@@ -179,6 +221,7 @@ int runGpuBench(const GpuBenchOptions& o) {
                 "shadow rays / (time with shadows - that); secondary = reflected and refracted rays / (full "
                 "Whitted time - time at depth 0), their own shadow rays included. Error: share of the crop's "
                 "pixels differing by more than 1/255 in linear float, and the largest difference.\n");
+    printAdaptiveLanes(gpu, context.info(), scenes, o);
     return 0;
 }
 
