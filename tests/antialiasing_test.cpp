@@ -273,7 +273,7 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
 TEST(SamplingParity, SampleLanesGiveTheImageOfOneDispatchPerSampleBitForBit) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     const DeviceInfo& device = test::vulkanContext()->info();
-    if (!device.subgroupShuffle || device.subgroupSize < 2) GTEST_SKIP() << "no subgroup shuffles";
+    if (!device.subgroupShuffle || device.minSubgroupSize < 2) GTEST_SKIP() << "no subgroup shuffles";
     GpuRenderer renderer(*test::vulkanContext());
     Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
     s.width = 80;
@@ -283,7 +283,7 @@ TEST(SamplingParity, SampleLanesGiveTheImageOfOneDispatchPerSampleBitForBit) {
         s.render.aa.baseSpp = base;
         const RenderResult one = renderer.render(s, {.sampleLanes = 1});
         ASSERT_GT(one.adaptiveLevelPixels.at(1), 0u) << "a second level refines";
-        for (std::uint32_t lanes = 2; lanes <= std::min(8u, device.subgroupSize); lanes *= 2) {
+        for (std::uint32_t lanes = 2; lanes <= std::min(8u, device.minSubgroupSize); lanes *= 2) {
             const RenderResult r = renderer.render(s, {.sampleLanes = lanes});
             EXPECT_EQ(r.image.pixels, one.image.pixels) << "base " << base << ", " << lanes << " lanes";
             EXPECT_EQ(r.adaptiveLevelPixels, one.adaptiveLevelPixels) << "base " << base << ", " << lanes << " lanes";

@@ -132,19 +132,24 @@ TEST(KernelSpecialization, WalksBatchTheirLeavesOnCpuDevicesInLargeScenesOnly) {
 }
 
 // The refinement's sample lanes: 8 by default where subgroups of 8 or more can shuffle, the
-// subgroup's size where it is smaller, 1 without shuffles; a request the device cannot honour is
-// refused by name, not traced with lanes split over subgroups.
+// subgroup's size where it is smaller (the least the driver may pick: Intel's SIMD8 under a
+// reported 32), 1 without shuffles; a request the device cannot honour is refused by name, not
+// traced with a pixel's lanes split over subgroups.
 TEST(KernelSpecialization, SampleLanesFitTheDevicesSubgroups) {
-    const DeviceInfo lavapipe{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = true, .subgroupSize = 8};
-    const DeviceInfo nvidia{.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, .subgroupShuffle = true, .subgroupSize = 32};
-    const DeviceInfo narrow{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = true, .subgroupSize = 4};
-    const DeviceInfo noShuffle{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = false, .subgroupSize = 8};
-    const DeviceInfo odd{.type = VK_PHYSICAL_DEVICE_TYPE_OTHER, .subgroupShuffle = true, .subgroupSize = 12};
+    auto device = [](std::uint32_t size, std::uint32_t least, bool shuffle = true) {
+        return DeviceInfo{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupShuffle = shuffle, .subgroupSize = size,
+                          .minSubgroupSize = least};
+    };
+    const DeviceInfo lavapipe = device(8, 8), nvidia = device(32, 32), narrow = device(4, 4);
+    const DeviceInfo noShuffle = device(8, 8, false), odd = device(12, 12), intel = device(32, 8), mali = device(16, 4);
     EXPECT_EQ(sampleLanesFor({}, lavapipe), kDefaultSampleLanes);
     EXPECT_EQ(sampleLanesFor({}, nvidia), kDefaultSampleLanes);
     EXPECT_EQ(sampleLanesFor({}, narrow), 4u);
     EXPECT_EQ(sampleLanesFor({}, noShuffle), 1u);
     EXPECT_EQ(sampleLanesFor({}, odd), 1u);
+    EXPECT_EQ(sampleLanesFor({}, intel), 8u);
+    EXPECT_EQ(sampleLanesFor({}, mali), 4u);
+    EXPECT_THROW(sampleLanesFor({.sampleLanes = 16u}, intel), UnsupportedError) << "SIMD8 would split a pixel";
     EXPECT_EQ(sampleLanesFor({.sampleLanes = 32u}, nvidia), 32u);
     EXPECT_EQ(sampleLanesFor({.sampleLanes = 1u}, noShuffle), 1u);
     for (std::uint32_t bad : {0u, 3u, 16u}) {

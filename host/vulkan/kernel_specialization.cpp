@@ -15,24 +15,25 @@ namespace {
 
 bool powerOfTwo(std::uint32_t n) { return n != 0 && (n & (n - 1)) == 0; }
 
-// Lanes of one pixel live in one subgroup and a workgroup's 64 invocations hold whole pixels.
+// Lanes of one pixel live in one subgroup, whatever size the driver picks between
+// minSubgroupSize and subgroupSize (powers of two), and a workgroup's 64 invocations hold whole pixels.
 bool fitsSubgroups(std::uint32_t lanes, const DeviceInfo& device) {
     return powerOfTwo(lanes) && lanes <= 64 && device.subgroupShuffle && powerOfTwo(device.subgroupSize) &&
-           device.subgroupSize <= 64 && device.subgroupSize % lanes == 0;
+           powerOfTwo(device.minSubgroupSize) && device.subgroupSize <= 64 && device.minSubgroupSize % lanes == 0;
 }
 
 }  // namespace
 
 std::uint32_t sampleLanesFor(const GpuRenderOptions& options, const DeviceInfo& device) {
     if (!options.sampleLanes) {
-        const std::uint32_t lanes = std::min(kDefaultSampleLanes, device.subgroupSize);
+        const std::uint32_t lanes = std::min(kDefaultSampleLanes, device.minSubgroupSize);
         return fitsSubgroups(lanes, device) ? lanes : 1;
     }
     const std::uint32_t lanes = *options.sampleLanes;
     if (lanes == 1 || fitsSubgroups(lanes, device)) return lanes;
     throw UnsupportedError("sample lanes " + std::to_string(lanes) +
                            ": the adaptive refinement's lanes per pixel must be a power of two dividing the device's "
-                           "subgroup size (" + std::to_string(device.subgroupSize) + (device.subgroupShuffle ? "" : ", and it has no subgroup shuffles") +
+                           "subgroup size (" + std::to_string(device.minSubgroupSize) + (device.subgroupShuffle ? "" : ", and it has no subgroup shuffles") +
                            "); 1 traces a sample index per dispatch");
 }
 

@@ -82,8 +82,10 @@ bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
 }
 
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
+    VkPhysicalDeviceSubgroupSizeControlProperties sizeControl{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
     VkPhysicalDeviceMaintenance4Properties maintenance4{
-        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES, .pNext = &sizeControl};
     VkPhysicalDeviceMaintenance3Properties maintenance3{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
     VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES,
@@ -127,6 +129,10 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         info.subgroupShuffle = (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT) != 0 &&
                                (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
         info.subgroupSize = std::max(1u, subgroup.subgroupSize);
+        // A driver may compile a kernel for fewer lanes than subgroupSize (Vulkan 1.3: the least it uses).
+        info.minSubgroupSize = basic.apiVersion >= VK_API_VERSION_1_3 && sizeControl.minSubgroupSize > 0
+                                   ? std::min(info.subgroupSize, sizeControl.minSubgroupSize)
+                                   : info.subgroupSize;
     } else {
         info.driver = "driver version " + std::to_string(basic.driverVersion);
     }

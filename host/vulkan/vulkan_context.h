@@ -28,6 +28,7 @@ struct DeviceInfo {
     bool subgroupVote = false;  // subgroupAny and subgroupBallot in compute shaders (packet traversal)
     bool subgroupShuffle = false;  // subgroupShuffle in compute shaders (adaptive refinement's sample lanes)
     std::uint32_t subgroupSize = 1;  // VkPhysicalDeviceSubgroupProperties::subgroupSize (Vulkan 1.1)
+    std::uint32_t minSubgroupSize = 1;  // the fewest lanes a kernel's subgroups may have (Vulkan 1.3), else subgroupSize
     bool deviceAddresses = false;  // bufferDeviceAddress (Vulkan 1.2): records split into chunks
     bool memoryBudget = false;     // VK_EXT_memory_budget: what each heap has left, not just its size
     VkDeviceSize maxAllocationBytes = 0;  // maxMemoryAllocationSize (Vulkan 1.1)
