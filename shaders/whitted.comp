@@ -254,10 +254,11 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         return true;
     }
     if (kPass == kPassAdaptiveRefine) {
-        // kSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each: the
-        // rays of one pixel's samples go down the BVH together where those of pixels along an
-        // edge, or scattered over the image, part. Counted by subgroup so that a pixel's lanes
-        // share one (the host keeps kSampleLanes a divisor of the subgroup size).
+        // kSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each, so
+        // that a dispatch covers kSampleLanes sample indices (a level is 4 dispatches, not 30;
+        // on lavapipe each costs ~0.2 ms) and a pixel's rays go down the BVH side by side.
+        // Numbered by subgroup so that a pixel's lanes lie in one (the host keeps kSampleLanes a
+        // divisor of the fewest lanes a subgroup may have).
         uint lane = kSampleLanes > 1u ? gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID : gl_LocalInvocationIndex;
         uint slot = listGroup() * kListGroupSize + lane;
         uint item = slot / kSampleLanes;
