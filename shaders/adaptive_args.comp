@@ -30,7 +30,8 @@ void main() {
         uint blocks = adaptive.denseBlocks;
         uvec2 region = (tile.extent + uvec2(kWorkgroupSize - 1u)) / kWorkgroupSize;
         bool byRegion = blocks != 0u && 2u * blocks >= region.x * region.y;
-        uvec2 dense = byRegion ? region : overList(blocks);
+        // (kSampleLanes lanes a pixel: as many workgroups again along x, or for each block.)
+        uvec2 dense = byRegion ? uvec2(region.x * kSampleLanes, region.y) : overList(blocks * kSampleLanes);
         adaptive.denseByRegion = byRegion ? 1u : 0u;
         adaptive.denseDispatchX = dense.x;
         adaptive.denseDispatchY = dense.y;

@@ -65,8 +65,17 @@ const bool kHashing = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine
 
 // kPassShadeHits: the camera ray's hit that kPassCameraHits listed for this invocation's pixel.
 CameraHit gCameraHit;
-// kPassAdaptiveRefine: which of its pixel's kSampleLanes consecutive samples this invocation traces.
+// kPassAdaptiveRefine and kPassAdaptiveDense trace a pixel's samples kSampleLanes at a time, a
+// lane each; gSampleLane: which of them this invocation traces.
+const bool kLaneSamples = kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
 uint gSampleLane = 0u;
+
+// This invocation's place in its subgroup's run of invocations (kSampleLanes > 1: numbered by
+// subgroup, so that a pixel's lanes lie in one; the host keeps kSampleLanes a divisor of the
+// fewest lanes a subgroup may have).
+uint laneIndex() {
+    return kSampleLanes > 1u ? gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID : gl_LocalInvocationIndex;
+}
 void mixHash(inout uint h, uint value) {
     h ^= value + 0x9e3779b9u + (h << 6u) + (h >> 2u);
 }
@@ -257,10 +266,7 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         // kSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each, so
         // that a dispatch covers kSampleLanes sample indices (a level is 4 dispatches, not 30;
         // on lavapipe each costs ~0.2 ms) and a pixel's rays go down the BVH side by side.
-        // Numbered by subgroup so that a pixel's lanes lie in one (the host keeps kSampleLanes a
-        // divisor of the fewest lanes a subgroup may have).
-        uint lane = kSampleLanes > 1u ? gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID : gl_LocalInvocationIndex;
-        uint slot = listGroup() * kListGroupSize + lane;
+        uint slot = listGroup() * kListGroupSize + laneIndex();
         uint item = slot / kSampleLanes;
         gSampleLane = slot % kSampleLanes;
         if (item >= adaptive.listCount[tile.listIn]) return false;
@@ -269,14 +275,30 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         local = uvec2(0u);
         return true;
     }
-    if (kPass == kPassAdaptiveDense && adaptive.denseByRegion == 0u) {
-        uint group = listGroup();
-        if (group >= adaptive.denseBlocks) return false;
-        uint packed = workLists[workListSlot(kDenseBlockList, group)];
-        pixel = uvec2(packed & 0xFFFFu, packed >> 16u) * uint(kDenseBlock) + gl_LocalInvocationID.xy;
-        local = uvec2(0u);
-        // A block at the region's edge: only its pixels inside the region were detected.
-        return all(greaterThanEqual(pixel, tile.origin)) && all(lessThan(pixel, tile.origin + tile.extent));
+    if (kPass == kPassAdaptiveDense) {
+        // A block's 64 pixels take kSampleLanes workgroups, kSampleLanes lanes a pixel (as in the
+        // refinement): workgroup `part` of the block holds its pixels part * 64 / kSampleLanes on.
+        const uint lane = laneIndex(), byRegion = adaptive.denseByRegion;
+        gSampleLane = lane % kSampleLanes;
+        const uint part = (byRegion == 0u ? listGroup() : gl_WorkGroupID.x) % kSampleLanes;
+        const uint inBlock = part * (kListGroupSize / kSampleLanes) + lane / kSampleLanes;
+        const uvec2 offset = uvec2(inBlock % uint(kDenseBlock), inBlock / uint(kDenseBlock));
+        if (byRegion == 0u) {
+            uint group = listGroup() / kSampleLanes;
+            if (group >= adaptive.denseBlocks) return false;
+            uint packed = workLists[workListSlot(kDenseBlockList, group)];
+            pixel = uvec2(packed & 0xFFFFu, packed >> 16u) * uint(kDenseBlock) + offset;
+            local = uvec2(0u);
+            // A block at the region's edge: only its pixels inside the region were detected.
+            return all(greaterThanEqual(pixel, tile.origin)) && all(lessThan(pixel, tile.origin + tile.extent));
+        }
+        // The region's blocks as a tile, rows spread as a tile pass spreads them.
+        uvec2 group = uvec2(gl_WorkGroupID.x / kSampleLanes, gl_WorkGroupID.y);
+        if (tile.groupRowStride > 1u) group.y = group.y * tile.groupRowStride % gl_NumWorkGroups.y;
+        local = group * kWorkgroupSize + offset;
+        if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
+        pixel = tile.origin + local;
+        return true;
     }
     // Rows of workgroups spread over the tile where the host asks (a CPU device's threads each
     // take a contiguous run of workgroups: in order, one would get the sky and one the scene).
@@ -328,26 +350,33 @@ void traceCameraHit(vec2 film, uvec2 local) {
     reportRayCounts(RayCounts(uvec3(1u, 0u, 0u), 0u));
 }
 
-// kPassAdaptiveRefine with kSampleLanes > 1: the samples of a pixel's lanes added to it in
-// ascending sample order, as one dispatch per sample index adds them (the same sums, bit for bit),
-// and stored by its first lane. Every lane of the pixel runs the loop (the shuffles read its
-// lanes); `traced` is false where a lane had no sample to trace (the pixel had it, or the level
-// wants no more).
+// kLaneSamples with kSampleLanes > 1: the samples of a pixel's lanes added to it in ascending
+// sample order, as one dispatch per sample index adds them (the same sums, bit for bit), and
+// stored by its first lane (the dense pass: the sum and the count alone). Every lane of the pixel
+// runs the loop (the shuffles read its lanes); `traced` is false where a lane had no sample to
+// trace (the pixel had it, or the level wants no more).
 void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c, uint hash) {
     const uint first = gl_SubgroupInvocationID - gSampleLane;
-    const vec3 e = srgbEncode(c);
+    const vec3 e = kHashing ? srgbEncode(c) : vec3(0.0f);
     for (uint k = 0u; k < kSampleLanes; ++k) {
         uint from = first + k;
         if (!subgroupShuffle(traced, from)) continue;  // the same for every lane of the pixel
-        vec3 laneStored = subgroupShuffle(stored, from), laneSrgb = subgroupShuffle(e, from);
-        uint laneHash = subgroupShuffle(hash, from);
-        p.sum += laneStored;
+        p.sum += subgroupShuffle(stored, from);
         p.count = tile.sampleIndex + k + 1u;
+        if (!kHashing) continue;
+        vec3 laneSrgb = subgroupShuffle(e, from);
+        uint laneHash = subgroupShuffle(hash, from);
         p.srgbSum += laneSrgb;
         p.srgbSquares += laneSrgb * laneSrgb;
         if (laneHash != p.hash) p.flags |= kPixelHashMismatch;
     }
-    if (gSampleLane == 0u) pixelSamples[index] = p;
+    if (gSampleLane != 0u) return;
+    if (kHashing) {
+        pixelSamples[index] = p;
+    } else {
+        pixelSamples[index].sum = p.sum;
+        pixelSamples[index].count = p.count;
+    }
 }
 
 // Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement: sample
@@ -371,16 +400,14 @@ void main() {
     } else if (kPass == kPassAdaptiveRefine || (kAdaptivePass && s > 0u)) {  // (lane 0 of a refined pixel may be at 0)
         p = pixelSamples[index];
     }
-    // Not at this sample yet, or done (the refinement: a pixel not due for these lanes' samples;
-    // every lane of a pixel decides alike).
-    if (kPass == kPassAdaptiveRefine &&
-        (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + kSampleLanes)) return;
-    if (kPass == kPassAdaptiveDense && p.count != s) return;
+    // Not at these lanes' samples yet, or past them (every lane of a pixel decides alike).
+    if (kLaneSamples && (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + kSampleLanes)) return;
     // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
     // another from the lists, to the level's target.
-    if (kPass == kPassAdaptiveRefine && p.count >= tile.levelTarget) return;
-    // A refinement lane traces its sample where the pixel has those before it and the level wants it.
-    const bool traces = kPass != kPassAdaptiveRefine || (s >= p.count && s < tile.levelTarget);
+    const uint target = kPass == kPassAdaptiveDense ? tile.denseSpp : tile.levelTarget;
+    if (kLaneSamples && p.count >= target) return;
+    // A lane traces its sample where the pixel has those before it and the pass wants it.
+    const bool traces = !kLaneSamples || (s >= p.count && s < target);
 
     RayCounts rays = RayCounts(uvec3(0u), 0u);
     uint hash = 0u;
@@ -405,7 +432,7 @@ void main() {
 
     if (kProbe) {
         storeProbe(local.y * tile.extent.x + local.x);
-    } else if (kPass == kPassAdaptiveRefine && kSampleLanes > 1u) {
+    } else if (kLaneSamples && kSampleLanes > 1u) {
         addLaneSamples(p, index, traces, stored, c, hash);
     } else if (kPass == kPassImage || kPass == kPassShadeHits) {
         addToTile(local, stored);

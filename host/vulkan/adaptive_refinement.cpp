@@ -118,7 +118,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         if (k == 1 && denseSpp != 0) {
             gpu::TilePush dense = refine;  // over the region: rows spread as traceTiles spreads them
             dense.groupRowStride = groupRowStrideFor(f.plan, extent.y);
-            for (int s = aa.baseSpp; s < int(denseSpp); ++s) {
+            for (int s = first; s < int(denseSpp); s += lanes) {
                 // Barrier to ensure the previous dispatch's sums are written before this one adds.
                 computeBarrier(cmd, f.pixelSamples.handle());
                 dense.sampleIndex = gpu::uint(s);
