@@ -3,7 +3,7 @@
 // indirect dispatches over it (64 invocations per workgroup, one an item, or kSampleLanes an item
 // for the refinement; split over y beyond 65,535 groups), records the count for the statistics,
 // and empties the other list for the next detection pass; at level 1 also the dense pass's
-// dispatch (a workgroup per dense block, or the region's tiles).
+// dispatch (kSampleLanes workgroups per dense block, or per block of the region's tiles).
 #extension GL_GOOGLE_include_directive : require
 
 #include "scene_buffers.glsl"

@@ -112,7 +112,7 @@ ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how co
 ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their light's cached occluder first
 ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives fetched as texels
 ECLAIR_CONST uint kSpecPlanes = 29u;          // bool: the scene has planes (their loops run masked on lavapipe)
-ECLAIR_CONST uint kSpecSampleLanes = 30u;     // uint: adaptive refinement: lanes that trace one pixel's consecutive samples (1: one)
+ECLAIR_CONST uint kSpecSampleLanes = 30u;     // uint: adaptive refinement and dense pass: lanes that trace one pixel's consecutive samples (1: one)
 ECLAIR_CONST uint kSpecCount = 31u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
 // 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl);
@@ -568,8 +568,8 @@ ECLAIR_STRUCT(TilePush) {
                          //     coprime to the rows (frame_plan.h, groupRowStride); 0 or 1: in order
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
-    uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces (refinement: the first of
-                         //     its pixel's kSampleLanes consecutive samples, the invocation's lane adds)
+    uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces (refinement and dense pass:
+                         //     the first of its pixel's kSampleLanes consecutive samples, the invocation's lane adds)
     uint nextTarget;     // 36: propagation: the samples of the level the list is built for
     uint denseSpp;       // 40: adaptive: a dense block's pixels' samples (0: no dense blocks)
     uint levelTarget;    // 44: refinement: the level's samples for a pixel outside dense blocks

@@ -379,8 +379,8 @@ void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c
     }
 }
 
-// Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement: sample
-// tile.sampleIndex + gSampleLane) and adds it to what the earlier dispatches gathered: one sample
+// Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement and the dense
+// pass: sample tile.sampleIndex + gSampleLane) and adds it to what the earlier dispatches gathered: one sample
 // per invocation keeps every invocation's ray tree small (see kLoopGuard), one dispatch per sample
 // index (per kSampleLanes of them) the sums in ascending sample order, whatever the lists' order.
 void main() {

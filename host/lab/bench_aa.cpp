@@ -69,7 +69,6 @@ struct Run {
 struct Row {
     Run run;
     double ms = 0, detectMs = -1, meanSpp = 0;
-
     std::uint64_t cameraRays = 0, totalRays = 0;
     double listedFraction = -1;  // adaptive: share of the pixels the base pass listed
     ErrorMetrics error;
@@ -272,10 +271,7 @@ int runAaBench(const AaBenchOptions& o) {
             Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3, double(best.rays.camera) / pixels,
                     best.rays.camera, best.rays.total(),
                     best.adaptiveLevelPixels.empty() ? -1.0 : double(best.adaptiveLevelPixels[0]) / pixels,
-                    measure(best.image, reference)};
-            for (double seconds : best.adaptiveLevelSeconds) {
-                row.levelMs += (row.levelMs.empty() ? "" : "/") + fixed(seconds * 1e3, 1);
-            }
+                    measure(best.image, reference), levelMilliseconds(best)};
             const double mrays = double(row.totalRays) / (row.ms * 1e3);
             rows.push_back(row);
             csv << name << "," << run.mode << ",\"" << run.setting << "\"," << row.meanSpp << "," << row.cameraRays << ","
@@ -290,9 +286,9 @@ int runAaBench(const AaBenchOptions& o) {
                << " | " << general(row.error.rmse) << " | "
                << fixed(row.error.psnr, 1) << " | " << fixed(row.error.maxError, 3) << " | "
                << fixed(100.0 * row.error.fractionOver1, 2) << " % |\n";
-            std::fprintf(stderr, "bench-aa: %s %s %s: %.1f ms%s%s, RMSE %.3g\n", name.c_str(), run.mode.c_str(),
-                         run.setting.c_str(), row.ms, row.levelMs.empty() ? "" : " (levels ", 
-                         row.levelMs.empty() ? "" : (row.levelMs + " ms)").c_str(), row.error.rmse);
+            const std::string levels = row.levelMs.empty() ? "" : " (levels " + row.levelMs + " ms)";
+            std::fprintf(stderr, "bench-aa: %s %s %s: %.1f ms%s, RMSE %.3g\n", name.c_str(), run.mode.c_str(),
+                         run.setting.c_str(), row.ms, levels.c_str(), row.error.rmse);
         }
 
         // The targets: adaptive against uniform 16 spp.

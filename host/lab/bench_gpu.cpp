@@ -101,12 +101,7 @@ void printAdaptiveLanes(GpuRenderer& gpu, const DeviceInfo& device, const std::v
         std::optional<Image> oneLane;
         for (std::optional<std::uint32_t> lanes : {std::optional<std::uint32_t>(1u), std::optional<std::uint32_t>()}) {
             const Timed t = timeRenders(gpu, adaptive, {.sampleLanes = lanes}, o.repeat);
-            std::string levels;
-            for (double seconds : t.best.adaptiveLevelSeconds) {
-                char text[32];
-                std::snprintf(text, sizeof text, "%s%.1f", levels.empty() ? "" : "/", seconds * 1e3);
-                levels += text;
-            }
+            const std::string levels = levelMilliseconds(t.best);
             std::string image = "-";
             if (!oneLane) {
                 oneLane = t.best.image;

@@ -52,6 +52,16 @@ std::string errorAgainstReference(const Image& tested, const Image& reference) {
     return text;
 }
 
+std::string levelMilliseconds(const RenderResult& result) {
+    std::string text;
+    for (double seconds : result.adaptiveLevelSeconds) {
+        char level[32];
+        std::snprintf(level, sizeof level, "%s%.1f", text.empty() ? "" : "/", seconds * 1e3);
+        text += level;
+    }
+    return text;
+}
+
 std::string describeMachineAndDevice(const std::string& deviceName, const std::string& driver) {
     return "Machine: " + describeMachine() + "\nVulkan device: " + deviceName + " (" + driver + ")\n";
 }

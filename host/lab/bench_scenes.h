@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/image.h"
+#include "scene/render_result.h"
 #include "scene/scene_overrides.h"
 
 namespace eclair {
@@ -30,6 +31,10 @@ std::string describeMachine();
 // "0.123 % > 1/255, max 0.045": the share of pixels of `tested` off by more than 1/255 from
 // `reference` in linear float, and the largest difference (the benchmarks' GPU-vs-CPU column).
 std::string errorAgainstReference(const Image& tested, const Image& reference);
+
+// "63.1/12.7/16.3/3.6": each adaptive level's refinement time in ms (RenderResult::
+// adaptiveLevelSeconds); "" where the device did not time them.
+std::string levelMilliseconds(const RenderResult& result);
 
 // "Machine: ...\nVulkan device: name (driver)\n": the first lines of every benchmark table.
 std::string describeMachineAndDevice(const std::string& deviceName, const std::string& driver);

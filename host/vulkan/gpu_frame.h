@@ -53,7 +53,7 @@ struct GpuFrame {
     ComputePipeline* denseTracer = nullptr;  // kPassAdaptiveDense
     ComputePipeline* detector = nullptr;  // adaptive_detect.comp
     ComputePipeline* arguments = nullptr; // adaptive_args.comp
-    gpu::uint sampleLanes = 1;  // the refiner's kSpecSampleLanes: consecutive samples a dispatch traces per pixel
+    gpu::uint sampleLanes = 1;  // kSpecSampleLanes: consecutive samples a refinement or dense dispatch traces per pixel
 };
 
 // Zeros the counters, levels and control.

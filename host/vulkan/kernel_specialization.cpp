@@ -77,7 +77,7 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecCoherence] =
         device.subgroupVote ? coherence : coherence & ~(gpu::kCoherencePacket | gpu::kCoherenceSpeculativeLeaves);
     values[gpu::kSpecOccluderCache] = options.occluderCache;
-    values[gpu::kSpecSampleLanes] = sampleLanesFor(options, device);  // the refiner's and adaptive_args.comp's
+    values[gpu::kSpecSampleLanes] = sampleLanesFor(options, device);  // the refiner's, the dense pass's, adaptive_args.comp's
     if (options.recordTree) {
         values[gpu::kSpecRecordTree] = 1;
         values[gpu::kSpecRecordPixel] = gpu::uint(options.recordTree->y) << 16 | gpu::uint(options.recordTree->x);

@@ -39,11 +39,12 @@ inline constexpr std::size_t kLeafBatchMinPrimitives = 256;
 // Else none.
 gpu::uint defaultCoherence(const Scene& scene, const DeviceInfo& device);
 
-// Consecutive samples of one pixel that the adaptive refinement traces in one dispatch, a lane
-// each (kSpecSampleLanes): options.sampleLanes, else kDefaultSampleLanes where the device can
-// shuffle within subgroups it divides, else 1 (a dispatch per sample index). Throws
-// UnsupportedError for a value that is not a power of two dividing the device's subgroup size
-// (at most 64), or above 1 on a device without subgroup shuffles.
+// Consecutive samples of one pixel that the adaptive refinement and dense pass trace in one
+// dispatch, a lane each (kSpecSampleLanes): options.sampleLanes, else kDefaultSampleLanes where
+// the device can shuffle within subgroups it divides, else 1 (a dispatch per sample index).
+// Throws UnsupportedError for a value that is not a power of two dividing the fewest lanes the
+// device's subgroups may have (DeviceInfo::minSubgroupSize, at most 64), or above 1 on a device
+// without subgroup shuffles.
 inline constexpr std::uint32_t kDefaultSampleLanes = 8;
 std::uint32_t sampleLanesFor(const GpuRenderOptions& options, const DeviceInfo& device);
 
