@@ -12,7 +12,7 @@
 #       (writing its JSON when the driver did not install one) and prints one table:
 #       `eclair-lab bench-gpu` on the bunny as glass over a mirror floor and on a generated
 #       1,000,000-triangle height field, at 1920x1080 and 3840x2160, tiles 256, 512 and 1024,
-#       each with the former BVH walk and with leaves in speculative batches (--coherence 0 28,
+#       each with the former BVH walk and with Morton pixels and leaves queued (--coherence 0 97,
 #       unless the options name --coherence), with the GPU-vs-CPU-reference error on a 64x64
 #       centre crop. Stopped after 7.5 minutes.
 #   scripts/gpu-bench.sh --smoke [BUILD]      here: a bundle without packages, run on lavapipe at
@@ -101,9 +101,9 @@ run_bench() {
     [ -f "$here/bunny-glass.json" ] && scenes+=("$here/bunny-glass.json")
     local limit=()
     command -v timeout >/dev/null && limit=(timeout 450)
-    # The former BVH walk (0) beside leaves in speculative batches for shadow and closest-hit rays
-    # (28; the default on CPU devices, not yet measured on a GPU), unless the caller picks modes.
-    local modes=(--coherence 0 28)
+    # The former BVH walk (0) beside Morton pixels and leaves queued by closest-hit and shadow rays
+    # (97; the default on CPU devices, not yet measured on a GPU), unless the caller picks modes.
+    local modes=(--coherence 0 97)
     case " $* " in *" --coherence "*) modes=() ;; esac
     echo "## eclair-lab bench-gpu ($(date -u +%Y-%m-%dT%H:%MZ))"
     echo

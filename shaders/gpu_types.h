@@ -124,7 +124,9 @@ ECLAIR_CONST uint kCoherencePacket = 2u;
 ECLAIR_CONST uint kCoherenceShadowLeafBatches = 4u;
 ECLAIR_CONST uint kCoherenceSpeculativeLeaves = 8u;
 ECLAIR_CONST uint kCoherenceClosestLeafBatches = 16u;
-ECLAIR_CONST uint kCoherenceBits = 31u;  // every bit above
+ECLAIR_CONST uint kCoherenceClosestLeavesQueued = 32u;
+ECLAIR_CONST uint kCoherenceShadowLeavesQueued = 64u;
+ECLAIR_CONST uint kCoherenceBits = 127u;  // every bit above
 
 // Layers a pass can render instead of the image (`render --aov`, scene/render_layers.h): the term
 // layers, which sum to the image (a clamped sample's terms scaled alike), then the camera ray's

@@ -184,9 +184,9 @@ ChildEntries childEntries(BvhNode n, TraversalRay r, float tMax) {
 // Traversal on GPUs", 2009), so the leaf loop runs once for the subgroup's leaves, not once for
 // each lane's. A shadow ray tests the same leaves in the same order as without (the same
 // transmittance, bit for bit); a closest-hit walk may enter more, as its hit distance shrinks
-// only between batches, and finds the same closest hit. On by default on CPU devices in scenes
-// of kLeafBatchMinPrimitives or more: for shadow rays, and for closest hits where the scene has
-// spheres or cones (defaultCoherence, kernel_specialization.h).
+// only between batches, and finds the same closest hit. Not the default any more: queued leaves
+// (below) cost fewer instructions on every scene measured (defaultCoherence,
+// kernel_specialization.h).
 
 // Leaves entered and not yet tested, in the order entered: up to four, as a step adds at most
 // two and a walk steps on only while it holds at most two.
@@ -241,6 +241,44 @@ void hitLeafBatch(LeafBatch b, TraversalRay r, inout HitRecord hit) {
     }
 }
 
+// ---- Leaves queued (kClosestLeavesQueued, kShadowLeavesQueued) -------------------------------
+// The cheaper answer to the same masked leaf loop: an entered leaf is a child like any other, the
+// nearer of two entered children visited next and the farther pushed, leaf or not. A walk takes
+// node steps (one loop) until the child it is at is a leaf, tests that leaf (a second loop), and
+// goes on from the stack; the leaf loop runs once per leaf entered instead of once per node step,
+// with no batch to keep. Lanes that reach a leaf wait for the subgroup's others to reach theirs
+// (letting them step on instead, Aila and Laine's speculation, cost 13 % more instructions on the
+// bunny). The default on CPU devices (defaultCoherence): a masked leaf iteration was 27 % of the
+// bunny's camera-ray kernel for 0.53 real triangle tests a ray. The closest hit is the same; of
+// two at exactly the same distance the one tested first wins, as with batches; a shadow ray's
+// filters may be multiplied in another order (transparent shadows only).
+
+// The stack's top child reference, popped; kBvhEmptyChild when the stack is empty.
+uint popTraversalRef() {
+    return gTraversalStackSize == 0u ? kBvhEmptyChild : gTraversalStack[--gTraversalStackSize];
+}
+
+// Node steps within [0, tMax] (counted as `rayClass`'s) from child reference `next` until it is a
+// leaf: that leaf, or kBvhEmptyChild (which has the leaf bit) once the stack runs out.
+uint walkToLeaf(TraversalRay r, float tMax, uint rayClass, uint next) {
+    while (!bvhIsLeaf(next)) {
+        countLoopIteration();
+        BvhNode n = bvhNodeAt(next);
+        countTraversal(rayClass, kTraversalTestNode);
+        const ChildEntries e = childEntries(n, r, tMax);
+        const bool leftFirst = e.tLeft <= e.tRight;
+        if (e.left && e.right) {
+            gTraversalStack[gTraversalStackSize++] = leftFirst ? n.rightRef : n.leftRef;
+            next = leftFirst ? n.leftRef : n.rightRef;
+        } else if (e.left || e.right) {
+            next = e.left ? n.leftRef : n.rightRef;
+        } else {
+            next = popTraversalRef();
+        }
+    }
+    return next;
+}
+
 // Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
 // children the nearer is visited first and the farther is pushed. Camera rays (`packet`) go as
 // one packet per subgroup where kPacketTraversal (packet_traversal.glsl).
@@ -257,6 +295,15 @@ void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
     }
     gTraversalStackSize = 0u;
     uint node = 0u;
+    if (kClosestLeavesQueued && !packet) {
+        while (true) {
+            countLoopIteration();
+            node = walkToLeaf(r, hit.t, gTraversalClass, node);
+            if (node == kBvhEmptyChild) return;
+            hitLeaves(bvhLeafFirst(node), bvhLeafCount(node), 0u, 0u, r, hit);
+            node = popTraversalRef();
+        }
+    }
     if (kClosestLeafBatches && !packet) {
         bool walking = true;
         while (walking) {
@@ -462,6 +509,16 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
 
     gTraversalStackSize = 0u;
     uint node = 0u;
+    if (kShadowLeavesQueued) {
+        while (true) {
+            countLoopIteration();
+            node = walkToLeaf(r, tMax, kTraversalClassShadow, node);
+            if (node == kBvhEmptyChild) return transmittance;
+            filterLeaves(bvhLeafFirst(node), bvhLeafCount(node), 0u, 0u, r, tMax, transmittance);
+            if (transmittance == vec3(0.0f)) return transmittance;
+            node = popTraversalRef();
+        }
+    }
     if (kShadowLeafBatches) {
         bool walking = true;
         while (walking) {

@@ -37,6 +37,8 @@ const bool kMortonPixels = (kCoherence & kCoherenceMorton) != 0u;
 const bool kShadowLeafBatches = (kCoherence & kCoherenceShadowLeafBatches) != 0u;
 const bool kClosestLeafBatches = (kCoherence & kCoherenceClosestLeafBatches) != 0u;
 const bool kSpeculativeLeaves = (kCoherence & kCoherenceSpeculativeLeaves) != 0u;
+const bool kClosestLeavesQueued = (kCoherence & kCoherenceClosestLeavesQueued) != 0u;
+const bool kShadowLeavesQueued = (kCoherence & kCoherenceShadowLeavesQueued) != 0u;
 layout(constant_id = kSpecOccluderCache) const bool kOccluderCacheOn = true;
 layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
 layout(constant_id = kSpecPlanes) const bool kPlanes = true;

@@ -27,12 +27,12 @@ TEST(GpuBenchScript, SmokeRunPrintsEveryRowAndTheCropAgreesWithTheCpuReference) 
     const test::RunResult r =
         test::runBinary(std::string(ECLAIR_SOURCE_DIR) + "/scripts/gpu-bench.sh", "--smoke " ECLAIR_BUILD_DIR);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    // Each tile with the former walk (0) and leaves in batches (28), as the script sweeps them.
+    // Each tile with the former walk (0) and Morton pixels with leaves queued (97), as the script sweeps them.
     EXPECT_NE(r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 8 | 0 | "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 8 | 28 | "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 8 | 97 | "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 16 | 0 | "), std::string::npos) << r.output;
     // The crop is checked once per size, on the last row's image.
-    const std::size_t last = r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 16 | 28 | ");
+    const std::size_t last = r.output.find("| terrain-2048 (generated) | 2048 | 32x24 | 16 | 97 | ");
     ASSERT_NE(last, std::string::npos) << r.output;
     const std::string row = r.output.substr(last, r.output.find('\n', last) - last);
     EXPECT_NE(row.find("| 4x4: 0.000 % > 1/255"), std::string::npos) << row;

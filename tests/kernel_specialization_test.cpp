@@ -101,34 +101,32 @@ TEST(KernelSpecialization, CarriesTheRenderOptionsAndTheDevicesTraits) {
     EXPECT_EQ(onCpu[gpu::kSpecRefraction], 1u);
 }
 
-TEST(KernelSpecialization, WalksBatchTheirLeavesOnCpuDevicesInLargeScenesOnly) {
-    Scene small = sphereScene(R"({"mode": "none"})");
+// On CPU devices every scene's walks queue their leaves and pixels go in Morton order (neither
+// needs subgroup operations); GPUs keep the plain walk; an explicit choice stands.
+TEST(KernelSpecialization, CpuDevicesQueueLeavesAndOrderPixelsInMortonOrderByDefault) {
+    const Scene small = sphereScene(R"({"mode": "none"})");
     Scene large = small;
-    large.spheres.resize(kLeafBatchMinPrimitives, small.spheres[0]);
-    Scene justUnder = small;
-    justUnder.spheres.resize(kLeafBatchMinPrimitives - 1, small.spheres[0]);
-    Scene triangles = small;
-    triangles.spheres.clear();
-    triangles.triangles.resize(kLeafBatchMinPrimitives, Triangle{});
+    large.spheres.resize(300, small.spheres[0]);
     const DeviceInfo lavapipe{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = true, .subgroupVote = true};
     const DeviceInfo noVote{.type = VK_PHYSICAL_DEVICE_TYPE_CPU, .subgroupAdd = true, .subgroupVote = false};
-    const gpu::uint shadow = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves;
-    const gpu::uint batches = shadow | gpu::kCoherenceClosestLeafBatches;
-    EXPECT_EQ(defaultCoherence(large, lavapipe), batches);      // quadrics: closest hits too
-    EXPECT_EQ(defaultCoherence(triangles, lavapipe), shadow);  // triangles only: shadow rays only
-    EXPECT_EQ(defaultCoherence(justUnder, lavapipe), 0u);
-    EXPECT_EQ(defaultCoherence(large, gpuDevice()), 0u);  // not measured on a GPU
+    const gpu::uint queued = gpu::kCoherenceMorton | gpu::kCoherenceClosestLeavesQueued | gpu::kCoherenceShadowLeavesQueued;
+    EXPECT_EQ(defaultCoherence(lavapipe), queued);
+    EXPECT_EQ(defaultCoherence(gpuDevice()), 0u);  // not measured on a GPU
     auto coherenceOf = [](const Scene& s, const GpuRenderOptions& o, const DeviceInfo& d) {
         const PipelineSpecializations p = pipelineSpecializations(s, o, d);
         EXPECT_EQ(p.tracer[gpu::kSpecCoherence], p.shadeHits[gpu::kSpecCoherence]);
         return p.tracer[gpu::kSpecCoherence];
     };
-    EXPECT_EQ(coherenceOf(large, {}, lavapipe), batches);
-    EXPECT_EQ(coherenceOf(large, {}, noVote),  // speculation needs subgroupAny
-              gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceClosestLeafBatches);
-    EXPECT_EQ(coherenceOf(large, {.coherence = 0u}, lavapipe), 0u);  // an explicit choice stands
-    EXPECT_EQ(coherenceOf(small, {.coherence = gpu::kCoherenceClosestLeafBatches}, lavapipe),
-              gpu::kCoherenceClosestLeafBatches);
+    for (const Scene* s : {&small, static_cast<const Scene*>(&large)}) {
+        EXPECT_EQ(coherenceOf(*s, {}, lavapipe), queued);
+        EXPECT_EQ(coherenceOf(*s, {}, noVote), queued);
+        EXPECT_EQ(coherenceOf(*s, {}, gpuDevice()), 0u);
+    }
+    EXPECT_EQ(coherenceOf(large, {.coherence = 0u}, lavapipe), 0u);
+    const gpu::uint speculative = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves;
+    EXPECT_EQ(coherenceOf(small, {.coherence = speculative}, lavapipe), speculative);
+    EXPECT_EQ(coherenceOf(small, {.coherence = speculative}, noVote),  // speculation needs subgroupAny
+              gpu::kCoherenceShadowLeafBatches);
 }
 
 // The refinement's sample lanes: 8 by default where subgroups of 8 or more can shuffle, the

@@ -72,8 +72,8 @@ std::vector<NumericFlag> everyNumericFlag() {
     flags.push_back({true, "bench-gpu", "--generated-triangles", integer + "[0, 20000000]", {"-1", "20000001", "4294967296", "1e6"}});
     flags.push_back({true, "bench-gpu", "--tiles", integer + "[8, 4096]", {"0", "7", "-8", "4097", "4294967304"}});
     flags.push_back({true, "bench-gpu", "--crop", integer + "[1, 1024]", {"0", "-1", "1025", "2147483648"}});
-    flags.push_back({true, "bench-gpu", "--coherence", integer + "[0, 31]", {"-1", "32", "4294967300", "1.5"}});
-    flags.push_back({true, "bench-embree x.obj", "--coherence", integer + "[0, 31]", {"-1", "32", "4294967300", "1.5"}});
+    flags.push_back({true, "bench-gpu", "--coherence", integer + "[0, 127]", {"-1", "128", "4294967300", "1.5"}});
+    flags.push_back({true, "bench-embree x.obj", "--coherence", integer + "[0, 127]", {"-1", "128", "4294967300", "1.5"}});
     flags.push_back({true, "bench-gpu", "--sizes", "WxH, each an integer in [1, 16384]",
                      {"0x10", "10x0", "-1x10", "16385x10", "4294967297x10", "10x10x", "10x", "x10", "10X10", "10x1.5"}});
     return flags;

@@ -33,6 +33,9 @@ void expectSameImageInEveryMode(const Scene& scene) {
                                    kCoherenceShadowLeafBatches | kCoherenceSpeculativeLeaves,
                                    kCoherenceClosestLeafBatches,
                                    kCoherenceClosestLeafBatches | kCoherenceSpeculativeLeaves,
+                                   kCoherenceClosestLeavesQueued,
+                                   kCoherenceShadowLeavesQueued,
+                                   kCoherenceMorton | kCoherenceClosestLeavesQueued | kCoherenceShadowLeavesQueued,
                                    kCoherenceBits};
     for (std::uint32_t bits : modes) {
         // Tile 0: the image in one tile (5 or 6 rows of workgroups); 32: tiles of 4 rows and fewer.
@@ -65,9 +68,9 @@ TEST(RayCoherence, EveryModeGivesTheDefaultImageInAnAdaptiveRender) {
 }
 
 // 289 spheres on a floor under a 25 x 25-sample area light, 8 x 8 pixels: each pixel's 625
-// shadow rays take short walks, most steps entering leaves, so leaf batches (one more loop
-// iteration per batch) bring the subgroups' loop counts near lavapipe's limit where the former
-// walk stays under it (at 25 samples; at 27 both are refused).
+// shadow rays take short walks, most steps entering leaves, so queued leaves (one more loop
+// iteration per leaf, as leaf batches add one per batch) bring the subgroups' loop counts near
+// lavapipe's limit where the former walk stays under it (at 25 samples; at 27 both are refused).
 Scene manyShortShadowWalks() {
     std::string spheres;
     for (int i = 0; i < 17; ++i) {
@@ -83,15 +86,15 @@ Scene manyShortShadowWalks() {
       "objects": [{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "m"})" + spheres + "]}");
 }
 
-TEST(RayCoherence, LeafBatchesNearTheLoopLimitFallBackToTheFormerWalk) {
+TEST(RayCoherence, QueuedLeavesNearTheLoopLimitFallBackToTheFormerWalk) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     VulkanContext& context = *test::vulkanContext();
     if (context.info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) GTEST_SKIP() << "not a CPU device";
     const Scene s = manyShortShadowWalks();
-    ASSERT_NE(defaultCoherence(s, context.info()) & gpu::kCoherenceShadowLeafBatches, 0u);
+    ASSERT_NE(defaultCoherence(context.info()) & gpu::kCoherenceShadowLeavesQueued, 0u);
     GpuRenderer gpu(context);
-    // Chosen explicitly, the batches are refused (came near the limit), not rendered wrong.
-    EXPECT_THROW(gpu.render(s, {.coherence = defaultCoherence(s, context.info())}), UnsupportedError);
+    // Chosen explicitly, the queue is refused (came near the limit), not rendered wrong.
+    EXPECT_THROW(gpu.render(s, {.coherence = defaultCoherence(context.info())}), UnsupportedError);
     auto tracedAgain = [](const RenderResult& r) {
         return std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
             return n.find("traced again with the former BVH walk") != std::string::npos;

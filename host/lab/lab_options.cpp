@@ -14,7 +14,8 @@ namespace {
 // What each gpu::kCoherence* bit of --coherence does (bench-gpu, bench-embree).
 constexpr const char* kCoherenceBitsHelp =
     "1 Morton-ordered pixels, 2 packet traversal of camera rays, 4 shadow rays' leaves tested in batches, "
-    "8 batches filled speculatively, 16 closest-hit rays' leaves in batches (default: one row, the renderer's default)";
+    "8 batches filled speculatively, 16 closest-hit rays' leaves in batches, 32 closest-hit rays' leaves queued, "
+    "64 shadow rays' leaves queued (default: one row, the renderer's default: 97 on CPU devices, 0 on GPUs)";
 
 CLI::Option* addRepeatOption(CLI::App* command, int& repeat, int most, const std::string& what) {
     return command->add_option("--repeat", repeat, "Best of N " + what + " for each timing, 1 to " + std::to_string(most) +

@@ -50,10 +50,10 @@ struct GpuRenderOptions {
     std::optional<TreeSample> recordTree;
     // gpu::kCoherence* bits: Morton-ordered pixels, packet traversal of camera rays, leaves
     // tested in batches by shadow rays and by closest-hit rays, batches filled speculatively
-    // (packets and speculation only where the device has subgroup vote and ballot). Unset:
-    // defaultCoherence (kernel_specialization.h): on CPU devices, in scenes of at least
-    // kLeafBatchMinPrimitives bounded primitives, speculative leaf batches for shadow rays, and
-    // for closest-hit rays where the scene has spheres or cones; else none.
+    // (packets and speculation only where the device has subgroup vote and ballot), leaves
+    // queued by closest-hit and by shadow rays (over batches where both are set). Unset:
+    // defaultCoherence (kernel_specialization.h): on CPU devices Morton pixels and both queues;
+    // else none.
     std::optional<std::uint32_t> coherence;
     // Shadow rays test the primitive that last blocked their light in the same workgroup before
     // any traversal (occluder_cache.glsl); false compiles the cache out. The image is the same.

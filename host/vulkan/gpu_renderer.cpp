@@ -70,15 +70,17 @@ void checkLoopLimit(std::uint32_t subgroups, const std::string& device) {
 RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& options) {
     const DeviceInfo& device = context_.info();
     Attempt attempt = trace(scene, options);
-    const gpu::uint batches = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceClosestLeafBatches;
-    const gpu::uint chosen = defaultCoherence(scene, device);
-    if (attempt.loopLimitSubgroups != 0 && !options.coherence && (chosen & batches) != 0) {
-        // Each batch adds an iteration of the walk's outer loop: where the counts come near the
-        // limit, the former walk may stay under it.
+    const gpu::uint walks = gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceClosestLeafBatches |
+                            gpu::kCoherenceSpeculativeLeaves | gpu::kCoherenceClosestLeavesQueued |
+                            gpu::kCoherenceShadowLeavesQueued;
+    const gpu::uint chosen = defaultCoherence(device);
+    if (attempt.loopLimitSubgroups != 0 && !options.coherence && (chosen & walks) != 0) {
+        // Each batch or queued leaf adds an iteration of the walk's outer loop: where the counts
+        // come near the limit, the former walk may stay under it.
         GpuRenderOptions former = options;
-        former.coherence = chosen & ~(batches | gpu::kCoherenceSpeculativeLeaves);
+        former.coherence = chosen & ~walks;
         attempt = trace(scene, former);
-        attempt.result.notes.push_back("leaf batches came near " + device.name +
+        attempt.result.notes.push_back("the BVH walk's queued leaves came near " + device.name +
                                        "'s loop limit; traced again with the former BVH walk");
     }
     checkLoopLimit(attempt.loopLimitSubgroups, device.name);

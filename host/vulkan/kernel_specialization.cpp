@@ -86,13 +86,9 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     return values;
 }
 
-gpu::uint defaultCoherence(const Scene& scene, const DeviceInfo& device) {
-    const std::size_t bounded = scene.spheres.size() + scene.triangles.size() + scene.cones.size();
-    const bool cpuDevice = device.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    if (!cpuDevice || bounded < kLeafBatchMinPrimitives) return 0u;
-    const bool quadrics = !scene.spheres.empty() || !scene.cones.empty();
-    return gpu::kCoherenceShadowLeafBatches | gpu::kCoherenceSpeculativeLeaves |
-           (quadrics ? gpu::kCoherenceClosestLeafBatches : 0u);
+gpu::uint defaultCoherence(const DeviceInfo& device) {
+    if (device.type != VK_PHYSICAL_DEVICE_TYPE_CPU) return 0u;
+    return gpu::kCoherenceMorton | gpu::kCoherenceClosestLeavesQueued | gpu::kCoherenceShadowLeavesQueued;
 }
 
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
@@ -100,7 +96,7 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
     const SceneFeatures features = kernelFeatures(scene, options);
     const bool adaptive = scene.render.aa.mode == AaMode::Adaptive;
     GpuRenderOptions resolved = options;
-    resolved.coherence = options.coherence.value_or(defaultCoherence(scene, device));
+    resolved.coherence = options.coherence.value_or(defaultCoherence(device));
     auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, resolved, device, pass); };
     return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
             .refiner = forPass(gpu::kPassAdaptiveRefine),

@@ -22,22 +22,14 @@ using SpecializationValues = std::array<std::uint32_t, gpu::kSpecCount>;
 // The features the kernel is compiled for: the scene's, or every one without options.specialise.
 SceneFeatures kernelFeatures(const Scene& scene, const GpuRenderOptions& options);
 
-// Bounded primitives (spheres, triangles, cones) from which walks batch their leaves by default
-// on CPU devices. Measured on lavapipe (docs/performance.md, "Leaves in batches"), shadow rays'
-// speculative batches took 0.81-0.87 of the time on SPD rings, balls-sf4 and gears, 0.89 on the
-// bunny, 0.81 on scenes/meshes.json (302 to 69,630 primitives); 1.0 on teapot-sf2 (248),
-// 1.02-1.04 on mount-sf3 and tetra-sf3, 1.08 on the showcase, 1.18-1.20 on tree-sf3 (18 to 132):
-// a walk of a few steps, each entering leaves, gains nothing and pays the second loop.
-inline constexpr std::size_t kLeafBatchMinPrimitives = 256;
-
-// The gpu::kCoherence* bits of a render whose options leave them unset. On a CPU device, for a
-// scene of kLeafBatchMinPrimitives or more bounded primitives: kCoherenceShadowLeafBatches |
-// kCoherenceSpeculativeLeaves, and kCoherenceClosestLeafBatches too where the scene has spheres
-// or cones — every leaf iteration then runs their tests, masked, so a step's leaf loop costs
-// more: 0.91-0.96 of shadow batching alone on rings, balls-sf4 and meshes.json, while on
-// triangles only it gained nothing (gears 1.00) or lost (the bunny: 1.03-1.05 on camera rays).
-// Else none.
-gpu::uint defaultCoherence(const Scene& scene, const DeviceInfo& device);
+// The gpu::kCoherence* bits of a render whose options leave them unset: on a CPU device Morton-
+// ordered pixels and leaves queued for closest-hit and shadow rays, else none (not measured on a
+// GPU). Measured on lavapipe by kernel instructions (docs/performance.md, "Leaves queued"): the
+// bunny's camera rays 0.87 of the former walk's, with shadows 0.87; SPD scenes at 128 x 128
+// 0.79 (rings-sf2) to 0.97 (tree-sf3, 32 primitives). The former default, speculative leaf
+// batches for shadow rays in scenes of 256 primitives or more and for closest hits where they
+// had spheres or cones, lost to the queue on every scene measured.
+gpu::uint defaultCoherence(const DeviceInfo& device);
 
 // Consecutive samples of one pixel that the adaptive refinement and dense pass trace in one
 // dispatch, a lane each (kSpecSampleLanes): options.sampleLanes, else kDefaultSampleLanes where
