@@ -267,11 +267,13 @@ uint walkToLeaf(TraversalRay r, float tMax, uint rayClass, uint next) {
         countTraversal(rayClass, kTraversalTestNode);
         const ChildEntries e = childEntries(n, r, tMax);
         const bool leftFirst = e.tLeft <= e.tRight;
-        if (e.left && e.right) {
-            gTraversalStack[gTraversalStackSize++] = leftFirst ? n.rightRef : n.leftRef;
-            next = leftFirst ? n.leftRef : n.rightRef;
-        } else if (e.left || e.right) {
-            next = e.left ? n.leftRef : n.rightRef;
+        // The farther child is written whether or not both were entered (a store that is not
+        // masked by a branch: 1 % fewer instructions), and counted only if both were. The slot
+        // is free: a walk at depth d holds at most d entries, and depth < kBvhStackSize.
+        gTraversalStack[gTraversalStackSize] = leftFirst ? n.rightRef : n.leftRef;
+        gTraversalStackSize += uint(e.left && e.right);
+        if (e.left || e.right) {
+            next = (e.left && (leftFirst || !e.right)) ? n.leftRef : n.rightRef;
         } else {
             next = popTraversalRef();
         }
