@@ -104,47 +104,50 @@ layout(std430, binding = kBindingPrimitives) readonly buffer PrimitiveBlock { Pr
 layout(std430, binding = kBindingVertexNormals) readonly buffer NormalBlock { VertexNormals vertexNormals[]; };
 layout(std430, binding = kBindingBvhNodes) readonly buffer BvhBlock { BvhNode bvhNodes[]; };
 layout(std430, binding = kBindingPrimitiveIds) readonly buffer PrimitiveIdBlock { uint primitiveIds[]; };
-layout(binding = kBindingBvhNodeTexels) uniform usamplerBuffer bvhNodeTexels;
-layout(binding = kBindingPrimitiveTexels) uniform usamplerBuffer primitiveTexels;
+// The texel bindings are storage texel buffers: lavapipe inlines imageLoad, where texelFetch from
+// a uniform texel buffer was a call per texel, the caller spilling its vector registers around
+// it (3.5-4 % of the bunny's and rings' kernel instructions).
+layout(binding = kBindingBvhNodeTexels, rgba32ui) uniform readonly restrict uimageBuffer bvhNodeTexels;
+layout(binding = kBindingPrimitiveTexels, rgba32ui) uniform readonly restrict uimageBuffer primitiveTexels;
 // With kRecordTexels every index fits the buffer views (recordTexelsFor checks the counts on the host).
 Primitive primitiveAt(uint i) {
     if (!kRecordTexels) return primitives[i];
     const int first = int(i * kTexelsPerPrimitive);
-    uvec4 a = texelFetch(primitiveTexels, first), b = texelFetch(primitiveTexels, first + 1);
-    uvec4 c = texelFetch(primitiveTexels, first + 2);
+    uvec4 a = imageLoad(primitiveTexels, first), b = imageLoad(primitiveTexels, first + 1);
+    uvec4 c = imageLoad(primitiveTexels, first + 2);
     return Primitive(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b), uintBitsToFloat(c));
 }
 VertexNormals vertexNormalsAt(uint i) { return vertexNormals[i]; }
-layout(binding = kBindingMaterialTexels) uniform usamplerBuffer materialTexels;
-layout(binding = kBindingPointLightTexels) uniform usamplerBuffer pointLightTexels;
-layout(binding = kBindingPlaneTexels) uniform usamplerBuffer planeTexels;
+layout(binding = kBindingMaterialTexels, rgba32ui) uniform readonly restrict uimageBuffer materialTexels;
+layout(binding = kBindingPointLightTexels, rgba32ui) uniform readonly restrict uimageBuffer pointLightTexels;
+layout(binding = kBindingPlaneTexels, rgba32ui) uniform readonly restrict uimageBuffer planeTexels;
 PointLight pointLightAt(uint i) {
     if (!kRecordTexels) return pointLights[i];
     const int first = int(i * kTexelsPerPointLight);
-    vec4 a = uintBitsToFloat(texelFetch(pointLightTexels, first)), b = uintBitsToFloat(texelFetch(pointLightTexels, first + 1));
-    vec4 c = uintBitsToFloat(texelFetch(pointLightTexels, first + 2));
+    vec4 a = uintBitsToFloat(imageLoad(pointLightTexels, first)), b = uintBitsToFloat(imageLoad(pointLightTexels, first + 1));
+    vec4 c = uintBitsToFloat(imageLoad(pointLightTexels, first + 2));
     return PointLight(a.xyz, a.w, b.xyz, b.w, c.xyz, c.w);
 }
 Plane planeAt(uint i) {
     if (!kRecordTexels) return planes[i];
     const int first = int(i * kTexelsPerPlane);
-    uvec4 a = texelFetch(planeTexels, first), b = texelFetch(planeTexels, first + 1);
+    uvec4 a = imageLoad(planeTexels, first), b = imageLoad(planeTexels, first + 1);
     return Plane(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w));
 }
 Material materialAt(uint i) {
     if (!kRecordTexels) return materials[i];
     const int first = int(i * kTexelsPerMaterial);
-    uvec4 a = texelFetch(materialTexels, first), b = texelFetch(materialTexels, first + 1);
-    vec4 c = uintBitsToFloat(texelFetch(materialTexels, first + 2));
-    uvec4 d = texelFetch(materialTexels, first + 3);
+    uvec4 a = imageLoad(materialTexels, first), b = imageLoad(materialTexels, first + 1);
+    vec4 c = uintBitsToFloat(imageLoad(materialTexels, first + 2));
+    uvec4 d = imageLoad(materialTexels, first + 3);
     return Material(uintBitsToFloat(a.xyz), uintBitsToFloat(a.w), uintBitsToFloat(b.xyz), uintBitsToFloat(b.w),
                     c.x, c.y, c.z, c.w, uintBitsToFloat(d.x), uintBitsToFloat(d.y), d.z, d.w);
 }
 BvhNode bvhNodeAt(uint i) {
     if (!kRecordTexels) return bvhNodes[i];
     const int first = int(i * kTexelsPerBvhNode);
-    uvec4 a = texelFetch(bvhNodeTexels, first), b = texelFetch(bvhNodeTexels, first + 1);
-    uvec4 c = texelFetch(bvhNodeTexels, first + 2), d = texelFetch(bvhNodeTexels, first + 3);
+    uvec4 a = imageLoad(bvhNodeTexels, first), b = imageLoad(bvhNodeTexels, first + 1);
+    uvec4 c = imageLoad(bvhNodeTexels, first + 2), d = imageLoad(bvhNodeTexels, first + 3);
     return BvhNode(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w, uintBitsToFloat(c.xyz), c.w,
                    uintBitsToFloat(d.xyz), d.w);
 }

@@ -14,7 +14,7 @@ namespace eclair {
 
 std::vector<VkDescriptorType> kernelBindings(bool texels) {
     std::vector<VkDescriptorType> types(gpu::kBindingCount, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-    if (texels) types.resize(gpu::kBindingCount + gpu::kTexelBindingCount, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER);
+    if (texels) types.resize(gpu::kBindingCount + gpu::kTexelBindingCount, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER);
     return types;
 }
 
@@ -119,7 +119,7 @@ void ComputePipeline::bindBuffers(std::span<const VkBuffer> buffers) {
     std::vector<VkDescriptorBufferInfo> infos(buffers.size());
     std::vector<VkWriteDescriptorSet> writes(buffers.size());
     for (std::uint32_t i = 0; i < buffers.size(); ++i) {
-        ensure(i < bindings_.size() && bindings_[i] != VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, "bindBuffers: a buffer for each buffer binding");
+        ensure(i < bindings_.size() && bindings_[i] != VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, "bindBuffers: a buffer for each buffer binding");
         infos[i] = {.buffer = buffers[i], .offset = 0, .range = VK_WHOLE_SIZE};
         writes[i] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                      .dstSet = set_,
@@ -128,7 +128,7 @@ void ComputePipeline::bindBuffers(std::span<const VkBuffer> buffers) {
                      .descriptorType = bindings_[i],
                      .pBufferInfo = &infos[i]};
     }
-    ensure(buffers.size() == bindings_.size() || bindings_[buffers.size()] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+    ensure(buffers.size() == bindings_.size() || bindings_[buffers.size()] == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
            "bindBuffers: a buffer for each buffer binding");
     vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
@@ -136,13 +136,13 @@ void ComputePipeline::bindBuffers(std::span<const VkBuffer> buffers) {
 void ComputePipeline::bindTexelBuffers(std::span<const VkBufferView> views) {
     std::vector<VkWriteDescriptorSet> writes;
     for (std::uint32_t b = 0; b < bindings_.size(); ++b) {
-        if (bindings_[b] != VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) continue;
+        if (bindings_[b] != VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER) continue;
         ensure(writes.size() < views.size(), "bindTexelBuffers: a view for each texel binding");
         writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                           .dstSet = set_,
                           .dstBinding = b,
                           .descriptorCount = 1,
-                          .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                          .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
                           .pTexelBufferView = &views[writes.size()]});
     }
     ensure(writes.size() == views.size(), "bindTexelBuffers: a view for each texel binding");

@@ -50,7 +50,7 @@ void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSce
     auto bind = [&](gpu::uint binding, const void* source, std::uint64_t bytes) {
         const bool texels = std::find(kTexelRecordArrays.begin(), kTexelRecordArrays.end(), binding) !=
                             kTexelRecordArrays.end();
-        const VkBufferUsageFlags texelUsage = texels ? VkBufferUsageFlags{VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT} : 0u;
+        const VkBufferUsageFlags texelUsage = texels ? VkBufferUsageFlags{VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT} : 0u;
         f.scene.emplace_back(context, bytes, kRecordUsage | texelUsage,
                              MemoryUse::DeviceLocal);
         f.sceneBindings.push_back(binding);

@@ -64,9 +64,11 @@ struct GpuRenderOptions {
     // Tiles' workgroup rows dispatched in a spread order (TilePush::groupRowStride); the image is
     // the same. Unset: on for CPU devices, whose threads each take a contiguous run of workgroups.
     std::optional<bool> spreadGroupRows;
-    // BVH nodes, primitives, materials, point lights and planes fetched as texels of uniform texel
-    // buffers (kSpecRecordTexels, kTexelRecordArrays), not from their storage buffers; the image is the same. Unset: on for CPU devices (lavapipe loads
-    // a storage buffer lane by lane); never for a chunked layout or more records than a view holds.
+    // BVH nodes, primitives, materials, point lights and planes loaded as texels of storage texel
+    // buffers (kSpecRecordTexels, kTexelRecordArrays; imageLoad, which lavapipe inlines, where a
+    // uniform texel buffer's texelFetch was a call per texel), not from their storage buffers; the
+    // image is the same. Unset: on for CPU devices (lavapipe loads a storage buffer lane by lane);
+    // never for a chunked layout or more records than a view holds.
     std::optional<bool> recordTexels;
     // Which tiles trace their image pass as two (kPassCameraHits, then kPassShadeHits over the
     // pixels whose camera ray hit); the image is the same. Only the plain image (no antialiasing
