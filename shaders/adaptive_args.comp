@@ -11,6 +11,7 @@
 layout(local_size_x = 1, local_size_y = 1, local_size_z = 1) in;
 
 void main() {
+    loadFrame();
     uint built = tile.listIn;  // here: the list just built
     uint count = adaptive.listCount[built];
     uvec2 list = overList((count + kListGroupSize - 1u) / kListGroupSize);

@@ -90,6 +90,7 @@ void detectBase() {
 }
 
 void main() {
+    loadFrame();
     if (tile.mode == kDetectBase) {
         detectBase();
         return;

@@ -10,6 +10,7 @@
 layout(local_size_x = 1, local_size_y = 1, local_size_z = 1) in;
 
 void main() {
+    loadFrame();
     uint count = hitHead.count;
     uvec2 groups = overList((count + kListGroupSize - 1u) / kListGroupSize);
     hitHead.dispatchX = groups.x;

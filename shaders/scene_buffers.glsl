@@ -44,7 +44,11 @@ layout(constant_id = kSpecRecordTexels) const bool kRecordTexels = false;
 layout(constant_id = kSpecPlanes) const bool kPlanes = true;
 layout(constant_id = kSpecSampleLanes) const uint kSampleLanes = 1u;
 
-layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frame; };
+layout(std430, binding = kBindingFrame) readonly buffer FrameBlock { FrameUniforms frameRecord; };
+// The frame's uniforms, loaded once at the top of main (loadFrame) where no lane is masked yet:
+// lavapipe loads a storage buffer lane by lane inside control flow, once for all lanes outside it.
+FrameUniforms frame;
+void loadFrame() { frame = frameRecord; }
 layout(std430, binding = kBindingMaterials) readonly buffer MaterialBlock { Material materials[]; };
 layout(std430, binding = kBindingPlanes) readonly buffer PlaneBlock { Plane planes[]; };
 layout(std430, binding = kBindingPointLights) readonly buffer PointLightBlock { PointLight pointLights[]; };

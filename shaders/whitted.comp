@@ -384,6 +384,7 @@ void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c
 // per invocation keeps every invocation's ray tree small (see kLoopGuard), one dispatch per sample
 // index (per kSampleLanes of them) the sums in ascending sample order, whatever the lists' order.
 void main() {
+    loadFrame();
     clearOccluderCache();
     uvec2 pixel, local;
     if (!assignment(pixel, local)) return;
