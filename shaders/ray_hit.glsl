@@ -281,9 +281,10 @@ uint walkToLeaf(TraversalRay r, float tMax, uint rayClass, uint next) {
     return next;
 }
 
-// Closest bounded primitive: leaves are tested as soon as their box is entered; of two interior
-// children the nearer is visited first and the farther is pushed. Camera rays (`packet`) go as
-// one packet per subgroup where kPacketTraversal (packet_traversal.glsl).
+// Closest bounded primitive: with kClosestLeavesQueued (the CPU default) leaves queued as above;
+// else, the former walk, leaves tested as soon as their box is entered and of two interior
+// children the nearer visited first and the farther pushed (or leaves in batches). Camera rays
+// (`packet`) go as one packet per subgroup where kPacketTraversal (packet_traversal.glsl).
 void closestPrimitiveHit(TraversalRay r, bool packet, inout HitRecord hit) {
     if (frame.bvhNodeCount == 0u) return;
     packet = kPacketTraversal && packet;
