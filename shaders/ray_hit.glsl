@@ -185,8 +185,8 @@ ChildEntries childEntries(BvhNode n, TraversalRay r, float tMax) {
 // each lane's. A shadow ray tests the same leaves in the same order as without (the same
 // transmittance, bit for bit); a closest-hit walk may enter more, as its hit distance shrinks
 // only between batches, and finds the same closest hit. Not the default any more: queued leaves
-// (below) cost fewer instructions on every scene measured (defaultCoherence,
-// kernel_specialization.h).
+// (below) cost fewer instructions on every scene where batches were the default (rings-sf2,
+// gears-sf2, the bunny; defaultCoherence, kernel_specialization.h).
 
 // Leaves entered and not yet tested, in the order entered: up to four, as a step adds at most
 // two and a walk steps on only while it holds at most two.

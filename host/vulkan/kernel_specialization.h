@@ -28,7 +28,8 @@ SceneFeatures kernelFeatures(const Scene& scene, const GpuRenderOptions& options
 // bunny's camera rays 0.87 of the former walk's, with shadows 0.87; SPD scenes at 128 x 128
 // 0.79 (rings-sf2) to 0.97 (tree-sf3, 32 primitives). The former default, speculative leaf
 // batches for shadow rays in scenes of 256 primitives or more and for closest hits where they
-// had spheres or cones, lost to the queue on every scene measured.
+// had spheres or cones, lost to the queue on every such scene measured; below 256 the plain walk
+// lost to it too, except by 0.3 % on tree-sf3 without Morton pixels (with them: 0.97).
 gpu::uint defaultCoherence(const DeviceInfo& device);
 
 // Consecutive samples of one pixel that the adaptive refinement and dense pass trace in one
