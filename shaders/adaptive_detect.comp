@@ -25,6 +25,8 @@
 
 layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize, local_size_z = 1) in;
 
+layout(constant_id = kSpecDetectMode) const uint kDetectMode = kDetectBase;
+
 shared uint blockListed;  // kDetectBase: pixels of this workgroup's block listed by the rules
 
 vec3 srgbMean(PixelSamples p) { return srgbEncode(p.sum / float(max(p.count, 1u))); }
@@ -37,11 +39,7 @@ bool uncertain(PixelSamples p) {
     return any(greaterThan(variance / n, vec3(0.25f * frame.aaThreshold * frame.aaThreshold)));
 }
 
-bool disagree(PixelSamples a, PixelSamples b) {
-    return a.hash != b.hash || any(greaterThan(abs(srgbMean(a) - srgbMean(b)), vec3(frame.aaThreshold)));
-}
-
-uint outList() { return tile.mode == kDetectBase ? 0u : 1u - tile.listIn; }
+uint outList() { return kDetectMode == kDetectBase ? 0u : 1u - tile.listIn; }
 
 void list(uvec2 pixel, uint level) {
     uint index = pixel.y * frame.width + pixel.x;
@@ -54,27 +52,48 @@ void list(uvec2 pixel, uint level) {
 
 bool inside(ivec2 q, ivec2 low, ivec2 high) { return all(greaterThanEqual(q, low)) && all(lessThan(q, high)); }
 
+// kDetectBase's block and its one-pixel halo, each pixel's sRGB mean (xyz, as bits) and its first
+// sample's hash (w), computed once for the block's invocations. lavapipe loads a storage buffer
+// lane by lane, and each of the 8 neighbours a pixel compares took three such loads (sum, count,
+// hash) and three pow; shared memory has no bounds checks, and this is one load.
+const uint kHaloSide = uint(kDenseBlock) + 2u;
+shared uvec4 haloKeys[kHaloSide * kHaloSide];
+
+uvec4 detectionKey(PixelSamples p) { return uvec4(floatBitsToUint(srgbMean(p)), p.hash); }
+
+bool disagree(uvec4 a, uvec4 b) {
+    return a.w != b.w || any(greaterThan(abs(uintBitsToFloat(a.xyz) - uintBitsToFloat(b.xyz)), vec3(frame.aaThreshold)));
+}
+
 // kDetectBase: this invocation's pixel of its block (the blocks covering the region), listed by
 // the rules or because its block is dense. No early return: the block's count needs a barrier.
 void detectBase() {
     const ivec2 low = ivec2(tile.origin), high = ivec2(tile.origin + tile.extent);
+    const ivec2 blockOrigin = ivec2((tile.origin / uint(kDenseBlock)) * uint(kDenseBlock) + gl_WorkGroupID.xy * uint(kDenseBlock));
     const ivec2 pixel = ivec2((tile.origin / uint(kDenseBlock)) * uint(kDenseBlock) + gl_GlobalInvocationID.xy);
     const bool mine = inside(pixel, low, high);
-    bool refine = false;
-    if (mine) {
-        PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
-        refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
-        for (int dy = -1; dy <= 1 && !refine; ++dy) {
-            for (int dx = -1; dx <= 1 && !refine; ++dx) {
-                ivec2 q = pixel + ivec2(dx, dy);
-                if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
-                refine = disagree(self, pixelSamples[q.y * frame.width + q.x]);
-            }
-        }
+    // The halo's keys; those outside the region are never read.
+    for (uint e = gl_LocalInvocationIndex; e < kHaloSide * kHaloSide; e += uint(kDenseBlock * kDenseBlock)) {
+        const ivec2 q = blockOrigin + ivec2(int(e % kHaloSide), int(e / kHaloSide)) - ivec2(1);
+        if (inside(q, low, high)) haloKeys[e] = detectionKey(pixelSamples[q.y * frame.width + q.x]);
     }
     if (gl_LocalInvocationIndex == 0u) blockListed = 0u;
     memoryBarrierShared();
     barrier();
+    bool refine = false;
+    if (mine) {
+        PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
+        refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
+        const ivec2 local = pixel - blockOrigin + ivec2(1);
+        const uvec4 selfKey = haloKeys[uint(local.y) * kHaloSide + uint(local.x)];
+        for (int dy = -1; dy <= 1 && !refine; ++dy) {
+            for (int dx = -1; dx <= 1 && !refine; ++dx) {
+                ivec2 q = pixel + ivec2(dx, dy);
+                if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
+                refine = disagree(selfKey, haloKeys[uint(local.y + dy) * kHaloSide + uint(local.x + dx)]);
+            }
+        }
+    }
     if (refine) atomicAdd(blockListed, 1u);
     memoryBarrierShared();
     barrier();
@@ -91,7 +110,7 @@ void detectBase() {
 
 void main() {
     loadFrame();
-    if (tile.mode == kDetectBase) {
+    if (kDetectMode == kDetectBase) {
         detectBase();
         return;
     }
@@ -111,13 +130,14 @@ void main() {
     // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
     // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.
     const bool feature = (self.flags & kPixelHashMismatch) != 0u;
+    const uvec4 selfKey = detectionKey(self);
     for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
             ivec2 q = ivec2(pixel) + ivec2(dx, dy);
             if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
             uint index = q.y * size.x + q.x;
             uint level = pixelLevels[index];
-            if ((level == 0u || (feature && level < tile.level)) && disagree(self, pixelSamples[index])) {
+            if ((level == 0u || (feature && level < tile.level)) && disagree(selfKey, detectionKey(pixelSamples[index]))) {
                 list(uvec2(q), next);
             }
         }

@@ -113,7 +113,8 @@ ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their l
 ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives fetched as texels
 ECLAIR_CONST uint kSpecPlanes = 29u;          // bool: the scene has planes (their loops run masked on lavapipe)
 ECLAIR_CONST uint kSpecSampleLanes = 30u;     // uint: adaptive refinement and dense pass: lanes that trace one pixel's consecutive samples (1: one)
-ECLAIR_CONST uint kSpecCount = 31u;
+ECLAIR_CONST uint kSpecDetectMode = 31u;      // uint: adaptive_detect.comp: kDetectBase or kDetectPropagate, a pipeline each
+ECLAIR_CONST uint kSpecCount = 32u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
 // 4x2 pixels, not a row of 8); a subgroup's camera rays traverse as one packet (packet_traversal.glsl);
 // shadow rays' walks test the leaves they enter in batches, not in the node step that enters
@@ -182,7 +183,9 @@ ECLAIR_CONST uint kPassAdaptiveDense = 3u;
 ECLAIR_CONST uint kPassCameraHits = 4u;
 ECLAIR_CONST uint kPassShadeHits = 5u;
 
-// Modes of adaptive_detect.comp (push constant `mode`).
+// Modes of adaptive_detect.comp (kSpecDetectMode): a pipeline each, as lavapipe runs both sides
+// of a branch on a push constant, and the propagation's neighbour loop (unrolled: 100 lane-by-lane
+// loads and atomics) cost the base detection 8,000 instructions a subgroup of 8 pixels.
 ECLAIR_CONST uint kDetectBase = 0u;       // every pixel after the base pass
 ECLAIR_CONST uint kDetectPropagate = 1u;  // the pixels of a work list after a refinement level
 
@@ -569,17 +572,17 @@ ECLAIR_STRUCT(TilePush) {
     uint groupRowStride; // 20: whitted.comp tiles: workgroup row r covers row (r * stride) % rows, a stride
                          //     coprime to the rows (frame_plan.h, groupRowStride); 0 or 1: in order
     uint level;          // 24: the level being refined / detected after (0 = base)
-    uint mode;           // 28: adaptive_detect.comp: kDetectBase or kDetectPropagate
-    uint sampleIndex;    // 32: whitted.comp: the one sample each invocation traces (refinement and dense pass:
+    uint sampleIndex;    // 28: whitted.comp: the one sample each invocation traces (refinement and dense pass:
                          //     the first of its pixel's kSampleLanes consecutive samples, the invocation's lane adds)
-    uint nextTarget;     // 36: propagation: the samples of the level the list is built for
-    uint denseSpp;       // 40: adaptive: a dense block's pixels' samples (0: no dense blocks)
-    uint levelTarget;    // 44: refinement: the level's samples for a pixel outside dense blocks
+    uint nextTarget;     // 32: propagation: the samples of the level the list is built for
+    uint denseSpp;       // 36: adaptive: a dense block's pixels' samples (0: no dense blocks)
+    uint levelTarget;    // 40: refinement: the level's samples for a pixel outside dense blocks
+    uint pad0;           // 44: to uvec2's alignment
 };
 ECLAIR_CHECK_SIZE(TilePush, 48)
 ECLAIR_CHECK_OFFSET(TilePush, groupRowStride, 20)
-ECLAIR_CHECK_OFFSET(TilePush, denseSpp, 40)
-ECLAIR_CHECK_OFFSET(TilePush, levelTarget, 44)
+ECLAIR_CHECK_OFFSET(TilePush, denseSpp, 36)
+ECLAIR_CHECK_OFFSET(TilePush, levelTarget, 40)
 
 #ifdef __cplusplus
 }  // namespace gpu

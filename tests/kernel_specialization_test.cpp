@@ -69,6 +69,21 @@ TEST(FrameUniforms, AdaptiveAntialiasingStartsFromItsBaseSamples) {
     }
 }
 
+// Base detection and propagation are a pipeline each (lavapipe runs a push constant's both sides):
+// the same values but for kSpecDetectMode.
+TEST(KernelSpecialization, DetectionModesArePipelinesThatDifferOnlyInTheirMode) {
+    const Scene s = sphereScene(R"({"mode": "adaptive"})");
+    const PipelineSpecializations p = pipelineSpecializations(s, GpuRenderOptions{}, gpuDevice());
+    const SpecializationValues base = detectionSpecialization(p.lists, gpu::kDetectBase);
+    const SpecializationValues propagate = detectionSpecialization(p.lists, gpu::kDetectPropagate);
+    EXPECT_EQ(base[gpu::kSpecDetectMode], gpu::kDetectBase);
+    EXPECT_EQ(propagate[gpu::kSpecDetectMode], gpu::kDetectPropagate);
+    for (gpu::uint i = 0; i < gpu::kSpecCount; ++i) {
+        if (i != gpu::kSpecDetectMode) EXPECT_EQ(base[i], propagate[i]) << "constant " << i;
+    }
+    EXPECT_THROW(detectionSpecialization(p.lists, 2u), std::logic_error);
+}
+
 TEST(FrameUniforms, WithoutAntialiasingEachPixelTracesItsCentreOnce) {
     const Scene s = sphereScene(R"({"mode": "none"})");
     EXPECT_EQ(packScene(s).frame.samplesPerPixel, 1u);

@@ -81,7 +81,7 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
     const gpu::uint denseSpp = gpu::uint(adaptiveDenseSpp(aa)), block = gpu::uint(gpu::kDenseBlock);
     const gpu::uvec2 blocksFrom = (origin / block) * block;
     dispatch(cmd, *f.detector,
-             gpu::TilePush{.origin = origin, .extent = extent, .level = 0, .mode = gpu::kDetectBase, .denseSpp = denseSpp},
+             gpu::TilePush{.origin = origin, .extent = extent, .level = 0, .denseSpp = denseSpp},
              groupsFor(origin.x + extent.x - blocksFrom.x), groupsFor(origin.y + extent.y - blocksFrom.y));
     for (int k = 1; k <= levels; ++k) {
         const gpu::uint built = gpu::uint((k - 1) % 2);  // detection after level k-1 built it
@@ -130,9 +130,8 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         // Barrier to ensure the refined samples are written before detection reads them.
         computeBarrier(cmd, f.pixelSamples.handle());
         gpu::TilePush detect = refine;
-        detect.mode = gpu::kDetectPropagate;
         detect.nextTarget = gpu::uint(adaptiveTarget(aa, k + 1));
-        dispatchIndirect(cmd, *f.detector, detect, f.adaptive.handle(), ListDispatch::Items);
+        dispatchIndirect(cmd, *f.propagator, detect, f.adaptive.handle(), ListDispatch::Items);
         levelDone(k);
     }
 }

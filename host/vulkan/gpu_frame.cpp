@@ -171,7 +171,8 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
     if (f.plan.adaptive) {
         f.refiner = pipeline(whitted, values.refiner);
         f.denseTracer = pipeline(whitted, values.dense);
-        f.detector = pipeline(adaptiveDetectShaderSpirv(), values.lists);
+        f.detector = pipeline(adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectBase));
+        f.propagator = pipeline(adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectPropagate));
         f.arguments = pipeline(adaptiveArgsShaderSpirv(), values.lists);
     }
 }
@@ -209,7 +210,7 @@ void warmUpPipelines(CommandRunner& runner, const GpuFrame& frame) {
         // Barrier to ensure each pipeline's accesses (none take place: the tile is empty, but the
         // kernels declare them) are ordered after the one before.
         if (p != frame.pipelines.front()) computeMemoryBarrier(cmd);
-        dispatch(cmd, *p, gpu::TilePush{.mode = gpu::kDetectPropagate}, 1, 1);
+        dispatch(cmd, *p, gpu::TilePush{}, 1, 1);
     }
     runner.submitAndWait();
 }

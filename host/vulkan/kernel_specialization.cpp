@@ -107,6 +107,12 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
             .frozen = options.freezeSpirv};
 }
 
+SpecializationValues detectionSpecialization(SpecializationValues lists, gpu::uint mode) {
+    ensure(mode == gpu::kDetectBase || mode == gpu::kDetectPropagate, "a detection mode");
+    lists[gpu::kSpecDetectMode] = mode;
+    return lists;
+}
+
 std::uint64_t largestRecordTexels(const GpuSceneData& data) {
     return std::max({std::uint64_t(data.bvhNodes.size()) * gpu::kTexelsPerBvhNode,
                      std::uint64_t(data.primitives.size()) * gpu::kTexelsPerPrimitive,

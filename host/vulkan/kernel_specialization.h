@@ -62,6 +62,10 @@ struct PipelineSpecializations {
 PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRenderOptions& options,
                                                 const DeviceInfo& device);
 
+// adaptive_detect.comp's values: `lists` with kSpecDetectMode = `mode` (kDetectBase or
+// kDetectPropagate).
+SpecializationValues detectionSpecialization(SpecializationValues lists, gpu::uint mode);
+
 // The record arrays (their kBinding*) read as texels through kBindingBvhNodeTexels and on, in
 // that order.
 inline constexpr std::array<gpu::uint, gpu::kTexelBindingCount> kTexelRecordArrays{
