@@ -238,12 +238,17 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
 
 // Adds one sample's ray counts to RayCounters. Atomics are costly (on lavapipe they were half the
 // time of a miss-only frame), so where the device can, a subgroup sums first and one lane adds;
-// zero counts add nothing.
+// zero counts add nothing. Only the kinds this pipeline can trace are summed: lavapipe sums lane
+// by lane (the camera-hit pass: 2 % of the bunny's camera-ray kernel instructions for three sums of zeros).
 void reportRayCounts(RayCounts rays) {
     uvec4 counts = uvec4(rays.byKind[kKindCamera], rays.shadow, rays.byKind[kKindReflected],
                          rays.byKind[kKindRefracted]);
     if (kSubgroupCounters) {
-        counts = subgroupAdd(counts);
+        // kPassShadeHits counts no camera ray (kPassCameraHits did), kPassCameraHits nothing else.
+        if (kPass != kPassShadeHits) counts.x = subgroupAdd(counts.x);
+        if (kShadows && kPass != kPassCameraHits) counts.y = subgroupAdd(counts.y);
+        if (kReflection && kPass != kPassCameraHits) counts.z = subgroupAdd(counts.z);
+        if (kRefraction && kPass != kPassCameraHits) counts.w = subgroupAdd(counts.w);
         if (!subgroupElect()) return;
     }
     if (counts.x != 0u) atomicAdd(counters.camera, counts.x);
