@@ -5,6 +5,7 @@
 
 #include "naive_techniques.glsl"
 #include "scene_buffers.glsl"
+#include "select_min_max.glsl"
 #include "spawn_offset.glsl"
 
 const float kInfinity = 3.402823466e38f;
@@ -27,8 +28,8 @@ bool sphereRoots(vec3 centre, float radius, vec3 o, vec3 d, out float t0, out fl
     if (q == 0.0f) return false;
     float ta = c / q;
     float tb = q;
-    t0 = min(ta, tb);
-    t1 = max(ta, tb);
+    t0 = lesser(ta, tb);  // c / q and q: never NaN (q != 0)
+    t1 = greater(ta, tb);
     return true;
 }
 
@@ -134,7 +135,7 @@ bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec
         tc = 0.0f;
     } else if (dA != 0.0f) {
         float tBase = -fA / dA, tEnd = (len - fA) / dA;
-        tc = clamp(tc, min(tBase, tEnd), max(tBase, tEnd));
+        tc = lesser(greater(tc, lesser(tBase, tEnd)), greater(tBase, tEnd));  // clamp; none is NaN (dA != 0)
     }
     vec3 g = f + tc * d;  // the new origin, relative to the base, in the cone's slab
     float gA = dot(g, axis);
@@ -149,7 +150,7 @@ bool coneRoots(Primitive p, vec3 o, vec3 d, out float t0, out float t1, out bvec
     if (q == 0.0f) return false;
     float sa = c / q;
     float sb = a != 0.0f ? q / a : sa;  // a = 0: the ray is parallel to a generator, one root
-    float s0 = min(sa, sb), s1 = max(sa, sb);
+    float s0 = lesser(sa, sb), s1 = greater(sa, sb);  // never NaN (q != 0, a != 0)
     t0 = tc + s0;
     t1 = tc + s1;
     float h0 = gA + s0 * dA, h1 = gA + s1 * dA;

@@ -56,15 +56,16 @@ TraversalRay traversalRay(vec3 o, vec3 d) {
 // The far distances are enlarged by 1 + 2 gamma(3), the bound on their rounding error (Ize,
 // "Robust BVH Ray Traversal", JCGT 2013): a ray through a box corner, aimed at a triangle vertex
 // there, still enters the box. (lo - o) * invD rather than fma(lo, invD, -o * invD): the latter
-// loses the error bound far from the origin.
+// loses the error bound far from the origin. Its distances are never NaN (safeInverse keeps 1/d
+// finite; the boxes and the origin are finite): lesser and greater are min and max there.
 const float kSlabFarScale = 1.00000036f;  // 1 + 2 gamma(3), gamma(n) = n u / (1 - n u), u = 2^-24
 float slabEntry(vec3 lo, vec3 hi, TraversalRay r, float tMax) {
     vec3 t0 = (lo - r.origin) * r.invDirection;
     vec3 t1 = (hi - r.origin) * r.invDirection;
-    vec3 tNear = min(t0, t1);
-    vec3 tFar = max(t0, t1) * (naive(kNaiveSlab) ? 1.0f : kSlabFarScale);
-    float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0f));
-    float leave = min(min(tFar.x, tFar.y), min(tFar.z, tMax));
+    vec3 tNear = lesser(t0, t1);
+    vec3 tFar = greater(t0, t1) * (naive(kNaiveSlab) ? 1.0f : kSlabFarScale);
+    float enter = greater(greater(tNear.x, tNear.y), greater(tNear.z, 0.0f));
+    float leave = lesser(lesser(tFar.x, tFar.y), lesser(tFar.z, tMax));
     return enter <= leave ? enter : kInfinity;
 }
 
