@@ -175,6 +175,18 @@ ChildEntries childEntries(BvhNode n, TraversalRay r, float tMax) {
     return e;
 }
 
+// Whether a walk visits the left of two entered children first: a closest-hit ray the one it
+// enters first (a hit there shrinks tMax for the other); a shadow ray the one it enters last.
+// A shadow ray leaves the surface towards the light, so the boxes it enters first hold that
+// surface's neighbours, which seldom block it; its occluders lie farther on. Kernel instructions,
+// far child first against near (the queued walk, 128²): gears-sf2 -5.5 %, rings-sf2 -3.2 %, the
+// bunny with shadows -3.7 % (160×120), mount-sf3 -0.8 %, tree-sf3 -0.5 %, balls-sf2 -0.4 %; the
+// former walk: gears -7.1 %, rings -1.4 %, the bunny +0.6 %. An opaque occluder gives the same
+// answer in either order; transparent ones multiply their filters in another order.
+bool leftChildFirst(ChildEntries e, uint rayClass) {
+    return (rayClass == kTraversalClassShadow) != (e.tLeft <= e.tRight);
+}
+
 // ---- Leaves in batches (kShadowLeafBatches, kClosestLeafBatches) -------------------------------
 // lavapipe runs every loop body at least once, masked: a walk that tests the leaves it enters in
 // the node step that enters them pays a (masked) primitive test in every step, 26 steps for 5
@@ -229,7 +241,7 @@ LeafBatch nextLeafBatch(TraversalRay r, float tMax, uint rayClass, inout uint no
         const ChildEntries e = childEntries(n, r, tMax);
         if (e.leftLeaf) addLeaf(batch, n.leftRef);
         if (e.rightLeaf) addLeaf(batch, n.rightRef);
-        walking = nextNode(n, e.left && !e.leftLeaf, e.right && !e.rightLeaf, e.tLeft <= e.tRight, node);
+        walking = nextNode(n, e.left && !e.leftLeaf, e.right && !e.rightLeaf, leftChildFirst(e, rayClass), node);
     }
     return batch;
 }
@@ -243,9 +255,9 @@ void hitLeafBatch(LeafBatch b, TraversalRay r, inout HitRecord hit) {
 }
 
 // ---- Leaves queued (kClosestLeavesQueued, kShadowLeavesQueued) -------------------------------
-// The cheaper answer to the same masked leaf loop: an entered leaf is a child like any other, the
-// nearer of two entered children visited next and the farther pushed, leaf or not. A walk takes
-// node steps (one loop) until the child it is at is a leaf, tests that leaf (a second loop), and
+// The cheaper answer to the same masked leaf loop: an entered leaf is a child like any other, one
+// of two entered children visited next (leftChildFirst) and the other pushed, leaf or not. A walk
+// takes node steps (one loop) until the child it is at is a leaf, tests that leaf (a second loop), and
 // goes on from the stack; the leaf loop runs once per leaf entered instead of once per node step,
 // with no batch to keep. Lanes that reach a leaf wait for the subgroup's others to reach theirs
 // (letting them step on instead, Aila and Laine's speculation, cost 13 % more instructions on the
@@ -267,7 +279,7 @@ uint walkToLeaf(TraversalRay r, float tMax, uint rayClass, uint next) {
         BvhNode n = bvhNodeAt(next);
         countTraversal(rayClass, kTraversalTestNode);
         const ChildEntries e = childEntries(n, r, tMax);
-        const bool leftFirst = e.tLeft <= e.tRight;
+        const bool leftFirst = leftChildFirst(e, rayClass);
         // The farther child is written whether or not both were entered (a store that is not
         // masked by a branch: 1 % fewer instructions), and counted only if both were. The slot
         // is free: a walk at depth d holds at most d entries, and depth < kBvhStackSize.
@@ -534,8 +546,8 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
     }
 
     // The closest-hit loop's shape: leaves tested as soon as their box is entered, of two interior
-    // children the one the ray enters first visited next and the other pushed (an occluder near
-    // the shading point is found sooner, and one push per node instead of two).
+    // children one visited next and the other pushed (one push per node instead of two): the one
+    // the ray enters last first (leftChildFirst).
     while (true) {
         countLoopIteration();
         BvhNode n = bvhNodeAt(node);
@@ -544,7 +556,7 @@ vec3 shadowTransmittance(vec3 o, vec3 d, float tMax) {
         filterLeaves(bvhLeafFirst(n.leftRef), e.leftLeaf ? bvhLeafCount(n.leftRef) : 0u,
                      bvhLeafFirst(n.rightRef), e.rightLeaf ? bvhLeafCount(n.rightRef) : 0u, r, tMax, transmittance);
         if (transmittance == vec3(0.0f)) return transmittance;
-        if (!nextNode(n, e.left && !e.leftLeaf, e.right && !e.rightLeaf, e.tLeft <= e.tRight, node)) break;
+        if (!nextNode(n, e.left && !e.leftLeaf, e.right && !e.rightLeaf, leftChildFirst(e, kTraversalClassShadow), node)) break;
     }
     return transmittance;
 }
