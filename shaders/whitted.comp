@@ -322,7 +322,13 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
 // Tile-local sum of the samples so far (kPassImage; the host divides by their number).
 void addToTile(uvec2 local, vec3 stored) {
     uint slot = local.y * tile.extent.x + local.x;
-    radiance[slot] = tile.sampleIndex == 0u ? vec4(stored, 1.0f) : radiance[slot] + vec4(stored, 1.0f);
+    // A branch, not a select: a select loads the sum (lane by lane on lavapipe) for the first
+    // sample too (0.8 % of the bunny's camera-ray kernel instructions).
+    if (tile.sampleIndex == 0u) {
+        radiance[slot] = vec4(stored, 1.0f);
+    } else {
+        radiance[slot] += vec4(stored, 1.0f);
+    }
 }
 
 // The next free items of the camera hit list for the lanes where `listed`: one atomic add per
