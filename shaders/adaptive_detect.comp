@@ -69,8 +69,10 @@ bool disagree(uvec4 a, uvec4 b) {
 // the rules or because its block is dense. No early return: the block's count needs a barrier.
 void detectBase() {
     const ivec2 low = ivec2(tile.origin), high = ivec2(tile.origin + tile.extent);
-    const ivec2 blockOrigin = ivec2((tile.origin / uint(kDenseBlock)) * uint(kDenseBlock) + gl_WorkGroupID.xy * uint(kDenseBlock));
-    const ivec2 pixel = ivec2((tile.origin / uint(kDenseBlock)) * uint(kDenseBlock) + gl_GlobalInvocationID.xy);
+    // The workgroup is one block (kWorkgroupSize == kDenseBlock, checked on the host).
+    const ivec2 blockOrigin = ivec2((tile.origin / uint(kDenseBlock) + gl_WorkGroupID.xy) * uint(kDenseBlock));
+    const ivec2 local = ivec2(gl_LocalInvocationID.xy);
+    const ivec2 pixel = blockOrigin + local;
     const bool mine = inside(pixel, low, high);
     // The halo's keys; those outside the region are never read.
     for (uint e = gl_LocalInvocationIndex; e < kHaloSide * kHaloSide; e += uint(kDenseBlock * kDenseBlock)) {
@@ -84,13 +86,12 @@ void detectBase() {
     if (mine) {
         PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
         refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
-        const ivec2 local = pixel - blockOrigin + ivec2(1);
-        const uvec4 selfKey = haloKeys[uint(local.y) * kHaloSide + uint(local.x)];
+        const uvec4 selfKey = haloKeys[uint(local.y + 1) * kHaloSide + uint(local.x + 1)];
         for (int dy = -1; dy <= 1 && !refine; ++dy) {
             for (int dx = -1; dx <= 1 && !refine; ++dx) {
                 ivec2 q = pixel + ivec2(dx, dy);
                 if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
-                refine = disagree(selfKey, haloKeys[uint(local.y + dy) * kHaloSide + uint(local.x + dx)]);
+                refine = disagree(selfKey, haloKeys[uint(local.y + 1 + dy) * kHaloSide + uint(local.x + 1 + dx)]);
             }
         }
     }

@@ -280,8 +280,8 @@ uint walkToLeaf(TraversalRay r, float tMax, uint rayClass, uint next) {
         countTraversal(rayClass, kTraversalTestNode);
         const ChildEntries e = childEntries(n, r, tMax);
         const bool leftFirst = leftChildFirst(e, rayClass);
-        // The farther child is written whether or not both were entered (a store that is not
-        // masked by a branch: 1 % fewer instructions), and counted only if both were. The slot
+        // The child not visited next is written whether or not both were entered (a store that is
+        // not masked by a branch: 1 % fewer instructions), and counted only if both were. The slot
         // is free: a walk at depth d holds at most d entries, and depth < kBvhStackSize.
         gTraversalStack[gTraversalStackSize] = leftFirst ? n.rightRef : n.leftRef;
         gTraversalStackSize += uint(e.left && e.right);
