@@ -8,8 +8,9 @@
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
 //     differ, or it disagrees with one of its 8 neighbours (both sides of an edge). Each
 //     workgroup is one block of the image grid (render_limits.h): when it lists at least
-//     kDenseBlockListed pixels (and tile.denseSpp is not 0), every pixel of it is marked dense
-//     and listed; dense pixels are listed again only until they have tile.denseSpp samples.
+//     kDenseBlockListed pixels (and tile.denseSpp is not 0), those are marked dense and listed
+//     again only until they have tile.denseSpp samples; the block's other pixels are listed
+//     too, as sparse pixels (to the level's target, on while uncertain).
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
 //     and below the next level's target (its own error decides how far it goes), and list the
 //     neighbours it now disagrees with that were never refined, or, when its own samples' hashes
@@ -105,7 +106,7 @@ void detectBase() {
         workLists[workListSlot(kDenseBlockList, slot)] = (block.y << 16u) | block.x;
     }
     if (!mine) return;
-    if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
+    if (dense && refine) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
     if (refine || dense) list(uvec2(pixel), 1u);
 }
 

@@ -194,7 +194,7 @@ ECLAIR_CONST uint kListGroupSize = 64u;
 
 // PixelSamples::flags
 ECLAIR_CONST uint kPixelHashMismatch = 1u;  // the samples' ray-tree hashes differ
-ECLAIR_CONST uint kPixelDense = 2u;         // in a dense block: sampled as uniform kDenseSpp
+ECLAIR_CONST uint kPixelDense = 2u;         // listed in a dense block: sampled as uniform kDenseSpp
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.

@@ -21,9 +21,10 @@ ECLAIR_LIMIT kMaxAdaptiveLevels = 8;
 
 // Dense blocks (adaptive antialiasing, both backends): after the base pass, the pixels listed
 // for refinement are counted in each kDenseBlock x kDenseBlock block of the image grid (one
-// detection workgroup). A block with at least kDenseBlockListed of them is dense: all its pixels
+// detection workgroup). A block with at least kDenseBlockListed of them is dense: those pixels
 // are brought to min(kDenseSpp, max_spp) samples and no further (uniform 16's samples there),
-// which costs less than refining most of its pixels to max_spp.
+// which costs less than refining most of its pixels to max_spp; its other pixels are listed too,
+// and refined as sparse pixels are (to level 1's target, on while uncertain).
 ECLAIR_LIMIT kDenseBlock = 8;
 ECLAIR_LIMIT kDenseBlockListed = 32;
 ECLAIR_LIMIT kDenseSpp = 16;

@@ -59,7 +59,7 @@ bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
 // when their colours are close. Compiled out unless this is an adaptive pass.
 const bool kAdaptivePass = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
 // The dense pass leaves it out too: a dense pixel's later samples feed only its mean (detection
-// never tests a pixel of a dense block again, and its neighbours read its sum, count and the hash
+// never tests a dense pixel again, and its neighbours read its sum, count and the hash
 // of sample 0), so that pass adds to the sum and the count alone.
 const bool kHashing = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine;
 
@@ -402,8 +402,8 @@ void main() {
     const uint s = tile.sampleIndex + gSampleLane;
     const uint index = pixel.y * frame.width + pixel.x;
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
-    // One word first (lavapipe loads lane by lane): the lists skip a pixel of a dense block, the
-    // dense pass over the region one outside them.
+    // One word first (lavapipe loads lane by lane): the lists skip a dense pixel (the listed ones
+    // of a dense block), the dense pass over the region every other pixel.
     if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
     if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
     if (kPass == kPassAdaptiveDense) {

@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
 
+#include "cpu/cpu_renderer.h"
 #include "io/scene_loader.h"
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
@@ -230,6 +232,40 @@ TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
     EXPECT_EQ(with.image.pixels, without.image.pixels);
 }
 
+// In a dense block only the pixels the rules listed are brought to uniform 16's samples in one
+// go; its other pixels are listed too and refined as sparse pixels are: to 8, and on to 32 while
+// uncertain. The CPU reference's samples layer shows every pixel's count: 16 only in dense blocks,
+// at least kDenseBlockListed of them there, and no pixel of a dense block left at the base 2.
+TEST(DenseBlocks, BringTheirListedPixelsToSixteenAndRefineTheRestAsSparsePixels) {
+    Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
+    s.width = 80;
+    s.height = 60;
+    s = withAa(s, AaMode::Adaptive);
+    const RenderResult r = CpuRenderer(s, 2).render({}, {RenderLayer::Samples});
+    ASSERT_EQ(r.layers.size(), 1u);
+    const std::vector<float>& spp = r.layers[0].values;
+    int denseBlocks = 0, refinedAsSparse = 0;
+    for (int by = 0; by < s.height; by += kDenseBlock) {
+        for (int bx = 0; bx < s.width; bx += kDenseBlock) {
+            std::map<float, int> counts;
+            for (int y = by; y < std::min(by + kDenseBlock, s.height); ++y) {
+                for (int x = bx; x < std::min(bx + kDenseBlock, s.width); ++x) ++counts[spp[std::size_t(y * s.width + x)]];
+            }
+            for (const auto& [n, pixels] : counts) {
+                EXPECT_TRUE(n == 2 || n == 8 || n == 16 || n == 32) << n << " samples in block (" << bx << ", " << by << ")";
+            }
+            if (counts[16] == 0) continue;
+            ++denseBlocks;
+            EXPECT_GE(counts[16], kDenseBlockListed) << "block (" << bx << ", " << by << ")";
+            EXPECT_EQ(counts[2], 0) << "a pixel of dense block (" << bx << ", " << by << ") left at the base samples";
+            refinedAsSparse += counts[8] + counts[32];
+        }
+    }
+    EXPECT_EQ(std::uint64_t(denseBlocks), r.adaptiveDenseBlocks);
+    EXPECT_GT(denseBlocks, 0) << "the showcase's glass and shadows make dense blocks";
+    EXPECT_GT(refinedAsSparse, 0) << "the dense blocks' unlisted pixels are refined to 8 (or 32), not 16";
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Sampling, ::testing::Values(Backend::Cpu, Backend::Vulkan),
                          [](const auto& p) { return std::string(test::backendName(p.param)); });
 
@@ -261,6 +297,11 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
     const double gpuDense = double(gpu.adaptiveDenseBlocks), cpuDense = double(cpu.adaptiveDenseBlocks);
     EXPECT_GT(cpuDense, 0.0) << "the showcase's glass and shadows make dense blocks";
     EXPECT_LE(std::abs(gpuDense - cpuDense), 0.02 * cpuDense + 1) << gpuDense << " vs " << cpuDense << " dense blocks";
+    // The samples each pixel got, summed: a dense block's unlisted pixels brought to 16 instead of
+    // 8 on one side only is 7 % more camera rays here; the two agree to the ray (at 256 x 256,
+    // 405,058 vs 405,082: pixels on either side of a threshold in float and double).
+    const double gpuCamera = double(gpu.rays.camera), cpuCamera = double(cpu.rays.camera);
+    EXPECT_LE(std::abs(gpuCamera - cpuCamera), 0.005 * cpuCamera) << gpuCamera << " vs " << cpuCamera << " camera rays";
     ImageComparison c = compareImages(gpu.image, cpu.image);
     std::cout << "[ parity   ] adaptive showcase: " << c.summary() << "\n";
     EXPECT_TRUE(c.passes({})) << c.summary();

@@ -29,7 +29,7 @@ struct PixelState {
     Vec3 srgbSum{0.0}, srgbSquares{0.0};  // of the samples' sRGB encodings
     std::uint32_t hash = 0;  // of sample 0
     bool mismatch = false;   // some sample's hash differs from sample 0's
-    bool dense = false;      // in a dense block: sampled to denseSpp, no further
+    bool dense = false;      // listed in a dense block: sampled to denseSpp, no further
     int level = 0;           // highest refinement level this pixel was listed for
 
     Vec3 srgbMean() const { return srgb(sum / double(std::max(count, 1))); }
@@ -162,8 +162,9 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // refined, or, when its samples' hashes differ, were refined at an earlier level. A window is
 // refined over its region (the window grown by adaptiveHalo), pixels outside which count as
 // outside the image. Dense blocks (render_limits.h): after the base pass, an 8 x 8 block of the
-// image grid with at least kDenseBlockListed listed pixels (counted inside the region) has all
-// its pixels listed and brought to denseSpp samples in level 1, and none further.
+// image grid with at least kDenseBlockListed listed pixels (counted inside the region) has those
+// pixels brought to denseSpp samples in level 1, and none further; its other pixels are listed
+// too, and refined as any other listed pixel.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -251,8 +252,10 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
                 ++result.adaptiveDenseBlocks;
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
-                        at(x, y).dense = true;
-                        enlist(x, y, 1, list);
+                        // What the rules listed goes to denseSpp; the rest of the block to level
+                        // 1's target, and on while uncertain, as sparse pixels do.
+                        if (at(x, y).level == 1) at(x, y).dense = true;
+                        else enlist(x, y, 1, list);
                     }
                 }
             }
