@@ -421,7 +421,20 @@ ECLAIR_CHECK_OFFSET(PixelSamples, count, 12)
 ECLAIR_CHECK_OFFSET(PixelSamples, hash, 28)
 ECLAIR_CHECK_OFFSET(PixelSamples, flags, 44)
 
-// Adaptive work-list counts and the indirect dispatches over the current list, 96 bytes.
+// A VkDispatchIndirectCommand, padded to 16 bytes.
+ECLAIR_STRUCT(DispatchCommand) {
+    uint x;    // 0
+    uint y;    // 4
+    uint z;    // 8
+    uint pad;  // 12
+};
+ECLAIR_CHECK_SIZE(DispatchCommand, 16)
+
+// The lane counts a refinement or dense dispatch may give a pixel: 1, 2, 4 and 8 (at most
+// kSpecSampleLanes, which is one of them); AdaptiveControl holds a dispatch for each.
+ECLAIR_CONST uint kLaneCounts = 4u;
+
+// Adaptive work-list counts and the indirect dispatches over the current list, 192 bytes.
 ECLAIR_STRUCT(AdaptiveControl) {
     uint listCount[2];    //  0: items in work list 0 and 1
     uint denseBlocks;     //  8: dense blocks the base detection listed (after both work lists)
@@ -431,21 +444,17 @@ ECLAIR_STRUCT(AdaptiveControl) {
     uint dispatchZ;       // 24
     uint pad2;            // 28
     uint levelPixels[kMaxAdaptiveLevels];  // 32: pixels listed for refinement level 1, 2, ...
-    uint denseDispatchX;  // 64: a VkDispatchIndirectCommand of the dense pass: the region's tiles or the listed blocks
-    uint denseDispatchY;  // 68
-    uint denseDispatchZ;  // 72
-    uint pad3;            // 76
-    uint refineDispatchX; // 80: a VkDispatchIndirectCommand of the refinement: kSampleLanes invocations per listed pixel
-    uint refineDispatchY; // 84
-    uint refineDispatchZ; // 88
-    uint pad4;            // 92
+    // 64: the dense pass's dispatch, the region's tiles or the listed blocks, with 2^i lanes a pixel
+    DispatchCommand denseDispatch[kLaneCounts];
+    // 128: the refinement's dispatch over the list, 2^i invocations per listed pixel
+    DispatchCommand refineDispatch[kLaneCounts];
 };
-ECLAIR_CHECK_SIZE(AdaptiveControl, 96)
+ECLAIR_CHECK_SIZE(AdaptiveControl, 192)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseBlocks, 8)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseByRegion, 12)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
-ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatchX, 64)
-ECLAIR_CHECK_OFFSET(AdaptiveControl, refineDispatchX, 80)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatch, 64)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, refineDispatch, 128)
 
 // One camera ray of kPassCameraHits that hit, 48 bytes: its direction and closest hit, as
 // kPassShadeHits takes them up, and the pixel's slot in the tile (y * extent.x + x).
@@ -573,16 +582,18 @@ ECLAIR_STRUCT(TilePush) {
                          //     coprime to the rows (frame_plan.h, groupRowStride); 0 or 1: in order
     uint level;          // 24: the level being refined / detected after (0 = base)
     uint sampleIndex;    // 28: whitted.comp: the one sample each invocation traces (refinement and dense pass:
-                         //     the first of its pixel's kSampleLanes consecutive samples, the invocation's lane adds)
+                         //     the first of its pixel's sampleLanes consecutive samples, the invocation's lane adds)
     uint nextTarget;     // 32: propagation: the samples of the level the list is built for
     uint denseSpp;       // 36: adaptive: a dense block's pixels' samples (0: no dense blocks)
     uint levelTarget;    // 40: refinement: the level's samples for a pixel outside dense blocks
-    uint pad0;           // 44: to uvec2's alignment
+    uint sampleLanes;    // 44: refinement and dense pass: the lanes (consecutive samples) a pixel takes in this
+                         //     dispatch, a power of 2 up to kSpecSampleLanes (0 counts as 1)
 };
 ECLAIR_CHECK_SIZE(TilePush, 48)
 ECLAIR_CHECK_OFFSET(TilePush, groupRowStride, 20)
 ECLAIR_CHECK_OFFSET(TilePush, denseSpp, 36)
 ECLAIR_CHECK_OFFSET(TilePush, levelTarget, 40)
+ECLAIR_CHECK_OFFSET(TilePush, sampleLanes, 44)
 
 #ifdef __cplusplus
 }  // namespace gpu

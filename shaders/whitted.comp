@@ -65,9 +65,11 @@ const bool kHashing = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine
 
 // kPassShadeHits: the camera ray's hit that kPassCameraHits listed for this invocation's pixel.
 CameraHit gCameraHit;
-// kPassAdaptiveRefine and kPassAdaptiveDense trace a pixel's samples kSampleLanes at a time, a
-// lane each; gSampleLane: which of them this invocation traces.
+// kPassAdaptiveRefine and kPassAdaptiveDense trace a pixel's samples gSampleLanes at a time (the
+// dispatch's, a power of 2 up to kSampleLanes), a lane each; gSampleLane: which of them this
+// invocation traces.
 const bool kLaneSamples = kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
+uint gSampleLanes = 1u;
 uint gSampleLane = 0u;
 
 // This invocation's place in its subgroup's run of invocations (kSampleLanes > 1: numbered by
@@ -268,12 +270,12 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         return true;
     }
     if (kPass == kPassAdaptiveRefine) {
-        // kSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each, so
-        // that a dispatch covers kSampleLanes sample indices (a level is 4 dispatches, not 30;
+        // gSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each, so
+        // that a dispatch covers gSampleLanes sample indices (a level is 4 dispatches, not 30;
         // on lavapipe each costs ~0.2 ms) and a pixel's rays go down the BVH side by side.
         uint slot = listGroup() * kListGroupSize + laneIndex();
-        uint item = slot / kSampleLanes;
-        gSampleLane = slot % kSampleLanes;
+        uint item = slot / gSampleLanes;
+        gSampleLane = slot % gSampleLanes;
         if (item >= adaptive.listCount[tile.listIn]) return false;
         uint packed = workLists[workListSlot(tile.listIn, item)];
         pixel = uvec2(packed & 0xFFFFu, packed >> 16u);
@@ -281,15 +283,15 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         return true;
     }
     if (kPass == kPassAdaptiveDense) {
-        // A block's 64 pixels take kSampleLanes workgroups, kSampleLanes lanes a pixel (as in the
-        // refinement): workgroup `part` of the block holds its pixels part * 64 / kSampleLanes on.
+        // A block's 64 pixels take gSampleLanes workgroups, gSampleLanes lanes a pixel (as in the
+        // refinement): workgroup `part` of the block holds its pixels part * 64 / gSampleLanes on.
         const uint lane = laneIndex(), byRegion = adaptive.denseByRegion;
-        gSampleLane = lane % kSampleLanes;
-        const uint part = (byRegion == 0u ? listGroup() : gl_WorkGroupID.x) % kSampleLanes;
-        const uint inBlock = part * (kListGroupSize / kSampleLanes) + lane / kSampleLanes;
+        gSampleLane = lane % gSampleLanes;
+        const uint part = (byRegion == 0u ? listGroup() : gl_WorkGroupID.x) % gSampleLanes;
+        const uint inBlock = part * (kListGroupSize / gSampleLanes) + lane / gSampleLanes;
         const uvec2 offset = uvec2(inBlock % uint(kDenseBlock), inBlock / uint(kDenseBlock));
         if (byRegion == 0u) {
-            uint group = listGroup() / kSampleLanes;
+            uint group = listGroup() / gSampleLanes;
             if (group >= adaptive.denseBlocks) return false;
             uint packed = workLists[workListSlot(kDenseBlockList, group)];
             pixel = uvec2(packed & 0xFFFFu, packed >> 16u) * uint(kDenseBlock) + offset;
@@ -298,7 +300,7 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
             return all(greaterThanEqual(pixel, tile.origin)) && all(lessThan(pixel, tile.origin + tile.extent));
         }
         // The region's blocks as a tile, rows spread as a tile pass spreads them.
-        uvec2 group = uvec2(gl_WorkGroupID.x / kSampleLanes, gl_WorkGroupID.y);
+        uvec2 group = uvec2(gl_WorkGroupID.x / gSampleLanes, gl_WorkGroupID.y);
         if (tile.groupRowStride > 1u) group.y = group.y * tile.groupRowStride % gl_NumWorkGroups.y;
         local = group * kWorkgroupSize + offset;
         if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
@@ -361,7 +363,7 @@ void traceCameraHit(vec2 film, uvec2 local) {
     reportRayCounts(RayCounts(uvec3(1u, 0u, 0u), 0u));
 }
 
-// kLaneSamples with kSampleLanes > 1: the samples of a pixel's lanes added to it in ascending
+// kLaneSamples with kSampleLanes > 1: the samples of a pixel's gSampleLanes lanes added to it in ascending
 // sample order, as one dispatch per sample index adds them (the same sums, bit for bit), and
 // stored by its first lane (the dense pass: the sum and the count alone). Every lane of the pixel
 // runs the loop (the shuffles read its lanes); `traced` is false where a lane had no sample to
@@ -370,6 +372,7 @@ void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c
     const uint first = gl_SubgroupInvocationID - gSampleLane;
     const vec3 e = kHashing ? srgbEncode(c) : vec3(0.0f);
     for (uint k = 0u; k < kSampleLanes; ++k) {
+        if (k == gSampleLanes) break;
         uint from = first + k;
         if (!subgroupShuffle(traced, from)) continue;  // the same for every lane of the pixel
         p.sum += subgroupShuffle(stored, from);
@@ -393,10 +396,11 @@ void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c
 // Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement and the dense
 // pass: sample tile.sampleIndex + gSampleLane) and adds it to what the earlier dispatches gathered: one sample
 // per invocation keeps every invocation's ray tree small (see kLoopGuard), one dispatch per sample
-// index (per kSampleLanes of them) the sums in ascending sample order, whatever the lists' order.
+// index (per gSampleLanes of them) the sums in ascending sample order, whatever the lists' order.
 void main() {
     loadFrame();
     clearOccluderCache();
+    if (kLaneSamples) gSampleLanes = clamp(tile.sampleLanes, 1u, kSampleLanes);
     uvec2 pixel, local;
     if (!assignment(pixel, local)) return;
     const uint s = tile.sampleIndex + gSampleLane;
@@ -413,7 +417,7 @@ void main() {
         p = pixelSamples[index];
     }
     // Not at these lanes' samples yet, or past them (every lane of a pixel decides alike).
-    if (kLaneSamples && (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + kSampleLanes)) return;
+    if (kLaneSamples && (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + gSampleLanes)) return;
     // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
     // another from the lists, to the level's target.
     const uint target = kPass == kPassAdaptiveDense ? tile.denseSpp : tile.levelTarget;

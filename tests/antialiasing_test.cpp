@@ -16,6 +16,7 @@
 #include "scene/image_compare.h"
 #include "scene/pixel_sampler.h"
 #include "test_support.h"
+#include "vulkan/adaptive_refinement.h"
 #include "vulkan/gpu_renderer.h"
 
 namespace eclair {
@@ -305,6 +306,33 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
     ImageComparison c = compareImages(gpu.image, cpu.image);
     std::cout << "[ parity   ] adaptive showcase: " << c.summary() << "\n";
     EXPECT_TRUE(c.passes({})) << c.summary();
+}
+
+// The refinement's dispatches: a pixel at the base 2 fills the lanes of [2, 4) and [4, 8) (windows
+// aligned to 8 gave it [0, 8) with two lanes idle), one at 8 starts [8, 16); odd bases and one
+// lane a pixel cover every index once, in order.
+TEST(LaneWindows, StartAtEachPowerOfTwoCountAndCoverEverySampleOnce) {
+    using W = std::vector<LaneWindow>;
+    EXPECT_EQ(laneWindows(2, 8, 8), (W{{2, 2}, {4, 4}}));
+    EXPECT_EQ(laneWindows(2, 32, 8), (W{{2, 2}, {4, 4}, {8, 8}, {16, 8}, {24, 8}}));
+    EXPECT_EQ(laneWindows(2, 16, 8), (W{{2, 2}, {4, 4}, {8, 8}}));
+    EXPECT_EQ(laneWindows(4, 64, 4), (W{{4, 4}, {8, 4}, {12, 4}, {16, 4}, {20, 4}, {24, 4}, {28, 4}, {32, 4},
+                                       {36, 4}, {40, 4}, {44, 4}, {48, 4}, {52, 4}, {56, 4}, {60, 4}}));
+    EXPECT_EQ(laneWindows(3, 12, 8), (W{{3, 1}, {4, 4}, {8, 8}}));
+    EXPECT_EQ(laneWindows(1, 4, 1), (W{{1, 1}, {2, 1}, {3, 1}}));
+    EXPECT_TRUE(laneWindows(8, 8, 8).empty());
+    for (int from : {1, 2, 3, 4}) {
+        for (int lanes : {1, 2, 4, 8}) {
+            int next = from;
+            for (const LaneWindow& w : laneWindows(from, 1024, lanes)) {
+                ASSERT_EQ(w.first, next) << "from " << from << ", " << lanes << " lanes";
+                ASSERT_TRUE(w.lanes >= 1 && w.lanes <= lanes && (w.lanes & (w.lanes - 1)) == 0);
+                ASSERT_EQ(w.first % w.lanes, 0) << "a window starts at a multiple of its lanes";
+                next += w.lanes;
+            }
+            EXPECT_GE(next, 1024);
+        }
+    }
 }
 
 // The refinement's sample lanes (GpuRenderOptions::sampleLanes) trace a pixel's consecutive

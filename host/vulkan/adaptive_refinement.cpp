@@ -105,23 +105,27 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         const int target = adaptiveTarget(aa, k);
         gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp,
                              .levelTarget = gpu::uint(target)};
-        // Each dispatch traces sample indices [s, s + sampleLanes) of the pixels due for them, a
-        // lane each: the pixel's first lanes idle where it already has those samples.
+        // Each dispatch traces sample indices [s, s + lanes) of the pixels due for them, a lane
+        // each (laneWindows): a pixel's lanes idle only where it already has those samples or the
+        // level wants no more.
         const int lanes = int(f.sampleLanes);
-        const int first = aa.baseSpp / lanes * lanes;
-        for (int s = first; s < target; s += lanes) {
+        bool firstWindow = true;
+        for (const LaneWindow& w : laneWindows(aa.baseSpp, target, lanes)) {
             // Barrier to ensure the previous samples' sums are written before these add.
-            if (s != first) computeBarrier(cmd, f.pixelSamples.handle());
-            refine.sampleIndex = gpu::uint(s);
+            if (!firstWindow) computeBarrier(cmd, f.pixelSamples.handle());
+            firstWindow = false;
+            refine.sampleIndex = gpu::uint(w.first);
+            refine.sampleLanes = gpu::uint(w.lanes);
             dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle(), ListDispatch::SampleLanes);
         }
         if (k == 1 && denseSpp != 0) {
             gpu::TilePush dense = refine;  // over the region: rows spread as traceTiles spreads them
             dense.groupRowStride = groupRowStrideFor(f.plan, extent.y);
-            for (int s = first; s < int(denseSpp); s += lanes) {
+            for (const LaneWindow& w : laneWindows(aa.baseSpp, int(denseSpp), lanes)) {
                 // Barrier to ensure the previous dispatch's sums are written before this one adds.
                 computeBarrier(cmd, f.pixelSamples.handle());
-                dense.sampleIndex = gpu::uint(s);
+                dense.sampleIndex = gpu::uint(w.first);
+                dense.sampleLanes = gpu::uint(w.lanes);
                 dispatchIndirect(cmd, *f.denseTracer, dense, f.adaptive.handle(), ListDispatch::DenseBlocks);
             }
         }
@@ -151,6 +155,16 @@ void readImage(const GpuFrame& f, Image& image) {
 }
 
 }  // namespace
+
+std::vector<LaneWindow> laneWindows(int from, int to, int maxLanes) {
+    std::vector<LaneWindow> windows;
+    for (int s = from; s < to;) {
+        const int lanes = s == 0 ? maxLanes : std::min(maxLanes, s & -s);
+        windows.push_back({s, lanes});
+        s += lanes;
+    }
+    return windows;
+}
 
 void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const GpuFrame& frame, const Antialiasing& aa,
                    std::uint32_t baseSamples, RenderResult& result, const RenderProgressCallback* progress) {

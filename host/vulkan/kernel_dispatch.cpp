@@ -1,6 +1,10 @@
 #include "vulkan/kernel_dispatch.h"
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
+
+#include "scene/errors.h"
 
 namespace eclair {
 namespace {
@@ -26,8 +30,14 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
                       ListDispatch over) {
     VkDeviceSize offset = offsetof(gpu::AdaptiveControl, dispatchX);
-    if (over == ListDispatch::SampleLanes) offset = offsetof(gpu::AdaptiveControl, refineDispatchX);
-    if (over == ListDispatch::DenseBlocks) offset = offsetof(gpu::AdaptiveControl, denseDispatchX);
+    if (over != ListDispatch::Items) {
+        // The command for push.sampleLanes = 2^i lanes a pixel is element i.
+        const std::uint32_t lanes = std::max(push.sampleLanes, 1u);
+        ensure(std::has_single_bit(lanes) && lanes < (1u << gpu::kLaneCounts), "a dispatch's sample lanes are 1, 2, 4 or 8");
+        const VkDeviceSize element = VkDeviceSize(std::countr_zero(lanes)) * sizeof(gpu::DispatchCommand);
+        offset = (over == ListDispatch::SampleLanes ? offsetof(gpu::AdaptiveControl, refineDispatch)
+                                                    : offsetof(gpu::AdaptiveControl, denseDispatch)) + element;
+    }
     dispatchIndirectAt(cmd, p, push, args, offset);
 }
 

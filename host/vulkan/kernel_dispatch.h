@@ -18,10 +18,12 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
               std::uint32_t y);
 
 // Which of the dispatches adaptive_args.comp wrote into AdaptiveControl: an invocation per item
-// of the work list just built, kSampleLanes per item (the refinement), or a workgroup per dense block.
+// of the work list just built, push.sampleLanes per item (the refinement), or push.sampleLanes
+// workgroups per dense block (or per block of the region).
 enum class ListDispatch { Items, SampleLanes, DenseBlocks };
 
-// Over the work list just built, with the arguments adaptive_args.comp wrote for `over`.
+// Over the work list just built, with the arguments adaptive_args.comp wrote for `over` (and, for
+// SampleLanes and DenseBlocks, for push.sampleLanes: 1, 2, 4 or 8, 0 counting as 1).
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
                       ListDispatch over);
 
