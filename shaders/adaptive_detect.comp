@@ -8,11 +8,11 @@
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
 //     differ, or it disagrees with one of its 8 neighbours (both sides of an edge). Each
 //     workgroup is one block of the image grid (render_limits.h): when it lists at least
-//     kDenseBlockListed pixels (and tile.denseSpp is not 0), those are marked dense and listed
-//     again only until they have tile.denseSpp samples; the block's other pixels are listed
-//     too, as sparse pixels (to the level's target, on while uncertain).
+//     kDenseBlockListed pixels (and tile.denseSpp is not 0), every pixel of it is marked dense
+//     and listed; a dense pixel is refined as any other but to tile.denseSpp samples at most.
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
-//     and below the next level's target (its own error decides how far it goes), and list the
+//     and below the next level's target (a dense pixel's: tile.denseSpp at most; its own error
+//     decides how far it goes), and list the
 //     neighbours it now disagrees with that were never refined, or, when its own samples' hashes
 //     differ, that were refined at an earlier level (propagation finds what the base samples
 //     missed; the sweep-up levels bring those to max_spp).
@@ -100,13 +100,9 @@ void detectBase() {
     memoryBarrierShared();
     barrier();
     const bool dense = tile.denseSpp != 0u && blockListed >= uint(kDenseBlockListed);
-    if (dense && gl_LocalInvocationIndex == 0u) {  // the block list, after both work lists
-        uvec2 block = tile.origin / uint(kDenseBlock) + gl_WorkGroupID.xy;
-        uint slot = atomicAdd(adaptive.denseBlocks, 1u);
-        workLists[workListSlot(kDenseBlockList, slot)] = (block.y << 16u) | block.x;
-    }
+    if (dense && gl_LocalInvocationIndex == 0u) atomicAdd(adaptive.denseBlocks, 1u);  // the statistics
     if (!mine) return;
-    if (dense && refine) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
+    if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
     if (refine || dense) list(uvec2(pixel), 1u);
 }
 
@@ -125,9 +121,10 @@ void main() {
     PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
     const uint next = tile.level + 1u;
 
-    // A dense pixel goes on to tile.denseSpp samples whatever its error; another while uncertain.
+    // On while uncertain, to the next level's target (a dense pixel: to tile.denseSpp at most).
     const bool dense = (self.flags & kPixelDense) != 0u;
-    if (dense ? self.count < tile.denseSpp : uncertain(self) && self.count < tile.nextTarget) list(pixel, next);
+    const uint nextTarget = dense ? min(tile.nextTarget, tile.denseSpp) : tile.nextTarget;
+    if (uncertain(self) && self.count < nextTarget) list(pixel, next);
     // An unrefined neighbour is listed on any disagreement; one refined at an earlier level only
     // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
     // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.

@@ -167,13 +167,11 @@ ECLAIR_CONST uint kLoopGuardLimit = 60000u;
 ECLAIR_CONST uint kLoopCanaryIterations = 2u;
 
 // Passes of whitted.comp: tiles of samples averaged into `radiance` (no AA, uniform), the
-// adaptive base pass (tiles, into PixelSamples), an adaptive refinement level (a work list), and
-// level 1's dense blocks (the block list: one workgroup per dense block, traced whole, the way a
-// uniform pass is).
+// adaptive base pass (tiles, into PixelSamples), and an adaptive refinement level (a work list,
+// dense blocks' pixels in it too). (3 was level 1's dense pass, until session 13.)
 ECLAIR_CONST uint kPassImage = 0u;
 ECLAIR_CONST uint kPassAdaptiveBase = 1u;
 ECLAIR_CONST uint kPassAdaptiveRefine = 2u;
-ECLAIR_CONST uint kPassAdaptiveDense = 3u;
 // kPassImage in two dispatches where the host asks (GpuRenderOptions::cameraHitsFirst; CPU
 // devices): the camera rays of the tile, each miss stored as kPassImage stores it and each hit
 // listed (CameraHitList), then, over the list, the rest of each hit pixel's ray tree. lavapipe
@@ -194,7 +192,7 @@ ECLAIR_CONST uint kListGroupSize = 64u;
 
 // PixelSamples::flags
 ECLAIR_CONST uint kPixelHashMismatch = 1u;  // the samples' ray-tree hashes differ
-ECLAIR_CONST uint kPixelDense = 2u;         // listed in a dense block: sampled as uniform kDenseSpp
+ECLAIR_CONST uint kPixelDense = 2u;         // in a dense block: refined to kDenseSpp at most
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.
@@ -430,31 +428,27 @@ ECLAIR_STRUCT(DispatchCommand) {
 };
 ECLAIR_CHECK_SIZE(DispatchCommand, 16)
 
-// The lane counts a refinement or dense dispatch may give a pixel: 1, 2, 4 and 8 (at most
+// The lane counts a refinement dispatch may give a pixel: 1, 2, 4, ..., 64 (at most
 // kSpecSampleLanes, which is one of them); AdaptiveControl holds a dispatch for each.
-ECLAIR_CONST uint kLaneCounts = 4u;
+ECLAIR_CONST uint kLaneCounts = 7u;
 
-// Adaptive work-list counts and the indirect dispatches over the current list, 192 bytes.
+// Adaptive work-list counts and the indirect dispatches over the current list, 176 bytes.
 ECLAIR_STRUCT(AdaptiveControl) {
     uint listCount[2];    //  0: items in work list 0 and 1
-    uint denseBlocks;     //  8: dense blocks the base detection listed (after both work lists)
-    uint denseByRegion;   // 12: the dense pass covers the region as tiles (most blocks dense), else the list
+    uint denseBlocks;     //  8: dense blocks the base detection found (the statistics)
+    uint pad1;            // 12
     uint dispatchX;       // 16: a VkDispatchIndirectCommand over the list just built
     uint dispatchY;       // 20
     uint dispatchZ;       // 24
     uint pad2;            // 28
     uint levelPixels[kMaxAdaptiveLevels];  // 32: pixels listed for refinement level 1, 2, ...
-    // 64: the dense pass's dispatch, the region's tiles or the listed blocks, with 2^i lanes a pixel
-    DispatchCommand denseDispatch[kLaneCounts];
-    // 128: the refinement's dispatch over the list, 2^i invocations per listed pixel
+    // 64: the refinement's dispatch over the list, 2^i invocations per listed pixel
     DispatchCommand refineDispatch[kLaneCounts];
 };
-ECLAIR_CHECK_SIZE(AdaptiveControl, 192)
+ECLAIR_CHECK_SIZE(AdaptiveControl, 176)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, denseBlocks, 8)
-ECLAIR_CHECK_OFFSET(AdaptiveControl, denseByRegion, 12)
 ECLAIR_CHECK_OFFSET(AdaptiveControl, dispatchX, 16)
-ECLAIR_CHECK_OFFSET(AdaptiveControl, denseDispatch, 64)
-ECLAIR_CHECK_OFFSET(AdaptiveControl, refineDispatch, 128)
+ECLAIR_CHECK_OFFSET(AdaptiveControl, refineDispatch, 64)
 
 // One camera ray of kPassCameraHits that hit, 48 bytes: its direction and closest hit, as
 // kPassShadeHits takes them up, and the pixel's slot in the tile (y * extent.x + x).

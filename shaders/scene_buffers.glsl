@@ -69,9 +69,8 @@ layout(std430, binding = kBindingCameraHits) buffer CameraHitBlock {
 
 layout(push_constant) uniform TileBlock { TilePush tile; };
 
-// workLists holds, one after another, work list 0 and 1 (a pixel each item, y << 16 | x) and the
-// dense block list (a block each, in blocks of kDenseBlock pixels), each room for every pixel.
-const uint kDenseBlockList = 2u;
+// workLists holds, one after another, work list 0 and 1 (a pixel each item, y << 16 | x), each
+// room for every pixel.
 uint workListSlot(uint list, uint item) { return list * frame.width * frame.height + item; }
 // This workgroup's place in a dispatch over a list (overList: x by y groups).
 uint listGroup() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }

@@ -57,18 +57,13 @@ bool refractDirection(vec3 d, vec3 N, float eta, out vec3 refracted) {
 // The ray-tree hash of a sample (adaptive antialiasing): what it hit at every node, the branch
 // taken and the shadow-ray outcomes, so samples that see different things are told apart even
 // when their colours are close. Compiled out unless this is an adaptive pass.
-const bool kAdaptivePass = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
-// The dense pass leaves it out too: a dense pixel's later samples feed only its mean (detection
-// never tests a dense pixel again, and its neighbours read its sum, count and the hash
-// of sample 0), so that pass adds to the sum and the count alone.
-const bool kHashing = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine;
+const bool kAdaptivePass = kPass == kPassAdaptiveBase || kPass == kPassAdaptiveRefine;
 
 // kPassShadeHits: the camera ray's hit that kPassCameraHits listed for this invocation's pixel.
 CameraHit gCameraHit;
-// kPassAdaptiveRefine and kPassAdaptiveDense trace a pixel's samples gSampleLanes at a time (the
-// dispatch's, a power of 2 up to kSampleLanes), a lane each; gSampleLane: which of them this
-// invocation traces.
-const bool kLaneSamples = kPass == kPassAdaptiveRefine || kPass == kPassAdaptiveDense;
+// kPassAdaptiveRefine traces a pixel's samples gSampleLanes at a time (the dispatch's, a power of
+// 2 up to kSampleLanes), a lane each; gSampleLane: which of them this invocation traces.
+const bool kLaneSamples = kPass == kPassAdaptiveRefine;
 uint gSampleLanes = 1u;
 uint gSampleLane = 0u;
 
@@ -139,7 +134,7 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
         HitRecord hit;
         // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
         // cannot move the pixel by the threshold, so its edges need no refinement.
-        bool hashed = kHashing && ray.weight >= frame.aaThreshold;
+        bool hashed = kAdaptivePass && ray.weight >= frame.aaThreshold;
         if (!listedHit) countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
         if (listedHit) {
             hit = HitRecord(gCameraHit.t, gCameraHit.kind, gCameraHit.index, gCameraHit.weights);
@@ -282,31 +277,6 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
         local = uvec2(0u);
         return true;
     }
-    if (kPass == kPassAdaptiveDense) {
-        // A block's 64 pixels take gSampleLanes workgroups, gSampleLanes lanes a pixel (as in the
-        // refinement): workgroup `part` of the block holds its pixels part * 64 / gSampleLanes on.
-        const uint lane = laneIndex(), byRegion = adaptive.denseByRegion;
-        gSampleLane = lane % gSampleLanes;
-        const uint part = (byRegion == 0u ? listGroup() : gl_WorkGroupID.x) % gSampleLanes;
-        const uint inBlock = part * (kListGroupSize / gSampleLanes) + lane / gSampleLanes;
-        const uvec2 offset = uvec2(inBlock % uint(kDenseBlock), inBlock / uint(kDenseBlock));
-        if (byRegion == 0u) {
-            uint group = listGroup() / gSampleLanes;
-            if (group >= adaptive.denseBlocks) return false;
-            uint packed = workLists[workListSlot(kDenseBlockList, group)];
-            pixel = uvec2(packed & 0xFFFFu, packed >> 16u) * uint(kDenseBlock) + offset;
-            local = uvec2(0u);
-            // A block at the region's edge: only its pixels inside the region were detected.
-            return all(greaterThanEqual(pixel, tile.origin)) && all(lessThan(pixel, tile.origin + tile.extent));
-        }
-        // The region's blocks as a tile, rows spread as a tile pass spreads them.
-        uvec2 group = uvec2(gl_WorkGroupID.x / gSampleLanes, gl_WorkGroupID.y);
-        if (tile.groupRowStride > 1u) group.y = group.y * tile.groupRowStride % gl_NumWorkGroups.y;
-        local = group * kWorkgroupSize + offset;
-        if (local.x >= tile.extent.x || local.y >= tile.extent.y) return false;
-        pixel = tile.origin + local;
-        return true;
-    }
     // Rows of workgroups spread over the tile where the host asks (a CPU device's threads each
     // take a contiguous run of workgroups: in order, one would get the sky and one the scene).
     uvec2 group = gl_WorkGroupID.xy;
@@ -365,36 +335,29 @@ void traceCameraHit(vec2 film, uvec2 local) {
 
 // kLaneSamples with kSampleLanes > 1: the samples of a pixel's gSampleLanes lanes added to it in ascending
 // sample order, as one dispatch per sample index adds them (the same sums, bit for bit), and
-// stored by its first lane (the dense pass: the sum and the count alone). Every lane of the pixel
+// stored by its first lane. Every lane of the pixel
 // runs the loop (the shuffles read its lanes); `traced` is false where a lane had no sample to
 // trace (the pixel had it, or the level wants no more).
 void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c, uint hash) {
     const uint first = gl_SubgroupInvocationID - gSampleLane;
-    const vec3 e = kHashing ? srgbEncode(c) : vec3(0.0f);
+    const vec3 e = srgbEncode(c);
     for (uint k = 0u; k < kSampleLanes; ++k) {
         if (k == gSampleLanes) break;
         uint from = first + k;
         if (!subgroupShuffle(traced, from)) continue;  // the same for every lane of the pixel
         p.sum += subgroupShuffle(stored, from);
         p.count = tile.sampleIndex + k + 1u;
-        if (!kHashing) continue;
         vec3 laneSrgb = subgroupShuffle(e, from);
         uint laneHash = subgroupShuffle(hash, from);
         p.srgbSum += laneSrgb;
         p.srgbSquares += laneSrgb * laneSrgb;
         if (laneHash != p.hash) p.flags |= kPixelHashMismatch;
     }
-    if (gSampleLane != 0u) return;
-    if (kHashing) {
-        pixelSamples[index] = p;
-    } else {
-        pixelSamples[index].sum = p.sum;
-        pixelSamples[index].count = p.count;
-    }
+    if (gSampleLane == 0u) pixelSamples[index] = p;
 }
 
-// Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement and the dense
-// pass: sample tile.sampleIndex + gSampleLane) and adds it to what the earlier dispatches gathered: one sample
+// Each invocation traces one sample, tile.sampleIndex, of its pixel (the refinement: sample
+// tile.sampleIndex + gSampleLane) and adds it to what the earlier dispatches gathered: one sample
 // per invocation keeps every invocation's ray tree small (see kLoopGuard), one dispatch per sample
 // index (per gSampleLanes of them) the sums in ascending sample order, whatever the lists' order.
 void main() {
@@ -406,21 +369,13 @@ void main() {
     const uint s = tile.sampleIndex + gSampleLane;
     const uint index = pixel.y * frame.width + pixel.x;
     PixelSamples p = PixelSamples(vec3(0.0f), 0u, vec3(0.0f), 0u, vec3(0.0f), 0u);
-    // One word first (lavapipe loads lane by lane): the lists skip a dense pixel (the listed ones
-    // of a dense block), the dense pass over the region every other pixel.
-    if (kPass == kPassAdaptiveRefine && (pixelSamples[index].flags & kPixelDense) != 0u) return;
-    if (kPass == kPassAdaptiveDense && (pixelSamples[index].flags & kPixelDense) == 0u) return;
-    if (kPass == kPassAdaptiveDense) {
-        p.sum = pixelSamples[index].sum;
-        p.count = pixelSamples[index].count;
-    } else if (kPass == kPassAdaptiveRefine || (kAdaptivePass && s > 0u)) {  // (lane 0 of a refined pixel may be at 0)
+    if (kPass == kPassAdaptiveRefine || (kAdaptivePass && s > 0u)) {  // (lane 0 of a refined pixel may be at 0)
         p = pixelSamples[index];
     }
     // Not at these lanes' samples yet, or past them (every lane of a pixel decides alike).
     if (kLaneSamples && (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + gSampleLanes)) return;
-    // A dense pixel gets its samples from the dense pass (to tile.denseSpp, within level 1),
-    // another from the lists, to the level's target.
-    const uint target = kPass == kPassAdaptiveDense ? tile.denseSpp : tile.levelTarget;
+    // The level's target; a pixel of a dense block's: tile.denseSpp at most.
+    const uint target = (p.flags & kPixelDense) != 0u ? min(tile.levelTarget, tile.denseSpp) : tile.levelTarget;
     if (kLaneSamples && p.count >= target) return;
     // A lane traces its sample where the pixel has those before it and the pass wants it.
     const bool traces = !kLaneSamples || (s >= p.count && s < target);
@@ -452,9 +407,6 @@ void main() {
         addLaneSamples(p, index, traces, stored, c, hash);
     } else if (kPass == kPassImage || kPass == kPassShadeHits) {
         addToTile(local, stored);
-    } else if (kPass == kPassAdaptiveDense) {
-        pixelSamples[index].sum = p.sum + stored;
-        pixelSamples[index].count = s + 1u;
     } else {
         vec3 e = srgbEncode(c);  // refinement follows the image in layer passes too
         p.sum += stored;

@@ -182,9 +182,10 @@ TEST_P(Sampling, PropagationDoesNotChaseASmoothGradient) {
     EXPECT_EQ(r.adaptiveLevelPixels[2] + r.adaptiveLevelPixels[3], 0u) << "nothing for the sweep-ups to find";
 }
 
-// A plane lit from close by at a threshold of 1/4096: every pair of neighbours and every
+// A plane lit from close by at a threshold of 1/65536: every pair of neighbours and every
 // pixel's two base samples differ by more than it, so the base pass lists every pixel and every
-// block is dense.
+// block is dense, and every pixel is still uncertain at 8 samples (at 1/4096, two near the
+// light's foot, where the shading is flattest, were not).
 Scene everyPixelListedScene() {
     Scene s = test::sceneFromJson(R"({
       "camera": {"from": [0, 0, -3], "at": [0, 0, 0], "fov": 60},
@@ -193,7 +194,7 @@ Scene everyPixelListedScene() {
       "lights": [{"type": "point", "position": [0.3, 0.2, -1.5], "intensity": [0.7, 0.7, 0.7]}],
       "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, -1], "material": "matte"}]})");
     s.render.aa.mode = AaMode::Adaptive;
-    s.render.aa.threshold = 1.0 / 4096.0;
+    s.render.aa.threshold = 1.0 / 65536.0;
     return s;
 }
 
@@ -204,8 +205,9 @@ TEST_P(Sampling, DenseBlocksGetExactlyUniform16sSamples) {
     ASSERT_EQ(adaptive.adaptiveLevelPixels.size(), 4u);
     EXPECT_EQ(adaptive.adaptiveLevelPixels[0], pixels) << "every pixel listed, every block dense";
     EXPECT_EQ(adaptive.adaptiveDenseBlocks, 5u * 5u) << "40 x 36: 5 x 5 blocks, the last row 4 pixels high";
-    EXPECT_EQ(adaptive.adaptiveLevelPixels[1] + adaptive.adaptiveLevelPixels[2] + adaptive.adaptiveLevelPixels[3], 0u)
-        << "every pixel at its 16 samples after level 1, and no further";
+    EXPECT_EQ(adaptive.adaptiveLevelPixels[1], pixels) << "every pixel uncertain at 8: on to 16";
+    EXPECT_EQ(adaptive.adaptiveLevelPixels[2] + adaptive.adaptiveLevelPixels[3], 0u)
+        << "every pixel at its 16 samples after level 2, and no further";
     EXPECT_EQ(adaptive.rays.camera, 16 * pixels);
     RenderResult uniform = render(withAa(s, AaMode::Uniform, 16));
     EXPECT_EQ(adaptive.image.pixels, uniform.image.pixels) << "uniform 16's samples, summed in the same order";
@@ -233,11 +235,11 @@ TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
     EXPECT_EQ(with.image.pixels, without.image.pixels);
 }
 
-// In a dense block only the pixels the rules listed are brought to uniform 16's samples in one
-// go; its other pixels are listed too and refined as sparse pixels are: to 8, and on to 32 while
-// uncertain. The CPU reference's samples layer shows every pixel's count: 16 only in dense blocks,
-// at least kDenseBlockListed of them there, and no pixel of a dense block left at the base 2.
-TEST(DenseBlocks, BringTheirListedPixelsToSixteenAndRefineTheRestAsSparsePixels) {
+// A dense block's pixels are all listed and refined as any listed pixel, but to 16 samples at
+// most: to 8, and on to 16 while uncertain. The CPU reference's samples layer shows every
+// pixel's count: a block with a pixel at 16 (a dense block: other pixels go 2, 8, 32) holds none
+// at the base 2 and none at 32, and some of its pixels stop at 8.
+TEST(DenseBlocks, RefineEveryPixelOfTheBlockToSixteenAtMost) {
     Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
     s.width = 80;
     s.height = 60;
@@ -245,7 +247,7 @@ TEST(DenseBlocks, BringTheirListedPixelsToSixteenAndRefineTheRestAsSparsePixels)
     const RenderResult r = CpuRenderer(s, 2).render({}, {RenderLayer::Samples});
     ASSERT_EQ(r.layers.size(), 1u);
     const std::vector<float>& spp = r.layers[0].values;
-    int denseBlocks = 0, refinedAsSparse = 0;
+    int denseBlocks = 0, stoppedAt8 = 0;
     for (int by = 0; by < s.height; by += kDenseBlock) {
         for (int bx = 0; bx < s.width; bx += kDenseBlock) {
             std::map<float, int> counts;
@@ -257,14 +259,14 @@ TEST(DenseBlocks, BringTheirListedPixelsToSixteenAndRefineTheRestAsSparsePixels)
             }
             if (counts[16] == 0) continue;
             ++denseBlocks;
-            EXPECT_GE(counts[16], kDenseBlockListed) << "block (" << bx << ", " << by << ")";
             EXPECT_EQ(counts[2], 0) << "a pixel of dense block (" << bx << ", " << by << ") left at the base samples";
-            refinedAsSparse += counts[8] + counts[32];
+            EXPECT_EQ(counts[32], 0) << "a pixel of dense block (" << bx << ", " << by << ") past 16 samples";
+            stoppedAt8 += counts[8];
         }
     }
-    EXPECT_EQ(std::uint64_t(denseBlocks), r.adaptiveDenseBlocks);
     EXPECT_GT(denseBlocks, 0) << "the showcase's glass and shadows make dense blocks";
-    EXPECT_GT(refinedAsSparse, 0) << "the dense blocks' unlisted pixels are refined to 8 (or 32), not 16";
+    EXPECT_LE(std::uint64_t(denseBlocks), r.adaptiveDenseBlocks);
+    EXPECT_GT(stoppedAt8, 0) << "a dense block's pixels certain at 8 stop there";
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Sampling, ::testing::Values(Backend::Cpu, Backend::Vulkan),

@@ -18,7 +18,7 @@ namespace {
 TEST(GpuLayout, RecordSizesMatchTheShaderBudget) {
     EXPECT_EQ(sizeof(gpu::FrameUniforms), 176u);
     EXPECT_EQ(sizeof(gpu::PixelSamples), 48u);
-    EXPECT_EQ(sizeof(gpu::AdaptiveControl), 192u);
+    EXPECT_EQ(sizeof(gpu::AdaptiveControl), 176u);
     EXPECT_EQ(sizeof(gpu::TilePush), 48u);
     EXPECT_EQ(sizeof(gpu::RayCounters), 96u);
     EXPECT_EQ(sizeof(gpu::Material), 64u);

@@ -60,9 +60,8 @@ TEST(FrameUniforms, AdaptiveAntialiasingStartsFromItsBaseSamples) {
     const PipelineSpecializations p = pipelineSpecializations(s, GpuRenderOptions{}, gpuDevice());
     EXPECT_EQ(p.tracer[gpu::kSpecPass], gpu::kPassAdaptiveBase);
     EXPECT_EQ(p.refiner[gpu::kSpecPass], gpu::kPassAdaptiveRefine);
-    EXPECT_EQ(p.dense[gpu::kSpecPass], gpu::kPassAdaptiveDense);
     EXPECT_EQ(p.lists[gpu::kSpecPass], gpu::kPassImage);
-    for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.dense, &p.lists}) {
+    for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) {
         EXPECT_EQ((*v)[gpu::kSpecSampling], 1u);
         EXPECT_EQ((*v)[gpu::kSpecStackSize], 5u);
         EXPECT_EQ((*v)[gpu::kSpecSpheres], 1u);

@@ -411,7 +411,7 @@ TEST(RayTreeOnGpu, DefaultPipelinesDoNotRecordATree) {
     for (const AaMode aa : {AaMode::None, AaMode::Uniform, AaMode::Adaptive}) {
         scene.render.aa.mode = aa;
         const PipelineSpecializations p = pipelineSpecializations(scene, GpuRenderOptions{}, device);
-        for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.dense, &p.lists}) {
+        for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) {
             EXPECT_EQ((*v)[gpu::kSpecRecordTree], 0u);
         }
     }

@@ -63,7 +63,7 @@ TEST(RecordTexels, FollowTheDeviceTheOptionTheLayoutAndTheViewLimit) {
     PipelineSpecializations p = pipelineSpecializations(Scene{}, {}, cpu);
     EXPECT_EQ(p.tracer[gpu::kSpecRecordTexels], 0u);  // set once the layout is known
     setRecordTexels(p, true);
-    for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.dense, &p.lists}) EXPECT_EQ((*v)[gpu::kSpecRecordTexels], 1u);
+    for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) EXPECT_EQ((*v)[gpu::kSpecRecordTexels], 1u);
 }
 
 }  // namespace

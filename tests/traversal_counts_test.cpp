@@ -70,7 +70,7 @@ TEST(TraversalCounts, AreCompiledOutOfEveryDefaultPipeline) {
           "materials": {"m": {"kd": 1}}, "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "m"}]})");
         for (const DeviceInfo& device : {lavapipe, discrete}) {
             const PipelineSpecializations p = pipelineSpecializations(s, GpuRenderOptions{}, device);
-            for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.dense, &p.lists}) {
+            for (const SpecializationValues* v : {&p.tracer, &p.refiner, &p.lists}) {
                 EXPECT_EQ((*v)[gpu::kSpecCountNodes], 0u) << aa;
             }
         }

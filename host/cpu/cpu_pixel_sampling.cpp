@@ -29,7 +29,7 @@ struct PixelState {
     Vec3 srgbSum{0.0}, srgbSquares{0.0};  // of the samples' sRGB encodings
     std::uint32_t hash = 0;  // of sample 0
     bool mismatch = false;   // some sample's hash differs from sample 0's
-    bool dense = false;      // listed in a dense block: sampled to denseSpp, no further
+    bool dense = false;      // in a dense block: refined to denseSpp at most
     int level = 0;           // highest refinement level this pixel was listed for
 
     Vec3 srgbMean() const { return srgb(sum / double(std::max(count, 1))); }
@@ -162,9 +162,8 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // refined, or, when its samples' hashes differ, were refined at an earlier level. A window is
 // refined over its region (the window grown by adaptiveHalo), pixels outside which count as
 // outside the image. Dense blocks (render_limits.h): after the base pass, an 8 x 8 block of the
-// image grid with at least kDenseBlockListed listed pixels (counted inside the region) has those
-// pixels brought to denseSpp samples in level 1, and none further; its other pixels are listed
-// too, and refined as any other listed pixel.
+// image grid with at least kDenseBlockListed listed pixels (counted inside the region) has all
+// its pixels listed, and refined as any other listed pixel but to denseSpp samples at most.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -252,10 +251,8 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
                 ++result.adaptiveDenseBlocks;
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
-                        // What the rules listed goes to denseSpp; the rest of the block to level
-                        // 1's target, and on while uncertain, as sparse pixels do.
-                        if (at(x, y).level == 1) at(x, y).dense = true;
-                        else enlist(x, y, 1, list);
+                        at(x, y).dense = true;
+                        enlist(x, y, 1, list);
                     }
                 }
             }
@@ -266,15 +263,15 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         const int target = adaptiveTarget(aa, k);
         forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
             const PixelState& p = at(list[i].first, list[i].second);
-            // A dense pixel gets its denseSpp samples in level 1, as on the GPU.
-            addSamples(list[i].first, list[i].second, p.dense ? denseSpp : target, tally);
+            addSamples(list[i].first, list[i].second, p.dense ? std::min(target, denseSpp) : target, tally);
         }, {&progress, k, levels + 1});
         if (k == levels) break;
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
-            // A dense pixel goes on to denseSpp samples whatever its error; another while uncertain.
-            if (self.dense ? self.count < denseSpp : uncertain(self) && self.count < adaptiveTarget(aa, k + 1)) {
+            // On while uncertain, to the next level's target (a dense pixel: to denseSpp at most).
+            const int next = self.dense ? std::min(adaptiveTarget(aa, k + 1), denseSpp) : adaptiveTarget(aa, k + 1);
+            if (uncertain(self) && self.count < next) {
                 enlist(x, y, k + 1, nextList);
             }
             // Never-refined neighbours on any disagreement; earlier-refined ones only when this

@@ -98,10 +98,8 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                       VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         timer.stamp(cmd, 2u * std::uint32_t(k - 1) + 1u);
-        // One dispatch per sample index: a listed pixel traces index s when it has s samples. Dense
-        // pixels get all their samples in level 1 from the dense pass, a workgroup per block of the
-        // dense block list (in the work lists they shared list groups with pixels that were done:
-        // lanes idle, and a sample cost 1.5 a uniform pass's), so that later lists hold none.
+        // Dispatches over the list's pixels, dense blocks' among them (to denseSpp at most): a
+        // listed pixel traces index s when it has s samples.
         const int target = adaptiveTarget(aa, k);
         gpu::TilePush refine{.origin = origin, .extent = extent, .listIn = built, .level = gpu::uint(k), .denseSpp = denseSpp,
                              .levelTarget = gpu::uint(target)};
@@ -117,17 +115,6 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
             refine.sampleIndex = gpu::uint(w.first);
             refine.sampleLanes = gpu::uint(w.lanes);
             dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle(), ListDispatch::SampleLanes);
-        }
-        if (k == 1 && denseSpp != 0) {
-            gpu::TilePush dense = refine;  // over the region: rows spread as traceTiles spreads them
-            dense.groupRowStride = groupRowStrideFor(f.plan, extent.y);
-            for (const LaneWindow& w : laneWindows(aa.baseSpp, int(denseSpp), lanes)) {
-                // Barrier to ensure the previous dispatch's sums are written before this one adds.
-                computeBarrier(cmd, f.pixelSamples.handle());
-                dense.sampleIndex = gpu::uint(w.first);
-                dense.sampleLanes = gpu::uint(w.lanes);
-                dispatchIndirect(cmd, *f.denseTracer, dense, f.adaptive.handle(), ListDispatch::DenseBlocks);
-            }
         }
         timer.stamp(cmd, 2u * std::uint32_t(k));
         if (k == levels) break;

@@ -101,13 +101,11 @@ bool splitsTile(const FramePlan& plan, const PixelWindow& tile) {
 FrameOutputBytes outputBytesOf(const FramePlan& plan) {
     const std::uint64_t tilePixels = std::uint64_t(plan.tile) * plan.tile;
     const std::uint64_t imagePixels = plan.adaptive ? std::uint64_t(plan.width) * plan.height : 1;
-    const auto blocksAlong = [](std::uint64_t n) { return (n + gpu::kDenseBlock - 1) / gpu::kDenseBlock; };
-    const std::uint64_t denseBlocks = plan.adaptive ? blocksAlong(plan.width) * blocksAlong(plan.height) : 0;
     return {.radiance = plan.adaptive ? 16 : tilePixels * sizeof(gpu::vec4),
             .probes = plan.recordTree ? sizeof(gpu::RayTreeLog) : (plan.probe ? tilePixels : 1) * sizeof(gpu::PixelProbe),
             .pixelSamples = imagePixels * sizeof(gpu::PixelSamples),
             .pixelLevels = imagePixels * sizeof(gpu::uint),
-            .workLists = (2 * imagePixels + denseBlocks) * sizeof(gpu::uint),
+            .workLists = 2 * imagePixels * sizeof(gpu::uint),
             .cameraHits = sizeof(gpu::CameraHitHead) + (plan.cameraHitsFirst ? tilePixels : 1) * sizeof(gpu::CameraHit)};
 }
 

@@ -68,7 +68,7 @@ struct FrameOutputBytes {
     std::uint64_t probes = 0;        // probe: one tile of PixelProbes; recordTree: a RayTreeLog
     std::uint64_t pixelSamples = 0;  // adaptive: the whole image's PixelSamples
     std::uint64_t pixelLevels = 0;
-    std::uint64_t workLists = 0;     // adaptive: two lists of pixels, then the dense block list
+    std::uint64_t workLists = 0;     // adaptive: two lists of pixels
     std::uint64_t cameraHits = 0;    // cameraHitsFirst: CameraHitHead and one tile of CameraHits
 };
 

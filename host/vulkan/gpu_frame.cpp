@@ -170,7 +170,6 @@ void makePipelines(const VulkanContext& context, const PipelineSpecializations& 
     }
     if (f.plan.adaptive) {
         f.refiner = pipeline(whitted, values.refiner);
-        f.denseTracer = pipeline(whitted, values.dense);
         f.detector = pipeline(adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectBase));
         f.propagator = pipeline(adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectPropagate));
         f.arguments = pipeline(adaptiveArgsShaderSpirv(), values.lists);

@@ -50,11 +50,10 @@ struct GpuFrame {
     ComputePipeline* hitShader = nullptr;     // split tiles: kPassShadeHits
     ComputePipeline* hitArguments = nullptr;  // split tiles: camera_hit_args.comp
     ComputePipeline* refiner = nullptr;   // kPassAdaptiveRefine
-    ComputePipeline* denseTracer = nullptr;  // kPassAdaptiveDense
     ComputePipeline* detector = nullptr;  // adaptive_detect.comp, kDetectBase
     ComputePipeline* propagator = nullptr;  // adaptive_detect.comp, kDetectPropagate
     ComputePipeline* arguments = nullptr; // adaptive_args.comp
-    gpu::uint sampleLanes = 1;  // kSpecSampleLanes: consecutive samples a refinement or dense dispatch traces per pixel
+    gpu::uint sampleLanes = 1;  // kSpecSampleLanes: the most consecutive samples a refinement dispatch traces per pixel
 };
 
 // Zeros the counters, levels and control.

@@ -33,10 +33,9 @@ void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::
     if (over != ListDispatch::Items) {
         // The command for push.sampleLanes = 2^i lanes a pixel is element i.
         const std::uint32_t lanes = std::max(push.sampleLanes, 1u);
-        ensure(std::has_single_bit(lanes) && lanes < (1u << gpu::kLaneCounts), "a dispatch's sample lanes are 1, 2, 4 or 8");
+        ensure(std::has_single_bit(lanes) && lanes < (1u << gpu::kLaneCounts), "a dispatch's sample lanes are a power of 2 up to 64");
         const VkDeviceSize element = VkDeviceSize(std::countr_zero(lanes)) * sizeof(gpu::DispatchCommand);
-        offset = (over == ListDispatch::SampleLanes ? offsetof(gpu::AdaptiveControl, refineDispatch)
-                                                    : offsetof(gpu::AdaptiveControl, denseDispatch)) + element;
+        offset = offsetof(gpu::AdaptiveControl, refineDispatch) + element;
     }
     dispatchIndirectAt(cmd, p, push, args, offset);
 }

@@ -18,12 +18,11 @@ void dispatch(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush
               std::uint32_t y);
 
 // Which of the dispatches adaptive_args.comp wrote into AdaptiveControl: an invocation per item
-// of the work list just built, push.sampleLanes per item (the refinement), or push.sampleLanes
-// workgroups per dense block (or per block of the region).
-enum class ListDispatch { Items, SampleLanes, DenseBlocks };
+// of the work list just built, or push.sampleLanes per item (the refinement).
+enum class ListDispatch { Items, SampleLanes };
 
 // Over the work list just built, with the arguments adaptive_args.comp wrote for `over` (and, for
-// SampleLanes and DenseBlocks, for push.sampleLanes: 1, 2, 4 or 8, 0 counting as 1).
+// SampleLanes, for push.sampleLanes: a power of 2 up to 64, 0 counting as 1).
 void dispatchIndirect(VkCommandBuffer cmd, const ComputePipeline& p, const gpu::TilePush& push, VkBuffer args,
                       ListDispatch over);
 

@@ -18,7 +18,7 @@ bool powerOfTwo(std::uint32_t n) { return n != 0 && (n & (n - 1)) == 0; }
 // Lanes of one pixel live in one subgroup, whatever size the driver picks between
 // minSubgroupSize and subgroupSize (powers of two), and a workgroup's 64 invocations hold whole pixels.
 bool fitsSubgroups(std::uint32_t lanes, const DeviceInfo& device) {
-    return powerOfTwo(lanes) && lanes <= 64 && device.subgroupShuffle && powerOfTwo(device.subgroupSize) &&
+    return powerOfTwo(lanes) && lanes < (1u << gpu::kLaneCounts) && device.subgroupShuffle && powerOfTwo(device.subgroupSize) &&
            powerOfTwo(device.minSubgroupSize) && device.subgroupSize <= 64 && device.minSubgroupSize % lanes == 0;
 }
 
@@ -77,7 +77,7 @@ SpecializationValues specializationFor(const SceneFeatures& f, const RenderSetti
     values[gpu::kSpecCoherence] =
         device.subgroupVote ? coherence : coherence & ~(gpu::kCoherencePacket | gpu::kCoherenceSpeculativeLeaves);
     values[gpu::kSpecOccluderCache] = options.occluderCache;
-    values[gpu::kSpecSampleLanes] = sampleLanesFor(options, device);  // the refiner's, the dense pass's, adaptive_args.comp's
+    values[gpu::kSpecSampleLanes] = sampleLanesFor(options, device);  // the refiner's and adaptive_args.comp's
     if (options.recordTree) {
         values[gpu::kSpecRecordTree] = 1;
         values[gpu::kSpecRecordPixel] = gpu::uint(options.recordTree->y) << 16 | gpu::uint(options.recordTree->x);
@@ -100,7 +100,6 @@ PipelineSpecializations pipelineSpecializations(const Scene& scene, const GpuRen
     auto forPass = [&](gpu::uint pass) { return specializationFor(features, scene.render, resolved, device, pass); };
     return {.tracer = forPass(adaptive ? gpu::kPassAdaptiveBase : gpu::kPassImage),
             .refiner = forPass(gpu::kPassAdaptiveRefine),
-            .dense = forPass(gpu::kPassAdaptiveDense),
             .cameraHits = forPass(gpu::kPassCameraHits),
             .shadeHits = forPass(gpu::kPassShadeHits),
             .lists = forPass(gpu::kPassImage),
@@ -128,7 +127,7 @@ bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, 
 }
 
 void setRecordTexels(PipelineSpecializations& specializations, bool on) {
-    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner, &specializations.dense,
+    for (SpecializationValues* v : {&specializations.tracer, &specializations.refiner,
                                     &specializations.cameraHits, &specializations.shadeHits, &specializations.lists}) {
         (*v)[gpu::kSpecRecordTexels] = on ? 1u : 0u;
     }

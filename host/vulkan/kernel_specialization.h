@@ -50,7 +50,6 @@ SpecializationValues specializationFor(const SceneFeatures& features, const Rend
 struct PipelineSpecializations {
     SpecializationValues tracer;   // kPassImage, or kPassAdaptiveBase with adaptive antialiasing
     SpecializationValues refiner;  // kPassAdaptiveRefine (used with adaptive antialiasing only)
-    SpecializationValues dense;    // kPassAdaptiveDense (adaptive antialiasing only)
     SpecializationValues cameraHits;  // kPassCameraHits (FramePlan::cameraHitsFirst only)
     SpecializationValues shadeHits;   // kPassShadeHits (FramePlan::cameraHitsFirst only)
     SpecializationValues lists;    // adaptive_detect.comp, adaptive_args.comp, camera_hit_args.comp: kPassImage
