@@ -266,7 +266,7 @@ bool assignment(out uvec2 pixel, out uvec2 local) {
     }
     if (kPass == kPassAdaptiveRefine) {
         // gSampleLanes consecutive lanes of one subgroup serve one listed pixel, a sample each, so
-        // that a dispatch covers gSampleLanes sample indices (a level is 4 dispatches, not 30;
+        // that a dispatch covers gSampleLanes sample indices (a level to 32 is 5 dispatches, not 30;
         // on lavapipe each costs ~0.2 ms) and a pixel's rays go down the BVH side by side.
         uint slot = listGroup() * kListGroupSize + laneIndex();
         uint item = slot / gSampleLanes;
