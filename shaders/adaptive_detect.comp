@@ -12,10 +12,9 @@
 //     and listed; a dense pixel is refined as any other but to tile.denseSpp samples at most.
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
 //     and below the next level's target (a dense pixel's: tile.denseSpp at most; its own error
-//     decides how far it goes), and list the
-//     neighbours it now disagrees with that were never refined, or, when its own samples' hashes
-//     differ, that were refined at an earlier level (propagation finds what the base samples
-//     missed; the sweep-up levels bring those to max_spp).
+//     decides how far it goes), and list the neighbours it now disagrees with that were never
+//     refined, or, when its own samples' hashes differ, that were refined at an earlier level
+//     (propagation finds what the base samples missed; the sweep-up levels bring those to max_spp).
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
 // Both modes see only the region tile.origin + [0, tile.extent) (a cropped render's window and
 // its halo): pixels outside it count as outside the image.

@@ -333,11 +333,11 @@ void traceCameraHit(vec2 film, uvec2 local) {
     reportRayCounts(RayCounts(uvec3(1u, 0u, 0u), 0u));
 }
 
-// kLaneSamples with kSampleLanes > 1: the samples of a pixel's gSampleLanes lanes added to it in ascending
-// sample order, as one dispatch per sample index adds them (the same sums, bit for bit), and
-// stored by its first lane. Every lane of the pixel
-// runs the loop (the shuffles read its lanes); `traced` is false where a lane had no sample to
-// trace (the pixel had it, or the level wants no more).
+// kLaneSamples with kSampleLanes > 1: the samples of a pixel's gSampleLanes lanes added to it in
+// ascending sample order, as one dispatch per sample index adds them (the same sums, bit for
+// bit), and stored by its first lane. Every lane of the pixel runs the loop (the shuffles read
+// its lanes); `traced` is false where a lane had no sample to trace (the pixel had it, or the
+// level wants no more).
 void addLaneSamples(PixelSamples p, uint index, bool traced, vec3 stored, vec3 c, uint hash) {
     const uint first = gl_SubgroupInvocationID - gSampleLane;
     const vec3 e = srgbEncode(c);
