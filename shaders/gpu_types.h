@@ -112,7 +112,7 @@ ECLAIR_CONST uint kSpecCoherence = 26u;        // uint: kCoherence* bits, how co
 ECLAIR_CONST uint kSpecOccluderCache = 27u;    // bool: shadow rays test their light's cached occluder first
 ECLAIR_CONST uint kSpecRecordTexels = 28u;     // bool: BVH nodes and primitives fetched as texels
 ECLAIR_CONST uint kSpecPlanes = 29u;          // bool: the scene has planes (their loops run masked on lavapipe)
-ECLAIR_CONST uint kSpecSampleLanes = 30u;     // uint: adaptive refinement and dense pass: lanes that trace one pixel's consecutive samples (1: one)
+ECLAIR_CONST uint kSpecSampleLanes = 30u;     // uint: adaptive refinement: the most lanes that trace one pixel's consecutive samples (1: one)
 ECLAIR_CONST uint kSpecDetectMode = 31u;      // uint: adaptive_detect.comp: kDetectBase or kDetectPropagate, a pipeline each
 ECLAIR_CONST uint kSpecCount = 32u;
 // kSpecCoherence's bits: each 8x8 workgroup's pixels in Morton order (a subgroup of 8 covers
@@ -575,12 +575,12 @@ ECLAIR_STRUCT(TilePush) {
     uint groupRowStride; // 20: whitted.comp tiles: workgroup row r covers row (r * stride) % rows, a stride
                          //     coprime to the rows (frame_plan.h, groupRowStride); 0 or 1: in order
     uint level;          // 24: the level being refined / detected after (0 = base)
-    uint sampleIndex;    // 28: whitted.comp: the one sample each invocation traces (refinement and dense pass:
-                         //     the first of its pixel's sampleLanes consecutive samples, the invocation's lane adds)
+    uint sampleIndex;    // 28: whitted.comp: the one sample each invocation traces (refinement: the first
+                         //     of its pixel's sampleLanes consecutive samples, the invocation's lane adds)
     uint nextTarget;     // 32: propagation: the samples of the level the list is built for
-    uint denseSpp;       // 36: adaptive: a dense block's pixels' samples (0: no dense blocks)
-    uint levelTarget;    // 40: refinement: the level's samples for a pixel outside dense blocks
-    uint sampleLanes;    // 44: refinement and dense pass: the lanes (consecutive samples) a pixel takes in this
+    uint denseSpp;       // 36: adaptive: the most samples a dense block's pixel gets (0: no dense blocks)
+    uint levelTarget;    // 40: refinement: the level's samples (a dense block's pixel: denseSpp at most)
+    uint sampleLanes;    // 44: refinement: the lanes (consecutive samples) a pixel takes in this
                          //     dispatch, a power of 2 up to kSpecSampleLanes (0 counts as 1)
 };
 ECLAIR_CHECK_SIZE(TilePush, 48)

@@ -21,10 +21,9 @@ ECLAIR_LIMIT kMaxAdaptiveLevels = 8;
 
 // Dense blocks (adaptive antialiasing, both backends): after the base pass, the pixels listed
 // for refinement are counted in each kDenseBlock x kDenseBlock block of the image grid (one
-// detection workgroup). A block with at least kDenseBlockListed of them is dense: those pixels
-// are brought to min(kDenseSpp, max_spp) samples and no further (uniform 16's samples there),
-// which costs less than refining most of its pixels to max_spp; its other pixels are listed too,
-// and refined as sparse pixels are (to level 1's target, on while uncertain).
+// detection workgroup). A block with at least kDenseBlockListed of them is dense: all its pixels
+// are listed and refined as any listed pixel (to level 1's target, on while uncertain) but to
+// min(kDenseSpp, max_spp) samples at most, which costs less than refining most of them to max_spp.
 ECLAIR_LIMIT kDenseBlock = 8;
 ECLAIR_LIMIT kDenseBlockListed = 32;
 ECLAIR_LIMIT kDenseSpp = 16;

@@ -59,7 +59,7 @@ TEST(Antialiasing, SettingsAreValidated) {
     EXPECT_EQ(adaptiveTarget(aa, 1), 8);
     EXPECT_EQ(adaptiveTarget(aa, 2), 32);
     EXPECT_EQ(adaptiveTarget(aa, 4), 32);
-    EXPECT_EQ(adaptiveDenseSpp(aa), 16);  // dense blocks: uniform 16's samples
+    EXPECT_EQ(adaptiveDenseSpp(aa), 16);  // dense blocks: 16 samples at most
     aa.maxSpp = 8;
     EXPECT_EQ(adaptiveDenseSpp(aa), 8);  // never above max_spp
     aa.denseBlocks = false;
@@ -300,9 +300,9 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
     const double gpuDense = double(gpu.adaptiveDenseBlocks), cpuDense = double(cpu.adaptiveDenseBlocks);
     EXPECT_GT(cpuDense, 0.0) << "the showcase's glass and shadows make dense blocks";
     EXPECT_LE(std::abs(gpuDense - cpuDense), 0.02 * cpuDense + 1) << gpuDense << " vs " << cpuDense << " dense blocks";
-    // The samples each pixel got, summed: a dense block's unlisted pixels brought to 16 instead of
-    // 8 on one side only is 7 % more camera rays here; the two agree to the ray (at 256 x 256,
-    // 405,058 vs 405,082: pixels on either side of a threshold in float and double).
+    // The samples each pixel got, summed: the dense blocks' cap of 16 missing on the GPU alone is
+    // 48 % more camera rays here (74,988 vs 50,614); the two agree within 0.01 % (at 256 x 256,
+    // 376,796 vs 376,790: pixels on either side of a threshold in float and double).
     const double gpuCamera = double(gpu.rays.camera), cpuCamera = double(cpu.rays.camera);
     EXPECT_LE(std::abs(gpuCamera - cpuCamera), 0.005 * cpuCamera) << gpuCamera << " vs " << cpuCamera << " camera rays";
     ImageComparison c = compareImages(gpu.image, cpu.image);

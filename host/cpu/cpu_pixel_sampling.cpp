@@ -270,7 +270,8 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
             // On while uncertain, to the next level's target (a dense pixel: to denseSpp at most).
-            const int next = self.dense ? std::min(adaptiveTarget(aa, k + 1), denseSpp) : adaptiveTarget(aa, k + 1);
+            const int levelTarget = adaptiveTarget(aa, k + 1);
+            const int next = self.dense ? std::min(levelTarget, denseSpp) : levelTarget;
             if (uncertain(self) && self.count < next) {
                 enlist(x, y, k + 1, nextList);
             }

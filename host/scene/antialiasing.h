@@ -29,7 +29,7 @@ using gpu::kMaxAdaptiveLevels;  // shaders/render_limits.h
 int adaptiveLevels(const Antialiasing& aa);
 int adaptiveTarget(const Antialiasing& aa, int level);
 
-// Dense blocks (render_limits.h): the samples every pixel of a dense block gets,
+// Dense blocks (render_limits.h): the most samples a pixel of a dense block gets,
 // min(kDenseSpp, maxSpp); 0 when aa.denseBlocks is off. Always above baseSpp.
 using gpu::kDenseBlock;
 using gpu::kDenseBlockListed;

@@ -107,11 +107,9 @@ void recordRefinement(VkCommandBuffer& cmd, const GpuFrame& f, const Antialiasin
         // each (laneWindows): a pixel's lanes idle only where it already has those samples or the
         // level wants no more.
         const int lanes = int(f.sampleLanes);
-        bool firstWindow = true;
         for (const LaneWindow& w : laneWindows(aa.baseSpp, target, lanes)) {
             // Barrier to ensure the previous samples' sums are written before these add.
-            if (!firstWindow) computeBarrier(cmd, f.pixelSamples.handle());
-            firstWindow = false;
+            if (w.first != aa.baseSpp) computeBarrier(cmd, f.pixelSamples.handle());
             refine.sampleIndex = gpu::uint(w.first);
             refine.sampleLanes = gpu::uint(w.lanes);
             dispatchIndirect(cmd, *f.refiner, refine, f.adaptive.handle(), ListDispatch::SampleLanes);

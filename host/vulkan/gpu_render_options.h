@@ -76,7 +76,7 @@ struct GpuRenderOptions {
     // runs every branch for all lanes, so sky pixels beside the scene pay for its shading), Never
     // on GPUs.
     std::optional<CameraHitSplit> cameraHitsFirst;
-    // Adaptive refinement and dense pass: lanes of one subgroup that trace one pixel's consecutive
+    // Adaptive refinement: the most lanes of one subgroup that trace one pixel's consecutive
     // samples in one dispatch, a sample each (kSpecSampleLanes; a power of two dividing the least
     // subgroup size); 1: a dispatch per sample index, a lane per pixel. The image is the same bit for bit.
     // Unset: kernel_specialization.h, sampleLanesFor (8 where the device can).

@@ -32,8 +32,8 @@ SceneFeatures kernelFeatures(const Scene& scene, const GpuRenderOptions& options
 // lost to it too, except by 0.3 % on tree-sf3 without Morton pixels (with them: 0.97).
 gpu::uint defaultCoherence(const DeviceInfo& device);
 
-// Consecutive samples of one pixel that the adaptive refinement and dense pass trace in one
-// dispatch, a lane each (kSpecSampleLanes): options.sampleLanes, else kDefaultSampleLanes where
+// The most consecutive samples of one pixel that the adaptive refinement traces in one dispatch,
+// a lane each (kSpecSampleLanes): options.sampleLanes, else kDefaultSampleLanes where
 // the device can shuffle within subgroups it divides, else 1 (a dispatch per sample index).
 // Throws UnsupportedError for a value that is not a power of two dividing the fewest lanes the
 // device's subgroups may have (DeviceInfo::minSubgroupSize, at most 64), or above 1 on a device
