@@ -1,5 +1,5 @@
-# The shared layouts and formats (gpu_types.h, bvh_layout.h, path_signature.h, render_limits.h),
-# read by g++ and glslang alike.
+# The shared layouts and formats (gpu_types.h, bvh_layout.h, path_signature.h, render_limits.h,
+# sample_pattern.h), read by g++ and glslang alike.
 add_library(eclair_gpu_layout INTERFACE)
 target_include_directories(eclair_gpu_layout INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(eclair_gpu_layout INTERFACE glm::glm)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <random>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "scene/errors.h"
 #include "scene/image_compare.h"
 #include "scene/pixel_sampler.h"
+#include "sample_pattern.h"
 #include "test_support.h"
 #include "vulkan/adaptive_refinement.h"
 #include "vulkan/gpu_renderer.h"
@@ -50,6 +52,56 @@ TEST(PixelSampler, PositionsDependOnPixelIndexAndSeedOnly) {
     EXPECT_NE(sampleOffset(3, 4, 5, 0), sampleOffset(4, 3, 5, 0));
     EXPECT_NE(sampleOffset(3, 4, 5, 0), sampleOffset(3, 4, 5, 1));
     EXPECT_NE(sampleOffset(3, 4, 0, 0), sampleOffset(3, 5, 0, 0));  // decorrelated between pixels
+}
+
+// The pattern as first written (a loop over the index's bits for Sobol' dimension 1, each scramble
+// reversing the digits around its hash), kept here as the oracle of shaders/sample_pattern.h's
+// loop-free form, which both backends read.
+std::uint32_t reverseBitsByLoop(std::uint32_t x) {
+    std::uint32_t r = 0;
+    for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+    return r;
+}
+std::uint32_t sobolSecondByLoop(std::uint32_t index) {
+    std::uint32_t result = 0, v = 0x80000000u;
+    for (; index != 0; index >>= 1, v ^= v >> 1) {
+        if (index & 1u) result ^= v;
+    }
+    return result;
+}
+std::uint32_t owenScrambleByLoop(std::uint32_t x, std::uint32_t seed) {
+    return reverseBitsByLoop(gpu::laineKarras(reverseBitsByLoop(x), seed));
+}
+glm::dvec2 sampleOffsetAsFirstWritten(std::uint32_t x, std::uint32_t y, std::uint32_t index, std::uint32_t seed) {
+    const std::uint32_t shuffled = owenScrambleByLoop(index, gpu::pixelHash(x, y, seed, 0));
+    const std::uint32_t bx = owenScrambleByLoop(reverseBitsByLoop(shuffled), gpu::pixelHash(x, y, seed, 1));
+    const std::uint32_t by = owenScrambleByLoop(sobolSecondByLoop(shuffled), gpu::pixelHash(x, y, seed, 2));
+    return glm::dvec2(double(bx >> 8), double(by >> 8)) / 16777216.0;
+}
+
+TEST(PixelSampler, LoopFreeSobolMatchesTheDirectionNumbers) {
+    const std::uint32_t seed = std::random_device{}();
+    std::cout << "seed " << seed << "\n";
+    std::mt19937 random(seed);
+    for (std::uint32_t i = 0; i < (1u << 16); ++i) {
+        ASSERT_EQ(gpu::bitfieldReverse(i), reverseBitsByLoop(i)) << i;
+        ASSERT_EQ(gpu::bitfieldReverse(gpu::sobolSecondReversed(i)), sobolSecondByLoop(i)) << i;
+    }
+    for (int k = 0; k < 100000; ++k) {
+        const std::uint32_t i = random();
+        ASSERT_EQ(gpu::bitfieldReverse(gpu::sobolSecondReversed(i)), sobolSecondByLoop(i)) << i;
+    }
+}
+
+TEST(PixelSampler, PositionsAreThoseOfThePatternAsFirstWritten) {
+    const std::uint32_t seed = std::random_device{}();
+    std::cout << "seed " << seed << "\n";
+    std::mt19937 random(seed);
+    for (int k = 0; k < 20000; ++k) {
+        const std::uint32_t x = random() % 8192, y = random() % 8192, index = random() % 4096, s = k % 2 ? random() : 0u;
+        ASSERT_EQ(sampleOffset(x, y, index, s), sampleOffsetAsFirstWritten(x, y, index, s))
+            << "pixel (" << x << ", " << y << "), sample " << index << ", seed " << s;
+    }
 }
 
 TEST(Antialiasing, SettingsAreValidated) {

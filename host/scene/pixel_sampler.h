@@ -1,9 +1,8 @@
-// pixel_sampler.h — where in a pixel each antialiasing sample goes: Owen-scrambled, index-shuffled
-// Sobol' (0,2) points (Burley, "Practical Hash-based Owen Scrambling", JCGT 2020), derived from
-// (pixel, sample index, seed) alone, so an image cannot depend on dispatch order or tiling. Any
-// aligned run of 4^k indices is stratified on a 2^k x 2^k grid, so adaptive levels 4 -> 16 -> 64
-// lose nothing. The shader has its own copy (shaders/pixel_sampler.glsl); every offset is a
-// multiple of 2^-24, exact in float and double, and a test pins the two together.
+// pixel_sampler.h — where in a pixel each antialiasing sample goes, for the host (the CPU
+// reference and the tests): Owen-scrambled, index-shuffled Sobol' (0,2) points, from (pixel,
+// sample index, seed) alone. One definition serves both backends: shaders/sample_pattern.h, which
+// the shader reads too, so the two sample the same positions. Every offset is a multiple of
+// 2^-24, exact in float and double.
 #pragma once
 
 #include <cstdint>

@@ -26,7 +26,7 @@ struct Camera {
 
 // Antialiasing: how many camera rays each pixel gets and where (docs/antialiasing.md). Every mode
 // estimates the box-filtered pixel average; uniform and adaptive average samples clamped to [0, 1]
-// (display-referred), at Owen-scrambled Sobol' positions (host/pixel_sampler.h).
+// (display-referred), at Owen-scrambled Sobol' positions (host/scene/pixel_sampler.h).
 enum class AaMode { None, Uniform, Adaptive };
 
 struct Antialiasing {
