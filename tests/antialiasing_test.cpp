@@ -88,7 +88,7 @@ TEST(PixelSampler, LoopFreeSobolMatchesTheDirectionNumbers) {
         ASSERT_EQ(gpu::bitfieldReverse(gpu::sobolSecondReversed(i)), sobolSecondByLoop(i)) << i;
     }
     for (int k = 0; k < 100000; ++k) {
-        const std::uint32_t i = random();
+        const std::uint32_t i = std::uint32_t(random());
         ASSERT_EQ(gpu::bitfieldReverse(gpu::sobolSecondReversed(i)), sobolSecondByLoop(i)) << i;
     }
 }
@@ -98,7 +98,8 @@ TEST(PixelSampler, PositionsAreThoseOfThePatternAsFirstWritten) {
     std::cout << "seed " << seed << "\n";
     std::mt19937 random(seed);
     for (int k = 0; k < 20000; ++k) {
-        const std::uint32_t x = random() % 8192, y = random() % 8192, index = random() % 4096, s = k % 2 ? random() : 0u;
+        const std::uint32_t x = std::uint32_t(random() % 8192), y = std::uint32_t(random() % 8192), index = std::uint32_t(random() % 4096),
+                            s = k % 2 ? std::uint32_t(random()) : 0u;
         ASSERT_EQ(sampleOffset(x, y, index, s), sampleOffsetAsFirstWritten(x, y, index, s))
             << "pixel (" << x << ", " << y << "), sample " << index << ", seed " << s;
     }

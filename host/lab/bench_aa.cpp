@@ -16,7 +16,6 @@
 #include "io/text_file.h"
 #include "lab/bench_aa_povray.h"
 #include "lab/bench_scenes.h"
-#include "lab/best_of.h"
 #include "lab/loglog_plot.h"
 #include "scene/antialiasing.h"
 #include "scene/errors.h"
@@ -259,14 +258,31 @@ int runAaBench(const AaBenchOptions& o) {
            << "-spp renders (" << 2 * o.referenceSpp << " spp); its estimated RMSE " << general(referenceRmse)
            << ".\n\n| mode | setting | mean spp | camera rays | total rays | ms | Mrays/s | listed by base | detect ms | levels ms | RMSE | PSNR dB | max err | > 1/255 |\n"
            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-        std::vector<Row> rows;
+        // Each setting's scene and options; then the repeats, each a round over every setting, so
+        // that a machine that slows down or speeds up during the runs charges every row alike
+        // (renders of one setting back to back would put a drift into the ratios).
+        std::vector<Scene> scenes;
+        std::vector<GpuRenderOptions> optionsOf;
         for (const Run& run : runs) {
             SceneOverrides antialiasing;
             antialiasing.setAntialiasing(run.aa);
             Scene s = withOverrides(scene, antialiasing);
             s.render.aa.denseBlocks = run.aa.denseBlocks;  // not a scene or command-line setting
-            const GpuRenderOptions options{.sampleLanes = run.sampleLanes};
-            RenderResult best = bestOf(o.repeat, [&] { return gpu.render(s, options); });
+            scenes.push_back(std::move(s));
+            optionsOf.push_back({.sampleLanes = run.sampleLanes});
+        }
+        std::vector<RenderResult> bests(runs.size());
+        for (int repeat = 0; repeat < o.repeat; ++repeat) {
+            for (std::size_t i = 0; i < runs.size(); ++i) {
+                RenderResult r = gpu.render(scenes[i], optionsOf[i]);
+                if (repeat == 0 || r.renderSeconds < bests[i].renderSeconds) bests[i] = std::move(r);
+            }
+        }
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const Run& run = runs[i];
+            const Scene& s = scenes[i];
+            const RenderResult& best = bests[i];
             const double pixels = double(s.width) * double(s.height);
             Row row{run, best.renderSeconds * 1e3, best.adaptiveDetectSeconds * 1e3, double(best.rays.camera) / pixels,
                     best.rays.camera, best.rays.total(),
