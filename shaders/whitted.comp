@@ -110,127 +110,158 @@ vec3 cameraDirection(vec2 film) {
     return normalize(frame.axisW.xyz + sx * frame.axisU.xyz + sy * frame.axisV.xyz);
 }
 
+// The rays of a sample's tree still to trace (traceCameraRay): a node's refracted child waits
+// here while its mirror child's subtree is traced.
+PendingRay gRayStack[kStackSize];
+uint gRayStackSize = 0u;
+
+// What a sample's tree has gathered so far: its radiance, in layer passes its kLayer value, and
+// its shadow rays.
+struct TreeSums {
+    vec3 colour;
+    vec3 layer;
+    ShadowRays shadows;
+};
+
+// One node of a sample's ray tree: traces `ray` and adds what it contributes to `sums`, its ray
+// to `counts` and what it saw to `hash`. True where the node spawns a ray, `ray` then the one to
+// trace next: its mirror child (its refracted child, where it has both, pushed on gRayStack and
+// traced after the mirror child's subtree), or its only child. That is the order of pushing both
+// children and popping the mirror child first, without the store and load of a private array
+// (lavapipe makes each lane by lane) for the rays that go next. Kernel instructions at 128²
+// against the loop over a private stack: a diffuse scene at 2 spp 51.3 → 33.0 M, the thin poles
+// at 16 spp 1,577.5 → 1,344.3 M, balls-sf2 125.1 → 113.9 M; the bunny 30.51 → 30.64 M.
+bool traceNode(inout PendingRay ray, inout TreeSums sums, inout RayCounts counts, inout uint hash) {
+    // (Without reflection or refraction the camera ray is the only one: no search is compiled in.)
+    bool listedHit = kPass == kPassShadeHits && (ray.kind == kKindCamera || (!kReflection && !kRefraction));
+    if (!listedHit) ++counts.byKind[kindOf(ray)];
+
+    HitRecord hit;
+    // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
+    // cannot move the pixel by the threshold, so its edges need no refinement.
+    bool hashed = kAdaptivePass && ray.weight >= frame.aaThreshold;
+    if (!listedHit) countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
+    if (listedHit) {
+        hit = HitRecord(gCameraHit.t, gCameraHit.kind, gCameraHit.index, gCameraHit.weights);
+    } else if (!closestHit(ray.origin, ray.direction, kindOf(ray) == kKindCamera, hit)) {
+        if (hashed) mixHash(hash, 0xFFFFFFFFu);
+        probeMiss(ray.path);
+        recordTreeNode(ray.origin, ray.direction, ray.weight, ray.coefficient, kindOf(ray), ray.depth, ray.path,
+                       -1.0f, kSignatureMiss, 0u, vec3(0.0f), vec3(0.0f), 0.0f, 0.0f, 0.0f);
+        sums.colour += ray.coefficient * frame.background.rgb;
+        bool feeds = ray.depth == 0u ? kLayer == kLayerBackground : kLayer == ray.kind >> 8u;
+        if (kLayerPass && feeds) sums.layer += ray.coefficient * frame.background.rgb;
+        return false;
+    }
+    if (hashed) mixHash(hash, surfaceId(hit.kind, hit.index) ^ (kindOf(ray) << 26u));
+    float coefficient = ray.coefficient;
+    if (kRayAttenuation && ray.depth > 0u) {
+        coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
+    }
+
+    // Orient the normals towards the incoming ray (both sides are surfaces). The geometric
+    // normal decides inside/outside and the side spawned rays start on; the shading normal
+    // (interpolated on smooth triangles) lights the point and bends the child rays, unless it
+    // faces away from the viewer, where the geometric normal stands in.
+    SurfaceHit surface = surfaceAt(hit, ray.origin, ray.direction);
+    Material m = materialAt(surface.material);
+    vec3 P = surface.point;
+    bool entering = dot(ray.direction, surface.normal) < 0.0f;
+    vec3 Ng = entering ? surface.normal : -surface.normal;
+    vec3 N = entering ? surface.shadingNormal : -surface.shadingNormal;
+    vec3 V = -ray.direction;
+    if (kSmoothNormals && dot(N, V) <= 0.0f) N = Ng;
+    vec3 above = spawnPoint(P, surface.error, Ng, 1.0f);  // shadow and mirror rays start here
+
+    float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
+    uint blockedLights;
+    uint shadowRaysBefore = sums.shadows.traced;
+    if (kLayerPass && ray.depth == 0u) {
+        if (kLayer == kLayerDepth) sums.layer = vec3(hit.t);
+        if (kLayer == kLayerNormal) sums.layer = N;
+        if (kLayer == kLayerAlbedo) sums.layer = m.diffuse;
+        if (kLayer <= kLayerSpecular) {
+            sums.layer += coefficient * (1.0f - kt) * cameraTerm(P, above, N, V, m, sums.shadows);
+        }
+    }
+    vec3 local = localColour(P, above, N, V, m, sums.shadows, blockedLights);
+    sums.colour += coefficient * (1.0f - kt) * local;
+    if (kLayerPass && ray.depth > 0u && kLayer == ray.kind >> 8u) sums.layer += coefficient * (1.0f - kt) * local;
+    probeSpawn(P, above, sums.shadows.traced - shadowRaysBefore);
+    if (hashed) mixHash(hash, blockedLights);
+    if (kindOf(ray) == kKindCamera) probeCameraHit(hit.t, P);
+    probeHit(ray.path, hit.kind, hit.index, blockedLights);
+    if (ray.depth >= frame.maxDepth) {
+        recordTreeNode(ray.origin, ray.direction, ray.weight, coefficient, kindOf(ray), ray.depth, ray.path,
+                       hit.t, recordedSurface(hit.kind, hit.index), blockedLights, local,
+                       m.ka * m.diffuse * frame.ambient.rgb, kt, -1.0f, -1.0f);
+        return false;
+    }
+
+    // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
+    // reflection the refracted ray is replaced by the mirror ray, which then carries both.
+    float mirrorFactor = kReflection ? (1.0f - kt) * m.kr : 0.0f;
+    float refractFactor = 0.0f;
+    vec3 refracted = vec3(0.0f);
+    if (kRefraction && kt > 0.0f) {
+        float eta = entering ? 1.0f / m.ior : m.ior;
+        if (refractDirection(ray.direction, N, eta, refracted)) {
+            refractFactor = kt;
+        } else {
+            mirrorFactor += kt;
+        }
+    }
+    recordTreeNode(ray.origin, ray.direction, ray.weight, coefficient, kindOf(ray), ray.depth, ray.path, hit.t,
+                   recordedSurface(hit.kind, hit.index), blockedLights, local,
+                   m.ka * m.diffuse * frame.ambient.rgb, kt, mirrorFactor, refractFactor);
+    float refractWeight = ray.weight * refractFactor;
+    const bool refracts = refractFactor > 0.0f && refractWeight >= frame.minWeight;
+    PendingRay refractedRay;
+    if (refracts) {
+        vec3 below = spawnPoint(P, surface.error, Ng, -1.0f);
+        probeSpawn(P, below, 1u);
+        refractedRay = PendingRay(below, coefficient * refractFactor, refracted, refractWeight, ray.depth + 1u,
+                                  childKind(ray, kKindRefracted, kLayerRefraction), signatureRefractedChild(ray.path));
+    }
+    float mirrorWeight = ray.weight * mirrorFactor;
+    if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
+        vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
+        probeSpawn(P, above, 1u);
+        if (refracts) gRayStack[gRayStackSize++] = refractedRay;
+        ray = PendingRay(above, coefficient * mirrorFactor, mirror, mirrorWeight, ray.depth + 1u,
+                         childKind(ray, kKindReflected, kLayerReflection), signatureMirrorChild(ray.path));
+        return true;
+    }
+    if (refracts) ray = refractedRay;
+    return refracts;
+}
+
 // Radiance along the camera ray through film position `film`. Adds the rays it traces to
 // `counts` and what they saw to `hash`; in layer passes, `layer` gets the sample's kLayer value.
 // kPassShadeHits: the camera ray and its hit are gCameraHit's (counted by kPassCameraHits).
+// Without reflection or refraction the camera ray is the whole tree: one node and no loop.
 vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3 layer) {
     vec3 direction = kPass == kPassShadeHits ? gCameraHit.direction : cameraDirection(film);
-
-    PendingRay stack[kStackSize];
-    uint stackSize = 1u;
-    stack[0] = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera, kSignatureRoot);
+    PendingRay ray = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera, kSignatureRoot);
     probeCameraRay(direction);
-    ShadowRays shadows = ShadowRays(0u, false);
-    vec3 colour = vec3(0.0f);
-    layer = vec3(0.0f);
-
-    while (stackSize > 0u) {
+    TreeSums sums = TreeSums(vec3(0.0f), vec3(0.0f), ShadowRays(0u, false));
+    if (!kReflection && !kRefraction) {
         countLoopIteration();
-        PendingRay ray = stack[--stackSize];
-        // (Without reflection or refraction the camera ray is the only one: no search is compiled in.)
-        bool listedHit = kPass == kPassShadeHits && (ray.kind == kKindCamera || (!kReflection && !kRefraction));
-        if (!listedHit) ++counts.byKind[kindOf(ray)];
-
-        HitRecord hit;
-        // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
-        // cannot move the pixel by the threshold, so its edges need no refinement.
-        bool hashed = kAdaptivePass && ray.weight >= frame.aaThreshold;
-        if (!listedHit) countRayClass(ray.kind == kKindCamera ? kTraversalClassCamera : kTraversalClassSecondary);
-        if (listedHit) {
-            hit = HitRecord(gCameraHit.t, gCameraHit.kind, gCameraHit.index, gCameraHit.weights);
-        } else if (!closestHit(ray.origin, ray.direction, kindOf(ray) == kKindCamera, hit)) {
-            if (hashed) mixHash(hash, 0xFFFFFFFFu);
-            probeMiss(ray.path);
-            recordTreeNode(ray.origin, ray.direction, ray.weight, ray.coefficient, kindOf(ray), ray.depth, ray.path,
-                           -1.0f, kSignatureMiss, 0u, vec3(0.0f), vec3(0.0f), 0.0f, 0.0f, 0.0f);
-            colour += ray.coefficient * frame.background.rgb;
-            bool feeds = ray.depth == 0u ? kLayer == kLayerBackground : kLayer == ray.kind >> 8u;
-            if (kLayerPass && feeds) layer += ray.coefficient * frame.background.rgb;
-            continue;
-        }
-        if (hashed) mixHash(hash, surfaceId(hit.kind, hit.index) ^ (kindOf(ray) << 26u));
-        float coefficient = ray.coefficient;
-        if (kRayAttenuation && ray.depth > 0u) {
-            coefficient *= distanceAttenuation(frame.rayAttenuation, hit.t);
-        }
-
-        // Orient the normals towards the incoming ray (both sides are surfaces). The geometric
-        // normal decides inside/outside and the side spawned rays start on; the shading normal
-        // (interpolated on smooth triangles) lights the point and bends the child rays, unless it
-        // faces away from the viewer, where the geometric normal stands in.
-        SurfaceHit surface = surfaceAt(hit, ray.origin, ray.direction);
-        Material m = materialAt(surface.material);
-        vec3 P = surface.point;
-        bool entering = dot(ray.direction, surface.normal) < 0.0f;
-        vec3 Ng = entering ? surface.normal : -surface.normal;
-        vec3 N = entering ? surface.shadingNormal : -surface.shadingNormal;
-        vec3 V = -ray.direction;
-        if (kSmoothNormals && dot(N, V) <= 0.0f) N = Ng;
-        vec3 above = spawnPoint(P, surface.error, Ng, 1.0f);  // shadow and mirror rays start here
-
-        float kt = m.kt;  // (1 - kt) weighs the local colour even where no ray is refracted
-        uint blockedLights;
-        uint shadowRaysBefore = shadows.traced;
-        if (kLayerPass && ray.depth == 0u) {
-            if (kLayer == kLayerDepth) layer = vec3(hit.t);
-            if (kLayer == kLayerNormal) layer = N;
-            if (kLayer == kLayerAlbedo) layer = m.diffuse;
-            if (kLayer <= kLayerSpecular) {
-                layer += coefficient * (1.0f - kt) * cameraTerm(P, above, N, V, m, shadows);
+        traceNode(ray, sums, counts, hash);
+    } else {
+        gRayStackSize = 0u;
+        bool more = true;
+        while (more) {
+            countLoopIteration();
+            if (!traceNode(ray, sums, counts, hash)) {
+                more = gRayStackSize > 0u;
+                if (more) ray = gRayStack[--gRayStackSize];
             }
-        }
-        vec3 local = localColour(P, above, N, V, m, shadows, blockedLights);
-        colour += coefficient * (1.0f - kt) * local;
-        if (kLayerPass && ray.depth > 0u && kLayer == ray.kind >> 8u) layer += coefficient * (1.0f - kt) * local;
-        probeSpawn(P, above, shadows.traced - shadowRaysBefore);
-        if (hashed) mixHash(hash, blockedLights);
-        if (kindOf(ray) == kKindCamera) probeCameraHit(hit.t, P);
-        probeHit(ray.path, hit.kind, hit.index, blockedLights);
-        if (ray.depth >= frame.maxDepth) {
-            recordTreeNode(ray.origin, ray.direction, ray.weight, coefficient, kindOf(ray), ray.depth, ray.path,
-                           hit.t, recordedSurface(hit.kind, hit.index), blockedLights, local,
-                           m.ka * m.diffuse * frame.ambient.rgb, kt, -1.0f, -1.0f);
-            continue;
-        }
-
-        // Children: the mirror ray weighs (1 - kt) kr, the refracted ray kt; on total internal
-        // reflection the refracted ray is replaced by the mirror ray, which then carries both.
-        float mirrorFactor = kReflection ? (1.0f - kt) * m.kr : 0.0f;
-        float refractFactor = 0.0f;
-        vec3 refracted = vec3(0.0f);
-        if (kRefraction && kt > 0.0f) {
-            float eta = entering ? 1.0f / m.ior : m.ior;
-            if (refractDirection(ray.direction, N, eta, refracted)) {
-                refractFactor = kt;
-            } else {
-                mirrorFactor += kt;
-            }
-        }
-        recordTreeNode(ray.origin, ray.direction, ray.weight, coefficient, kindOf(ray), ray.depth, ray.path, hit.t,
-                       recordedSurface(hit.kind, hit.index), blockedLights, local,
-                       m.ka * m.diffuse * frame.ambient.rgb, kt, mirrorFactor, refractFactor);
-        float refractWeight = ray.weight * refractFactor;
-        if (refractFactor > 0.0f && refractWeight >= frame.minWeight) {
-            vec3 below = spawnPoint(P, surface.error, Ng, -1.0f);
-            probeSpawn(P, below, 1u);
-            stack[stackSize++] = PendingRay(below, coefficient * refractFactor, refracted,
-                                            refractWeight, ray.depth + 1u,
-                                            childKind(ray, kKindRefracted, kLayerRefraction),
-                                            signatureRefractedChild(ray.path));
-        }
-        float mirrorWeight = ray.weight * mirrorFactor;
-        if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
-            vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
-            probeSpawn(P, above, 1u);
-            stack[stackSize++] = PendingRay(above, coefficient * mirrorFactor, mirror,
-                                            mirrorWeight, ray.depth + 1u,
-                                            childKind(ray, kKindReflected, kLayerReflection),
-                                            signatureMirrorChild(ray.path));
         }
     }
-
-    counts.shadow += shadows.traced;
-    return colour;
+    counts.shadow += sums.shadows.traced;
+    layer = sums.layer;
+    return sums.colour;
 }
 
 // Adds one sample's ray counts to RayCounters. Atomics are costly (on lavapipe they were half the

@@ -1,8 +1,9 @@
 // layering_test.cpp — the folders of host/ are layers, and every #include respects the table
 // host/CMakeLists.txt links by: scene at the bottom; io, cpu, vulkan and cli (the executables'
 // shared command-line parts) on it; app and lab on top.
-// From shaders/, the scene model reads only the shared limits and the BVH node layout, the CPU
-// reference also the path signature format, and the Vulkan backend and the lab anything.
+// From shaders/, the scene model reads only the shared limits, the BVH node layout and the sample
+// pattern (where a pixel's samples lie: both backends' positions, bit for bit), the CPU reference
+// also the path signature format, and the Vulkan backend and the lab anything.
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -28,7 +29,7 @@ struct Layer {
 
 const std::map<std::string, Layer>& layers() {
     static const std::map<std::string, Layer> table{
-        {"scene", {{"scene"}, {"render_limits.h", "bvh_layout.h"}, false}},
+        {"scene", {{"scene"}, {"render_limits.h", "bvh_layout.h", "sample_pattern.h"}, false}},
         {"io", {{"scene", "io"}, {"render_limits.h"}, false}},
         {"cpu", {{"scene", "cpu"}, {"render_limits.h", "path_signature.h"}, false}},
         {"vulkan", {{"scene", "vulkan"}, {"*"}, true}},
