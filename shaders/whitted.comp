@@ -123,18 +123,18 @@ struct TreeSums {
     ShadowRays shadows;
 };
 
-// One node of a sample's ray tree: traces `ray` and adds what it contributes to `sums`, its ray
-// to `counts` and what it saw to `hash`. True where the node spawns a ray, `ray` then the one to
+// One node of a sample's ray tree: traces `ray` and adds what it contributes to `sums`, the
+// children it spawns to `counts` and what it saw to `hash`. True where the node spawns a ray, `ray` then the one to
 // trace next: its mirror child (its refracted child, where it has both, pushed on gRayStack and
 // traced after the mirror child's subtree), or its only child. That is the order of pushing both
 // children and popping the mirror child first, without the store and load of a private array
 // (lavapipe makes each lane by lane) for the rays that go next. Kernel instructions at 128²
-// against the loop over a private stack: a diffuse scene at 2 spp 51.3 → 33.0 M, the thin poles
-// at 16 spp 1,577.5 → 1,344.3 M, balls-sf2 125.1 → 113.9 M; the bunny 30.51 → 30.64 M.
+// against the loop over a private stack: the thin poles at 16 spp 1,577.5 → 1,344.6 M, balls-sf2
+// 125.1 → 113.6 M, the showcase at 2 spp 1,089.2 → 1,047.6 M, features/diffuse 21.65 → 21.26 M;
+// the bunny at 160×120 30.51 → 30.64 M.
 bool traceNode(inout PendingRay ray, inout TreeSums sums, inout RayCounts counts, inout uint hash) {
     // (Without reflection or refraction the camera ray is the only one: no search is compiled in.)
     bool listedHit = kPass == kPassShadeHits && (ray.kind == kKindCamera || (!kReflection && !kRefraction));
-    if (!listedHit) ++counts.byKind[kindOf(ray)];
 
     HitRecord hit;
     // Only rays that weigh at least the threshold enter the hash: what a lighter ray sees
@@ -220,6 +220,7 @@ bool traceNode(inout PendingRay ray, inout TreeSums sums, inout RayCounts counts
     if (refracts) {
         vec3 below = spawnPoint(P, surface.error, Ng, -1.0f);
         probeSpawn(P, below, 1u);
+        ++counts.byKind[kKindRefracted];
         refractedRay = PendingRay(below, coefficient * refractFactor, refracted, refractWeight, ray.depth + 1u,
                                   childKind(ray, kKindRefracted, kLayerRefraction), signatureRefractedChild(ray.path));
     }
@@ -227,6 +228,7 @@ bool traceNode(inout PendingRay ray, inout TreeSums sums, inout RayCounts counts
     if (mirrorFactor > 0.0f && mirrorWeight >= frame.minWeight) {
         vec3 mirror = normalize(ray.direction + 2.0f * dot(V, N) * N);
         probeSpawn(P, above, 1u);
+        ++counts.byKind[kKindReflected];
         if (refracts) gRayStack[gRayStackSize++] = refractedRay;
         ray = PendingRay(above, coefficient * mirrorFactor, mirror, mirrorWeight, ray.depth + 1u,
                          childKind(ray, kKindReflected, kLayerReflection), signatureMirrorChild(ray.path));
@@ -244,18 +246,23 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
     vec3 direction = kPass == kPassShadeHits ? gCameraHit.direction : cameraDirection(film);
     PendingRay ray = PendingRay(frame.eye.xyz, 1.0f, direction, 1.0f, 0u, kKindCamera, kSignatureRoot);
     probeCameraRay(direction);
+    if (kPass != kPassShadeHits) ++counts.byKind[kKindCamera];  // (kPassCameraHits counted it)
     TreeSums sums = TreeSums(vec3(0.0f), vec3(0.0f), ShadowRays(0u, false));
     if (!kReflection && !kRefraction) {
         countLoopIteration();
         traceNode(ray, sums, counts, hash);
     } else {
         gRayStackSize = 0u;
-        bool more = true;
-        while (more) {
+        // Rays are counted where they are made (the camera ray above, children in traceNode),
+        // not at the top of this loop's body: there lavapipe (Mesa 22.3.6) added one more to
+        // about a tenth of the invocations (the last ray of a tree counted twice, images
+        // unchanged; RenderParity's counts fail). A `while (more)` flag instead of the break
+        // counted right but costs 13 % more instructions on the thin poles.
+        while (true) {
             countLoopIteration();
             if (!traceNode(ray, sums, counts, hash)) {
-                more = gRayStackSize > 0u;
-                if (more) ray = gRayStack[--gRayStackSize];
+                if (gRayStackSize == 0u) break;
+                ray = gRayStack[--gRayStackSize];
             }
         }
     }
