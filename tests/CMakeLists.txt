@@ -34,6 +34,7 @@ add_executable(eclair_tests
     pixel_probe_test.cpp
     polygon_triangulation_test.cpp
     primitive_test.cpp
+    ray_counts_test.cpp
     ray_tree_test.cpp
     record_chunks_test.cpp
     render_layers_test.cpp
