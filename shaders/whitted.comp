@@ -124,9 +124,9 @@ struct TreeSums {
 };
 
 // One node of a sample's ray tree: traces `ray` and adds what it contributes to `sums`, the
-// children it spawns to `counts` and what it saw to `hash`. True where the node spawns a ray, `ray` then the one to
-// trace next: its mirror child (its refracted child, where it has both, pushed on gRayStack and
-// traced after the mirror child's subtree), or its only child. That is the order of pushing both
+// children it spawns to `counts` and what it saw to `hash`. True where the node spawns a ray,
+// `ray` then the one to trace next: its mirror child (its refracted child, where it has both,
+// pushed on gRayStack and traced after the mirror child's subtree), or its only child. That is the order of pushing both
 // children and popping the mirror child first, without the store and load of a private array
 // (lavapipe makes each lane by lane) for the rays that go next. Kernel instructions at 128²
 // against the loop over a private stack: the thin poles at 16 spp 1,577.5 → 1,344.6 M, balls-sf2
@@ -256,7 +256,7 @@ vec3 traceCameraRay(vec2 film, inout RayCounts counts, inout uint hash, out vec3
         // Rays are counted where they are made (the camera ray above, children in traceNode),
         // not at the top of this loop's body: there lavapipe (Mesa 22.3.6) added one more to
         // about a tenth of the invocations (the last ray of a tree counted twice, images
-        // unchanged; RenderParity's counts fail). A `while (more)` flag instead of the break
+        // unchanged; RayCountsOfKnownTrees fails). A `while (more)` flag instead of the break
         // counted right but costs 13 % more instructions on the thin poles.
         while (true) {
             countLoopIteration();
