@@ -15,9 +15,7 @@ namespace {
 
 // One pixel whose centre ray goes from `from` exactly through `at`.
 Scene onePixel(const Vec3& from, const Vec3& at) {
-    Scene s;
-    s.width = s.height = 1;
-    s.camera = {from, at, {0, 1, 0}, 1.0};
+    Scene s = test::onePixelScene(from, at);
     s.render.maxDepth = 4;
     return s;
 }

@@ -27,11 +27,7 @@ void addPlane(Scene& s, Vec3 point, Vec3 normal, std::uint32_t material) {
 
 // One pixel looking from `from` to `at`; the camera ray is exactly at - from.
 Scene onePixel(Vec3 from = {0, 0, -5}, Vec3 at = {0, 0, 0}) {
-    Scene s;
-    s.width = s.height = 1;
-    s.camera.from = from;
-    s.camera.at = at;
-    s.camera.up = {0, 1, 0};
+    Scene s = test::onePixelScene(from, at);
     s.render.maxDepth = 5;
     return s;
 }

@@ -78,7 +78,9 @@ TEST(KernelSpecialization, DetectionModesArePipelinesThatDifferOnlyInTheirMode) 
     EXPECT_EQ(base[gpu::kSpecDetectMode], gpu::kDetectBase);
     EXPECT_EQ(propagate[gpu::kSpecDetectMode], gpu::kDetectPropagate);
     for (gpu::uint i = 0; i < gpu::kSpecCount; ++i) {
-        if (i != gpu::kSpecDetectMode) EXPECT_EQ(base[i], propagate[i]) << "constant " << i;
+        if (i != gpu::kSpecDetectMode) {
+            EXPECT_EQ(base[i], propagate[i]) << "constant " << i;
+        }
     }
     EXPECT_THROW(detectionSpecialization(p.lists, 2u), std::logic_error);
 }

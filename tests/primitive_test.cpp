@@ -24,11 +24,7 @@ Material diffuseOnly(double kd = 1.0) {
 }
 
 Scene onePixel(Vec3 from = {0, 0, -5}, Vec3 at = {0, 0, 0}) {
-    Scene s;
-    s.width = s.height = 1;
-    s.camera.from = from;
-    s.camera.at = at;
-    s.camera.up = {0, 1, 0};
+    Scene s = test::onePixelScene(from, at);
     s.background = {1.0, 0.0, 1.0};  // magenta: a miss
     s.materials.push_back(diffuseOnly());
     return s;

@@ -28,11 +28,7 @@ std::uint32_t add(Scene& s, Material m) { return test::addMaterial(s, std::move(
 
 // One pixel whose centre ray runs exactly from `from` to `at`.
 Scene onePixel(Vec3 from, Vec3 at, Vec3 up = {0, 1, 0}) {
-    Scene s;
-    s.width = s.height = 1;
-    s.camera.from = from;
-    s.camera.at = at;
-    s.camera.up = up;
+    Scene s = test::onePixelScene(from, at, up);
     s.render.maxDepth = 5;
     s.sourcePath = "test scene";
     return s;

@@ -87,4 +87,13 @@ Scene sized(Scene s, int width, int height) {
     return withOverrides(std::move(s), o);
 }
 
+Scene onePixelScene(const Vec3& from, const Vec3& at, const Vec3& up) {
+    Scene s;
+    s.width = s.height = 1;
+    s.camera.from = from;
+    s.camera.at = at;
+    s.camera.up = up;
+    return s;
+}
+
 }  // namespace eclair::test

@@ -37,6 +37,9 @@ std::uint32_t addMaterial(Scene& s, Material m);
 long differingPixels(const Image& tested, const Image& reference);
 // The scene with its image size overridden (SceneOverrides).
 Scene sized(Scene s, int width, int height);
+// A 1 × 1 image whose pixel-centre ray runs exactly from `from` through `at` (whatever the fov:
+// the pixel centre is the image centre); nothing else set.
+Scene onePixelScene(const Vec3& from, const Vec3& at, const Vec3& up = {0, 1, 0});
 
 }  // namespace eclair::test
 

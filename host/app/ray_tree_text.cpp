@@ -9,7 +9,16 @@ namespace {
 
 std::string number(double v) { return numberText(v); }
 
-std::string vec(const Vec3& v) { return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")"; }
+std::string vec(const Vec3& v) {
+    std::string s = "(";
+    s += number(v.x);
+    s += ", ";
+    s += number(v.y);
+    s += ", ";
+    s += number(v.z);
+    s += ')';
+    return s;
+}
 
 std::string lightName(const LightTerm& light) {
     return (light.area ? "area light " : "point light ") + std::to_string(light.index);

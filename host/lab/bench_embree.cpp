@@ -141,18 +141,20 @@ std::string describe(const SampleCheck& c, int stride) {
 // "TRAV:INT:LEAF" -> the builder's settings; throws SceneError naming --bvh on a bad value.
 BvhSettings bvhSettingsFrom(const std::string& text) {
     const std::vector<std::string_view> fields = splitFields(text, ':');
-    const std::optional<double> trav = fields.size() == 3 ? wholeNumber(fields[0]) : std::nullopt;
-    const std::optional<double> inter = fields.size() == 3 ? wholeNumber(fields[1]) : std::nullopt;
-    const std::optional<long long> leaf = fields.size() == 3 ? wholeInteger(fields[2]) : std::nullopt;
-    const auto cost = [](const std::optional<double>& c) { return c && *c >= 0.01 && *c <= 100.0; };
-    if (!cost(trav) || !cost(inter) || !leaf || *leaf < 1 || *leaf > long(gpu::kBvhMaxLeafSize)) {
-        throw SceneError("--bvh \"" + text + "\": expected TRAV:INT:LEAF, costs in [0.01, 100] and a leaf size in [1, " +
-                         std::to_string(gpu::kBvhMaxLeafSize) + "], e.g. 1:1:8");
-    }
+    const auto bad = [&] {
+        return SceneError("--bvh \"" + text + "\": expected TRAV:INT:LEAF, costs in [0.01, 100] and a leaf size in [1, " +
+                          std::to_string(gpu::kBvhMaxLeafSize) + "], e.g. 1:1:8");
+    };
+    if (fields.size() != 3) throw bad();
+    // (A cost read from a field, or -1: out of range, refused.)
+    const double trav = wholeNumber(fields[0]).value_or(-1.0), inter = wholeNumber(fields[1]).value_or(-1.0);
+    const long long leaf = wholeInteger(fields[2]).value_or(0);
+    const auto cost = [](double c) { return c >= 0.01 && c <= 100.0; };
+    if (!cost(trav) || !cost(inter) || leaf < 1 || leaf > long(gpu::kBvhMaxLeafSize)) throw bad();
     BvhSettings s;
-    s.traversalCost = *trav;
-    s.intersectionCost = *inter;
-    s.maxLeafSize = std::uint32_t(*leaf);
+    s.traversalCost = trav;
+    s.intersectionCost = inter;
+    s.maxLeafSize = std::uint32_t(leaf);
     return s;
 }
 
@@ -213,7 +215,10 @@ int runEmbreeBench(const EmbreeBenchOptions& o) {
         std::string error;
     };
     std::vector<EclairVariant> variants;
-    if (o.coherence.empty() && o.cameraHitsFirst.empty()) variants.push_back({{}, "default"});
+    if (o.coherence.empty() && o.cameraHitsFirst.empty()) {
+        variants.emplace_back();
+        variants.back().name = "default";
+    }
     for (const std::string& split : o.cameraHitsFirst) {
         GpuRenderOptions options;
         options.cameraHitsFirst = split == "always"   ? CameraHitSplit::Always

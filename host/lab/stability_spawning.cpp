@@ -145,12 +145,12 @@ BackendPair translationDrift(GpuRenderer* gpu, const Scene& scene, const Vec3& b
         const Image ia = a.render().image, ib = b.render().image;
         const std::vector<std::uint32_t> paths = a.pixelSignatures();
         auto edge = [&](int x, int y) {
-            const std::uint32_t own = paths[std::size_t(y) * scene.width + x];
+            const std::uint32_t own = paths[std::size_t(y) * std::size_t(scene.width) + std::size_t(x)];
             for (int dy = -1; dy <= 1; ++dy) {
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int u = x + dx, v = y + dy;
                     if (u < 0 || v < 0 || u >= scene.width || v >= scene.height) continue;
-                    if (paths[std::size_t(v) * scene.width + u] != own) return true;
+                    if (paths[std::size_t(v) * std::size_t(scene.width) + std::size_t(u)] != own) return true;
                 }
             }
             return false;

@@ -626,7 +626,7 @@ int runStability(const StabilityOptions& o) {
     bool all = true;
     for (const StabilityResult& r : results) {
         all = all && r.pass();
-        char vulkan[32] = "-", cpu[32] = "-", gate[32] = "report";
+        char vulkan[32] = "-", cpu[32] = "-", gate[64] = "report";
         if (r.vulkan >= 0) std::snprintf(vulkan, sizeof vulkan, "%.4g", r.vulkan);
         if (r.cpu >= 0) std::snprintf(cpu, sizeof cpu, "%.4g", r.cpu);
         if (r.gated()) std::snprintf(gate, sizeof gate, "<= %g", r.gate);

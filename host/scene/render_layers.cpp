@@ -13,7 +13,10 @@ constexpr std::array<const char*, 10> kNames = {"ambient", "diffuse", "specular"
 
 std::string knownNames() {
     std::string s;
-    for (const char* n : kNames) s += (s.empty() ? "" : ",") + std::string(n);
+    for (const char* n : kNames) {
+        if (!s.empty()) s += ',';
+        s += n;
+    }
     return s;
 }
 
