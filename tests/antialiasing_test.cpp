@@ -81,7 +81,7 @@ glm::dvec2 sampleOffsetAsFirstWritten(std::uint32_t x, std::uint32_t y, std::uin
 
 TEST(PixelSampler, LoopFreeSobolMatchesTheDirectionNumbers) {
     const std::uint32_t seed = std::random_device{}();
-    std::cout << "seed " << seed << "\n";
+    std::cout << "[ seed     ] " << seed << "\n";
     std::mt19937 random(seed);
     for (std::uint32_t i = 0; i < (1u << 16); ++i) {
         ASSERT_EQ(gpu::bitfieldReverse(i), reverseBitsByLoop(i)) << i;
@@ -95,7 +95,7 @@ TEST(PixelSampler, LoopFreeSobolMatchesTheDirectionNumbers) {
 
 TEST(PixelSampler, PositionsAreThoseOfThePatternAsFirstWritten) {
     const std::uint32_t seed = std::random_device{}();
-    std::cout << "seed " << seed << "\n";
+    std::cout << "[ seed     ] " << seed << "\n";
     std::mt19937 random(seed);
     for (int k = 0; k < 20000; ++k) {
         const std::uint32_t x = std::uint32_t(random() % 8192), y = std::uint32_t(random() % 8192), index = std::uint32_t(random() % 4096),
