@@ -15,6 +15,8 @@
 //     decides how far it goes), and list the neighbours it now disagrees with that were never
 //     refined, or, when its own samples' hashes differ, that were refined at an earlier level
 //     (propagation finds what the base samples missed; the sweep-up levels bring those to max_spp).
+//     A pixel listed again after a level of its own whose samples agree is refined to twice its
+//     samples only (stepped refinement, render_limits.h): list() leaves that cap in its flags.
 // pixelLevels[i] holds the highest level pixel i was listed for; atomicMax lists it only once.
 // Both modes see only the region tile.origin + [0, tile.extent) (a cropped render's window and
 // its halo): pixels outside it count as outside the image.
@@ -31,20 +33,45 @@ shared uint blockListed;  // kDetectBase: pixels of this workgroup's block liste
 
 vec3 srgbMean(PixelSamples p) { return srgbEncode(p.sum / float(max(p.count, 1u))); }
 
-bool uncertain(PixelSamples p) {
-    if (p.count < 2u) return false;
+// The squared standard error of p's sRGB mean in its noisiest channel (p.count >= 2).
+float squaredError(PixelSamples p) {
     float n = float(p.count);
     vec3 mean = p.srgbSum / n;
     vec3 variance = max(vec3(0.0f), (p.srgbSquares - p.srgbSum * mean) / (n - 1.0f));
-    return any(greaterThan(variance / n, vec3(0.25f * frame.aaThreshold * frame.aaThreshold)));
+    vec3 e = variance / n;
+    return max(e.x, max(e.y, e.z));
+}
+
+bool uncertain(PixelSamples p) {
+    return p.count >= 2u && squaredError(p) > 0.25f * frame.aaThreshold * frame.aaThreshold;
+}
+
+// Stepped refinement (render_limits.h): one ray tree, the standard error within threshold / kStepDivisor.
+bool samplesAgree(PixelSamples p) {
+    const float bound = frame.aaThreshold / float(frame.aaStepDivisor);
+    return (p.flags & kPixelHashMismatch) == 0u && (p.count < 2u || squaredError(p) <= bound * bound);
 }
 
 uint outList() { return kDetectMode == kDetectBase ? 0u : 1u - tile.listIn; }
 
+// Lists a pixel for refinement level `level` (once). lavapipe loads a storage buffer lane by
+// lane: the pixel's record is read only where a step may apply.
 void list(uvec2 pixel, uint level) {
     uint index = pixel.y * frame.width + pixel.x;
-    if ((pixelSamples[index].flags & kPixelDense) != 0u && pixelSamples[index].count >= tile.denseSpp) return;
-    if (atomicMax(pixelLevels[index], level) >= level) return;  // already listed this deep
+    // (After the base pass no pixel has denseSpp samples: denseSpp > base_spp.)
+    if (kDetectMode != kDetectBase && (pixelSamples[index].flags & kPixelDense) != 0u &&
+        pixelSamples[index].count >= tile.denseSpp) return;
+    const uint before = atomicMax(pixelLevels[index], level);
+    if (before >= level) return;  // already listed this deep
+    if (kDetectMode != kDetectBase) {
+        // Every lister computes the same cap from the same samples; the first to list it writes it.
+        uint cap = 0u;
+        if (frame.aaStepDivisor != 0u && before > 0u) {
+            const PixelSamples p = pixelSamples[index];
+            if (samplesAgree(p)) cap = 2u * p.count;
+        }
+        pixelSamples[index].flags = (pixelSamples[index].flags & kPixelFlagBits) | (cap << kPixelStepShift);
+    }
     uint out_ = outList();
     uint slot = atomicAdd(adaptive.listCount[out_], 1u);
     workLists[workListSlot(out_, slot)] = (pixel.y << 16u) | pixel.x;

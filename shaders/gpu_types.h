@@ -190,9 +190,12 @@ ECLAIR_CONST uint kDetectPropagate = 1u;  // the pixels of a work list after a r
 // Work-list items per refinement workgroup (8 x 8 invocations).
 ECLAIR_CONST uint kListGroupSize = 64u;
 
-// PixelSamples::flags
+// PixelSamples::flags: two bits, and above kPixelStepShift the samples the pixel's refinement
+// in this level stops at (stepped refinement, render_limits.h; 0: the level's target).
 ECLAIR_CONST uint kPixelHashMismatch = 1u;  // the samples' ray-tree hashes differ
 ECLAIR_CONST uint kPixelDense = 2u;         // in a dense block: refined to kDenseSpp at most
+ECLAIR_CONST uint kPixelFlagBits = 0xFFFFu;
+ECLAIR_CONST uint kPixelStepShift = 16u;
 
 // The pending-ray stack holds at most max_depth + 1 entries (one pending sibling per level plus
 // the two children of the deepest node); the host refuses deeper trees.
@@ -246,12 +249,13 @@ ECLAIR_STRUCT(FrameUniforms) {
     float aaThreshold;    // 152: adaptive: sRGB per-channel difference that refines
     uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
     uint loopCanary;      // 160: kLoopCanaryIterations, read at run time so that no compiler unrolls the canary
-    uint pad0;            // 164
+    uint aaStepDivisor;   // 164: adaptive: kStepDivisor, 0 without stepped refinement (render_limits.h)
     uint pad1;            // 168
     uint pad2;            // 172
 };
 ECLAIR_CHECK_SIZE(FrameUniforms, 176)
 ECLAIR_CHECK_OFFSET(FrameUniforms, loopCanary, 160)
+ECLAIR_CHECK_OFFSET(FrameUniforms, aaStepDivisor, 164)
 ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)
@@ -412,7 +416,7 @@ ECLAIR_STRUCT(PixelSamples) {
     vec3 srgbSum;      // 16: sum of the samples' sRGB encodings
     uint hash;         // 28: ray-tree hash of sample 0
     vec3 srgbSquares;  // 32: sum of their squares
-    uint flags;        // 44: kPixelHashMismatch, kPixelDense
+    uint flags;        // 44: kPixelHashMismatch, kPixelDense; the step cap << kPixelStepShift
 };
 ECLAIR_CHECK_SIZE(PixelSamples, 48)
 ECLAIR_CHECK_OFFSET(PixelSamples, count, 12)

@@ -28,6 +28,14 @@ ECLAIR_LIMIT kDenseBlock = 8;
 ECLAIR_LIMIT kDenseBlockListed = 32;
 ECLAIR_LIMIT kDenseSpp = 16;
 
+// Stepped refinement (adaptive antialiasing, both backends): a pixel listed again by propagation
+// after a level of its own (a neighbour that holds a feature disagrees with it) whose samples
+// agree — one ray tree, the standard error of their sRGB mean at most threshold / kStepDivisor
+// in every channel — is refined to twice its samples in that level, not to the level's target.
+// Samples that find the feature make it uncertain, and it goes on in the next level as any
+// uncertain pixel; a pixel beside a feature that it does not hold stops at twice its samples.
+ECLAIR_LIMIT kStepDivisor = 16;
+
 #undef ECLAIR_LIMIT
 #ifdef __cplusplus
 }  // namespace gpu

@@ -412,8 +412,11 @@ void main() {
     }
     // Not at these lanes' samples yet, or past them (every lane of a pixel decides alike).
     if (kLaneSamples && (p.count < tile.sampleIndex || p.count >= tile.sampleIndex + gSampleLanes)) return;
-    // The level's target; a pixel of a dense block's: tile.denseSpp at most.
-    const uint target = (p.flags & kPixelDense) != 0u ? min(tile.levelTarget, tile.denseSpp) : tile.levelTarget;
+    // The level's target; a pixel of a dense block's: tile.denseSpp at most; a stepped pixel's:
+    // the cap detection left in its flags (render_limits.h).
+    const uint cap = p.flags >> kPixelStepShift;
+    uint target = (p.flags & kPixelDense) != 0u ? min(tile.levelTarget, tile.denseSpp) : tile.levelTarget;
+    if (cap != 0u) target = min(target, cap);
     if (kLaneSamples && p.count >= target) return;
     // A lane traces its sample where the pixel has those before it and the pass wants it.
     const bool traces = !kLaneSamples || (s >= p.count && s < target);

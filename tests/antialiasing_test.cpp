@@ -288,15 +288,48 @@ TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
     EXPECT_EQ(with.image.pixels, without.image.pixels);
 }
 
+// Stepped refinement (render_limits.h) on the pole scene: the pole's two neighbouring columns,
+// listed again by the pole's pixels after their own 8 samples (all black, one ray tree), go to 16
+// samples, not 32. The CPU reference's samples layer gives every pixel's count: 16 only beside
+// the pole (no pixel at 16 holds any of it; a step taken by a pixel whose samples disagree puts
+// the pole's own pixels there), each such pixel's value uniform 16's bit for bit (the same
+// positions, summed in the same order), and without steps no pixel at 16. On either backend the
+// steps save exactly 16 camera rays for each of those pixels.
+TEST_P(Sampling, PixelsBesideAThinPoleStopAtTwiceTheirSamples) {
+    const Scene s = withAa(thinPoleScene(), AaMode::Adaptive);
+    Scene off = s;
+    off.render.aa.steppedRefinement = false;
+    const RenderResult layered = CpuRenderer(s, 2).render({}, {RenderLayer::Samples});
+    const RenderResult layeredOff = CpuRenderer(off, 2).render({}, {RenderLayer::Samples});
+    const RenderResult uniform = CpuRenderer(withAa(s, AaMode::Uniform, 16), 2).render();
+    ASSERT_EQ(layered.layers.size(), 1u);
+    const std::vector<float>& spp = layered.layers[0].values;
+    std::uint64_t stepped = 0;
+    for (std::size_t i = 0; i < spp.size(); ++i) {
+        EXPECT_TRUE(spp[i] == 2 || spp[i] == 8 || spp[i] == 16 || spp[i] == 32) << spp[i] << " samples at pixel " << i;
+        EXPECT_NE(layeredOff.layers[0].values[i], 16.0f) << "pixel " << i << " at 16 samples without steps";
+        if (spp[i] != 16) continue;
+        ++stepped;
+        EXPECT_EQ(layered.image.pixels[i], glm::vec3(0.0f)) << "pixel " << i << " holds some of the pole at 16 samples";
+        EXPECT_EQ(layered.image.pixels[i], uniform.image.pixels[i]) << "pixel " << i;
+    }
+    std::cout << "[ steps    ] " << stepped << " pixels beside the pole at 16 samples\n";
+    EXPECT_GE(stepped, 40u) << "two columns of about 26 rows beside the pole";
+    const RenderResult on = render(s), without = render(off);
+    EXPECT_EQ(without.rays.camera - on.rays.camera, 16 * stepped);
+}
+
 // A dense block's pixels are all listed and refined as any listed pixel, but to 16 samples at
 // most: to 8, and on to 16 while uncertain. The CPU reference's samples layer shows every
 // pixel's count: a block with a pixel at 16 (a dense block: other pixels go 2, 8, 32) holds none
-// at the base 2 and none at 32, and some of its pixels stop at 8.
+// at the base 2 and none at 32, and some of its pixels stop at 8. Stepped refinement is off: it
+// would stop pixels of other blocks at 16 too.
 TEST(DenseBlocks, RefineEveryPixelOfTheBlockToSixteenAtMost) {
     Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
     s.width = 80;
     s.height = 60;
     s = withAa(s, AaMode::Adaptive);
+    s.render.aa.steppedRefinement = false;
     const RenderResult r = CpuRenderer(s, 2).render({}, {RenderLayer::Samples});
     ASSERT_EQ(r.layers.size(), 1u);
     const std::vector<float>& spp = r.layers[0].values;

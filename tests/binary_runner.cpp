@@ -56,6 +56,11 @@ std::string ScratchFolderTest::write(const std::string& name, const std::string&
     return path(name);
 }
 
+std::string ScratchFolderTest::read(const std::string& name) const {
+    std::ifstream in(path(name), std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 bool ScratchFolderTest::folderHoldsOnly(std::size_t count) const {
     return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()) == long(count);
 }

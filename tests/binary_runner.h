@@ -37,6 +37,7 @@ protected:
     void TearDown() override;
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     std::string write(const std::string& name, const std::string& text) const;
+    std::string read(const std::string& name) const;  // a file's whole text ("" if it cannot be read)
     bool folderHoldsOnly(std::size_t count) const;
     std::filesystem::path dir_;
 };

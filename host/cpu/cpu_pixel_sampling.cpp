@@ -31,6 +31,7 @@ struct PixelState {
     bool mismatch = false;   // some sample's hash differs from sample 0's
     bool dense = false;      // in a dense block: refined to denseSpp at most
     int level = 0;           // highest refinement level this pixel was listed for
+    int stepCap = 0;         // stepped refinement: the samples its next level stops at (0: none)
 
     Vec3 srgbMean() const { return srgb(sum / double(std::max(count, 1))); }
 };
@@ -164,6 +165,9 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // outside the image. Dense blocks (render_limits.h): after the base pass, an 8 x 8 block of the
 // image grid with at least kDenseBlockListed listed pixels (counted inside the region) has all
 // its pixels listed, and refined as any other listed pixel but to denseSpp samples at most.
+// Stepped refinement (render_limits.h): a pixel listed again after a level of its own whose
+// samples agree (one ray tree, standard error at most threshold / kStepDivisor) is refined to
+// twice its samples in that level.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
@@ -189,15 +193,20 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         }
         p.count = std::max(p.count, target);
     };
-    // The standard error of the pixel's sRGB mean above half the threshold in some channel.
-    auto uncertain = [&](const PixelState& p) {
-        if (p.count < 2) return false;
+    // The squared standard error of the pixel's sRGB mean in its noisiest channel (0 below 2 samples).
+    auto squaredError = [&](const PixelState& p) {
+        if (p.count < 2) return 0.0;
         const double n = double(p.count);
         const Vec3 mean = p.srgbSum / n;
         const Vec3 variance = glm::max(Vec3(0.0), (p.srgbSquares - p.srgbSum * mean) / (n - 1.0));
-        const Vec3 squaredError = variance / n;
-        return std::max({squaredError.x, squaredError.y, squaredError.z}) > 0.25 * aa.threshold * aa.threshold;
+        const Vec3 squared = variance / n;
+        return std::max({squared.x, squared.y, squared.z});
     };
+    // The standard error above half the threshold in some channel.
+    auto uncertain = [&](const PixelState& p) { return squaredError(p) > 0.25 * aa.threshold * aa.threshold; };
+    // One ray tree, and the standard error within threshold / kStepDivisor in every channel.
+    const double agreeBound = aa.threshold / double(gpu::kStepDivisor);
+    auto samplesAgree = [&](const PixelState& p) { return !p.mismatch && squaredError(p) <= agreeBound * agreeBound; };
     auto disagree = [&](const PixelState& a, const PixelState& b) {
         Vec3 d = glm::abs(a.srgbMean() - b.srgbMean());
         return a.hash != b.hash || std::max({d.x, d.y, d.z}) > aa.threshold;
@@ -223,8 +232,10 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
     std::vector<std::pair<int, int>> list;
     const int denseSpp = adaptiveDenseSpp(aa);
     auto enlist = [&](int x, int y, int level, std::vector<std::pair<int, int>>& into) {
-        if (at(x, y).level >= level || (at(x, y).dense && at(x, y).count >= denseSpp)) return;
-        at(x, y).level = level;
+        PixelState& p = at(x, y);
+        if (p.level >= level || (p.dense && p.count >= denseSpp)) return;
+        p.stepCap = aa.steppedRefinement && p.level > 0 && samplesAgree(p) ? 2 * p.count : 0;
+        p.level = level;
         into.emplace_back(x, y);
     };
     for (int y = region.y0; y < region.y1; ++y) {
@@ -263,7 +274,9 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         const int target = adaptiveTarget(aa, k);
         forEachIndex(list.size(), result.rays, [&](std::size_t i, Tally& tally) {
             const PixelState& p = at(list[i].first, list[i].second);
-            addSamples(list[i].first, list[i].second, p.dense ? std::min(target, denseSpp) : target, tally);
+            int to = p.dense ? std::min(target, denseSpp) : target;
+            if (p.stepCap > 0) to = std::min(to, p.stepCap);
+            addSamples(list[i].first, list[i].second, to, tally);
         }, {&progress, k, levels + 1});
         if (k == levels) break;
         std::vector<std::pair<int, int>> nextList;

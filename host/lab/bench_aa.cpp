@@ -74,7 +74,7 @@ struct Row {
     std::string levelMs;  // adaptive, where the device times compute: each level's refinement, "63.1/12.7/..."
 };
 
-Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = true) {
+Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = true, bool stepped = true) {
     Antialiasing aa;
     aa.mode = AaMode::Adaptive;
     aa.baseSpp = base;
@@ -82,31 +82,35 @@ Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = tr
     aa.maxSpp = maxSpp;
     aa.sweepUps = sweepUps;
     aa.denseBlocks = dense;
+    aa.steppedRefinement = stepped;
     return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp) +
-                            ", sweep " + std::to_string(sweepUps) + (dense ? "" : ", dense off"), aa};
+                            ", sweep " + std::to_string(sweepUps) + (dense ? "" : ", dense off") + (stepped ? "" : ", steps off"), aa};
 }
 
-// "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES]]]" -> an adaptive run; throws SceneError naming the
-// option on a bad value.
+// "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]]" -> an adaptive run; throws SceneError naming
+// the option on a bad value.
 Run parseAdaptiveSetting(const std::string& text) {
-    // Three to six whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
-    // the fifth, DENSE, is 0 or 1; the sixth, LANES, 1 to 64 (the device decides which it takes).
+    // Three to seven whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
+    // the fifth, DENSE, is 0 or 1; the sixth, LANES, 1 to 64 (the device decides which it takes);
+    // the seventh, STEP (stepped refinement), 0 or 1.
     std::vector<int> fields;
     for (const std::string_view field : splitFields(text, ':')) {
         const std::optional<long long> v = wholeInteger(field);
         fields.push_back(v && *v >= 0 && *v <= (1 << 20) ? int(*v) : -1);
     }
-    const bool valid = fields.size() >= 3 && fields.size() <= 6 && std::ranges::find(fields, -1) == fields.end();
-    if (!valid || fields[1] < 1 || (fields.size() >= 5 && fields[4] > 1) || (fields.size() == 6 && (fields[5] < 1 || fields[5] > 64))) {
-        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES]]], integers, INVERSE in [1, 1048576], "
-                         "DENSE 0 or 1, LANES 1 to 64, e.g. 2:32:32:2 (threshold 1/32), 2:32:32:2:0 (dense blocks off) or "
-                         "2:32:32:2:1:1 (one sample lane per pixel)");
+    const bool valid = fields.size() >= 3 && fields.size() <= 7 && std::ranges::find(fields, -1) == fields.end();
+    if (!valid || fields[1] < 1 || (fields.size() >= 5 && fields[4] > 1) || (fields.size() >= 6 && (fields[5] < 1 || fields[5] > 64)) ||
+        (fields.size() == 7 && fields[6] > 1)) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]], integers, INVERSE in "
+                         "[1, 1048576], DENSE 0 or 1, LANES 1 to 64, STEP 0 or 1, e.g. 2:32:32:2 (threshold 1/32), 2:32:32:2:0 "
+                         "(dense blocks off), 2:32:32:2:1:1 (one sample lane per pixel) or 2:32:32:2:1:8:0 (stepped refinement off)");
     }
     const int base = fields[0], inverse = fields[1], maxSpp = fields[2];
     const int sweepUps = fields.size() >= 4 ? fields[3] : Antialiasing{}.sweepUps;
-    const bool dense = fields.size() == 5 ? fields[4] == 1 : Antialiasing{}.denseBlocks;
-    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps, dense);
-    if (fields.size() == 6) {
+    const bool dense = fields.size() >= 5 ? fields[4] == 1 : Antialiasing{}.denseBlocks;
+    const bool stepped = fields.size() == 7 ? fields[6] == 1 : Antialiasing{}.steppedRefinement;
+    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps, dense, stepped);
+    if (fields.size() >= 6) {
         run.sampleLanes = std::uint32_t(fields[5]);
         run.setting += ", lanes " + std::to_string(fields[5]);
     }
@@ -119,7 +123,7 @@ Run parseAdaptiveSetting(const std::string& text) {
 // An adaptive run's family: the settings a threshold sweep keeps ("adaptive b2 m32 s0").
 std::string familyOf(const Run& run) {
     return "adaptive b" + std::to_string(run.aa.baseSpp) + " m" + std::to_string(run.aa.maxSpp) + " s" +
-           std::to_string(run.aa.sweepUps) + (run.aa.denseBlocks ? "" : " nd") +
+           std::to_string(run.aa.sweepUps) + (run.aa.denseBlocks ? "" : " nd") + (run.aa.steppedRefinement ? "" : " ns") +
            (run.sampleLanes ? " l" + std::to_string(*run.sampleLanes) : "");
 }
 
@@ -267,7 +271,8 @@ int runAaBench(const AaBenchOptions& o) {
             SceneOverrides antialiasing;
             antialiasing.setAntialiasing(run.aa);
             Scene s = withOverrides(scene, antialiasing);
-            s.render.aa.denseBlocks = run.aa.denseBlocks;  // not a scene or command-line setting
+            s.render.aa.denseBlocks = run.aa.denseBlocks;  // not scene or command-line settings
+            s.render.aa.steppedRefinement = run.aa.steppedRefinement;
             scenes.push_back(std::move(s));
             optionsOf.push_back({.sampleLanes = run.sampleLanes});
         }
@@ -319,7 +324,7 @@ int runAaBench(const AaBenchOptions& o) {
             if (r.run.mode != "adaptive") continue;
             const Antialiasing d{};
             if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp &&
-                r.run.aa.sweepUps == d.sweepUps && !r.run.sampleLanes) {
+                r.run.aa.sweepUps == d.sweepUps && r.run.aa.steppedRefinement && !r.run.sampleLanes) {
                 (r.run.aa.denseBlocks ? defaults : withoutDense) = &r;
             }
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;

@@ -37,6 +37,7 @@ struct Antialiasing {
     double threshold = 1.0 / 32.0;  // adaptive: sRGB difference (per channel) that refines
     int sweepUps = 2;            // adaptive: levels at maxSpp for what propagation finds late, 0 to 2
     bool denseBlocks = true;     // adaptive: blocks mostly listed by the base pass go uniform 16 (antialiasing.h)
+    bool steppedRefinement = true;  // adaptive: agreeing pixels found by propagation double their samples (render_limits.h)
     std::uint32_t seed = 0;      // scrambles the sample positions (independent renders)
 };
 

@@ -15,6 +15,11 @@
 namespace eclair {
 namespace {
 
+// A stepped pixel's cap (twice its samples, render_limits.h) fits PixelSamples::flags.
+static_assert((std::uint64_t(2 * kMaxAdaptiveSpp) << gpu::kPixelStepShift) <= 0xFFFFFFFFu &&
+                  (gpu::kPixelFlagBits >> gpu::kPixelStepShift) == 0u,
+              "the step cap fits above PixelSamples' flag bits");
+
 // Timestamps bracketing each detection + list-building step (the refinement's overhead) and each
 // level's refinement: query 2 i at the start of detection i (0: after the base pass), 2 i + 1 at
 // its end, where level i + 1's refinement starts, which ends at query 2 i + 2. Records nothing

@@ -178,7 +178,8 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
             .samplesPerPixel = static_cast<gpu::uint>(samples),
             .sampleSeed = aa.seed,
             .aaThreshold = toFloat(aa.threshold),
-            .loopCanary = gpu::kLoopCanaryIterations};
+            .loopCanary = gpu::kLoopCanaryIterations,
+            .aaStepDivisor = aa.steppedRefinement ? gpu::uint(gpu::kStepDivisor) : 0u};
 }
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
