@@ -54,23 +54,19 @@ bool samplesAgree(PixelSamples p) {
 
 uint outList() { return kDetectMode == kDetectBase ? 0u : 1u - tile.listIn; }
 
-// Lists a pixel for refinement level `level` (once). lavapipe loads a storage buffer lane by
-// lane: the pixel's record is read only where a step may apply.
-void list(uvec2 pixel, uint level) {
+// Lists a pixel, whose samples are `p`, for refinement level `level` (once). The callers hold its
+// whole record: lavapipe loads a storage buffer lane by lane, and one load of it costs fewer
+// instructions than loading its fields where each is used (session 16: 0.3-0.6 % of a render).
+void list(uvec2 pixel, uint level, PixelSamples p) {
     uint index = pixel.y * frame.width + pixel.x;
     // (After the base pass no pixel has denseSpp samples: denseSpp > base_spp.)
-    if (kDetectMode != kDetectBase && (pixelSamples[index].flags & kPixelDense) != 0u &&
-        pixelSamples[index].count >= tile.denseSpp) return;
+    if (kDetectMode != kDetectBase && (p.flags & kPixelDense) != 0u && p.count >= tile.denseSpp) return;
     const uint before = atomicMax(pixelLevels[index], level);
     if (before >= level) return;  // already listed this deep
     if (kDetectMode != kDetectBase) {
         // Every lister computes the same cap from the same samples; the first to list it writes it.
-        uint cap = 0u;
-        if (frame.aaStepDivisor != 0u && before > 0u) {
-            const PixelSamples p = pixelSamples[index];
-            if (samplesAgree(p)) cap = 2u * p.count;
-        }
-        pixelSamples[index].flags = (pixelSamples[index].flags & kPixelFlagBits) | (cap << kPixelStepShift);
+        const uint cap = frame.aaStepDivisor != 0u && before > 0u && samplesAgree(p) ? 2u * p.count : 0u;
+        pixelSamples[index].flags = (p.flags & kPixelFlagBits) | (cap << kPixelStepShift);
     }
     uint out_ = outList();
     uint slot = atomicAdd(adaptive.listCount[out_], 1u);
@@ -110,8 +106,9 @@ void detectBase() {
     memoryBarrierShared();
     barrier();
     bool refine = false;
+    PixelSamples self;
     if (mine) {
-        PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
+        self = pixelSamples[pixel.y * frame.width + pixel.x];
         refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
         const uvec4 selfKey = haloKeys[uint(local.y + 1) * kHaloSide + uint(local.x + 1)];
         for (int dy = -1; dy <= 1 && !refine; ++dy) {
@@ -129,7 +126,7 @@ void detectBase() {
     if (dense && gl_LocalInvocationIndex == 0u) atomicAdd(adaptive.denseBlocks, 1u);  // the statistics
     if (!mine) return;
     if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
-    if (refine || dense) list(uvec2(pixel), 1u);
+    if (refine || dense) list(uvec2(pixel), 1u, self);
 }
 
 void main() {
@@ -150,7 +147,7 @@ void main() {
     // On while uncertain, to the next level's target (a dense pixel: to tile.denseSpp at most).
     const bool dense = (self.flags & kPixelDense) != 0u;
     const uint nextTarget = dense ? min(tile.nextTarget, tile.denseSpp) : tile.nextTarget;
-    if (uncertain(self) && self.count < nextTarget) list(pixel, next);
+    if (uncertain(self) && self.count < nextTarget) list(pixel, next, self);
     // An unrefined neighbour is listed on any disagreement; one refined at an earlier level only
     // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
     // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.
@@ -162,8 +159,9 @@ void main() {
             if ((dx == 0 && dy == 0) || !inside(q, low, high)) continue;
             uint index = q.y * size.x + q.x;
             uint level = pixelLevels[index];
-            if ((level == 0u || (feature && level < tile.level)) && disagree(selfKey, detectionKey(pixelSamples[index]))) {
-                list(uvec2(q), next);
+            if (level == 0u || (feature && level < tile.level)) {
+                const PixelSamples other = pixelSamples[index];
+                if (disagree(selfKey, detectionKey(other))) list(uvec2(q), next, other);
             }
         }
     }
