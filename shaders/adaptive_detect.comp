@@ -56,7 +56,7 @@ uint outList() { return kDetectMode == kDetectBase ? 0u : 1u - tile.listIn; }
 
 // Lists a pixel, whose samples are `p`, for refinement level `level` (once). The callers hold its
 // whole record: lavapipe loads a storage buffer lane by lane, and one load of it costs fewer
-// instructions than loading its fields where each is used (session 16: 0.3-0.6 % of a render).
+// instructions than loading its fields where each is used (docs/performance.md, "Session 16").
 void list(uvec2 pixel, uint level, PixelSamples p) {
     uint index = pixel.y * frame.width + pixel.x;
     // (After the base pass no pixel has denseSpp samples: denseSpp > base_spp.)
