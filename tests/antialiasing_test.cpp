@@ -16,6 +16,7 @@
 #include "scene/errors.h"
 #include "scene/image_compare.h"
 #include "scene/pixel_sampler.h"
+#include "scene/srgb.h"
 #include "sample_pattern.h"
 #include "test_support.h"
 #include "vulkan/adaptive_refinement.h"
@@ -317,6 +318,50 @@ TEST_P(Sampling, PixelsBesideAThinPoleStopAtTwiceTheirSamples) {
     EXPECT_GE(stepped, 40u) << "two columns of about 26 rows beside the pole";
     const RenderResult on = render(s), without = render(off);
     EXPECT_EQ(without.rays.camera - on.rays.camera, 16 * stepped);
+}
+
+// The largest difference of two images' sRGB encodings (clamped to [0, 1]) in any channel, as
+// bench-aa's "max err".
+double largestSrgbDifference(const Image& tested, const Image& reference) {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const double a = linearToSrgb(std::clamp(double(tested.pixels[i][c]), 0.0, 1.0));
+            const double b = linearToSrgb(std::clamp(double(reference.pixels[i][c]), 0.0, 1.0));
+            largest = std::max(largest, std::abs(a - b));
+        }
+    }
+    return largest;
+}
+
+// Target 4's criterion as a gate on the report scene of thin geometry at its own size (160 x 120):
+// against the CPU reference's mean of two 128-spp renders, the default adaptive render's RMSE
+// (linear) and largest sRGB difference are no worse than uniform 16's (session 16, both backends:
+// 0.003262 against 0.003344; 0.1019 both). Propagation only to never-refined neighbours, planted
+// in the CPU reference, loses pole pixels whose 8 samples all missed the pole: RMSE 0.003796,
+// largest difference 0.1201, and the test fails.
+// (The largest *linear* difference is the default's 0.116 against uniform 16's 0.091: one pixel.)
+TEST_P(Sampling, DefaultAdaptiveIsNoWorseThanUniform16OnThinPoles) {
+    const Scene s = loadScene(test::sourcePath("scenes/aa/thin_poles.json"));
+    static const Image reference = [&] {
+        Image mean(s.width, s.height);
+        for (std::uint32_t seed : {1000u, 1001u}) {
+            Scene r = withAa(s, AaMode::Uniform, 128);
+            r.render.aa.seed = seed;
+            const Image half = CpuRenderer(r, 2).render().image;
+            for (std::size_t i = 0; i < mean.pixels.size(); ++i) mean.pixels[i] += 0.5f * half.pixels[i];
+        }
+        return mean;
+    }();
+    const Image uniform = render(withAa(s, AaMode::Uniform, 16)).image;
+    const Image adaptive = render(withAa(s, AaMode::Adaptive)).image;
+    const double uniformRmse = compareImages(uniform, reference).rmse, adaptiveRmse = compareImages(adaptive, reference).rmse;
+    const double uniformLargest = largestSrgbDifference(uniform, reference);
+    const double adaptiveLargest = largestSrgbDifference(adaptive, reference);
+    std::cout << "[ thin     ] RMSE adaptive " << adaptiveRmse << ", uniform 16 " << uniformRmse << "; largest sRGB difference "
+              << adaptiveLargest << ", " << uniformLargest << "\n";
+    EXPECT_LE(adaptiveRmse, uniformRmse);
+    EXPECT_LE(adaptiveLargest, uniformLargest);
 }
 
 // A dense block's pixels are all listed and refined as any listed pixel, but to 16 samples at
