@@ -128,10 +128,10 @@ struct TreeSums {
 // `ray` then the one to trace next: its mirror child (its refracted child, where it has both,
 // pushed on gRayStack and traced after the mirror child's subtree), or its only child. That is
 // the order of pushing both children and popping the mirror child first, without the store and
-// load of a private array (lavapipe makes each lane by lane) for the rays that go next. Kernel instructions at 128²
-// against the loop over a private stack: the thin poles at 16 spp 1,577.5 → 1,344.6 M, balls-sf2
-// 125.1 → 113.6 M, the showcase at 2 spp 1,089.2 → 1,047.6 M, features/diffuse 21.65 → 21.26 M;
-// the bunny at 160×120 30.51 → 30.64 M.
+// load of a private array (lavapipe makes each lane by lane) for the rays that go next. Kernel
+// instructions at 128² against the loop over a private stack: the thin poles at 16 spp 1,577.5 →
+// 1,344.6 M, balls-sf2 125.1 → 113.6 M, the showcase at 2 spp 1,089.2 → 1,047.6 M,
+// features/diffuse 21.65 → 21.26 M; the bunny at 160×120 30.51 → 30.64 M.
 bool traceNode(inout PendingRay ray, inout TreeSums sums, inout RayCounts counts, inout uint hash) {
     // (Without reflection or refraction the camera ray is the only one: no search is compiled in.)
     bool listedHit = kPass == kPassShadeHits && (ray.kind == kKindCamera || (!kReflection && !kRefraction));

@@ -37,7 +37,8 @@ protected:
     void TearDown() override;
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     std::string write(const std::string& name, const std::string& text) const;
-    std::string read(const std::string& name) const;  // a file's whole text ("" if it cannot be read)
+    // A file's whole text ("" if it cannot be read): `name` in the folder, or an absolute path.
+    std::string read(const std::string& name) const;
     bool folderHoldsOnly(std::size_t count) const;
     std::filesystem::path dir_;
 };

@@ -1,8 +1,6 @@
 // install_test.cpp — `cmake --install` places both executables, their man pages and their bash
 // completions; the installed binary runs, the man page renders and the completion completes.
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -13,11 +11,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Install = test::ScratchFolderTest;
-
-std::string fileText(const fs::path& file) {
-    std::ifstream in(file);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 // What bash completes for the words typed so far (the last one being completed).
 std::string completions(const fs::path& script, const std::string& program, const std::string& words) {
@@ -42,7 +35,7 @@ TEST_F(Install, PlacesBinariesManPagesAndCompletions) {
         ASSERT_TRUE(fs::exists(completion)) << completion;
         r = test::runBinary(binary.string(), "--version", "VK_DRIVER_FILES=/nonexistent.json");
         EXPECT_EQ(r.exitCode, 0) << r.output;
-        const std::string page = fileText(man);
+        const std::string page = read(man.string());
         EXPECT_NE(page.find(".TH \"" + std::string(program == std::string("eclair") ? "ECLAIR" : "ECLAIR-LAB") + "\" \"1\""),
                   std::string::npos) << page;
         EXPECT_NE(page.find(".SH COMMANDS"), std::string::npos) << page;
@@ -52,7 +45,7 @@ TEST_F(Install, PlacesBinariesManPagesAndCompletions) {
         EXPECT_EQ(r.exitCode, 0) << r.output;
         EXPECT_EQ(r.output, "") << "man's warnings";
     }
-    const std::string page = fileText(prefix / "share/man/man1/eclair.1");
+    const std::string page = read("prefix/share/man/man1/eclair.1");
     for (const char* option : {"\\fB\\-\\-spp\\fR \\fIN\\fR", "\\fB\\-\\-stats\\-json\\fR \\fIPATH\\fR", "\\fB\\-\\-max\\-rmse\\fR"}) {
         EXPECT_NE(page.find(option), std::string::npos) << option;
     }
