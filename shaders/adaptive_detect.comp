@@ -6,12 +6,13 @@
 // channel or when their first samples' ray-tree hashes differ. A pixel is uncertain while the
 // standard error of its mean exceeds half the threshold in some sRGB channel.
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
-//     differ, or it disagrees with one of its 8 neighbours (both sides of an edge). Each
+//     differ, it disagrees with one of its 8 neighbours (both sides of an edge), or it may show
+//     a thin feature (the host marks those in pixelLevels: render_limits.h, kThinFeatureSpp). Each
 //     workgroup is one block of the image grid (render_limits.h): when it lists at least
 //     kDenseBlockListed pixels (and tile.denseSpp is not 0), every pixel of it is marked dense
 //     and listed; a dense pixel is refined as any other but to tile.denseSpp samples at most.
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
-//     and below the next level's target (a dense pixel's: tile.denseSpp at most; its own error
+//     (a thin feature's pixel: also while below kThinFeatureSpp) and below the next level's target (a dense pixel's: tile.denseSpp at most; its own error
 //     decides how far it goes), and list the neighbours it now disagrees with that were never
 //     refined, or, when its own samples' hashes differ, that were refined at an earlier level
 //     (propagation finds what the base samples missed; the sweep-up levels bring those to max_spp).
@@ -105,11 +106,18 @@ void detectBase() {
     if (gl_LocalInvocationIndex == 0u) blockListed = 0u;
     memoryBarrierShared();
     barrier();
-    bool refine = false;
+    bool refine = false, thin = false;
     PixelSamples self;
+    const uint index = uint(pixel.y) * frame.width + uint(pixel.x);
     if (mine) {
-        self = pixelSamples[pixel.y * frame.width + pixel.x];
-        refine = uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
+        self = pixelSamples[index];
+        // A pixel that may show a thin feature (the host's kLevelThinFeature) is listed, and
+        // keeps kPixelThinFeature; its level is cleared for list()'s atomicMax.
+        if (frame.aaThinFeatures != 0u && pixelLevels[index] == kLevelThinFeature) {
+            thin = true;
+            pixelLevels[index] = 0u;
+        }
+        refine = thin || uncertain(self) || (self.flags & kPixelHashMismatch) != 0u;
         const uvec4 selfKey = haloKeys[uint(local.y + 1) * kHaloSide + uint(local.x + 1)];
         for (int dy = -1; dy <= 1 && !refine; ++dy) {
             for (int dx = -1; dx <= 1 && !refine; ++dx) {
@@ -125,7 +133,7 @@ void detectBase() {
     const bool dense = tile.denseSpp != 0u && blockListed >= uint(kDenseBlockListed);
     if (dense && gl_LocalInvocationIndex == 0u) atomicAdd(adaptive.denseBlocks, 1u);  // the statistics
     if (!mine) return;
-    if (dense) pixelSamples[pixel.y * frame.width + pixel.x].flags |= kPixelDense;
+    if (dense || thin) pixelSamples[index].flags |= (dense ? kPixelDense : 0u) | (thin ? kPixelThinFeature : 0u);
     if (refine || dense) list(uvec2(pixel), 1u, self);
 }
 
@@ -144,10 +152,12 @@ void main() {
     PixelSamples self = pixelSamples[pixel.y * frame.width + pixel.x];
     const uint next = tile.level + 1u;
 
-    // On while uncertain, to the next level's target (a dense pixel: to tile.denseSpp at most).
+    // On while uncertain (a thin feature's pixel: also while below kThinFeatureSpp), to the next
+    // level's target (a dense pixel: to tile.denseSpp at most).
     const bool dense = (self.flags & kPixelDense) != 0u;
+    const bool thin = (self.flags & kPixelThinFeature) != 0u && self.count < uint(kThinFeatureSpp);
     const uint nextTarget = dense ? min(tile.nextTarget, tile.denseSpp) : tile.nextTarget;
-    if (uncertain(self) && self.count < nextTarget) list(pixel, next, self);
+    if ((thin || uncertain(self)) && self.count < nextTarget) list(pixel, next, self);
     // An unrefined neighbour is listed on any disagreement; one refined at an earlier level only
     // when this pixel holds a discontinuity itself (its samples' hashes differ): a feature the
     // neighbour's samples may all have missed, not a smooth gradient steeper than the threshold.

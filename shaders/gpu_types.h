@@ -190,10 +190,14 @@ ECLAIR_CONST uint kDetectPropagate = 1u;  // the pixels of a work list after a r
 // Work-list items per refinement workgroup (8 x 8 invocations).
 ECLAIR_CONST uint kListGroupSize = 64u;
 
-// PixelSamples::flags: two bits, and above kPixelStepShift the samples the pixel's refinement
+// PixelSamples::flags: three bits, and above kPixelStepShift the samples the pixel's refinement
 // in this level stops at (stepped refinement, render_limits.h; 0: the level's target).
 ECLAIR_CONST uint kPixelHashMismatch = 1u;  // the samples' ray-tree hashes differ
 ECLAIR_CONST uint kPixelDense = 2u;         // in a dense block: refined to kDenseSpp at most
+ECLAIR_CONST uint kPixelThinFeature = 4u;   // may show a thin feature: refined to kThinFeatureSpp at least
+// pixelLevels[i] before the base detection: this bit where pixel i may show a thin feature
+// (the host fills host/scene/thin_features.h's spans with it); the detection clears it.
+ECLAIR_CONST uint kLevelThinFeature = 0x80000000u;
 ECLAIR_CONST uint kPixelFlagBits = 0xFFFFu;
 ECLAIR_CONST uint kPixelStepShift = 16u;
 
@@ -250,12 +254,13 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
     uint loopCanary;      // 160: kLoopCanaryIterations, read at run time so that no compiler unrolls the canary
     uint aaStepDivisor;   // 164: adaptive: kStepDivisor, 0 without stepped refinement (render_limits.h)
-    uint pad1;            // 168
+    uint aaThinFeatures;  // 168: adaptive: 1 when pixelLevels may hold kLevelThinFeature (thin_features.h)
     uint pad2;            // 172
 };
 ECLAIR_CHECK_SIZE(FrameUniforms, 176)
 ECLAIR_CHECK_OFFSET(FrameUniforms, loopCanary, 160)
 ECLAIR_CHECK_OFFSET(FrameUniforms, aaStepDivisor, 164)
+ECLAIR_CHECK_OFFSET(FrameUniforms, aaThinFeatures, 168)
 ECLAIR_CHECK_OFFSET(FrameUniforms, samplesPerPixel, 144)
 ECLAIR_CHECK_OFFSET(FrameUniforms, rayAttenuation, 96)
 ECLAIR_CHECK_OFFSET(FrameUniforms, minWeight, 108)

@@ -36,6 +36,12 @@ ECLAIR_LIMIT kDenseSpp = 16;
 // uncertain pixel; a pixel beside a feature that it does not hold stops at twice its samples.
 ECLAIR_LIMIT kStepDivisor = 16;
 
+// Thin features (adaptive antialiasing, both backends; host/scene/thin_features.h): a pixel that
+// may show a primitive narrower than the base samples' spacing is listed after the base pass as
+// if its samples disagreed, and listed again after each level until it has kThinFeatureSpp
+// samples (uniform 16's chance of finding such a feature), stepped when its samples agree.
+ECLAIR_LIMIT kThinFeatureSpp = 16;
+
 #undef ECLAIR_LIMIT
 #ifdef __cplusplus
 }  // namespace gpu

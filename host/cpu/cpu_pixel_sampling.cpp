@@ -13,6 +13,7 @@
 #include "cpu/cpu_renderer.h"
 #include "scene/antialiasing.h"
 #include "scene/pixel_sampler.h"
+#include "scene/thin_features.h"
 #include "scene/srgb.h"
 
 namespace eclair {
@@ -30,6 +31,7 @@ struct PixelState {
     std::uint32_t hash = 0;  // of sample 0
     bool mismatch = false;   // some sample's hash differs from sample 0's
     bool dense = false;      // in a dense block: refined to denseSpp at most
+    bool thin = false;       // may show a thin feature (thin_features.h): refined to kThinFeatureSpp at least
     int level = 0;           // highest refinement level this pixel was listed for
     int stepCap = 0;         // stepped refinement: the samples its next level stops at (0: none)
 
@@ -238,10 +240,16 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         p.level = level;
         into.emplace_back(x, y);
     };
+    // Pixels that may show a primitive narrower than the base samples' spacing (thin_features.h).
+    if (aa.thinFeatures) {
+        for (const PixelSpan& s : thinFeaturePixels(scene_, region, aa.baseSpp)) {
+            for (int x = s.x0; x < s.x1; ++x) at(x, s.y).thin = true;
+        }
+    }
     for (int y = region.y0; y < region.y1; ++y) {
         for (int x = region.x0; x < region.x1; ++x) {
             const PixelState& self = at(x, y);
-            bool refine = uncertain(self) || self.mismatch;
+            bool refine = uncertain(self) || self.mismatch || self.thin;
             forNeighbours(x, y, [&](int qx, int qy) {
                 refine = refine || disagree(self, at(qx, qy));
             });
@@ -282,10 +290,11 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
         std::vector<std::pair<int, int>> nextList;
         for (auto [x, y] : list) {
             const PixelState& self = at(x, y);
-            // On while uncertain, to the next level's target (a dense pixel: to denseSpp at most).
+            // On while uncertain (a thin feature's pixel: also while below kThinFeatureSpp), to the
+            // next level's target (a dense pixel: to denseSpp at most).
             const int levelTarget = adaptiveTarget(aa, k + 1);
             const int next = self.dense ? std::min(levelTarget, denseSpp) : levelTarget;
-            if (uncertain(self) && self.count < next) {
+            if ((uncertain(self) || (self.thin && self.count < gpu::kThinFeatureSpp)) && self.count < next) {
                 enlist(x, y, k + 1, nextList);
             }
             // Never-refined neighbours on any disagreement; earlier-refined ones only when this

@@ -20,6 +20,7 @@ add_library(eclair_scene STATIC
     scene_overrides.cpp
     scene_validation.cpp
     screen_bounds.cpp
+    thin_features.cpp
     transform.cpp)
 target_include_directories(eclair_scene PUBLIC "${PROJECT_SOURCE_DIR}/host")
 target_link_libraries(eclair_scene PUBLIC glm::glm eclair_gpu_layout PRIVATE eclair_warnings)

@@ -38,6 +38,7 @@ struct Antialiasing {
     int sweepUps = 2;            // adaptive: levels at maxSpp for what propagation finds late, 0 to 2
     bool denseBlocks = true;     // adaptive: blocks mostly listed by the base pass go uniform 16 (antialiasing.h)
     bool steppedRefinement = true;  // adaptive: agreeing pixels found by propagation double their samples (render_limits.h)
+    bool thinFeatures = true;    // adaptive: pixels that may show a sub-sample-spacing primitive are listed (thin_features.h)
     std::uint32_t seed = 0;      // scrambles the sample positions (independent renders)
 };
 

@@ -8,6 +8,7 @@
 
 #include "scene/pixel_window.h"
 #include "scene/scene.h"
+#include "scene/thin_features.h"
 #include "vulkan/gpu_render_options.h"
 #include "vulkan/vulkan_context.h"
 
@@ -26,6 +27,7 @@ struct FramePlan {
     bool cameraHitsFirst = false;  // tiles' image pass may be split in two (GpuRenderOptions::cameraHitsFirst)
     bool splitEveryTile = false;   // CameraHitSplit::Always
     PixelWindow covered;           // where cameraHitsFirst: the pixels the scene may cover (coveredPixels)
+    std::vector<PixelSpan> thinPixels;  // adaptive: the region's pixels that may show a thin feature
 };
 
 // The tiles of plan.region, row by row, each plan.tile square or smaller at the region's edges.

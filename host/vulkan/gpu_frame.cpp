@@ -196,6 +196,16 @@ void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {
         // The camera hit list's head: its count starts at 0.
         const VkDeviceSize bytes = b == &frame.cameraHits ? sizeof(gpu::CameraHitHead) : VK_WHOLE_SIZE;
         vkCmdFillBuffer(cmd, b->handle(), 0, bytes, 0);
+        if (b == &frame.pixelLevels && !frame.plan.thinPixels.empty()) {
+            // Barrier to ensure the zeros are written before the thin features' spans over them.
+            bufferBarrier(cmd, b->handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+            constexpr VkDeviceSize kLevel = sizeof(gpu::uint);
+            for (const PixelSpan& s : frame.plan.thinPixels) {
+                const VkDeviceSize first = VkDeviceSize(s.y) * frame.plan.width + VkDeviceSize(s.x0);
+                vkCmdFillBuffer(cmd, b->handle(), first * kLevel, VkDeviceSize(s.x1 - s.x0) * kLevel, gpu::kLevelThinFeature);
+            }
+        }
         // Barrier to ensure the zeros are in place before any shader adds to them.
         bufferBarrier(cmd, b->handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);

@@ -10,6 +10,7 @@
 #include "scene/camera_basis.h"
 #include "scene/camera_relative.h"
 #include "scene/errors.h"
+#include "scene/thin_features.h"
 
 namespace eclair {
 namespace {
@@ -179,7 +180,10 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
             .sampleSeed = aa.seed,
             .aaThreshold = toFloat(aa.threshold),
             .loopCanary = gpu::kLoopCanaryIterations,
-            .aaStepDivisor = aa.steppedRefinement ? gpu::uint(gpu::kStepDivisor) : 0u};
+            .aaStepDivisor = aa.steppedRefinement ? gpu::uint(gpu::kStepDivisor) : 0u,
+            .aaThinFeatures = aa.mode == AaMode::Adaptive && aa.thinFeatures &&
+                                      !thinFeaturePixels(scene, wholeImage(scene.width, scene.height), aa.baseSpp).empty()
+                                  ? 1u : 0u};
 }
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }

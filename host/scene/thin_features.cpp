@@ -1,0 +1,141 @@
+#include "scene/thin_features.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "scene/camera_basis.h"
+
+namespace eclair {
+namespace {
+
+constexpr double kHalfDiagonal = 0.70710678118654757;  // of a pixel, in pixels
+
+// A point's film position in pixels and its depth along the view; depth <= 0 behind the eye.
+struct FilmPoint {
+    double x = 0.0, y = 0.0, depth = 0.0;
+};
+
+class Film {
+public:
+    explicit Film(const Scene& scene)
+        : camera_(cameraBasis(scene.camera, scene.width, scene.height)), eye_(scene.camera.from),
+          pixelsPerUnit_(0.5 * double(scene.height) / camera_.tanHalfFov) {}
+
+    // CameraBasis::direction's film position, inverted (as screen_bounds.cpp).
+    FilmPoint project(const Vec3& p) const {
+        const Vec3 d = p - eye_;
+        const double z = glm::dot(d, camera_.w);
+        if (!(z > 0.0)) return {0.0, 0.0, z};
+        const double sx = glm::dot(d, camera_.u) / (z * camera_.tanHalfFov);
+        const double sy = glm::dot(d, camera_.v) / (z * camera_.tanHalfFov);
+        return {(sx / camera_.aspect + 1.0) * 0.5 * camera_.width, (1.0 - sy) * 0.5 * camera_.height, z};
+    }
+
+    // The film radius, in pixels, of a ball of radius r whose centre is at depth z: its
+    // silhouette's half angle is asin(r / distance) and distance >= z, so r / (z - r) bounds the
+    // tangent near the view axis.
+    double radius(double r, double z) const { return z > r ? pixelsPerUnit_ * r / (z - r) : INFINITY; }
+
+private:
+    CameraBasis camera_;
+    Vec3 eye_;
+    double pixelsPerUnit_;  // at depth 1
+};
+
+// The x interval of points (x, cy) within `reach` of the segment a-b, or an empty one (lo > hi).
+struct Interval {
+    double lo = INFINITY, hi = -INFINITY;
+    void grow(double l, double h) {
+        if (l <= h) lo = std::min(lo, l), hi = std::max(hi, h);
+    }
+};
+
+Interval rowOfCapsule(double ax, double ay, double bx, double by, double reach, double cy) {
+    Interval out;
+    for (const auto& [px, py] : {std::pair{ax, ay}, std::pair{bx, by}}) {
+        const double dy = cy - py;
+        if (std::abs(dy) <= reach) {
+            const double half = std::sqrt(reach * reach - dy * dy);
+            out.grow(px - half, px + half);
+        }
+    }
+    // The band between the end discs: points whose projection onto the segment's line falls
+    // within it, at most `reach` from that line. Each condition is linear in x.
+    const double dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
+    if (length2 == 0.0) return out;
+    const double length = std::sqrt(length2), ry = cy - ay;
+    Interval band{-INFINITY, INFINITY};
+    auto within = [&band](double slope, double offset, double low, double high) {
+        // low <= slope * x + offset <= high
+        if (slope == 0.0) {
+            if (offset < low || offset > high) band = {};
+            return;
+        }
+        double l = (low - offset) / slope, h = (high - offset) / slope;
+        if (l > h) std::swap(l, h);
+        band.lo = std::max(band.lo, l), band.hi = std::min(band.hi, h);
+    };
+    within(-dy, dx * ry + dy * ax, -reach * length, reach * length);  // dx ry - dy (x - ax)
+    within(dx, -dx * ax + dy * ry, 0.0, length2);                   // (x - ax) dx + ry dy
+    if (band.lo <= band.hi) out.grow(band.lo, band.hi);
+    return out;
+}
+
+// Adds the pixels of `region` whose centres lie within `reach` of the film segment a-b.
+void addCapsule(const FilmPoint& a, const FilmPoint& b, double reach, const PixelWindow& region,
+                std::vector<PixelSpan>& spans) {
+    const double top = std::min(a.y, b.y) - reach, bottom = std::max(a.y, b.y) + reach;
+    const double limit = double(region.y1);
+    const int y0 = std::max(region.y0, int(std::ceil(std::clamp(top - 0.5, -1.0, limit)))),
+              y1 = std::min(region.y1, int(std::floor(std::clamp(bottom - 0.5, -1.0, limit))) + 1);
+    for (int y = y0; y < y1; ++y) {
+        const Interval row = rowOfCapsule(a.x, a.y, b.x, b.y, reach, double(y) + 0.5);
+        if (!(row.lo <= row.hi)) continue;
+        const double lo = std::clamp(std::ceil(row.lo - 0.5), double(region.x0), double(region.x1));
+        const double hi = std::clamp(std::floor(row.hi - 0.5) + 1.0, double(region.x0), double(region.x1));
+        if (lo < hi) spans.push_back({y, int(lo), int(hi)});
+    }
+}
+
+// Sorted by row and column, overlapping and touching spans of a row merged.
+std::vector<PixelSpan> merged(std::vector<PixelSpan> spans) {
+    std::sort(spans.begin(), spans.end(), [](const PixelSpan& p, const PixelSpan& q) {
+        return p.y != q.y ? p.y < q.y : p.x0 < q.x0;
+    });
+    std::vector<PixelSpan> out;
+    for (const PixelSpan& s : spans) {
+        if (!out.empty() && out.back().y == s.y && s.x0 <= out.back().x1) {
+            out.back().x1 = std::max(out.back().x1, s.x1);
+        } else {
+            out.push_back(s);
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp) {
+    std::vector<PixelSpan> spans;
+    if (region.width() <= 0 || region.height() <= 0 || baseSpp < 1) return spans;
+    const Film film(scene);
+    const double spacing = 1.0 / std::sqrt(double(baseSpp));
+    for (const Cone& c : scene.cones) {
+        const FilmPoint a = film.project(c.base), b = film.project(c.apex);
+        const double radius = std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth));
+        // Along the axis the film radius r(t) / z(t) is a ratio of linear functions: largest at an end.
+        if (!(a.depth > 0.0 && b.depth > 0.0) || !(2.0 * radius < spacing)) continue;
+        addCapsule(a, b, radius + kHalfDiagonal, region, spans);
+    }
+    for (const Sphere& s : scene.spheres) {
+        const FilmPoint centre = film.project(s.center);
+        const double radius = film.radius(s.radius, centre.depth);
+        if (!(centre.depth > 0.0) || !(2.0 * radius < spacing)) continue;
+        addCapsule(centre, centre, radius + kHalfDiagonal, region, spans);
+    }
+    return merged(std::move(spans));
+}
+
+}  // namespace eclair

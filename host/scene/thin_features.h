@@ -1,0 +1,34 @@
+// thin_features.h — the pixels where a bounded primitive narrower than the adaptive base pass's
+// sample spacing may show. Such a primitive (a pole or wire thinner than a pixel, a sphere smaller
+// than one) can fall between all of a pixel's base samples, and then between those of its
+// neighbours too, so detection, which compares samples, never sees it. Both backends list these
+// pixels for refinement after the base pass as if their samples disagreed (docs/antialiasing.md,
+// "Thin features"); their own samples then decide how far they go.
+//
+// A cone or sphere is thin when its projected diameter, at its widest, is below the spacing of
+// the base samples, 1 / sqrt(baseSpp) pixels. Its pixels are those whose centre lies within its
+// projected radius plus half a pixel's diagonal of its projected axis (a segment; a sphere's
+// centre), so every pixel whose square its silhouette crosses is among them. What the camera sees
+// only in a mirror or through glass, triangles (a mesh's small triangles tile a surface), and
+// primitives not wholly in front of the eye are not seeded.
+#pragma once
+
+#include <vector>
+
+#include "scene/pixel_window.h"
+#include "scene/scene.h"
+
+namespace eclair {
+
+// Pixels [x0, x1) of row y.
+struct PixelSpan {
+    int y = 0, x0 = 0, x1 = 0;
+    bool operator==(const PixelSpan&) const = default;
+};
+
+// The pixels of `region` that may show a thin primitive of the scene (at its image size, seen
+// through its camera) for a base pass of `baseSpp` samples, as spans sorted by row, then column,
+// none overlapping or touching another of its row.
+std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp);
+
+}  // namespace eclair
