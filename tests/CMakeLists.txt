@@ -9,6 +9,7 @@ add_executable(eclair_tests
     bvh_references_test.cpp
     bvh_test.cpp
     camera_basis_test.cpp
+    thin_features_test.cpp
     cli_test.cpp
     command_line_test.cpp
     compare_test.cpp

@@ -17,6 +17,7 @@
 #include "scene/image_compare.h"
 #include "scene/pixel_sampler.h"
 #include "scene/srgb.h"
+#include "scene/thin_features.h"
 #include "sample_pattern.h"
 #include "test_support.h"
 #include "vulkan/adaptive_refinement.h"
@@ -204,9 +205,11 @@ Scene thinPoleScene() {
 }
 
 TEST_P(Sampling, OnePixelThinPoleIsFound) {
-    // A pole 0.12 pixels wide: the base samples hit it in some pixels only; propagation finds the rest.
-    Scene s = thinPoleScene();
-    RenderResult adaptive = render(withAa(s, AaMode::Adaptive));
+    // A pole 0.12 pixels wide: the base samples hit it in some pixels only; propagation finds the
+    // rest. Thin features (which list all of its pixels after the base pass) are off.
+    Scene s = withAa(thinPoleScene(), AaMode::Adaptive);
+    s.render.aa.thinFeatures = false;
+    RenderResult adaptive = render(s);
     RenderResult uniform = render(withAa(s, AaMode::Uniform, 64));
     double adaptiveSum = 0, uniformSum = 0;
     for (const glm::vec3& p : adaptive.image.pixels) adaptiveSum += p.x;
@@ -295,9 +298,11 @@ TEST_P(Sampling, SparseEdgesMakeNoDenseBlock) {
 // the pole (no pixel at 16 holds any of it; a step taken by a pixel whose samples disagree puts
 // the pole's own pixels there), each such pixel's value uniform 16's bit for bit (the same
 // positions, summed in the same order), and without steps no pixel at 16. On either backend the
-// steps save exactly 16 camera rays for each of those pixels.
+// steps save exactly 16 camera rays for each of those pixels. Thin features are off: they list
+// the pole's columns after the base pass and bring them to 16 samples too.
 TEST_P(Sampling, PixelsBesideAThinPoleStopAtTwiceTheirSamples) {
-    const Scene s = withAa(thinPoleScene(), AaMode::Adaptive);
+    Scene s = withAa(thinPoleScene(), AaMode::Adaptive);
+    s.render.aa.thinFeatures = false;
     Scene off = s;
     off.render.aa.steppedRefinement = false;
     const RenderResult layered = CpuRenderer(s, 2).render({}, {RenderLayer::Samples});
@@ -320,6 +325,34 @@ TEST_P(Sampling, PixelsBesideAThinPoleStopAtTwiceTheirSamples) {
     EXPECT_EQ(without.rays.camera - on.rays.camera, 16 * stepped);
 }
 
+// Thin features (thin_features.h) on the pole scene: every pixel the 0.12-px pole may cross is
+// listed after the base pass and gets 16 samples at least (16 where they agree, 32 where they find
+// the pole), while without them some of those pixels stop at the base 2 or at 8, their samples
+// all missing the pole. Both backends list the same pixels and trace the same camera rays.
+TEST_P(Sampling, ThinFeaturePixelsGetSixteenSamplesAtLeast) {
+    const Scene s = withAa(thinPoleScene(), AaMode::Adaptive);
+    Scene off = s;
+    off.render.aa.thinFeatures = false;
+    const std::vector<PixelSpan> spans = thinFeaturePixels(s, wholeImage(s.width, s.height), s.render.aa.baseSpp);
+    ASSERT_FALSE(spans.empty());
+    const RenderResult on = CpuRenderer(s, 2).render({}, {RenderLayer::Samples});
+    const RenderResult without = CpuRenderer(off, 2).render({}, {RenderLayer::Samples});
+    ASSERT_EQ(on.layers.size(), 1u);
+    int listed = 0, shortWithout = 0;
+    for (const PixelSpan& span : spans) {
+        for (int x = span.x0; x < span.x1; ++x) {
+            const std::size_t i = std::size_t(span.y) * std::size_t(s.width) + std::size_t(x);
+            ++listed;
+            EXPECT_GE(on.layers[0].values[i], 16.0f) << "pixel (" << x << ", " << span.y << ")";
+            shortWithout += without.layers[0].values[i] < 16.0f;
+        }
+    }
+    std::cout << "[ thin     ] " << listed << " pixels listed for the pole; " << shortWithout
+              << " of them below 16 samples without thin features\n";
+    EXPECT_GT(shortWithout, 0) << "the test would pass without thin features";
+    EXPECT_EQ(render(s).rays.camera, on.rays.camera) << "the same pixels refined as far on this backend";
+}
+
 // The largest difference of two images' sRGB encodings (clamped to [0, 1]) in any channel, as
 // bench-aa's "max err".
 double largestSrgbDifference(const Image& tested, const Image& reference) {
@@ -334,6 +367,31 @@ double largestSrgbDifference(const Image& tested, const Image& reference) {
     return largest;
 }
 
+// The mean of the CPU reference's renders at 128 spp with seeds 1000 and 1001.
+Image referenceOf(const Scene& s) {
+    Image mean(s.width, s.height);
+    for (std::uint32_t seed : {1000u, 1001u}) {
+        Scene r = withAa(s, AaMode::Uniform, 128);
+        r.render.aa.seed = seed;
+        const Image half = CpuRenderer(r, 2).render().image;
+        for (std::size_t i = 0; i < mean.pixels.size(); ++i) mean.pixels[i] += 0.5f * half.pixels[i];
+    }
+    return mean;
+}
+
+// The adaptive render and uniform 16's against `reference`: RMSE, largest sRGB difference.
+struct AgainstReference {
+    double adaptiveRmse, uniformRmse, adaptiveLargest, uniformLargest;
+};
+
+AgainstReference againstReference(const Image& adaptive, const Image& uniform, const Image& reference, const Scene& s) {
+    AgainstReference r{compareImages(adaptive, reference).rmse, compareImages(uniform, reference).rmse,
+                       largestSrgbDifference(adaptive, reference), largestSrgbDifference(uniform, reference)};
+    std::cout << "[ thin     ] " << s.width << " x " << s.height << ": RMSE adaptive " << r.adaptiveRmse << ", uniform 16 "
+              << r.uniformRmse << "; largest sRGB difference " << r.adaptiveLargest << ", " << r.uniformLargest << "\n";
+    return r;
+}
+
 // Target 4's criterion as a gate on the report scene of thin geometry at its own size (160 x 120):
 // against the CPU reference's mean of two 128-spp renders, the default adaptive render's RMSE
 // (linear) and largest sRGB difference are no worse than uniform 16's (session 16, both backends:
@@ -343,25 +401,27 @@ double largestSrgbDifference(const Image& tested, const Image& reference) {
 // (The largest *linear* difference is the default's 0.116 against uniform 16's 0.091: one pixel.)
 TEST_P(Sampling, DefaultAdaptiveIsNoWorseThanUniform16OnThinPoles) {
     const Scene s = loadScene(test::sourcePath("scenes/aa/thin_poles.json"));
-    static const Image reference = [&] {
-        Image mean(s.width, s.height);
-        for (std::uint32_t seed : {1000u, 1001u}) {
-            Scene r = withAa(s, AaMode::Uniform, 128);
-            r.render.aa.seed = seed;
-            const Image half = CpuRenderer(r, 2).render().image;
-            for (std::size_t i = 0; i < mean.pixels.size(); ++i) mean.pixels[i] += 0.5f * half.pixels[i];
-        }
-        return mean;
-    }();
-    const Image uniform = render(withAa(s, AaMode::Uniform, 16)).image;
-    const Image adaptive = render(withAa(s, AaMode::Adaptive)).image;
-    const double uniformRmse = compareImages(uniform, reference).rmse, adaptiveRmse = compareImages(adaptive, reference).rmse;
-    const double uniformLargest = largestSrgbDifference(uniform, reference);
-    const double adaptiveLargest = largestSrgbDifference(adaptive, reference);
-    std::cout << "[ thin     ] RMSE adaptive " << adaptiveRmse << ", uniform 16 " << uniformRmse << "; largest sRGB difference "
-              << adaptiveLargest << ", " << uniformLargest << "\n";
-    EXPECT_LE(adaptiveRmse, uniformRmse);
-    EXPECT_LE(adaptiveLargest, uniformLargest);
+    static const Image reference = referenceOf(s);
+    const AgainstReference r = againstReference(render(withAa(s, AaMode::Adaptive)).image,
+                                                render(withAa(s, AaMode::Uniform, 16)).image, reference, s);
+    EXPECT_LE(r.adaptiveRmse, r.uniformRmse);
+    EXPECT_LE(r.adaptiveLargest, r.uniformLargest);
+}
+
+// The same at 96 x 72, where the poles and wires are 0.3 px wide and two base samples miss them in
+// most of their pixels, and in their neighbours' too: without thin features (thin_features.h)
+// the default lost to uniform 16 here (session 16: RMSE 0.00475 against 0.00427, largest
+// difference 0.088 against 0.082, against 256-spp renders), the wires' pixels against the sky
+// left sky-blue. Thin features off, planted, fail it.
+TEST_P(Sampling, DefaultAdaptiveIsNoWorseThanUniform16OnThinPolesAtASmallSize) {
+    Scene s = loadScene(test::sourcePath("scenes/aa/thin_poles.json"));
+    s.width = 96;
+    s.height = 72;
+    static const Image reference = referenceOf(s);
+    const AgainstReference r = againstReference(render(withAa(s, AaMode::Adaptive)).image,
+                                                render(withAa(s, AaMode::Uniform, 16)).image, reference, s);
+    EXPECT_LE(r.adaptiveRmse, r.uniformRmse);
+    EXPECT_LE(r.adaptiveLargest, r.uniformLargest);
 }
 
 // A dense block's pixels are all listed and refined as any listed pixel, but to 16 samples at

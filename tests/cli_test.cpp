@@ -247,7 +247,7 @@ TEST_F(Cli, BenchAaRefusesBadAdaptiveSettingsBeforeRendering) {
     std::string scene = write("ok.json", kSmallScene);
     RunResult r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:x:32");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("--adaptive \"2:x:32\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--adaptive \"2:x:32\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP[:THIN]]]]]"), std::string::npos) << r.output;
     r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") + " --adaptive 2:32:32:2:1:65");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("LANES 1 to 64"), std::string::npos) << r.output;
@@ -294,11 +294,12 @@ TEST_F(Cli, BenchAaReadsEveryFieldOfAnAdaptiveSetting) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     std::string scene = write("ok.json", kSmallScene);
     RunResult r = runLab("bench-aa " + scene + " --out " + path("report") + " --cache " + path("cache") +
-                         " --width 8 --height 8 --reference-spp 16 --repeat 1 --adaptive 1:4:4:0:0:1 --adaptive 1:4:4:0:1:2:0");
+                         " --width 8 --height 8 --reference-spp 16 --repeat 1 --adaptive 1:4:4:0:0:1 --adaptive 1:4:4:0:1:2:0 --adaptive 1:4:4:0:1:2:1:0");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const std::string csv = read("report/aa-report.csv");
     EXPECT_NE(csv.find("\"base 1, t=1/4, max 4, sweep 0, dense off, lanes 1\""), std::string::npos) << csv;
     EXPECT_NE(csv.find("\"base 1, t=1/4, max 4, sweep 0, steps off, lanes 2\""), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\"base 1, t=1/4, max 4, sweep 0, thin off, lanes 2\""), std::string::npos) << csv;
 }
 
 // A cached reference is a file anyone can replace: a valid PFM of the wrong size once made

@@ -125,8 +125,8 @@ TEST(NumericFlags, EveryBadListValueIsRefusedNamingTheFlagAndItsForm) {
          {"0,0,4", "0,0,4,4,4", "0,0,4,nan", "0,0,4,2147483648", "0,0,4,18446744073709551616", "0,0,4,1e400", "0,0,4,4x",
           "0,0,4,4.0", "a,0,4,4"}},
         {false, "render " + scene + " -o /nonexistent/x.exr", "--crop", "x0 and y0 must be >= 0", {"-1,0,4,4", "0,-1,4,4"}},
-        {true, "bench-aa " + scene, "--adaptive", "expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]], integers, INVERSE in [1, 1048576], DENSE 0 or 1, LANES 1 to 64, STEP 0 or 1",
-         {"2:0:32", "2:-32:32", "2:32", "2:32:32:2:2", "2:32:32:2:-1", "2:32:32:2:1:0", "2:32:32:2:1x", "2:32:32:2:1:8:2", "2:32:32:2:1:8:1:1", "2:2147483648:32", "2:18446744073709551616:32", "2:1e400:32",
+        {true, "bench-aa " + scene, "--adaptive", "expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP[:THIN]]]]], integers, INVERSE in [1, 1048576], DENSE 0 or 1, LANES 1 to 64, STEP 0 or 1, THIN 0 or 1",
+         {"2:0:32", "2:-32:32", "2:32", "2:32:32:2:2", "2:32:32:2:-1", "2:32:32:2:1:0", "2:32:32:2:1x", "2:32:32:2:1:8:2", "2:32:32:2:1:8:1:2", "2:32:32:2:1:8:1:1:1", "2:2147483648:32", "2:18446744073709551616:32", "2:1e400:32",
           "2:nan:32", "2:32:32x", "2:32.5:32", "-2:32:32"}},
         {true, "bench-embree " + test::sourcePath("scenes/meshes/icosphere.obj"), "--bvh",
          "expected TRAV:INT:LEAF, costs in [0.01, 100] and a leaf size in [1, 16]",
@@ -146,7 +146,7 @@ TEST(NumericFlags, EveryBadListValueIsRefusedNamingTheFlagAndItsForm) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 61);
+    EXPECT_EQ(checked, 62);
 }
 
 }  // namespace

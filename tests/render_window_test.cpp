@@ -15,6 +15,7 @@
 #include "scene/errors.h"
 #include "scene/piece_position.h"
 #include "scene/pixel_window.h"
+#include "scene/thin_features.h"
 #include "binary_runner.h"
 #include "test_support.h"
 #include "vulkan/gpu_renderer.h"
@@ -82,39 +83,46 @@ struct WindowCase {
 
 class PieceIdentity : public ::testing::TestWithParam<WindowCase> {};
 
-// The showcase (mirror, glass, shadows, edges everywhere) at 56 x 42: every piece, four row
-// bands and crops cutting through edges at odd places, holds the full render's bytes.
+// The showcase (mirror, glass, shadows, edges everywhere) and the thin poles (whose poles and
+// wires, 0.2 px wide at this size, adaptive refinement lists as thin features) at 56 x 42: every
+// piece, four row bands and crops cutting through edges at odd places, holds the full render's bytes.
 TEST_P(PieceIdentity, PiecesHoldTheFullRendersBytes) {
     const WindowCase c = GetParam();
     if (c.backend == Backend::Vulkan) ECLAIR_REQUIRE_VULKAN_OR_SKIP();
-    Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
-    s.width = 56;
-    s.height = 42;
-    s.render.aa.mode = c.mode;
-    s.render.aa.spp = 4;
-    auto render = [&](const PixelWindow& w) {
-        if (c.backend == Backend::Cpu) return CpuRenderer(s, 2).render(w);
-        RenderResult r = GpuRenderer(*test::vulkanContext()).render(s, {.tileSize = 16, .window = w});
-        for (const std::string& m : test::vulkanContext()->takeValidationMessages()) ADD_FAILURE() << m;
-        return r;
-    };
-    const RenderResult full = render(wholeImage(s.width, s.height));
-    if (c.mode == AaMode::Adaptive) {
-        ASSERT_GT(full.adaptiveLevelPixels.size(), 2u);
-        std::cout << "[ pieces   ] full render refined by level:";
-        for (std::uint64_t n : full.adaptiveLevelPixels) std::cout << " " << n;
-        std::cout << "\n";
-        ASSERT_GT(full.adaptiveLevelPixels[1], 0u) << "propagation must reach the pieces' halos";
-    }
-    std::vector<PixelWindow> windows;
-    for (int k = 1; k <= 4; ++k) windows.push_back(tilePieceWindow(k, 4, s.width, s.height));
-    windows.push_back({13, 7, 31, 23});
-    windows.push_back({40, 30, 41, 31});  // one pixel
-    windows.push_back({0, 20, 56, 21});   // one row across the spheres
-    for (const PixelWindow& w : windows) {
-        const RenderResult piece = render(w);
-        EXPECT_EQ(piece.window, w);
-        EXPECT_EQ(byteDifference(piece.image, cropOf(full.image, w)), "") << "window " << formatWindow(w);
+    for (const char* file : {"scenes/showcase.json", "scenes/aa/thin_poles.json"}) {
+        SCOPED_TRACE(file);
+        Scene s = loadScene(test::sourcePath(file));
+        s.width = 56;
+        s.height = 42;
+        s.render.aa.mode = c.mode;
+        s.render.aa.spp = 4;
+        if (std::string(file).find("thin") != std::string::npos) {
+            ASSERT_FALSE(thinFeaturePixels(s, wholeImage(s.width, s.height), s.render.aa.baseSpp).empty());
+        }
+        auto render = [&](const PixelWindow& w) {
+            if (c.backend == Backend::Cpu) return CpuRenderer(s, 2).render(w);
+            RenderResult r = GpuRenderer(*test::vulkanContext()).render(s, {.tileSize = 16, .window = w});
+            for (const std::string& m : test::vulkanContext()->takeValidationMessages()) ADD_FAILURE() << m;
+            return r;
+        };
+        const RenderResult full = render(wholeImage(s.width, s.height));
+        if (c.mode == AaMode::Adaptive) {
+            ASSERT_GT(full.adaptiveLevelPixels.size(), 2u);
+            std::cout << "[ pieces   ] full render refined by level:";
+            for (std::uint64_t n : full.adaptiveLevelPixels) std::cout << " " << n;
+            std::cout << "\n";
+            ASSERT_GT(full.adaptiveLevelPixels[1], 0u) << "propagation must reach the pieces' halos";
+        }
+        std::vector<PixelWindow> windows;
+        for (int k = 1; k <= 4; ++k) windows.push_back(tilePieceWindow(k, 4, s.width, s.height));
+        windows.push_back({13, 7, 31, 23});
+        windows.push_back({40, 30, 41, 31});  // one pixel
+        windows.push_back({0, 20, 56, 21});   // one row across the spheres
+        for (const PixelWindow& w : windows) {
+            const RenderResult piece = render(w);
+            EXPECT_EQ(piece.window, w);
+            EXPECT_EQ(byteDifference(piece.image, cropOf(full.image, w)), "") << "window " << formatWindow(w);
+        }
     }
 }
 

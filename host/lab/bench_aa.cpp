@@ -74,7 +74,7 @@ struct Row {
     std::string levelMs;  // adaptive, where the device times compute: each level's refinement, "63.1/12.7/..."
 };
 
-Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = true, bool stepped = true) {
+Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = true, bool stepped = true, bool thin = true) {
     Antialiasing aa;
     aa.mode = AaMode::Adaptive;
     aa.baseSpp = base;
@@ -83,33 +83,37 @@ Run adaptiveRun(int base, int inverse, int maxSpp, int sweepUps, bool dense = tr
     aa.sweepUps = sweepUps;
     aa.denseBlocks = dense;
     aa.steppedRefinement = stepped;
+    aa.thinFeatures = thin;
     return {"adaptive", "base " + std::to_string(base) + ", t=1/" + std::to_string(inverse) + ", max " + std::to_string(maxSpp) +
-                            ", sweep " + std::to_string(sweepUps) + (dense ? "" : ", dense off") + (stepped ? "" : ", steps off"), aa};
+                            ", sweep " + std::to_string(sweepUps) + (dense ? "" : ", dense off") + (stepped ? "" : ", steps off") +
+                            (thin ? "" : ", thin off"), aa};
 }
 
-// "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]]" -> an adaptive run; throws SceneError naming
-// the option on a bad value.
+// "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP[:THIN]]]]]" -> an adaptive run; throws SceneError
+// naming the option on a bad value.
 Run parseAdaptiveSetting(const std::string& text) {
-    // Three to seven whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
+    // Three to eight whole integers, each in [0, 2^20] (then antialiasingProblem's own ranges);
     // the fifth, DENSE, is 0 or 1; the sixth, LANES, 1 to 64 (the device decides which it takes);
-    // the seventh, STEP (stepped refinement), 0 or 1.
+    // the seventh, STEP (stepped refinement), 0 or 1; the eighth, THIN (thin features), 0 or 1.
     std::vector<int> fields;
     for (const std::string_view field : splitFields(text, ':')) {
         const std::optional<long long> v = wholeInteger(field);
         fields.push_back(v && *v >= 0 && *v <= (1 << 20) ? int(*v) : -1);
     }
-    const bool valid = fields.size() >= 3 && fields.size() <= 7 && std::ranges::find(fields, -1) == fields.end();
+    const bool valid = fields.size() >= 3 && fields.size() <= 8 && std::ranges::find(fields, -1) == fields.end();
     if (!valid || fields[1] < 1 || (fields.size() >= 5 && fields[4] > 1) || (fields.size() >= 6 && (fields[5] < 1 || fields[5] > 64)) ||
-        (fields.size() == 7 && fields[6] > 1)) {
-        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]], integers, INVERSE in "
-                         "[1, 1048576], DENSE 0 or 1, LANES 1 to 64, STEP 0 or 1, e.g. 2:32:32:2 (threshold 1/32), 2:32:32:2:0 "
-                         "(dense blocks off), 2:32:32:2:1:1 (one sample lane per pixel) or 2:32:32:2:1:8:0 (stepped refinement off)");
+        (fields.size() >= 7 && fields[6] > 1) || (fields.size() == 8 && fields[7] > 1)) {
+        throw SceneError("--adaptive \"" + text + "\": expected BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP[:THIN]]]]], integers, "
+                         "INVERSE in [1, 1048576], DENSE 0 or 1, LANES 1 to 64, STEP 0 or 1, THIN 0 or 1, e.g. 2:32:32:2 "
+                         "(threshold 1/32), 2:32:32:2:0 (dense blocks off), 2:32:32:2:1:1 (one sample lane per pixel), "
+                         "2:32:32:2:1:8:0 (stepped refinement off) or 2:32:32:2:1:8:1:0 (thin features off)");
     }
     const int base = fields[0], inverse = fields[1], maxSpp = fields[2];
     const int sweepUps = fields.size() >= 4 ? fields[3] : Antialiasing{}.sweepUps;
     const bool dense = fields.size() >= 5 ? fields[4] == 1 : Antialiasing{}.denseBlocks;
-    const bool stepped = fields.size() == 7 ? fields[6] == 1 : Antialiasing{}.steppedRefinement;
-    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps, dense, stepped);
+    const bool stepped = fields.size() >= 7 ? fields[6] == 1 : Antialiasing{}.steppedRefinement;
+    const bool thin = fields.size() == 8 ? fields[7] == 1 : Antialiasing{}.thinFeatures;
+    Run run = adaptiveRun(base, inverse, maxSpp, sweepUps, dense, stepped, thin);
     if (fields.size() >= 6) {
         run.sampleLanes = std::uint32_t(fields[5]);
         run.setting += ", lanes " + std::to_string(fields[5]);
@@ -124,7 +128,7 @@ Run parseAdaptiveSetting(const std::string& text) {
 std::string familyOf(const Run& run) {
     return "adaptive b" + std::to_string(run.aa.baseSpp) + " m" + std::to_string(run.aa.maxSpp) + " s" +
            std::to_string(run.aa.sweepUps) + (run.aa.denseBlocks ? "" : " nd") + (run.aa.steppedRefinement ? "" : " ns") +
-           (run.sampleLanes ? " l" + std::to_string(*run.sampleLanes) : "");
+           (run.aa.thinFeatures ? "" : " nt") + (run.sampleLanes ? " l" + std::to_string(*run.sampleLanes) : "");
 }
 
 std::vector<Run> sweep(const std::vector<std::string>& adaptive, std::vector<int> uniformSpp) {
@@ -273,6 +277,7 @@ int runAaBench(const AaBenchOptions& o) {
             Scene s = withOverrides(scene, antialiasing);
             s.render.aa.denseBlocks = run.aa.denseBlocks;  // not scene or command-line settings
             s.render.aa.steppedRefinement = run.aa.steppedRefinement;
+            s.render.aa.thinFeatures = run.aa.thinFeatures;
             scenes.push_back(std::move(s));
             optionsOf.push_back({.sampleLanes = run.sampleLanes});
         }
@@ -324,7 +329,7 @@ int runAaBench(const AaBenchOptions& o) {
             if (r.run.mode != "adaptive") continue;
             const Antialiasing d{};
             if (r.run.aa.threshold == d.threshold && r.run.aa.maxSpp == d.maxSpp && r.run.aa.baseSpp == d.baseSpp &&
-                r.run.aa.sweepUps == d.sweepUps && r.run.aa.steppedRefinement && !r.run.sampleLanes) {
+                r.run.aa.sweepUps == d.sweepUps && r.run.aa.steppedRefinement && r.run.aa.thinFeatures && !r.run.sampleLanes) {
                 (r.run.aa.denseBlocks ? defaults : withoutDense) = &r;
             }
             if (r.error.rmse <= u16->error.rmse * (1.0 + 1e-9) && (!cheapest || r.cameraRays < cheapest->cameraRays)) cheapest = &r;

@@ -17,7 +17,7 @@ struct AaBenchOptions {
     std::string outDir = "aa-report";
     int repeat = 2;                     // best of N for each timing
     std::string device;
-    // Adaptive settings to sweep instead of the default ones, each "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]]"
+    // Adaptive settings to sweep instead of the default ones, each "BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP[:THIN]]]]]"
     // (base_spp, 1 / threshold, max_spp, sweep_ups, dense blocks 1 or 0, the refinement's sample
     // lanes per pixel, GpuRenderOptions::sampleLanes, stepped refinement 1 or 0), e.g. "2:32:32:2";
     // empty: the default sweep.

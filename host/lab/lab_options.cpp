@@ -137,7 +137,7 @@ std::optional<int> parseLabCommandLine(int argc, const char* const* argv, LabCom
     aaBench->add_option("--out", ab.outDir, "Folder for aa-report.csv, aa-report.md and the plots (default: aa-report)")->option_text("DIR");
     addRepeatOption(aaBench, ab.repeat, 20, "renders");
     addDeviceOption(aaBench, ab.device);
-    aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP]]]] (base_spp, 1/threshold, max_spp, sweep_ups, dense blocks 1 or 0, the refinement's sample lanes per pixel: 1 for one dispatch per sample index, stepped refinement 1 or 0), e.g. 2:32:32:2; repeatable")
+    aaBench->add_option("--adaptive", ab.adaptive, "Adaptive settings to sweep instead of the default ones, each BASE:INVERSE:MAX[:SWEEP[:DENSE[:LANES[:STEP[:THIN]]]]] (base_spp, 1/threshold, max_spp, sweep_ups, dense blocks 1 or 0, the refinement's sample lanes per pixel: 1 for one dispatch per sample index, stepped refinement 1 or 0, thin features 1 or 0), e.g. 2:32:32:2; repeatable")
         ->option_text("B:I:M[:S[:D]]");
     aaBench->add_option("--uniform", ab.uniform, "Uniform samples per pixel measured, 1 to 4096 (default 1 4 16 64; 16 is always measured)")
         ->check(CLI::Range(1, 4096).description(""))->option_text("SPP ...");
