@@ -121,18 +121,19 @@ std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& 
     std::vector<PixelSpan> spans;
     if (region.width() <= 0 || region.height() <= 0 || baseSpp < 1) return spans;
     const Film film(scene);
-    const double spacing = 1.0 / std::sqrt(double(baseSpp));
+    // Half the base samples' spacing (header).
+    const double widest = 0.5 / std::sqrt(double(baseSpp));
     for (const Cone& c : scene.cones) {
         const FilmPoint a = film.project(c.base), b = film.project(c.apex);
         const double radius = std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth));
         // Along the axis the film radius r(t) / z(t) is a ratio of linear functions: largest at an end.
-        if (!(a.depth > 0.0 && b.depth > 0.0) || !(2.0 * radius < spacing)) continue;
+        if (!(a.depth > 0.0 && b.depth > 0.0) || !(2.0 * radius < widest)) continue;
         addCapsule(a, b, radius + kHalfDiagonal, region, spans);
     }
     for (const Sphere& s : scene.spheres) {
         const FilmPoint centre = film.project(s.center);
         const double radius = film.radius(s.radius, centre.depth);
-        if (!(centre.depth > 0.0) || !(2.0 * radius < spacing)) continue;
+        if (!(centre.depth > 0.0) || !(2.0 * radius < widest)) continue;
         addCapsule(centre, centre, radius + kHalfDiagonal, region, spans);
     }
     return merged(std::move(spans));

@@ -5,10 +5,16 @@
 // pixels for refinement after the base pass as if their samples disagreed (docs/antialiasing.md,
 // "Thin features"); their own samples then decide how far they go.
 //
-// A cone or sphere is thin when its projected diameter, at its widest, is below the spacing of
-// the base samples, 1 / sqrt(baseSpp) pixels. Its pixels are those whose centre lies within its
-// projected radius plus half a pixel's diagonal of its projected axis (a segment; a sphere's
-// centre), so every pixel whose square its silhouette crosses is among them. What the camera sees
+// A cone or sphere is thin when its projected diameter, at its widest, is below half the spacing
+// of the base samples, 0.5 / sqrt(baseSpp) pixels: a pixel's base samples then hit it fewer than
+// sqrt(baseSpp) / 2 times on average (0.71 for two), so runs of pixels that all miss it are
+// likely to be longer than propagation, one pixel a level, can bridge. Wider ones propagation
+// finds from the pixels that hit them (the thin poles at 256², where some of their poles and
+// wires are 0.35-0.7 px wide: listing those too, with the whole spacing as the bound, cost 1 %
+// more camera rays for an RMSE 1 % higher; docs/antialiasing.md, "Thin features"). Its pixels
+// are those whose centre lies within its projected radius plus half a pixel's diagonal of its
+// projected axis (a segment; a sphere's centre), so every pixel whose square its silhouette
+// crosses is among them. What the camera sees
 // only in a mirror or through glass, triangles (a mesh's small triangles tile a surface), and
 // primitives not wholly in front of the eye are not seeded.
 #pragma once
