@@ -350,7 +350,11 @@ TEST_P(Sampling, ThinFeaturePixelsGetSixteenSamplesAtLeast) {
     std::cout << "[ thin     ] " << listed << " pixels listed for the pole; " << shortWithout
               << " of them below 16 samples without thin features\n";
     EXPECT_GT(shortWithout, 0) << "the test would pass without thin features";
-    EXPECT_EQ(render(s).rays.camera, on.rays.camera) << "the same pixels refined as far on this backend";
+    EXPECT_EQ(on.adaptiveThinFeaturePixels, std::uint64_t(listed));
+    EXPECT_EQ(without.adaptiveThinFeaturePixels, 0u);
+    const RenderResult backend = render(s);
+    EXPECT_EQ(backend.rays.camera, on.rays.camera) << "the same pixels refined as far on this backend";
+    EXPECT_EQ(backend.adaptiveThinFeaturePixels, std::uint64_t(listed));
 }
 
 // The largest difference of two images' sRGB encodings (clamped to [0, 1]) in any channel, as

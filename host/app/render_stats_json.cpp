@@ -44,6 +44,7 @@ json antialiasingJson(const Antialiasing& aa, const RenderResult& r) {
     }
     out["levels"] = levels;
     out["dense_blocks"] = r.adaptiveDenseBlocks;
+    out["thin_feature_pixels"] = r.adaptiveThinFeaturePixels;
     return out;
 }
 

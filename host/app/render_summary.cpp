@@ -35,6 +35,10 @@ std::string describeAntialiasing(const Antialiasing& aa, const RenderResult& r) 
         }
         std::snprintf(text, sizeof text, "; %llu dense blocks", count(r.adaptiveDenseBlocks));
         out += text;
+        if (r.adaptiveThinFeaturePixels > 0) {
+            std::snprintf(text, sizeof text, "; %llu thin-feature pixels", count(r.adaptiveThinFeaturePixels));
+            out += text;
+        }
         if (r.adaptiveDetectSeconds >= 0.0) {
             std::snprintf(text, sizeof text, "; detection and lists %.1f ms", r.adaptiveDetectSeconds * 1e3);
             out += text;

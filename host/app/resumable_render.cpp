@@ -98,6 +98,7 @@ RenderResult renderResumable(const ResumableRender& job,
             total.adaptiveLevelPixels.resize(std::max(total.adaptiveLevelPixels.size(), r.adaptiveLevelPixels.size()));
             for (std::size_t i = 0; i < r.adaptiveLevelPixels.size(); ++i) total.adaptiveLevelPixels[i] += r.adaptiveLevelPixels[i];
             total.adaptiveDenseBlocks += r.adaptiveDenseBlocks;
+            total.adaptiveThinFeaturePixels += r.adaptiveThinFeaturePixels;
             pixels = std::move(r.image);
             if (job.stopAfterBands > 0 && ++written == job.stopAfterBands) {
                 std::signal(SIGINT, SIG_DFL);  // as in a terminal, even where the parent ignores it

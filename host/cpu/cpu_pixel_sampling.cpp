@@ -244,6 +244,7 @@ void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallb
     if (aa.thinFeatures) {
         for (const PixelSpan& s : thinFeaturePixels(scene_, region, aa.baseSpp)) {
             for (int x = s.x0; x < s.x1; ++x) at(x, s.y).thin = true;
+            result.adaptiveThinFeaturePixels += std::uint64_t(s.x1 - s.x0);
         }
     }
     for (int y = region.y0; y < region.y1; ++y) {

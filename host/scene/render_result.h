@@ -75,6 +75,7 @@ struct RenderResult {
     BvhStats bvh;               // the tree the backend traced (build time included)
     std::vector<std::uint64_t> adaptiveLevelPixels;  // adaptive AA: pixels refined at level 1, 2, ...
     std::uint64_t adaptiveDenseBlocks = 0;  // adaptive AA: blocks of the image grid made dense after the base pass
+    std::uint64_t adaptiveThinFeaturePixels = 0;  // adaptive AA: pixels listed for thin features (thin_features.h)
     double adaptiveDetectSeconds = -1.0;  // adaptive AA: detection + list building (-1: not timed)
     // Vulkan adaptive AA: each level's refinement dispatches, from GPU timestamps (empty: not timed)
     std::vector<double> adaptiveLevelSeconds;

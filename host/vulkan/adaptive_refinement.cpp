@@ -183,6 +183,7 @@ void traceAdaptive(CommandRunner& runner, const VulkanContext& context, const Gp
     frame.adaptiveReadback.read(&control, sizeof control);
     for (int k = 0; k < levels; ++k) result.adaptiveLevelPixels.push_back(control.levelPixels[k]);
     result.adaptiveDenseBlocks = control.denseBlocks;
+    for (const PixelSpan& s : frame.plan.thinPixels) result.adaptiveThinFeaturePixels += std::uint64_t(s.x1 - s.x0);
     if (timer.timed()) timer.read(result);
 }
 

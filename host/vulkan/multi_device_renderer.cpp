@@ -48,6 +48,8 @@ RenderResult renderOnDevices(const std::vector<VulkanContext*>& contexts, const 
                 total.bvhNodeVisits += r.bvhNodeVisits;
                 total.adaptiveLevelPixels.resize(std::max(total.adaptiveLevelPixels.size(), r.adaptiveLevelPixels.size()));
                 for (std::size_t i = 0; i < r.adaptiveLevelPixels.size(); ++i) total.adaptiveLevelPixels[i] += r.adaptiveLevelPixels[i];
+                total.adaptiveDenseBlocks += r.adaptiveDenseBlocks;
+                total.adaptiveThinFeaturePixels += r.adaptiveThinFeaturePixels;
                 ++bandsDone;
                 if (options.progress) {
                     options.progress(RenderProgress{.pass = 0,
