@@ -139,6 +139,19 @@ TEST(ThinFeatures, WidePrimitivesAndThoseNotInFrontOfTheEyeListNothing) {
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
 }
 
+// A sphere whose film position overflows (its products with the camera axes are infinite) and a
+// wire whose near end projects a billion pixels off the image are left out, with no conversion
+// of an infinite or huge film coordinate to a pixel index (UBSan checks that in the sanitized run).
+TEST(ThinFeatures, FilmPositionsThatOverflowOrLieFarOffTheImageListNothing) {
+    Scene s = straightAhead();
+    Sphere far;
+    far.center = {1e308, 1e308, 1e308};
+    far.radius = 1.0;
+    s.spheres.push_back(far);
+    s.cones.push_back(pole({1, 0, 1e-9}, {1, 0, 10}, 1e-15));
+    EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
+}
+
 // 0.3 px wide: narrower than half the spacing of 2 samples (0.354 px) and of 1 (0.5 px), not of 4
 // (0.25 px).
 TEST(ThinFeatures, ThinMeansNarrowerThanHalfTheBaseSamplesSpacing) {

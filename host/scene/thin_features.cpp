@@ -123,18 +123,29 @@ std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& 
     const Film film(scene);
     // Half the base samples' spacing (header).
     const double widest = 0.5 / std::sqrt(double(baseSpp));
+    // Spans are merged whenever they outnumber the region's pixels, so that a scene of millions
+    // of tiny spheres holds at most about twice that many at a time.
+    const std::size_t mergeAt = std::max<std::size_t>(1024, std::size_t(region.width()) * std::size_t(region.height()));
+    auto add = [&](const FilmPoint& a, const FilmPoint& b, double radius) {
+        // Film positions far outside the image (or not finite, for coordinates near the double
+        // range) are left out: such a primitive is not in the region.
+        const double bound = 4.0 * double(std::max(scene.width, scene.height)) + 1e6;
+        for (double v : {a.x, a.y, b.x, b.y}) {
+            if (!(std::abs(v) < bound)) return;
+        }
+        if (!(2.0 * radius < widest)) return;
+        addCapsule(a, b, radius + kHalfDiagonal, region, spans);
+        if (spans.size() > mergeAt) spans = merged(std::move(spans));
+    };
     for (const Cone& c : scene.cones) {
         const FilmPoint a = film.project(c.base), b = film.project(c.apex);
-        const double radius = std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth));
+        if (!(a.depth > 0.0 && b.depth > 0.0)) continue;
         // Along the axis the film radius r(t) / z(t) is a ratio of linear functions: largest at an end.
-        if (!(a.depth > 0.0 && b.depth > 0.0) || !(2.0 * radius < widest)) continue;
-        addCapsule(a, b, radius + kHalfDiagonal, region, spans);
+        add(a, b, std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth)));
     }
     for (const Sphere& s : scene.spheres) {
         const FilmPoint centre = film.project(s.center);
-        const double radius = film.radius(s.radius, centre.depth);
-        if (!(centre.depth > 0.0) || !(2.0 * radius < widest)) continue;
-        addCapsule(centre, centre, radius + kHalfDiagonal, region, spans);
+        if (centre.depth > 0.0) add(centre, centre, film.radius(s.radius, centre.depth));
     }
     return merged(std::move(spans));
 }

@@ -16,7 +16,8 @@
 // projected axis (a segment; a sphere's centre), so every pixel whose square its silhouette
 // crosses is among them. What the camera sees
 // only in a mirror or through glass, triangles (a mesh's small triangles tile a surface), and
-// primitives not wholly in front of the eye are not seeded.
+// primitives not wholly in front of the eye or reaching a million pixels off the image are not
+// listed.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
 # The sanitized subset (ECLAIR_FUZZ trees only): the tests of the readers, scene validation, the
-# BVH, polygon triangulation, the CPU reference, the numeric limits and the frozen specialization
-# of the kernel (SPIRV-Tools and its cache files), with their lavapipe
+# BVH, polygon triangulation, the CPU reference, thin features, the numeric limits and the frozen
+# specialization of the kernel (SPIRV-Tools and its cache files), with their lavapipe
 # renders (Illumination/Vulkan, SceneAtTheBounds/Vulkan, ExactOracle), compiled with Clang against
 # the fuzz tree's ASan/UBSan libraries, so CI pays for these test files and the Vulkan backend
 # only. .ci/run runs it by default; scripts/sanitize.sh suite runs every test under GCC's
@@ -28,7 +28,8 @@ set(sources
     scene_validation_test.cpp
     specialized_spirv_test.cpp
     test_support.cpp
-    text_file_test.cpp)
+    text_file_test.cpp
+    thin_features_test.cpp)
 list(TRANSFORM sources PREPEND "${PROJECT_SOURCE_DIR}/tests/")
 
 find_package(GTest REQUIRED)
