@@ -169,6 +169,7 @@ protected:
         if (GetParam() == Backend::Vulkan) ECLAIR_REQUIRE_VULKAN_OR_SKIP();
     }
     RenderResult render(const Scene& s) { return test::renderWith(GetParam(), s); }
+    void expectDefaultNoWorseThanUniform16(const Scene& s, const Image& reference);
 };
 
 TEST_P(Sampling, FlatRegionGetsNoRefinement) {
@@ -383,49 +384,45 @@ Image referenceOf(const Scene& s) {
     return mean;
 }
 
-// The adaptive render and uniform 16's against `reference`: RMSE, largest sRGB difference.
-struct AgainstReference {
-    double adaptiveRmse, uniformRmse, adaptiveLargest, uniformLargest;
-};
-
-AgainstReference againstReference(const Image& adaptive, const Image& uniform, const Image& reference, const Scene& s) {
-    AgainstReference r{compareImages(adaptive, reference).rmse, compareImages(uniform, reference).rmse,
-                       largestSrgbDifference(adaptive, reference), largestSrgbDifference(uniform, reference)};
-    std::cout << "[ thin     ] " << s.width << " x " << s.height << ": RMSE adaptive " << r.adaptiveRmse << ", uniform 16 "
-              << r.uniformRmse << "; largest sRGB difference " << r.adaptiveLargest << ", " << r.uniformLargest << "\n";
-    return r;
+// The default adaptive render no worse than uniform 16's against `reference`: RMSE (linear) and
+// largest sRGB difference.
+void Sampling::expectDefaultNoWorseThanUniform16(const Scene& s, const Image& reference) {
+    const Image adaptive = render(withAa(s, AaMode::Adaptive)).image, uniform = render(withAa(s, AaMode::Uniform, 16)).image;
+    const double adaptiveRmse = compareImages(adaptive, reference).rmse, uniformRmse = compareImages(uniform, reference).rmse;
+    const double adaptiveLargest = largestSrgbDifference(adaptive, reference);
+    const double uniformLargest = largestSrgbDifference(uniform, reference);
+    std::cout << "[ thin     ] " << s.width << " x " << s.height << ": RMSE adaptive " << adaptiveRmse << ", uniform 16 "
+              << uniformRmse << "; largest sRGB difference " << adaptiveLargest << ", " << uniformLargest << "\n";
+    EXPECT_LE(adaptiveRmse, uniformRmse);
+    EXPECT_LE(adaptiveLargest, uniformLargest);
 }
 
 // Target 4's criterion as a gate on the report scene of thin geometry at its own size (160 x 120):
 // against the CPU reference's mean of two 128-spp renders, the default adaptive render's RMSE
-// (linear) and largest sRGB difference are no worse than uniform 16's (session 16, both backends:
-// 0.003262 against 0.003344; 0.1019 both). Propagation only to never-refined neighbours, planted
-// in the CPU reference, loses pole pixels whose 8 samples all missed the pole: RMSE 0.003796,
-// largest difference 0.1201, and the test fails.
-// (The largest *linear* difference is the default's 0.116 against uniform 16's 0.091: one pixel.)
+// (linear) and largest sRGB difference are no worse than uniform 16's (session 17, both backends:
+// 0.003181 against 0.003344; 0.1019 both; session 16, before thin features, 0.003262).
+// Propagation only to never-refined neighbours, planted in the CPU reference, loses pole pixels
+// whose 8 samples all missed the pole: RMSE 0.003796, largest difference 0.1201 (session 16),
+// and the test fails. (The largest *linear* difference is the default's 0.116 against uniform
+// 16's 0.091: one pixel.)
 TEST_P(Sampling, DefaultAdaptiveIsNoWorseThanUniform16OnThinPoles) {
     const Scene s = loadScene(test::sourcePath("scenes/aa/thin_poles.json"));
     static const Image reference = referenceOf(s);
-    const AgainstReference r = againstReference(render(withAa(s, AaMode::Adaptive)).image,
-                                                render(withAa(s, AaMode::Uniform, 16)).image, reference, s);
-    EXPECT_LE(r.adaptiveRmse, r.uniformRmse);
-    EXPECT_LE(r.adaptiveLargest, r.uniformLargest);
+    expectDefaultNoWorseThanUniform16(s, reference);
 }
 
-// The same at 96 x 72, where the poles and wires are 0.3 px wide and two base samples miss them in
-// most of their pixels, and in their neighbours' too: without thin features (thin_features.h)
-// the default lost to uniform 16 here (session 16: RMSE 0.00475 against 0.00427, largest
-// difference 0.088 against 0.082, against 256-spp renders), the wires' pixels against the sky
-// left sky-blue. Thin features off, planted, fail it.
+// The same at 96 x 72, where the poles and wires are 0.1-0.3 px wide and two base samples miss
+// them in most of their pixels, and in their neighbours' too: without thin features
+// (thin_features.h) the default lost to uniform 16 here (session 16: RMSE 0.00475 against
+// 0.00427, largest difference 0.088 against 0.082, against 256-spp renders), the wires' pixels
+// against the sky left sky-blue. With them 0.004130 against 0.004282, 0.0822 both; thin features
+// off, planted, fail it (0.004734, 0.0844).
 TEST_P(Sampling, DefaultAdaptiveIsNoWorseThanUniform16OnThinPolesAtASmallSize) {
     Scene s = loadScene(test::sourcePath("scenes/aa/thin_poles.json"));
     s.width = 96;
     s.height = 72;
     static const Image reference = referenceOf(s);
-    const AgainstReference r = againstReference(render(withAa(s, AaMode::Adaptive)).image,
-                                                render(withAa(s, AaMode::Uniform, 16)).image, reference, s);
-    EXPECT_LE(r.adaptiveRmse, r.uniformRmse);
-    EXPECT_LE(r.adaptiveLargest, r.uniformLargest);
+    expectDefaultNoWorseThanUniform16(s, reference);
 }
 
 // A dense block's pixels are all listed and refined as any listed pixel, but to 16 samples at
