@@ -3,6 +3,7 @@
 // every pixel a thin primitive's surface projects into (randomized, seed printed), nothing for wide
 // primitives or those not in front of the eye, the spacing that follows the base samples, and
 // spans clipped to a region and merged.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -150,6 +151,39 @@ TEST(ThinFeatures, FilmPositionsThatOverflowOrLieFarOffTheImageListNothing) {
     s.spheres.push_back(far);
     s.cones.push_back(pole({1, 0, 1e-9}, {1, 0, 10}, 1e-15));
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
+}
+
+// A starfield: 200,000 tiny spheres over a 1024 x 1024 image make more spans than the Vulkan
+// backend writes one by one; gaps are closed until they fit, and every star's pixel stays listed.
+TEST(ThinFeatures, ManySpansCloseTheirGapsAndKeepEveryPixel) {
+    Scene s = straightAhead();
+    s.width = s.height = 1024;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int i = 0; i < 200000; ++i) {
+        Sphere star;
+        star.center = {10.0 * unit(rng), 10.0 * unit(rng), 10.0};
+        star.radius = 0.001;
+        s.spheres.push_back(star);
+    }
+    const std::vector<PixelSpan> spans = thinFeaturePixels(s, wholeImage(s.width, s.height), 2);
+    EXPECT_LE(spans.size(), kMaxThinFeatureSpans);
+    int widest = 0;
+    for (const PixelSpan& span : spans) widest = std::max(widest, span.x1 - span.x0);
+    std::cout << "[ spans    ] " << spans.size() << ", the widest " << widest << " px\n";
+    EXPECT_GT(widest, 8) << "a star lists 2 columns at most: gaps were closed";
+    std::vector<std::vector<char>> listed(1024, std::vector<char>(1024, 0));
+    for (const PixelSpan& span : spans) {
+        for (int x = span.x0; x < span.x1; ++x) listed[std::size_t(span.y)][std::size_t(x)] = 1;
+    }
+    const CameraBasis camera = cameraBasis(s.camera, s.width, s.height);
+    for (const Sphere& star : s.spheres) {
+        const Vec3 d = star.center - s.camera.from;
+        const double z = glm::dot(d, camera.w);
+        const double fx = (glm::dot(d, camera.u) / (z * camera.tanHalfFov) / camera.aspect + 1.0) * 0.5 * s.width;
+        const double fy = (1.0 - glm::dot(d, camera.v) / (z * camera.tanHalfFov)) * 0.5 * s.height;
+        ASSERT_TRUE(listed[std::size_t(fy)][std::size_t(fx)]) << "the star at film (" << fx << ", " << fy << ")";
+    }
 }
 
 // 0.3 px wide: narrower than half the spacing of 2 samples (0.354 px) and of 1 (0.5 px), not of 4

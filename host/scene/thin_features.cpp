@@ -115,6 +115,19 @@ std::vector<PixelSpan> merged(std::vector<PixelSpan> spans) {
     return out;
 }
 
+// Gaps of `gap` pixels or fewer between spans of a row closed (their pixels listed too).
+std::vector<PixelSpan> closedGaps(const std::vector<PixelSpan>& spans, int gap) {
+    std::vector<PixelSpan> out;
+    for (const PixelSpan& s : spans) {
+        if (!out.empty() && out.back().y == s.y && s.x0 - out.back().x1 <= gap) {
+            out.back().x1 = s.x1;
+        } else {
+            out.push_back(s);
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp) {
@@ -147,7 +160,9 @@ std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& 
         const FilmPoint centre = film.project(s.center);
         if (centre.depth > 0.0) add(centre, centre, film.radius(s.radius, centre.depth));
     }
-    return merged(std::move(spans));
+    spans = merged(std::move(spans));
+    for (int gap = 1; spans.size() > kMaxThinFeatureSpans; gap *= 2) spans = closedGaps(spans, gap);
+    return spans;
 }
 
 }  // namespace eclair

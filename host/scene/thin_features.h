@@ -20,6 +20,7 @@
 // listed.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "scene/pixel_window.h"
@@ -35,7 +36,12 @@ struct PixelSpan {
 
 // The pixels of `region` that may show a thin primitive of the scene (at its image size, seen
 // through its camera) for a base pass of `baseSpp` samples, as spans sorted by row, then column,
-// none overlapping or touching another of its row.
+// none overlapping or touching another of its row. At most kMaxThinFeatureSpans spans (the
+// Vulkan backend writes each with a command of its own): beyond that, the gaps between a row's
+// spans are closed, the narrowest first (gaps of 1 pixel, then 2, 4, ...), their pixels listed
+// too — a starfield of tiny spheres at 4K costs more samples, never a missed star. The region's
+// rows are fewer than the bound (16,384 at most), so closing gaps always reaches it.
+inline constexpr std::size_t kMaxThinFeatureSpans = 1u << 16;
 std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp);
 
 }  // namespace eclair
