@@ -56,6 +56,7 @@ TEST(ThinFeatures, AHandProjectedPoleListsTheTwoColumnsAroundIt) {
     const std::vector<PixelSpan> spans = thinFeaturePixels(s, wholeImage(100, 100), 2);
     ASSERT_EQ(spans.size(), 12u);
     for (int i = 0; i < 12; ++i) EXPECT_EQ(spans[std::size_t(i)], (PixelSpan{44 + i, 49, 51})) << "span " << i;
+    EXPECT_TRUE(hasThinFeatures(s, 2));
 }
 
 // Every point of a thin cone's or sphere's surface projects into a listed pixel: random thin
@@ -138,19 +139,24 @@ TEST(ThinFeatures, WidePrimitivesAndThoseNotInFrontOfTheEyeListNothing) {
     around.radius = 0.001;                                          // holds the eye
     s.spheres = {big, behind, around};
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
+    EXPECT_FALSE(hasThinFeatures(s, 2));
 }
 
-// A sphere whose film position overflows (its products with the camera axes are infinite) and a
-// wire whose near end projects a billion pixels off the image are left out, with no conversion
-// of an infinite or huge film coordinate to a pixel index (UBSan checks that in the sanitized run).
-TEST(ThinFeatures, FilmPositionsThatOverflowOrLieFarOffTheImageListNothing) {
+// A tiny sphere 10^300 to the side at depth 1, one with a NaN centre (scene validation refuses
+// those; this function must not care) and a wire whose near end projects a billion pixels off
+// the image are left out, with no conversion of a huge or NaN film coordinate to a pixel index
+// (UBSan checks that in the sanitized run).
+TEST(ThinFeatures, FilmPositionsFarOffTheImageOrNotANumberListNothing) {
     Scene s = straightAhead();
-    Sphere far;
-    far.center = {1e308, 1e308, 1e308};
-    far.radius = 1.0;
-    s.spheres.push_back(far);
+    Sphere aside, undefined;
+    aside.center = {-1e300, 0, 1};
+    aside.radius = 1e-6;
+    undefined.center = {std::nan(""), 0, 10};
+    undefined.radius = 1e-6;
+    s.spheres = {aside, undefined};
     s.cones.push_back(pole({1, 0, 1e-9}, {1, 0, 10}, 1e-15));
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
+    EXPECT_FALSE(hasThinFeatures(s, 2));
 }
 
 // A starfield: 200,000 tiny spheres over a 1024 x 1024 image make more spans than the Vulkan
@@ -194,6 +200,8 @@ TEST(ThinFeatures, ThinMeansNarrowerThanHalfTheBaseSamplesSpacing) {
     EXPECT_FALSE(thinFeaturePixels(s, wholeImage(100, 100), 1).empty());
     EXPECT_FALSE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 4).empty());
+    EXPECT_TRUE(hasThinFeatures(s, 2));
+    EXPECT_FALSE(hasThinFeatures(s, 4));
 }
 
 // Two poles a pixel apart share their rows' spans; a region keeps the spans' pixels inside it.

@@ -128,41 +128,62 @@ std::vector<PixelSpan> closedGaps(const std::vector<PixelSpan>& spans, int gap) 
     return out;
 }
 
-}  // namespace
-
-std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp) {
-    std::vector<PixelSpan> spans;
-    if (region.width() <= 0 || region.height() <= 0 || baseSpp < 1) return spans;
+// Calls visit(a, b, reach) for each thin primitive of the scene, its film segment a-b (a == b
+// for a sphere) and the distance from it within which a pixel's centre is listed, until visit
+// returns false.
+template <typename Visit>
+void forEachThinPrimitive(const Scene& scene, int baseSpp, Visit&& visit) {
+    if (baseSpp < 1) return;
     const Film film(scene);
     // Half the base samples' spacing (header).
     const double widest = 0.5 / std::sqrt(double(baseSpp));
-    // Spans are merged whenever they outnumber the region's pixels, so that a scene of millions
-    // of tiny spheres holds at most about twice that many at a time.
-    const std::size_t mergeAt = std::max<std::size_t>(1024, std::size_t(region.width()) * std::size_t(region.height()));
-    auto add = [&](const FilmPoint& a, const FilmPoint& b, double radius) {
-        // Film positions far outside the image (or not finite, for coordinates near the double
-        // range) are left out: such a primitive is not in the region.
-        const double bound = 4.0 * double(std::max(scene.width, scene.height)) + 1e6;
+    // Film positions far outside the image (or not finite, for coordinates near the double
+    // range) are left out (header).
+    const double bound = 4.0 * double(std::max(scene.width, scene.height)) + 1e6;
+    auto thin = [&](const FilmPoint& a, const FilmPoint& b, double radius) {
         for (double v : {a.x, a.y, b.x, b.y}) {
-            if (!(std::abs(v) < bound)) return;
+            if (!(std::abs(v) < bound)) return true;
         }
-        if (!(2.0 * radius < widest)) return;
-        addCapsule(a, b, radius + kHalfDiagonal, region, spans);
-        if (spans.size() > mergeAt) spans = merged(std::move(spans));
+        return !(2.0 * radius < widest) || visit(a, b, radius + kHalfDiagonal);
     };
     for (const Cone& c : scene.cones) {
         const FilmPoint a = film.project(c.base), b = film.project(c.apex);
         if (!(a.depth > 0.0 && b.depth > 0.0)) continue;
         // Along the axis the film radius r(t) / z(t) is a ratio of linear functions: largest at an end.
-        add(a, b, std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth)));
+        if (!thin(a, b, std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth)))) return;
     }
     for (const Sphere& s : scene.spheres) {
         const FilmPoint centre = film.project(s.center);
-        if (centre.depth > 0.0) add(centre, centre, film.radius(s.radius, centre.depth));
+        if (centre.depth > 0.0 && !thin(centre, centre, film.radius(s.radius, centre.depth))) return;
     }
+}
+
+}  // namespace
+
+std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp) {
+    std::vector<PixelSpan> spans;
+    if (region.width() <= 0 || region.height() <= 0) return spans;
+    // Spans are merged whenever they outnumber the region's pixels, so that a scene of millions
+    // of tiny spheres holds at most about twice that many at a time.
+    const std::size_t mergeAt = std::max<std::size_t>(1024, std::size_t(region.width()) * std::size_t(region.height()));
+    forEachThinPrimitive(scene, baseSpp, [&](const FilmPoint& a, const FilmPoint& b, double reach) {
+        addCapsule(a, b, reach, region, spans);
+        if (spans.size() > mergeAt) spans = merged(std::move(spans));
+        return true;
+    });
     spans = merged(std::move(spans));
     for (int gap = 1; spans.size() > kMaxThinFeatureSpans; gap *= 2) spans = closedGaps(spans, gap);
     return spans;
+}
+
+bool hasThinFeatures(const Scene& scene, int baseSpp) {
+    bool found = false;
+    forEachThinPrimitive(scene, baseSpp, [&](const FilmPoint& a, const FilmPoint& b, double reach) {
+        found = std::max(a.x, b.x) + reach >= 0.0 && std::min(a.x, b.x) - reach <= double(scene.width) &&
+                std::max(a.y, b.y) + reach >= 0.0 && std::min(a.y, b.y) - reach <= double(scene.height);
+        return !found;
+    });
+    return found;
 }
 
 }  // namespace eclair

@@ -78,9 +78,6 @@ FramePlan planFrame(const Scene& scene, const GpuRenderOptions& options, const D
     plan.tile = tileSideFor(options.tileSize, plan.width, plan.height, recordBytes, bindingRange - head);
     plan.spreadGroupRows = options.spreadGroupRows.value_or(cpuDevice);
     plan.covered = plan.cameraHitsFirst ? coveredPixels(scene) : wholeImage(scene.width, scene.height);
-    if (plan.adaptive && scene.render.aa.thinFeatures) {
-        plan.thinPixels = thinFeaturePixels(scene, plan.region, scene.render.aa.baseSpp);
-    }
     return plan;
 }
 

@@ -28,6 +28,7 @@ struct FramePlan {
     bool splitEveryTile = false;   // CameraHitSplit::Always
     PixelWindow covered;           // where cameraHitsFirst: the pixels the scene may cover (coveredPixels)
     std::vector<PixelSpan> thinPixels;  // adaptive: the region's pixels that may show a thin feature
+                                        // (GpuRenderer's setup fills it: thin_features.h)
 };
 
 // The tiles of plan.region, row by row, each plan.tile square or smaller at the region's edges.

@@ -6,6 +6,7 @@
 
 #include "scene/camera_relative.h"
 #include "scene/errors.h"
+#include "scene/thin_features.h"
 #include "vulkan/adaptive_refinement.h"
 #include "vulkan/device_memory.h"
 #include "vulkan/frame_footprint.h"
@@ -90,12 +91,15 @@ RenderResult GpuRenderer::render(const Scene& scene, const GpuRenderOptions& opt
 GpuRenderer::Attempt GpuRenderer::trace(const Scene& scene, const GpuRenderOptions& options) {
     const DeviceInfo& device = context_.info();
     const DeviceMemory memory = deviceMemoryOf(context_, options);
-    const FramePlan plan = planFrame(scene, options, device, memory.limits.bindingRange);
+    FramePlan plan = planFrame(scene, options, device, memory.limits.bindingRange);
     const std::string size = sceneSizeOf(scene);
     // From the counts alone, before the BVH is built: refuse what the device cannot hold.
     const bool surfaceIds = plan.probe || plan.recordTree;  // the probes and the recorded tree name surfaces
     checkFootprint(frameFootprint(recordArraysOf(scene, surfaceIds), plan, memory.limits), memory, size);
     const auto setupStart = Clock::now();
+    if (plan.adaptive && scene.render.aa.thinFeatures) {
+        plan.thinPixels = thinFeaturePixels(scene, plan.region, scene.render.aa.baseSpp);
+    }
     PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
     const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces, options.bvh);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);

@@ -181,9 +181,7 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
             .aaThreshold = toFloat(aa.threshold),
             .loopCanary = gpu::kLoopCanaryIterations,
             .aaStepDivisor = aa.steppedRefinement ? gpu::uint(gpu::kStepDivisor) : 0u,
-            .aaThinFeatures = aa.mode == AaMode::Adaptive && aa.thinFeatures &&
-                                      !thinFeaturePixels(scene, wholeImage(scene.width, scene.height), aa.baseSpp).empty()
-                                  ? 1u : 0u};
+            .aaThinFeatures = aa.mode == AaMode::Adaptive && aa.thinFeatures && hasThinFeatures(scene, aa.baseSpp) ? 1u : 0u};
 }
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
