@@ -7,12 +7,13 @@
 // standard error of its mean exceeds half the threshold in some sRGB channel.
 //   kDetectBase, over every pixel: list a pixel when it is uncertain, its samples' hashes
 //     differ, it disagrees with one of its 8 neighbours (both sides of an edge), or it may show
-//     a thin feature (the host marks those in pixelLevels: render_limits.h, kThinFeatureSpp). Each
-//     workgroup is one block of the image grid (render_limits.h): when it lists at least
+//     a thin feature (the host marks those in pixelLevels: render_limits.h, kThinFeatureSpp).
+//     Each workgroup is one block of the image grid (render_limits.h): when it lists at least
 //     kDenseBlockListed pixels (and tile.denseSpp is not 0), every pixel of it is marked dense
 //     and listed; a dense pixel is refined as any other but to tile.denseSpp samples at most.
 //   kDetectPropagate, over the pixels just refined: list a pixel again while it is uncertain
-//     (a thin feature's pixel: also while below kThinFeatureSpp) and below the next level's target (a dense pixel's: tile.denseSpp at most; its own error
+//     (a thin feature's pixel: also while below kThinFeatureSpp) and below the next level's
+//     target (a dense pixel's: tile.denseSpp at most; its own error
 //     decides how far it goes), and list the neighbours it now disagrees with that were never
 //     refined, or, when its own samples' hashes differ, that were refined at an earlier level
 //     (propagation finds what the base samples missed; the sweep-up levels bring those to max_spp).

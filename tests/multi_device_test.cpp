@@ -15,30 +15,38 @@
 namespace eclair {
 namespace {
 
-// 150 rows: three bands of kDeviceBandRows, shared between two devices; adaptive (halos).
+// 150 rows: three bands of kDeviceBandRows, shared between two devices; adaptive (halos). The
+// showcase and the thin poles (thin features): the image bit for bit, and the camera rays, dense
+// blocks and thin-feature pixels the sums of the three bands' (the dense blocks were once left
+// out of the total).
 TEST(MultiDevice, TwoLogicalDevicesOnLavapipeRenderTheSingleDeviceImage) {
     ECLAIR_REQUIRE_VULKAN_OR_SKIP();
-    Scene s = loadScene(test::sourcePath("scenes/showcase.json"));
-    s.width = 40;
-    s.height = 150;
-    s.render.aa.mode = AaMode::Adaptive;
     VulkanContext second(ContextOptions{.device = "llvmpipe", .validation = true});
-    const RenderResult both = renderOnDevices({test::vulkanContext(), &second}, s, {});
-    const RenderResult one = GpuRenderer(*test::vulkanContext()).render(s);
-    for (VulkanContext* c : {test::vulkanContext(), &second}) {
-        for (const std::string& m : c->takeValidationMessages()) ADD_FAILURE() << m;
-    }
-    ASSERT_EQ(both.image.pixels.size(), one.image.pixels.size());
-    EXPECT_EQ(std::memcmp(both.image.pixels.data(), one.image.pixels.data(), one.image.pixels.size() * sizeof(glm::vec3)), 0);
-    EXPECT_EQ(both.rays.camera, [&] {
-        std::uint64_t camera = 0;  // each band's base pass includes its halo rows
-        for (int k = 1; k <= 3; ++k) {
-            const PixelWindow band = tilePieceWindow(k, 3, s.width, s.height);
-            camera += GpuRenderer(second).render(s, {.window = band}).rays.camera;
+    for (const char* file : {"scenes/showcase.json", "scenes/aa/thin_poles.json"}) {
+        SCOPED_TRACE(file);
+        Scene s = loadScene(test::sourcePath(file));
+        s.width = 40;
+        s.height = 150;
+        s.render.aa.mode = AaMode::Adaptive;
+        const RenderResult both = renderOnDevices({test::vulkanContext(), &second}, s, {});
+        const RenderResult one = GpuRenderer(*test::vulkanContext()).render(s);
+        for (VulkanContext* c : {test::vulkanContext(), &second}) {
+            for (const std::string& m : c->takeValidationMessages()) ADD_FAILURE() << m;
         }
-        return camera;
-    }());
-    EXPECT_EQ(both.device, one.device + " + " + second.info().name);
+        ASSERT_EQ(both.image.pixels.size(), one.image.pixels.size());
+        EXPECT_EQ(std::memcmp(both.image.pixels.data(), one.image.pixels.data(), one.image.pixels.size() * sizeof(glm::vec3)), 0);
+        std::uint64_t camera = 0, dense = 0, thin = 0;  // each band's passes include its halo rows
+        for (int k = 1; k <= 3; ++k) {
+            const RenderResult band = GpuRenderer(second).render(s, {.window = tilePieceWindow(k, 3, s.width, s.height)});
+            camera += band.rays.camera;
+            dense += band.adaptiveDenseBlocks;
+            thin += band.adaptiveThinFeaturePixels;
+        }
+        EXPECT_EQ(both.rays.camera, camera);
+        EXPECT_EQ(both.adaptiveDenseBlocks, dense);
+        EXPECT_EQ(both.adaptiveThinFeaturePixels, thin);
+        EXPECT_EQ(both.device, one.device + " + " + second.info().name);
+    }
 }
 
 class Devices : public test::ScratchFolderTest {};
