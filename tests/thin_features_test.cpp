@@ -125,6 +125,52 @@ TEST(ThinFeatures, EveryPixelAThinSurfaceProjectsIntoIsListed) {
     EXPECT_GT(checked, 100000) << "most surface points are in the image";
 }
 
+// Off the view axis the film stretches a sphere's silhouette by 1 / cos theta (at the corners of
+// a 100-degree view, 2.2 times): tiny spheres towards a wide view's corners, each at most 0.31 px
+// across there, have every pixel their surface projects into listed. Planted, a radius bound
+// without that stretch fails it.
+TEST(ThinFeatures, ThinSpheresTowardsAWideViewsCornersAreListedWhereTheyShow) {
+    const std::uint32_t seed = std::random_device{}();
+    std::cout << "[ seed     ] " << seed << "\n";
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Scene s;
+    s.camera = Camera{{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, 100.0};
+    s.width = 160;
+    s.height = 120;
+    const CameraBasis camera = cameraBasis(s.camera, s.width, s.height);
+    for (int i = 0; i < 400; ++i) {
+        // Film position (sx, sy) in [-1, 1] with |sx| or |sy| above 0.8, depth 2.
+        double sx = unit(rng), sy = unit(rng);
+        (i % 2 ? sx : sy) = (unit(rng) < 0 ? -1.0 : 1.0) * (0.8 + 0.2 * std::abs(unit(rng)));
+        const Vec3 direction = camera.w + camera.tanHalfFov * (sx * camera.aspect * camera.u + sy * camera.v);
+        Sphere sphere;
+        sphere.center = 2.0 * direction;
+        sphere.radius = 0.0028;  // on the axis at depth 2: 0.14 px across
+        s.spheres.push_back(sphere);
+    }
+    const std::set<std::pair<int, int>> listed = pixelsOf(thinFeaturePixels(s, wholeImage(s.width, s.height), 2));
+    int checked = 0;
+    for (const Sphere& sphere : s.spheres) {
+        for (int a = 0; a < 48; ++a) {
+            const double theta = std::numbers::pi * (a + 0.5) / 48.0;
+            for (int b = 0; b < 48; ++b) {
+                const double phi = 2.0 * std::numbers::pi * b / 48.0;
+                const Vec3 p = sphere.center + sphere.radius * Vec3{std::sin(theta) * std::cos(phi), std::cos(theta),
+                                                                    std::sin(theta) * std::sin(phi)};
+                const double z = glm::dot(p, camera.w);
+                const double fx = (glm::dot(p, camera.u) / (z * camera.tanHalfFov) / camera.aspect + 1.0) * 0.5 * s.width;
+                const double fy = (1.0 - glm::dot(p, camera.v) / (z * camera.tanHalfFov)) * 0.5 * s.height;
+                if (fx < 0 || fy < 0 || fx >= s.width || fy >= s.height) continue;
+                ++checked;
+                ASSERT_TRUE(listed.count({int(fx), int(fy)})) << "a sphere's surface projects into pixel (" << int(fx) << ", "
+                                                               << int(fy) << "), not listed (seed " << seed << ")";
+            }
+        }
+    }
+    EXPECT_GT(checked, 400000);
+}
+
 TEST(ThinFeatures, WidePrimitivesAndThoseNotInFrontOfTheEyeListNothing) {
     Scene s = straightAhead();
     s.cones.push_back(pole({0, -1, 10}, {0, 1, 10}, 0.2));         // 2 px wide

@@ -12,9 +12,10 @@ namespace {
 
 constexpr double kHalfDiagonal = 0.70710678118654757;  // of a pixel, in pixels
 
-// A point's film position in pixels and its depth along the view; depth <= 0 behind the eye.
+// A point's film position in pixels, its depth along the view (<= 0 behind the eye) and 1 / cos
+// of its angle to the view axis.
 struct FilmPoint {
-    double x = 0.0, y = 0.0, depth = 0.0;
+    double x = 0.0, y = 0.0, depth = 0.0, secant = 1.0;
 };
 
 class Film {
@@ -28,15 +29,20 @@ public:
         const Vec3 d = p - eye_;
         const double z = glm::dot(d, camera_.w);
         if (!(z > 0.0)) return {0.0, 0.0, z};
-        const double sx = glm::dot(d, camera_.u) / (z * camera_.tanHalfFov);
-        const double sy = glm::dot(d, camera_.v) / (z * camera_.tanHalfFov);
-        return {(sx / camera_.aspect + 1.0) * 0.5 * camera_.width, (1.0 - sy) * 0.5 * camera_.height, z};
+        const double tx = glm::dot(d, camera_.u) / z, ty = glm::dot(d, camera_.v) / z;  // tangents
+        const double sx = tx / camera_.tanHalfFov, sy = ty / camera_.tanHalfFov;
+        return {(sx / camera_.aspect + 1.0) * 0.5 * camera_.width, (1.0 - sy) * 0.5 * camera_.height, z,
+                std::sqrt(1.0 + tx * tx + ty * ty)};
     }
 
-    // The film radius, in pixels, of a ball of radius r whose centre is at depth z: its
-    // silhouette's half angle is asin(r / distance) and distance >= z, so r / (z - r) bounds the
-    // tangent near the view axis.
-    double radius(double r, double z) const { return z > r ? pixelsPerUnit_ * r / (z - r) : INFINITY; }
+    // The film radius, in pixels, of a ball of radius r centred at depth z and angle theta off
+    // the view axis (secant = 1 / cos theta), bounded: its silhouette's half angle is
+    // asin(r / distance), under r / (z - r) as the distance is at least z; the film stretches
+    // it by 1 / cos theta across (tangentially) and 1 / cos^2 theta along the radius, where the
+    // distance is z / cos theta: r / (z - r) / cos theta in all.
+    double radius(double r, double z, double secant) const {
+        return z > r ? pixelsPerUnit_ * r / (z - r) * secant : INFINITY;
+    }
 
 private:
     CameraBasis camera_;
@@ -149,12 +155,14 @@ void forEachThinPrimitive(const Scene& scene, int baseSpp, Visit&& visit) {
     for (const Cone& c : scene.cones) {
         const FilmPoint a = film.project(c.base), b = film.project(c.apex);
         if (!(a.depth > 0.0 && b.depth > 0.0)) continue;
-        // Along the axis the film radius r(t) / z(t) is a ratio of linear functions: largest at an end.
-        if (!thin(a, b, std::max(film.radius(c.baseRadius, a.depth), film.radius(c.apexRadius, b.depth)))) return;
+        // Along the axis r(t) / (z(t) - r(t)) is a ratio of linear functions and the secant's
+        // square 1 + |tangents|^2 is convex: each largest at an end.
+        const double secant = std::max(a.secant, b.secant);
+        if (!thin(a, b, std::max(film.radius(c.baseRadius, a.depth, secant), film.radius(c.apexRadius, b.depth, secant)))) return;
     }
     for (const Sphere& s : scene.spheres) {
         const FilmPoint centre = film.project(s.center);
-        if (centre.depth > 0.0 && !thin(centre, centre, film.radius(s.radius, centre.depth))) return;
+        if (centre.depth > 0.0 && !thin(centre, centre, film.radius(s.radius, centre.depth, centre.secant))) return;
     }
 }
 

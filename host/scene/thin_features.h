@@ -14,7 +14,8 @@
 // more camera rays for an RMSE 1 % higher; docs/antialiasing.md, "Thin features"). Its pixels
 // are those whose centre lies within its projected radius plus half a pixel's diagonal of its
 // projected axis (a segment; a sphere's centre), so every pixel whose square its silhouette
-// crosses is among them. What the camera sees
+// crosses is among them; the projected radius is bounded off the view axis too, where the film
+// stretches a silhouette by 1 / cos of its angle to the axis. What the camera sees
 // only in a mirror or through glass, triangles (a mesh's small triangles tile a surface), and
 // primitives not wholly in front of the eye or reaching a million pixels off the image are not
 // listed.
