@@ -13,8 +13,8 @@
 #include "cpu/cpu_renderer.h"
 #include "scene/antialiasing.h"
 #include "scene/pixel_sampler.h"
-#include "scene/thin_features.h"
 #include "scene/srgb.h"
+#include "scene/thin_features.h"
 
 namespace eclair {
 namespace {
@@ -170,6 +170,9 @@ void CpuRenderer::renderUniform(RenderResult& result, const RenderProgressCallba
 // Stepped refinement (render_limits.h): a pixel listed again after a level of its own whose
 // samples agree (one ray tree, standard error at most threshold / kStepDivisor) is refined to
 // twice its samples in that level.
+// Thin features (thin_features.h, render_limits.h): the pixels that may show a primitive
+// narrower than half the base samples' spacing are listed after the base pass, and again after
+// each level while they have fewer than kThinFeatureSpp samples.
 void CpuRenderer::renderAdaptive(RenderResult& result, const RenderProgressCallback& progress, LayerSums* sums) const {
     const Antialiasing& aa = scene_.render.aa;
     const int w = scene_.width, h = scene_.height;
