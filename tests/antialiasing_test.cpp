@@ -502,6 +502,31 @@ TEST(SamplingParity, AdaptiveVulkanMatchesTheCpuReference) {
     EXPECT_TRUE(c.passes({})) << c.summary();
 }
 
+// Thin features on both backends, for each base: the thin poles at 96 x 72 (poles and wires under
+// a quarter of a pixel: thin for bases 1, 2 and 4 alike, 257 pixels) list the same pixels, refine
+// them as far (camera rays within 0.5 %, as the showcase's; equal in session 17) and give the
+// same image.
+TEST(SamplingParity, ThinFeaturesRefineAlikeOnBothBackendsForEveryBase) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    Scene s = loadScene(test::sourcePath("scenes/aa/thin_poles.json"));
+    s.width = 96;
+    s.height = 72;
+    s = withAa(s, AaMode::Adaptive);
+    for (int base : {1, 2, 4}) {
+        SCOPED_TRACE("base " + std::to_string(base));
+        s.render.aa.baseSpp = base;
+        const RenderResult gpu = test::renderWith(Backend::Vulkan, s), cpu = test::renderWith(Backend::Cpu, s);
+        std::cout << "[ parity   ] thin poles, base " << base << ": " << cpu.adaptiveThinFeaturePixels
+                  << " thin-feature pixels; camera rays " << gpu.rays.camera << " vs " << cpu.rays.camera << "\n";
+        EXPECT_GT(cpu.adaptiveThinFeaturePixels, 0u);
+        EXPECT_EQ(gpu.adaptiveThinFeaturePixels, cpu.adaptiveThinFeaturePixels);
+        const double gpuCamera = double(gpu.rays.camera), cpuCamera = double(cpu.rays.camera);
+        EXPECT_LE(std::abs(gpuCamera - cpuCamera), 0.005 * cpuCamera) << gpuCamera << " vs " << cpuCamera << " camera rays";
+        ImageComparison c = compareImages(gpu.image, cpu.image);
+        EXPECT_TRUE(c.passes({})) << c.summary();
+    }
+}
+
 // The refinement's dispatches: a pixel at the base 2 fills the lanes of [2, 4) and [4, 8) (windows
 // aligned to 8 gave it [0, 8) with two lanes idle), one at 8 starts [8, 16); odd bases and one
 // lane a pixel cover every index once, in order.
