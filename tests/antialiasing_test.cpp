@@ -411,7 +411,7 @@ TEST_P(Sampling, DefaultAdaptiveIsNoWorseThanUniform16OnThinPoles) {
     expectDefaultNoWorseThanUniform16(s, reference);
 }
 
-// The same at 96 x 72, where the poles and wires are 0.1-0.3 px wide and two base samples miss
+// The same at 96 x 72, where the poles and wires are 0.10-0.18 px wide and two base samples miss
 // them in most of their pixels, and in their neighbours' too: without thin features
 // (thin_features.h) the default lost to uniform 16 here (session 16: RMSE 0.00475 against
 // 0.00427, largest difference 0.088 against 0.082, against 256-spp renders), the wires' pixels

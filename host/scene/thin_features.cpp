@@ -158,7 +158,8 @@ void forEachThinPrimitive(const Scene& scene, int baseSpp, Visit&& visit) {
         // Along the axis r(t) / (z(t) - r(t)) is a ratio of linear functions and the secant's
         // square 1 + |tangents|^2 is convex: each largest at an end.
         const double secant = std::max(a.secant, b.secant);
-        if (!thin(a, b, std::max(film.radius(c.baseRadius, a.depth, secant), film.radius(c.apexRadius, b.depth, secant)))) return;
+        const double radius = std::max(film.radius(c.baseRadius, a.depth, secant), film.radius(c.apexRadius, b.depth, secant));
+        if (!thin(a, b, radius)) return;
     }
     for (const Sphere& s : scene.spheres) {
         const FilmPoint centre = film.project(s.center);
