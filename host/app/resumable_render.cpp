@@ -88,17 +88,11 @@ RenderResult renderResumable(const ResumableRender& job,
             m.set("eclair.device", job.device);
             setPiecePosition(m, {job.width, job.height, band});
             writePiece(path, r.image, m);
-            total.rays += r.rays;
+            addBandCounts(total, r);
             sofar.samples += r.rays.camera;
             sofar.rays += r.rays.total();
-            total.setupSeconds += r.setupSeconds;
             total.renderSeconds += r.renderSeconds;
             total.device = r.device;
-            total.bvh = r.bvh;
-            total.adaptiveLevelPixels.resize(std::max(total.adaptiveLevelPixels.size(), r.adaptiveLevelPixels.size()));
-            for (std::size_t i = 0; i < r.adaptiveLevelPixels.size(); ++i) total.adaptiveLevelPixels[i] += r.adaptiveLevelPixels[i];
-            total.adaptiveDenseBlocks += r.adaptiveDenseBlocks;
-            total.adaptiveThinFeaturePixels += r.adaptiveThinFeaturePixels;
             pixels = std::move(r.image);
             if (job.stopAfterBands > 0 && ++written == job.stopAfterBands) {
                 std::signal(SIGINT, SIG_DFL);  // as in a terminal, even where the parent ignores it

@@ -1,6 +1,7 @@
 // render_result.h — what a backend returns: the image and what it cost.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <cstdint>
@@ -91,5 +92,19 @@ struct RenderResult {
     std::vector<LayerValues> layers;        // the layers asked for (render_layers.h), in that order
     std::optional<RayNode> rayTree;         // Vulkan with GpuRenderOptions::recordTree: the shader's tree
 };
+
+// Adds a band's (a piece of one render: resumable bands, --devices) counts to the render's
+// total: rays, setup time, node visits, the adaptive levels' pixels, dense blocks and
+// thin-feature pixels; the tree is the band's. Each band's counts include its halo's.
+inline void addBandCounts(RenderResult& total, const RenderResult& band) {
+    total.rays += band.rays;
+    total.setupSeconds += band.setupSeconds;
+    total.bvh = band.bvh;
+    total.bvhNodeVisits += band.bvhNodeVisits;
+    total.adaptiveLevelPixels.resize(std::max(total.adaptiveLevelPixels.size(), band.adaptiveLevelPixels.size()));
+    for (std::size_t i = 0; i < band.adaptiveLevelPixels.size(); ++i) total.adaptiveLevelPixels[i] += band.adaptiveLevelPixels[i];
+    total.adaptiveDenseBlocks += band.adaptiveDenseBlocks;
+    total.adaptiveThinFeaturePixels += band.adaptiveThinFeaturePixels;
+}
 
 }  // namespace eclair

@@ -42,14 +42,7 @@ RenderResult renderOnDevices(const std::vector<VulkanContext*>& contexts, const 
                         total.image.at(x - window.x0, y - window.y0) = r.image.at(x - band.x0, y - band.y0);
                     }
                 }
-                total.rays += r.rays;
-                total.setupSeconds += r.setupSeconds;
-                total.bvh = r.bvh;
-                total.bvhNodeVisits += r.bvhNodeVisits;
-                total.adaptiveLevelPixels.resize(std::max(total.adaptiveLevelPixels.size(), r.adaptiveLevelPixels.size()));
-                for (std::size_t i = 0; i < r.adaptiveLevelPixels.size(); ++i) total.adaptiveLevelPixels[i] += r.adaptiveLevelPixels[i];
-                total.adaptiveDenseBlocks += r.adaptiveDenseBlocks;
-                total.adaptiveThinFeaturePixels += r.adaptiveThinFeaturePixels;
+                addBandCounts(total, r);
                 ++bandsDone;
                 if (options.progress) {
                     options.progress(RenderProgress{.pass = 0,
