@@ -1,5 +1,5 @@
-// camera_basis_test.cpp — the camera's frame and the film-to-direction rule that the CPU
-// reference, the Vulkan packer and the stability probes share.
+// camera_basis_test.cpp — the camera's frame and the film-to-direction rule (and its inverse,
+// film) that the CPU reference, the Vulkan packer and the stability probes share.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -45,6 +45,23 @@ TEST(CameraBasis, FilmEdgesSpanTheFieldOfView) {
     // Film x grows to the right (u), film y downwards (-v).
     EXPECT_GT(glm::dot(b.direction(160, 45) - b.direction(0, 45), b.u), 0.0);
     EXPECT_LT(glm::dot(b.direction(80, 90) - b.direction(80, 0), b.v), 0.0);
+}
+
+// film inverts direction: film positions across and beyond the image come back to within 1e-9 px
+// from any distance along their ray; behind the eye the depth is negative.
+TEST(CameraBasis, FilmInvertsDirection) {
+    const CameraBasis b = cameraBasis(kTilted, 160, 90);
+    for (double fx : {-40.0, 0.0, 0.25, 80.0, 159.5, 200.0}) {
+        for (double fy : {-10.0, 0.0, 45.0, 89.75, 120.0}) {
+            for (double distance : {1e-3, 1.0, 1e4}) {
+                const CameraBasis::FilmPoint f = b.film(distance * b.direction(fx, fy));
+                EXPECT_NEAR(f.x, fx, 1e-9) << fx << ", " << fy;
+                EXPECT_NEAR(f.y, fy, 1e-9) << fx << ", " << fy;
+                EXPECT_NEAR(f.depth, distance * glm::dot(b.direction(fx, fy), b.w), 1e-12 * distance);
+            }
+            EXPECT_LT(b.film(-b.direction(fx, fy)).depth, 0.0);
+        }
+    }
 }
 
 // The reference traces the basis's directions: a small emitting sphere centred on the basis's ray

@@ -61,7 +61,7 @@ TEST(ThinFeatures, AHandProjectedPoleListsTheTwoColumnsAroundIt) {
 
 // Every point of a thin cone's or sphere's surface projects into a listed pixel: random thin
 // primitives in front of a tilted camera, each surface sampled on a grid of 64 x 48 points, each
-// point's film position checked against CameraBasis::direction.
+// point's film position (CameraBasis::film) checked against CameraBasis::direction.
 TEST(ThinFeatures, EveryPixelAThinSurfaceProjectsIntoIsListed) {
     const std::uint32_t seed = std::random_device{}();
     std::cout << "[ seed     ] " << seed << "\n";
@@ -89,10 +89,8 @@ TEST(ThinFeatures, EveryPixelAThinSurfaceProjectsIntoIsListed) {
     int checked = 0;
     auto check = [&](const Vec3& p, const std::string& what) {
         const Vec3 d = p - s.camera.from;
-        const double z = glm::dot(d, camera.w);
+        const auto [fx, fy, z] = camera.film(d);
         ASSERT_GT(z, 0.0) << what;
-        const double fx = (glm::dot(d, camera.u) / (z * camera.tanHalfFov) / camera.aspect + 1.0) * 0.5 * s.width;
-        const double fy = (1.0 - glm::dot(d, camera.v) / (z * camera.tanHalfFov)) * 0.5 * s.height;
         ASSERT_LT(glm::length(camera.direction(fx, fy) - glm::normalize(d)), 1e-9) << what << ": film position inverted";
         if (fx < 0 || fy < 0 || fx >= s.width || fy >= s.height) return;
         ++checked;
@@ -158,9 +156,7 @@ TEST(ThinFeatures, ThinSpheresTowardsAWideViewsCornersAreListedWhereTheyShow) {
                 const double phi = 2.0 * std::numbers::pi * b / 48.0;
                 const Vec3 p = sphere.center + sphere.radius * Vec3{std::sin(theta) * std::cos(phi), std::cos(theta),
                                                                     std::sin(theta) * std::sin(phi)};
-                const double z = glm::dot(p, camera.w);
-                const double fx = (glm::dot(p, camera.u) / (z * camera.tanHalfFov) / camera.aspect + 1.0) * 0.5 * s.width;
-                const double fy = (1.0 - glm::dot(p, camera.v) / (z * camera.tanHalfFov)) * 0.5 * s.height;
+                const auto [fx, fy, z] = camera.film(p);  // the eye at the origin
                 if (fx < 0 || fy < 0 || fx >= s.width || fy >= s.height) continue;
                 ++checked;
                 ASSERT_TRUE(listed.count({int(fx), int(fy)})) << "a sphere's surface projects into pixel (" << int(fx) << ", "
@@ -230,10 +226,7 @@ TEST(ThinFeatures, ManySpansCloseTheirGapsAndKeepEveryPixel) {
     }
     const CameraBasis camera = cameraBasis(s.camera, s.width, s.height);
     for (const Sphere& star : s.spheres) {
-        const Vec3 d = star.center - s.camera.from;
-        const double z = glm::dot(d, camera.w);
-        const double fx = (glm::dot(d, camera.u) / (z * camera.tanHalfFov) / camera.aspect + 1.0) * 0.5 * s.width;
-        const double fy = (1.0 - glm::dot(d, camera.v) / (z * camera.tanHalfFov)) * 0.5 * s.height;
+        const auto [fx, fy, z] = camera.film(star.center - s.camera.from);
         ASSERT_TRUE(listed[std::size_t(fy)][std::size_t(fx)]) << "the star at film (" << fx << ", " << fy << ")";
     }
 }

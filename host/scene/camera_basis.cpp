@@ -25,4 +25,11 @@ Vec3 CameraBasis::direction(double fx, double fy) const {
     return glm::normalize(w + tanHalfFov * (sx * u + sy * v));
 }
 
+CameraBasis::FilmPoint CameraBasis::film(const Vec3& d) const {
+    const double z = glm::dot(d, w);
+    if (!(z > 0.0)) return {0.0, 0.0, z};
+    const double sx = glm::dot(d, u) / (z * tanHalfFov), sy = glm::dot(d, v) / (z * tanHalfFov);
+    return {(sx / aspect + 1.0) * 0.5 * width, (1.0 - sy) * 0.5 * height, z};
+}
+
 }  // namespace eclair

@@ -18,6 +18,13 @@ struct CameraBasis {
     // The unit direction through film position (fx, fy), in pixels from the image's top-left
     // corner: w + tanHalfFov (sx u + sy v), sx = (2 fx / width - 1) aspect, sy = 1 - 2 fy / height.
     Vec3 direction(double fx, double fy) const;
+
+    // The inverse: the film position (x, y, in pixels) of the ray from the eye along d, and d's
+    // depth along w. x and y mean something only where depth > 0 (in front of the eye).
+    struct FilmPoint {
+        double x = 0.0, y = 0.0, depth = 0.0;
+    };
+    FilmPoint film(const Vec3& d) const;
 };
 
 CameraBasis cameraBasis(const Camera& camera, int width, int height);

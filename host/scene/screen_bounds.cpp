@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/geometric.hpp>
-
 namespace eclair {
 
 PixelWindow projectedPixels(const Aabb& box, const CameraBasis& camera, const Vec3& eye) {
@@ -14,16 +12,10 @@ PixelWindow projectedPixels(const Aabb& box, const CameraBasis& camera, const Ve
     for (int corner = 0; corner < 8; ++corner) {
         const Vec3 p{corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
                      corner & 4 ? box.max.z : box.min.z};
-        const Vec3 d = p - eye;
-        const double z = glm::dot(d, camera.w);
-        if (!(z > 0.0)) return wholeImage(width, height);  // behind the eye or on its plane
-        // CameraBasis::direction's film position of the ray through p, inverted.
-        const double sx = glm::dot(d, camera.u) / (z * camera.tanHalfFov);
-        const double sy = glm::dot(d, camera.v) / (z * camera.tanHalfFov);
-        const double fx = (sx / camera.aspect + 1.0) * 0.5 * camera.width;
-        const double fy = (1.0 - sy) * 0.5 * camera.height;
-        fx0 = std::min(fx0, fx), fx1 = std::max(fx1, fx);
-        fy0 = std::min(fy0, fy), fy1 = std::max(fy1, fy);
+        const CameraBasis::FilmPoint f = camera.film(p - eye);
+        if (!(f.depth > 0.0)) return wholeImage(width, height);  // behind the eye or on its plane
+        fx0 = std::min(fx0, f.x), fx1 = std::max(fx1, f.x);
+        fy0 = std::min(fy0, f.y), fy1 = std::max(fy1, f.y);
     }
     if (!std::isfinite(fx0 + fx1 + fy0 + fy1)) return wholeImage(width, height);
     auto pixel = [](double f, int limit) { return int(std::clamp(std::floor(f), -2.0, double(limit) + 2.0)); };

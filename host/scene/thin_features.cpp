@@ -24,15 +24,11 @@ public:
         : camera_(cameraBasis(scene.camera, scene.width, scene.height)), eye_(scene.camera.from),
           pixelsPerUnit_(0.5 * double(scene.height) / camera_.tanHalfFov) {}
 
-    // CameraBasis::direction's film position, inverted (as screen_bounds.cpp).
+    // CameraBasis::film of the point, and its secant |d| / depth.
     FilmPoint project(const Vec3& p) const {
         const Vec3 d = p - eye_;
-        const double z = glm::dot(d, camera_.w);
-        if (!(z > 0.0)) return {0.0, 0.0, z};
-        const double tx = glm::dot(d, camera_.u) / z, ty = glm::dot(d, camera_.v) / z;  // tangents
-        const double sx = tx / camera_.tanHalfFov, sy = ty / camera_.tanHalfFov;
-        return {(sx / camera_.aspect + 1.0) * 0.5 * camera_.width, (1.0 - sy) * 0.5 * camera_.height, z,
-                std::sqrt(1.0 + tx * tx + ty * ty)};
+        const CameraBasis::FilmPoint f = camera_.film(d);
+        return {f.x, f.y, f.depth, f.depth > 0.0 ? glm::length(d) / f.depth : 1.0};
     }
 
     // The film radius, in pixels, of a ball of radius r centred at depth z and angle theta off
