@@ -101,14 +101,12 @@ void addCapsule(const FilmPoint& a, const FilmPoint& b, double reach, const Pixe
     }
 }
 
-// Sorted by row and column, overlapping and touching spans of a row merged.
-std::vector<PixelSpan> merged(std::vector<PixelSpan> spans) {
-    std::sort(spans.begin(), spans.end(), [](const PixelSpan& p, const PixelSpan& q) {
-        return p.y != q.y ? p.y < q.y : p.x0 < q.x0;
-    });
+// Spans sorted by row and column, with the gaps of `gap` pixels or fewer between spans of a row
+// closed (their pixels listed too): 0 merges only overlapping and touching spans.
+std::vector<PixelSpan> closedGaps(const std::vector<PixelSpan>& spans, int gap) {
     std::vector<PixelSpan> out;
     for (const PixelSpan& s : spans) {
-        if (!out.empty() && out.back().y == s.y && s.x0 <= out.back().x1) {
+        if (!out.empty() && out.back().y == s.y && s.x0 - out.back().x1 <= gap) {
             out.back().x1 = std::max(out.back().x1, s.x1);
         } else {
             out.push_back(s);
@@ -117,17 +115,12 @@ std::vector<PixelSpan> merged(std::vector<PixelSpan> spans) {
     return out;
 }
 
-// Gaps of `gap` pixels or fewer between spans of a row closed (their pixels listed too).
-std::vector<PixelSpan> closedGaps(const std::vector<PixelSpan>& spans, int gap) {
-    std::vector<PixelSpan> out;
-    for (const PixelSpan& s : spans) {
-        if (!out.empty() && out.back().y == s.y && s.x0 - out.back().x1 <= gap) {
-            out.back().x1 = s.x1;
-        } else {
-            out.push_back(s);
-        }
-    }
-    return out;
+// Sorted by row and column, overlapping and touching spans of a row merged.
+std::vector<PixelSpan> merged(std::vector<PixelSpan> spans) {
+    std::sort(spans.begin(), spans.end(), [](const PixelSpan& p, const PixelSpan& q) {
+        return p.y != q.y ? p.y < q.y : p.x0 < q.x0;
+    });
+    return closedGaps(spans, 0);
 }
 
 // Calls visit(a, b, reach) for each thin primitive of the scene, its film segment a-b (a == b
