@@ -18,6 +18,7 @@ add_executable(eclair_tests
     gpu_bench_test.cpp
     gpu_layout_test.cpp
     illumination_test.cpp
+    lavapipe_threads_test.cpp
     layering_test.cpp
     image_compare_test.cpp
     image_file_test.cpp

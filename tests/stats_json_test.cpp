@@ -119,7 +119,12 @@ TEST_F(StatsJson, KeysAndTypesAreTheDocumentedSchemaOnBothBackends) {
         }
         if (device["backend"] == "vulkan") {
             EXPECT_TRUE(device["driver"].is_string());
-            EXPECT_TRUE(device["threads"].is_null());
+            // lavapipe's workers (ctest sets LP_NUM_THREADS=2); null for any other device.
+            if (device["driver"].get<std::string>().find("llvmpipe") != std::string::npos) {
+                EXPECT_TRUE(device["threads"].is_number_unsigned());
+            } else {
+                EXPECT_TRUE(device["threads"].is_null());
+            }
         }
         for (const char* time : {"load", "setup", "render", "write", "total"}) {
             EXPECT_GE(stats["times_seconds"][time].get<double>(), 0.0) << time;

@@ -23,6 +23,7 @@ int listDevices() {
                   << "     type " << d.typeName() << ", Vulkan " << d.apiVersionString()
                   << ", driver " << d.driver << "\n"
                   << "     uuid " << d.uuidString() << (d.compute ? "" : ", no compute queue") << "\n";
+        if (d.workerThreads) std::cout << "     " << *d.workerThreads << " worker threads (LP_NUM_THREADS)\n";
     }
     std::size_t chosen = chooseDevice(devices, "");
     std::cout << "Default device: " << chosen << " (" << devices[chosen].name << ")\n";

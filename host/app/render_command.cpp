@@ -70,6 +70,7 @@ public:
             device_.type = info.typeName();
             device_.apiVersion = info.apiVersionString();
             device_.driver = info.driver;
+            device_.threads = info.workerThreads;
         }
     }
 

@@ -3,6 +3,7 @@
 // the JSON statistics alike.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "app/cli_options.h"
@@ -17,7 +18,7 @@ struct RenderDevice {
     std::string type;        // "discrete GPU", ..., "CPU" (Vulkan); "CPU reference"
     std::string apiVersion;  // Vulkan only
     std::string driver;      // Vulkan only
-    unsigned threads = 0;    // CPU reference only
+    std::optional<unsigned> threads;  // the CPU reference's; lavapipe's workers (DeviceInfo::workerThreads)
 };
 
 struct RenderTimes {

@@ -84,7 +84,7 @@ json renderStatsJson(const RenderReport& report) {
                 {"type", d.type},
                 {"api_version", nullIfEmpty(d.apiVersion)},
                 {"driver", nullIfEmpty(d.driver)},
-                {"threads", d.threads ? json(d.threads) : json(nullptr)}};
+                {"threads", d.threads ? json(*d.threads) : json(nullptr)}};
     return {
         {"schema", "eclair-render-stats"},
         {"schema_version", kRenderStatsVersion},

@@ -198,11 +198,12 @@ int runEmbreeBench(const EmbreeBenchOptions& o) {
 
     VulkanContext context({.device = o.device});
     GpuRenderer gpu(context);
-    const char* lpThreads = std::getenv("LP_NUM_THREADS");
-    std::printf("%s%s on %u threads of ours (%s); lavapipe LP_NUM_THREADS=%s\n"
+    const std::string workers = context.info().workerThreads ? std::to_string(*context.info().workerThreads) + " worker threads" : "not lavapipe";
+    std::printf("%s%s on %u threads of ours (%s); lavapipe: %s (LP_NUM_THREADS=%s)\n"
                 "Scene: %s, %zu triangles, %zu point lights; sizes %dx%d and %dx%d; best of %d, alternated\n\n",
                 describeMachineAndDevice(context.info().name, context.info().driver).c_str(), embree.version().c_str(),
-                embree.threads(), "camera rays: COHERENT context flag", lpThreads ? lpThreads : "unset",
+                embree.threads(), "camera rays: COHERENT context flag", workers.c_str(),
+                std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "unset",
                 o.scene.c_str(), loaded.triangles.size(), loaded.pointLights.size(), w, h, 2 * w, 2 * h, o.repeat);
     std::fflush(stdout);
 

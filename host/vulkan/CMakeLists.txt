@@ -18,6 +18,7 @@ add_library(eclair_vulkan STATIC
     gpu_scene.cpp
     kernel_dispatch.cpp
     kernel_specialization.cpp
+    lavapipe_threads.cpp
     multi_device_renderer.cpp
     pipeline_cache.cpp
     pipeline_cache_file.cpp

@@ -5,8 +5,11 @@
 #include <utility>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <thread>
 
 #include "scene/errors.h"
+#include "vulkan/lavapipe_threads.h"
 #include "vulkan/vulkan_check.h"
 
 namespace eclair {
@@ -18,6 +21,7 @@ constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 VkInstance createInstance(const std::vector<const char*>& layers,
                           const std::vector<const char*>& extensions,
                           const void* next) {
+    chooseLavapipeThreads();  // before llvmpipe reads LP_NUM_THREADS (lavapipe_threads.h)
     VkApplicationInfo app{
         .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
         .pApplicationName = "eclair",
@@ -81,6 +85,13 @@ bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
     }, "vkEnumerateDeviceExtensionProperties", name);
 }
 
+// The workers llvmpipe takes where LP_NUM_THREADS is unset: one per hardware thread (none, the
+// dispatching thread alone, on a machine of one), at most LP_MAX_THREADS.
+unsigned unsetLavapipeThreads() {
+    const unsigned hardware = std::thread::hardware_concurrency();
+    return hardware > 1 ? std::min(hardware, kLavapipeMaxThreads) : 0u;
+}
+
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
     VkPhysicalDeviceSubgroupSizeControlProperties sizeControl{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
@@ -119,6 +130,10 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         info.deviceAddresses = addresses.bufferDeviceAddress == VK_TRUE;
         info.memoryBudget = hasDeviceExtension(device, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
         info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
+        if (driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) {
+            info.workerThreads = lavapipeThreads(std::getenv("LP_NUM_THREADS"))
+                                     .value_or(unsetLavapipeThreads());
+        }
         std::copy(std::begin(id.deviceUUID), std::end(id.deviceUUID), info.uuid.begin());
         const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
         info.subgroupAdd = (subgroup.supportedOperations & needed) == needed &&

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct DeviceInfo {
     bool memoryBudget = false;     // VK_EXT_memory_budget: what each heap has left, not just its size
     VkDeviceSize maxAllocationBytes = 0;  // maxMemoryAllocationSize (Vulkan 1.1)
     VkDeviceSize maxBufferBytes = 0;      // the lesser of maxBufferSize (Vulkan 1.3) and maxAllocationBytes
+    std::optional<unsigned> workerThreads;  // lavapipe: the threads it runs compute on (lavapipe_threads.h)
 
     std::string typeName() const;
     std::string uuidString() const;
