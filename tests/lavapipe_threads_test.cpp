@@ -54,7 +54,9 @@ TEST_F(LavapipeThreadsCli, RenderReportsTheWorkersItGaveLavapipe) {
         return nlohmann::json::parse(r.out).at("devices").at(0).at("threads");
     };
     const unsigned hardware = std::thread::hardware_concurrency();
-    if (hardware > 0) EXPECT_EQ(workers("env -u LP_NUM_THREADS"), std::min(2 * hardware, kLavapipeMaxThreads));
+    if (hardware > 0) {
+        EXPECT_EQ(workers("env -u LP_NUM_THREADS"), std::min(2 * hardware, kLavapipeMaxThreads));
+    }
     EXPECT_EQ(workers("LP_NUM_THREADS=3"), 3);
     EXPECT_EQ(workers("LP_NUM_THREADS=0"), 0);
 }

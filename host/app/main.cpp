@@ -10,6 +10,7 @@
 #include "app/explain_command.h"
 #include "app/render_command.h"
 #include "scene/errors.h"
+#include "vulkan/lavapipe_threads.h"
 #include "vulkan/vulkan_context.h"
 
 namespace eclair {
@@ -35,6 +36,7 @@ int listDevices() {
 
 int main(int argc, char** argv) {
     using namespace eclair;
+    chooseLavapipeThreads();  // before any thread starts: setenv is not safe beside one (lavapipe_threads.h)
     try {
         CommandLine cli;
         if (auto exitCode = parseCommandLine(argc, argv, cli)) return *exitCode;

@@ -4,9 +4,11 @@
 
 #include "lab/lab_options.h"
 #include "scene/errors.h"
+#include "vulkan/lavapipe_threads.h"
 
 int main(int argc, char** argv) {
     using namespace eclair;
+    chooseLavapipeThreads();  // before any thread starts: setenv is not safe beside one (lavapipe_threads.h)
     try {
         LabCommandLine cli;
         if (auto exitCode = parseLabCommandLine(argc, argv, cli)) return *exitCode;

@@ -25,8 +25,10 @@ inline constexpr unsigned kLavapipeMaxThreads = 32;  // Mesa 22.3's LP_MAX_THREA
 // kLavapipeWorkersPerThread per hardware thread, at most kLavapipeMaxThreads.
 std::optional<std::string> lavapipeThreadsToSet(const char* current, unsigned hardwareThreads);
 
-// Sets LP_NUM_THREADS as lavapipeThreadsToSet says for this machine, once per process. Called
-// before every Vulkan instance is created (VulkanContext), so before llvmpipe reads it.
+// Sets LP_NUM_THREADS as lavapipeThreadsToSet says for this machine, once per process. eclair and
+// eclair-lab call it first thing in main, before any thread starts (setenv is not safe while
+// another thread may read the environment), and VulkanContext before every instance it creates
+// (for other users of the library), so before llvmpipe reads the variable.
 void chooseLavapipeThreads();
 
 // The worker threads llvmpipe is given by LP_NUM_THREADS's `value` (null: unset), read as llvmpipe
