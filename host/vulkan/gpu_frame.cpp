@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <future>
+#include <memory>
 #include <span>
 
 #include "scene/errors.h"
@@ -140,39 +142,57 @@ std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
     return bindings;
 }
 
+// Creates the pipelines the frame's tiles and passes need (each costs the driver a compile), all
+// at once on threads of their own: on lavapipe a warm start still runs the driver's NIR passes
+// over each kernel (its VkPipelineCache keeps no code), tens of milliseconds each, and
+// vkCreateComputePipelines may be called from several threads (Vulkan's threading rules; each
+// ComputePipeline has its own VkPipelineCache and cache files). The first failure is rethrown
+// once every creation has ended.
 void makePipelines(const VulkanContext& context, const PipelineSpecializations& values, const std::string& cacheDirectory,
                    GpuFrame& f) {
-    const std::vector<VkBuffer> bindings = bindingsOf(f);
     const std::vector<VkDescriptorType> types = kernelBindings(!f.layout.chunked);
-    std::vector<VkBufferView> views;
-    for (const BufferViewHandle& v : f.recordTexels) views.push_back(v.get());
-    auto pipeline = [&](std::span<const std::uint32_t> spirv, const SpecializationValues& specialization) {
-        f.pipelines.push_back(std::make_unique<ComputePipeline>(
-            context, ComputePipelineDesc{.spirv = spirv,
-                                         .bindings = types,
-                                         .pushConstantBytes = sizeof(gpu::TilePush),
-                                         .specialization = specialization,
-                                         .pipelineCacheDirectory = cacheDirectory,
-                                         .freezeSpecialization = values.frozen}));
-        f.pipelines.back()->bindBuffers(bindings);
-        if (!f.layout.chunked) f.pipelines.back()->bindTexelBuffers(views);
-        return f.pipelines.back().get();
+    struct Request {
+        std::span<const std::uint32_t> spirv;
+        SpecializationValues specialization;
+        ComputePipeline** slot;
     };
+    std::vector<Request> requests;
     const std::span<const std::uint32_t> whitted = f.layout.chunked ? whittedChunkedShaderSpirv() : whittedShaderSpirv();
-    // Only the pipelines some tile needs (each costs the driver a compile).
     const std::vector<PixelWindow> tiles = tilesOf(f.plan);
     const auto split = [&](const PixelWindow& t) { return splitsTile(f.plan, t); };
-    if (!std::all_of(tiles.begin(), tiles.end(), split)) f.tracer = pipeline(whitted, values.tracer);
+    if (!std::all_of(tiles.begin(), tiles.end(), split)) requests.push_back({whitted, values.tracer, &f.tracer});
     if (std::any_of(tiles.begin(), tiles.end(), split)) {
-        f.cameraTracer = pipeline(whitted, values.cameraHits);
-        f.hitShader = pipeline(whitted, values.shadeHits);
-        f.hitArguments = pipeline(cameraHitArgsShaderSpirv(), values.lists);
+        requests.push_back({whitted, values.cameraHits, &f.cameraTracer});
+        requests.push_back({whitted, values.shadeHits, &f.hitShader});
+        requests.push_back({cameraHitArgsShaderSpirv(), values.lists, &f.hitArguments});
     }
     if (f.plan.adaptive) {
-        f.refiner = pipeline(whitted, values.refiner);
-        f.detector = pipeline(adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectBase));
-        f.propagator = pipeline(adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectPropagate));
-        f.arguments = pipeline(adaptiveArgsShaderSpirv(), values.lists);
+        requests.push_back({whitted, values.refiner, &f.refiner});
+        requests.push_back({adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectBase), &f.detector});
+        requests.push_back({adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectPropagate), &f.propagator});
+        requests.push_back({adaptiveArgsShaderSpirv(), values.lists, &f.arguments});
+    }
+    std::vector<std::future<std::unique_ptr<ComputePipeline>>> created;
+    for (const Request& r : requests) {
+        created.push_back(std::async(std::launch::async, [&context, &types, &r, &cacheDirectory, frozen = values.frozen] {
+            return std::make_unique<ComputePipeline>(
+                context, ComputePipelineDesc{.spirv = r.spirv,
+                                             .bindings = types,
+                                             .pushConstantBytes = sizeof(gpu::TilePush),
+                                             .specialization = r.specialization,
+                                             .pipelineCacheDirectory = cacheDirectory,
+                                             .freezeSpecialization = frozen});
+        }));
+    }
+    for (auto& c : created) c.wait();  // every thread done before any result or error is taken
+    const std::vector<VkBuffer> bindings = bindingsOf(f);
+    std::vector<VkBufferView> views;
+    for (const BufferViewHandle& v : f.recordTexels) views.push_back(v.get());
+    for (std::size_t i = 0; i < requests.size(); ++i) {
+        f.pipelines.push_back(created[i].get());
+        f.pipelines.back()->bindBuffers(bindings);
+        if (!f.layout.chunked) f.pipelines.back()->bindTexelBuffers(views);
+        *requests[i].slot = f.pipelines.back().get();
     }
 }
 
