@@ -57,6 +57,15 @@ TEST_F(Cli, UnsupportedOutputFormatIsRefusedBeforeRendering) {
     EXPECT_NE(r.output.find("unsupported output format \".jpg\""), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, MalformedPipelineCacheLimitExitsOneAndWritesNothing) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    std::string scene = write("ok.json", kSmallScene);
+    RunResult r = run("render " + scene + " -o " + path("out.png"), "ECLAIR_PIPELINE_CACHE_MAX_SIZE=12MB");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("ECLAIR_PIPELINE_CACHE_MAX_SIZE=12MB: not a size"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
 TEST_F(Cli, BadFlagsAreUsageErrorsExitingOne) {
     std::string scene = write("ok.json", kSmallScene);
     RunResult r = run("render " + scene + " --backend metal");

@@ -91,6 +91,35 @@ TEST(FrameFootprint, CountsBeforeTheBvhNeverExceedThePackedRecords) {
     EXPECT_EQ(packed[6].count, 5001u);  // vertex normals: the scene has a smooth triangle
 }
 
+// The pipelines compile while the BVH is built only where these bounds leave the layout
+// unchunked (gpu_renderer.cpp): every array as packed, slanted cones split into pieces, smooth
+// triangles' normals and probes' ids included, is at most as long as recordArraysAtMost says.
+TEST(FrameFootprint, CountsAtMostBoundThePackedRecords) {
+    for (const std::uint32_t pieces : {1u, 8u}) {
+        for (const bool probe : {false, true}) {
+            Scene s = sphereField(700);
+            s.triangles.push_back({.vertex = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, .smooth = true});
+            for (int i = 0; i < 40; ++i) {  // slanted thin cylinders, as the SPD rings' segments
+                const double x = 0.3 * i;
+                s.cones.push_back({Vec3(x, 2.6, 0), 0.07, Vec3(x + 0.64, 1.7, 0.3), 0.07, 0});
+            }
+            const std::vector<RecordArray> bound = recordArraysAtMost(s, probe, pieces);
+            const GpuSceneData data = packScene(s, true, pieces);
+            const std::vector<RecordArray> packed = recordArraysOf(data, probe);
+            ASSERT_EQ(bound.size(), packed.size());
+            for (std::size_t i = 0; i < bound.size(); ++i) {
+                EXPECT_EQ(bound[i].binding, packed[i].binding);
+                EXPECT_GE(bound[i].count, packed[i].count) << bound[i].name << ", " << pieces << " pieces";
+                EXPECT_FALSE(bound[i].atLeast);
+            }
+            EXPECT_GE(largestRecordTexels(bound), largestRecordTexels(data));
+            if (pieces == 8) {
+                EXPECT_GT(data.primitives.size(), 741u) << "the cones were split";
+            }
+        }
+    }
+}
+
 TEST(FrameFootprint, RefusesFromCountsWhatTheHeapCannotHold) {
     const Scene s = sphereField(100000);  // 4.6 MiB of primitives alone; no BVH is built here
     const FrameFootprint f = frameFootprint(recordArraysOf(s, false), planOf(s), fakeDevice(4 * kMiB).limits);
@@ -257,7 +286,8 @@ TEST(FrameFootprint, CountsEveryBufferTheFrameAllocates) {
         const FrameFootprint footprint = frameFootprint(recordArraysOf(data, probe), plan, memory.limits);
         ASSERT_TRUE(footprint.layout.chunked);
         CommandRunner runner(context);
-        const GpuFrame frame(context, runner, data, plan, footprint.layout, pipelineSpecializations(s, options, context.info()), "");
+        const GpuFrame frame(context, runner, data, plan, footprint.layout,
+                             FramePipelines(context, pipelineSpecializations(s, options, context.info()), "", plan, footprint.layout.chunked));
         std::uint64_t staging = 0;  // freed once the records are uploaded
         for (const BufferNeed& b : footprint.buffers) staging += b.use == MemoryUse::Upload ? b.bytes : 0;
         EXPECT_EQ(plan.cameraHitsFirst, mode == std::string("image in two passes"));

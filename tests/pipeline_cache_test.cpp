@@ -1,5 +1,7 @@
 // Persistent pipeline cache: the file format rejects every damaged or mismatched file, and a
 // pipeline built over a damaged file notes it, compiles cold and leaves a good file behind.
+#include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +18,8 @@
 #include "gpu_types.h"
 #include "shader_sources.h"
 #include "test_support.h"
+#include "scene/errors.h"
+#include "vulkan/cache_file_io.h"
 #include "vulkan/compute_pipeline.h"
 #include "vulkan/kernel_specialization.h"
 #include "vulkan/pipeline_cache.h"
@@ -147,6 +151,77 @@ std::string onlyFileIn(const std::string& folder) {
     for (const auto& e : fs::directory_iterator(folder)) files.push_back(e.path());
     EXPECT_EQ(files.size(), 1u) << "one cache file and no temporary files left in " << folder;
     return files.empty() ? "" : files[0].string();
+}
+
+// A file of `bytes` bytes in `folder`, last used `age` ago.
+void writeAged(const std::string& folder, const std::string& name, std::size_t bytes, std::chrono::seconds age) {
+    fs::create_directories(folder);
+    const fs::path path = fs::path(folder) / name;
+    std::ofstream(path, std::ios::binary) << std::string(bytes, 'x');
+    fs::last_write_time(path, fs::file_time_type::clock::now() - age);
+}
+
+TEST(CacheFolder, SizesAreBytesOrKMG) {
+    EXPECT_EQ(parseCacheSize("4096"), 4096u);
+    EXPECT_EQ(parseCacheSize("64K"), 64u << 10);
+    EXPECT_EQ(parseCacheSize("512m"), std::uint64_t(512) << 20);
+    EXPECT_EQ(parseCacheSize("2G"), std::uint64_t(2) << 30);
+    EXPECT_EQ(parseCacheSize("0"), 0u);
+    for (const char* bad : {"", "M", "12MB", "1.5G", "-1", " 1", "99999999999999999999", "17179869184G"}) {
+        EXPECT_EQ(parseCacheSize(bad), std::nullopt) << bad;
+    }
+    ScopedEnv unset("ECLAIR_PIPELINE_CACHE_MAX_SIZE", nullptr);
+    EXPECT_EQ(cacheFolderLimit(), kDefaultCacheFolderBytes);
+    ScopedEnv bad("ECLAIR_PIPELINE_CACHE_MAX_SIZE", "lots");
+    try {
+        cacheFolderLimit();
+        ADD_FAILURE() << "a malformed limit is refused";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("ECLAIR_PIPELINE_CACHE_MAX_SIZE=lots: not a size"), std::string::npos) << e.what();
+    }
+}
+
+// The folder is trimmed to its limit least recently used first; a read counts as a use; files
+// that are not the cache's are left; a temporary file an hour old is removed, a newer one kept.
+TEST(CacheFolder, TrimsTheLeastRecentlyUsedFilesToItsLimit) {
+    const CacheFolder folder;
+    for (int i = 0; i < 10; ++i) {
+        writeAged(folder.path(), "spirv-" + std::to_string(i) + ".bin", 1000, std::chrono::seconds(100 - i));  // 0 oldest
+    }
+    writeAged(folder.path(), "notes.txt", 50000, std::chrono::seconds(1000));
+    writeAged(folder.path(), "pipeline-a.bin.Ab12Cd", 1000, std::chrono::hours(2));
+    writeAged(folder.path(), "pipeline-b.bin.Ef34Gh", 1000, std::chrono::seconds(10));
+    std::vector<std::uint8_t> bytes;
+    std::string problem;
+    ASSERT_TRUE(readCacheFile(folder.path() + "/spirv-1.bin", bytes, problem));  // now the newest
+    trimCacheFolder(folder.path(), 6500);
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(folder.path())) left.push_back(e.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{"notes.txt", "pipeline-b.bin.Ef34Gh", "spirv-1.bin", "spirv-5.bin", "spirv-6.bin",
+                                              "spirv-7.bin", "spirv-8.bin", "spirv-9.bin"}));
+    trimCacheFolder(folder.path(), 0);
+    left.clear();
+    for (const auto& e : fs::directory_iterator(folder.path())) left.push_back(e.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{"notes.txt", "pipeline-b.bin.Ef34Gh"}));
+}
+
+// Writing a file trims the folder to ECLAIR_PIPELINE_CACHE_MAX_SIZE, keeping the file just written.
+TEST(CacheFolder, AWriteKeepsTheFolderWithinTheLimit) {
+    const CacheFolder folder;
+    for (int i = 0; i < 8; ++i) writeAged(folder.path(), "pipeline-" + std::to_string(i) + ".bin", 1000, std::chrono::seconds(50 - i));
+    ScopedEnv limit("ECLAIR_PIPELINE_CACHE_MAX_SIZE", "4K");
+    EXPECT_EQ(replaceCacheFile(folder.path() + "/spirv-new.bin", std::vector<std::uint8_t>(1000, 7)), "");
+    std::uint64_t total = 0;
+    bool kept = false;
+    for (const auto& e : fs::directory_iterator(folder.path())) {
+        total += e.file_size();
+        kept = kept || e.path().filename() == "spirv-new.bin";
+    }
+    EXPECT_LE(total, 4096u);
+    EXPECT_GE(total, 4000u) << "only as many files as needed are removed";
+    EXPECT_TRUE(kept);
 }
 
 TEST(PersistentPipelineCache, SecondBuildIsWarmFromTheFileTheFirstWrote) {

@@ -9,6 +9,7 @@ add_library(eclair_vulkan STATIC
     device_description.cpp
     device_memory.cpp
     frame_footprint.cpp
+    frame_pipelines.cpp
     frame_plan.cpp
     gpu_buffer.cpp
     gpu_commands.cpp

@@ -1,17 +1,25 @@
 #include "vulkan/cache_file_io.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
 
+#include "scene/errors.h"
+
 namespace eclair {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr const char* kCacheLimitVariable = "ECLAIR_PIPELINE_CACHE_MAX_SIZE";
 
 // Larger files are not ours to read whole: treated as damaged.
 constexpr std::uintmax_t kMaxCacheFileBytes = std::uintmax_t(256) << 20;
@@ -40,7 +48,9 @@ bool readCacheFile(const std::string& path, std::vector<std::uint8_t>& bytes, st
     if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
         problem = "cannot be read";
         bytes.clear();
+        return true;
     }
+    fs::last_write_time(path, fs::file_time_type::clock::now(), ec);  // used now (trimCacheFolder)
     return true;
 }
 
@@ -63,7 +73,76 @@ std::string replaceCacheFile(const std::string& path, const std::vector<std::uin
         ::unlink(pattern.c_str());
         return "cannot write: " + reason;
     }
+    std::uint64_t limit = kDefaultCacheFolderBytes;
+    if (const char* text = std::getenv(kCacheLimitVariable)) limit = parseCacheSize(text).value_or(kDefaultCacheFolderBytes);
+    trimCacheFolder(fs::path(path).parent_path().string(), limit);
     return "";
+}
+
+std::optional<std::uint64_t> parseCacheSize(const std::string& text) {
+    std::size_t digits = 0;
+    std::uint64_t value = 0;
+    for (; digits < text.size() && text[digits] >= '0' && text[digits] <= '9'; ++digits) {
+        if (value > (std::numeric_limits<std::uint64_t>::max() - 9) / 10) return std::nullopt;
+        value = value * 10 + std::uint64_t(text[digits] - '0');
+    }
+    if (digits == 0 || text.size() > digits + 1) return std::nullopt;
+    int shift = 0;
+    if (text.size() == digits + 1) {
+        const char unit = text[digits];
+        shift = unit == 'K' || unit == 'k' ? 10 : unit == 'M' || unit == 'm' ? 20 : unit == 'G' || unit == 'g' ? 30 : -1;
+        if (shift < 0) return std::nullopt;
+    }
+    if (value > (std::numeric_limits<std::uint64_t>::max() >> shift)) return std::nullopt;
+    return value << shift;
+}
+
+std::uint64_t cacheFolderLimit() {
+    const char* text = std::getenv(kCacheLimitVariable);
+    if (text == nullptr) return kDefaultCacheFolderBytes;
+    const std::optional<std::uint64_t> limit = parseCacheSize(text);
+    if (!limit) {
+        throw SceneError(std::string(kCacheLimitVariable) + "=" + text +
+                         ": not a size (bytes, or a number with K, M or G, e.g. 512M)");
+    }
+    return *limit;
+}
+
+void trimCacheFolder(const std::string& folder, std::uint64_t limit) {
+    struct Entry {
+        fs::path path;
+        std::uint64_t bytes;
+        fs::file_time_type used;
+    };
+    std::vector<Entry> files;
+    std::uint64_t total = 0;
+    const fs::file_time_type now = fs::file_time_type::clock::now();
+    std::error_code ec;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const bool ours = name.rfind("pipeline-", 0) == 0 || name.rfind("spirv-", 0) == 0;
+        if (!ours) continue;
+        std::error_code e;
+        if (!it->is_regular_file(e) || e) continue;
+        const std::uint64_t bytes = it->file_size(e);
+        const fs::file_time_type used = it->last_write_time(e);
+        if (e) continue;
+        const bool finished = name.size() > 4 && name.compare(name.size() - 4, 4, ".bin") == 0;
+        if (!finished) {  // a temporary file (replaceCacheFile's pattern) of a write that never ended
+            if (now - used > std::chrono::hours(1)) fs::remove(it->path(), e);
+            continue;
+        }
+        files.push_back({it->path(), bytes, used});
+        total += bytes;
+    }
+    if (total <= limit) return;
+    std::sort(files.begin(), files.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
+    for (const Entry& f : files) {
+        if (total <= limit) break;
+        std::error_code e;
+        fs::remove(f.path, e);  // another run may have removed it first: counted gone either way
+        total -= f.bytes;
+    }
 }
 
 }  // namespace eclair

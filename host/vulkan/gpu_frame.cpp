@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <future>
 #include <memory>
 #include <span>
 
@@ -142,71 +141,40 @@ std::vector<VkBuffer> bindingsOf(const GpuFrame& f) {
     return bindings;
 }
 
-// Creates the pipelines the frame's tiles and passes need (each costs the driver a compile), all
-// at once on threads of their own: on lavapipe a warm start still runs the driver's NIR passes
-// over each kernel (its VkPipelineCache keeps no code), tens of milliseconds each, and
-// vkCreateComputePipelines may be called from several threads (Vulkan's threading rules; each
-// ComputePipeline has its own VkPipelineCache and cache files). The first failure is rethrown
-// once every creation has ended.
-void makePipelines(const VulkanContext& context, const PipelineSpecializations& values, const std::string& cacheDirectory,
-                   GpuFrame& f) {
-    const std::vector<VkDescriptorType> types = kernelBindings(!f.layout.chunked);
-    struct Request {
-        std::span<const std::uint32_t> spirv;
-        SpecializationValues specialization;
-        ComputePipeline** slot;
-    };
-    std::vector<Request> requests;
-    const std::span<const std::uint32_t> whitted = f.layout.chunked ? whittedChunkedShaderSpirv() : whittedShaderSpirv();
-    const std::vector<PixelWindow> tiles = tilesOf(f.plan);
-    const auto split = [&](const PixelWindow& t) { return splitsTile(f.plan, t); };
-    if (!std::all_of(tiles.begin(), tiles.end(), split)) requests.push_back({whitted, values.tracer, &f.tracer});
-    if (std::any_of(tiles.begin(), tiles.end(), split)) {
-        requests.push_back({whitted, values.cameraHits, &f.cameraTracer});
-        requests.push_back({whitted, values.shadeHits, &f.hitShader});
-        requests.push_back({cameraHitArgsShaderSpirv(), values.lists, &f.hitArguments});
-    }
-    if (f.plan.adaptive) {
-        requests.push_back({whitted, values.refiner, &f.refiner});
-        requests.push_back({adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectBase), &f.detector});
-        requests.push_back({adaptiveDetectShaderSpirv(), detectionSpecialization(values.lists, gpu::kDetectPropagate), &f.propagator});
-        requests.push_back({adaptiveArgsShaderSpirv(), values.lists, &f.arguments});
-    }
-    std::vector<std::future<std::unique_ptr<ComputePipeline>>> created;
-    for (const Request& r : requests) {
-        created.push_back(std::async(std::launch::async, [&context, &types, &r, &cacheDirectory, frozen = values.frozen] {
-            return std::make_unique<ComputePipeline>(
-                context, ComputePipelineDesc{.spirv = r.spirv,
-                                             .bindings = types,
-                                             .pushConstantBytes = sizeof(gpu::TilePush),
-                                             .specialization = r.specialization,
-                                             .pipelineCacheDirectory = cacheDirectory,
-                                             .freezeSpecialization = frozen});
-        }));
-    }
-    for (auto& c : created) c.wait();  // every thread done before any result or error is taken
+// Takes the frame's pipelines and points every binding of each at its buffer.
+void bindPipelines(FramePipelines& created, GpuFrame& f) {
     const std::vector<VkBuffer> bindings = bindingsOf(f);
     std::vector<VkBufferView> views;
     for (const BufferViewHandle& v : f.recordTexels) views.push_back(v.get());
-    for (std::size_t i = 0; i < requests.size(); ++i) {
-        f.pipelines.push_back(created[i].get());
-        f.pipelines.back()->bindBuffers(bindings);
-        if (!f.layout.chunked) f.pipelines.back()->bindTexelBuffers(views);
-        *requests[i].slot = f.pipelines.back().get();
+    for (auto& [role, pipeline] : created.take()) {
+        pipeline->bindBuffers(bindings);
+        if (!f.layout.chunked) pipeline->bindTexelBuffers(views);
+        ComputePipeline* p = pipeline.get();
+        f.pipelines.push_back(std::move(pipeline));
+        switch (role) {
+        case PipelineRole::Tracer: f.tracer = p; break;
+        case PipelineRole::CameraTracer: f.cameraTracer = p; break;
+        case PipelineRole::HitShader: f.hitShader = p; break;
+        case PipelineRole::HitArguments: f.hitArguments = p; break;
+        case PipelineRole::Refiner: f.refiner = p; break;
+        case PipelineRole::Detector: f.detector = p; break;
+        case PipelineRole::Propagator: f.propagator = p; break;
+        case PipelineRole::Arguments: f.arguments = p; break;
+        }
     }
 }
 
 }  // namespace
 
 GpuFrame::GpuFrame(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data,
-                   const FramePlan& framePlan, const RecordLayout& recordLayout,
-                   const PipelineSpecializations& specializations, const std::string& pipelineCacheDirectory)
+                   const FramePlan& framePlan, const RecordLayout& recordLayout, FramePipelines&& created)
     : plan(framePlan), layout(recordLayout) {
+    ensure(created.chunked() == layout.chunked, "the frame's pipelines are made for its record layout");
     makeOutputs(context, *this);  // first: all the frame's buffers are alive at the scene's upload
     makeScene(context, runner, data, *this);
     makeRecordTexels(context, *this);
-    makePipelines(context, specializations, pipelineCacheDirectory, *this);
-    sampleLanes = std::max<gpu::uint>(1u, specializations.refiner[gpu::kSpecSampleLanes]);
+    bindPipelines(created, *this);
+    sampleLanes = created.sampleLanes();
 }
 
 void clearOutputs(CommandRunner& runner, const GpuFrame& frame) {

@@ -1,7 +1,7 @@
 // gpu_frame.h — everything one render needs on the device: the scene's records uploaded as
-// their layout places them, the outputs with their readback copies, and the pipelines with every
-// binding pointed at its buffer; plus the two setup steps before tracing, clearing the outputs
-// and the warm-up dispatch.
+// their layout places them, the outputs with their readback copies, and the pipelines (made by
+// FramePipelines) with every binding pointed at its buffer; plus the two setup steps before
+// tracing, clearing the outputs and the warm-up dispatch.
 #pragma once
 
 #include <memory>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vulkan/compute_pipeline.h"
+#include "vulkan/frame_pipelines.h"
 #include "vulkan/frame_plan.h"
 #include "vulkan/gpu_buffer.h"
 #include "vulkan/gpu_commands.h"
@@ -22,13 +23,11 @@ namespace eclair {
 struct GpuFrame {
     // Makes the scene's buffers as `layout` places the records and uploads them (through a
     // staging buffer of at most kUploadStagingBytes, freed afterwards), makes the outputs (minimal
-    // buffers for those the plan does not use: every binding needs one) and the pipelines (the
-    // chunked kernel for a chunked layout). The sizes are frameFootprint's, which checkFootprint
-    // has checked against the device. Pipelines go through cache files in
-    // `pipelineCacheDirectory` ("" : none).
+    // buffers for those the plan does not use: every binding needs one) and takes the pipelines
+    // (made for `layout`: the chunked kernel for a chunked one), every binding pointed at its
+    // buffer. The sizes are frameFootprint's, which checkFootprint has checked against the device.
     GpuFrame(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data, const FramePlan& plan,
-             const RecordLayout& layout, const PipelineSpecializations& specializations,
-             const std::string& pipelineCacheDirectory);
+             const RecordLayout& layout, FramePipelines&& pipelines);
 
     FramePlan plan;
     RecordLayout layout;

@@ -2,12 +2,14 @@
 
 #include <chrono>
 #include <ctime>
+#include <optional>
 #include <string>
 
 #include "scene/camera_relative.h"
 #include "scene/errors.h"
 #include "scene/thin_features.h"
 #include "vulkan/adaptive_refinement.h"
+#include "vulkan/cache_file_io.h"
 #include "vulkan/device_memory.h"
 #include "vulkan/frame_footprint.h"
 #include "vulkan/gpu_commands.h"
@@ -101,14 +103,29 @@ GpuRenderer::Attempt GpuRenderer::trace(const Scene& scene, const GpuRenderOptio
         plan.thinPixels = thinFeaturePixels(scene, plan.region, scene.render.aa.baseSpp);
     }
     PipelineSpecializations specializations = pipelineSpecializations(scene, options, device);
+    const std::string cacheDirectory = options.pipelineCache ? pipelineCacheDirectory() : std::string();
+    if (!cacheDirectory.empty()) cacheFolderLimit();  // a malformed limit is refused before any work
+    const std::uint64_t maxTexels = context_.limits().maxTexelBufferElements;
+    // The pipelines depend on the record layout and on whether records are texels, not on the
+    // records: where the scene's counts settle both (the longest arrays packing can make are not
+    // chunked), they compile while the BVH is built (frame_pipelines.h).
+    std::optional<FramePipelines> pipelines;
+    const std::vector<RecordArray> atMost = recordArraysAtMost(scene, surfaceIds, options.maxConePieces);
+    if (!layoutRecords(atMost, memory.limits).chunked) {
+        setRecordTexels(specializations, recordTexelsFor(options, device, false, largestRecordTexels(atMost), maxTexels));
+        pipelines.emplace(context_, specializations, cacheDirectory, plan, false);
+    }
     const GpuSceneData data = packScene(scene, (options.naive & gpu::kNaiveWorldCoordinates) == 0, options.maxConePieces, options.bvh);
     const FrameFootprint footprint = frameFootprint(recordArraysOf(data, surfaceIds), plan, memory.limits);
     checkFootprint(footprint, memory, size);  // exact, now that the BVH's nodes are known
-    setRecordTexels(specializations, recordTexelsFor(options, device, footprint.layout.chunked, largestRecordTexels(data),
-                                                     context_.limits().maxTexelBufferElements));
+    const bool texels = recordTexelsFor(options, device, footprint.layout.chunked, largestRecordTexels(data), maxTexels);
+    if (!pipelines || pipelines->chunked() != footprint.layout.chunked || pipelines->recordTexels() != texels) {
+        pipelines.reset();  // (the bound was not tight enough: made again for the packed records)
+        setRecordTexels(specializations, texels);
+        pipelines.emplace(context_, specializations, cacheDirectory, plan, footprint.layout.chunked);
+    }
     CommandRunner runner(context_);
-    const GpuFrame frame(context_, runner, data, plan, footprint.layout, specializations,
-                         options.pipelineCache ? pipelineCacheDirectory() : std::string());
+    const GpuFrame frame(context_, runner, data, plan, footprint.layout, std::move(*pipelines));
     clearOutputs(runner, frame);
     warmUpPipelines(runner, frame);
 

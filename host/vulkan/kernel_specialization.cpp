@@ -112,13 +112,21 @@ SpecializationValues detectionSpecialization(SpecializationValues lists, gpu::ui
     return lists;
 }
 
-std::uint64_t largestRecordTexels(const GpuSceneData& data) {
-    return std::max({std::uint64_t(data.bvhNodes.size()) * gpu::kTexelsPerBvhNode,
-                     std::uint64_t(data.primitives.size()) * gpu::kTexelsPerPrimitive,
-                     std::uint64_t(data.materials.size()) * gpu::kTexelsPerMaterial,
-                     std::uint64_t(data.pointLights.size()) * gpu::kTexelsPerPointLight,
-                     std::uint64_t(data.planes.size()) * gpu::kTexelsPerPlane});
+std::uint64_t largestRecordTexels(const std::vector<RecordArray>& arrays) {
+    std::uint64_t largest = 0;
+    for (const RecordArray& a : arrays) {
+        const std::uint64_t perRecord = a.binding == gpu::kBindingBvhNodes      ? gpu::kTexelsPerBvhNode
+                                        : a.binding == gpu::kBindingPrimitives  ? gpu::kTexelsPerPrimitive
+                                        : a.binding == gpu::kBindingMaterials   ? gpu::kTexelsPerMaterial
+                                        : a.binding == gpu::kBindingPointLights ? gpu::kTexelsPerPointLight
+                                        : a.binding == gpu::kBindingPlanes      ? gpu::kTexelsPerPlane
+                                                                                : 0;
+        largest = std::max(largest, a.count * perRecord);
+    }
+    return largest;
 }
+
+std::uint64_t largestRecordTexels(const GpuSceneData& data) { return largestRecordTexels(recordArraysOf(data, false)); }
 
 bool recordTexelsFor(const GpuRenderOptions& options, const DeviceInfo& device, bool chunkedLayout,
                      std::uint64_t largestTexels, std::uint64_t maxTexelBufferElements) {

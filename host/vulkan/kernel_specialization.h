@@ -6,12 +6,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "gpu_types.h"
 #include "scene/scene.h"
 #include "scene/scene_features.h"
 #include "vulkan/gpu_render_options.h"
 #include "vulkan/gpu_scene.h"
+#include "vulkan/record_layout.h"
 #include "vulkan/vulkan_context.h"
 
 namespace eclair {
@@ -74,8 +76,9 @@ static_assert(gpu::kBindingBvhNodeTexels == gpu::kBindingCount + 0 && gpu::kBind
                   gpu::kBindingPlaneTexels == gpu::kBindingCount + 4,
               "kTexelRecordArrays[i] is read through binding kBindingCount + i");
 
-// Texels of the largest of those arrays in `data`.
+// Texels of the largest of those arrays in `data`, or of `arrays` (their counts).
 std::uint64_t largestRecordTexels(const GpuSceneData& data);
+std::uint64_t largestRecordTexels(const std::vector<RecordArray>& arrays);
 
 // Whether the pipelines fetch those arrays as texels (kSpecRecordTexels): options.recordTexels,
 // else on for a CPU device; off for a chunked layout or an array of more than

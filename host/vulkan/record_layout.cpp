@@ -40,6 +40,19 @@ std::vector<RecordArray> recordArraysOf(const Scene& scene, bool probe) {
             arrayOf<gpu::uint>(gpu::kBindingPrimitiveIds, "primitive ids", probe ? bounded : 0, true)};
 }
 
+std::vector<RecordArray> recordArraysAtMost(const Scene& scene, bool probe, std::uint32_t maxConePieces) {
+    const std::uint64_t references =
+        scene.spheres.size() + scene.triangles.size() + scene.cones.size() * std::uint64_t(std::max(1u, maxConePieces));
+    std::vector<RecordArray> arrays = recordArraysOf(scene, probe);
+    for (RecordArray& a : arrays) {
+        a.atLeast = false;
+        if (a.binding == gpu::kBindingPrimitives) a.count = references;
+        if (a.binding == gpu::kBindingBvhNodes) a.count = references == 0 ? 0 : std::max<std::uint64_t>(1, references - 1);
+        if ((a.binding == gpu::kBindingVertexNormals || a.binding == gpu::kBindingPrimitiveIds) && a.count != 0) a.count = references;
+    }
+    return arrays;
+}
+
 std::vector<RecordArray> recordArraysOf(const GpuSceneData& data, bool probe) {
     static const std::vector<gpu::uint> none;
     return {arrayOf(gpu::kBindingMaterials, "materials", data.materials, false),

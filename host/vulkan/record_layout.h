@@ -42,6 +42,10 @@ struct RecordArray {
 // refusal from these counts is never wrong; the exact check follows packing). Primitive ids are
 // uploaded only for probes.
 std::vector<RecordArray> recordArraysOf(const Scene& scene, bool probe);
+// The same arrays at most as long as packing can make them (each of a scene's cones split into
+// at most maxConePieces BVH references, a BVH node per reference but one): a layout that is not
+// chunked for these is not chunked for the packed ones (layoutRecords only grows with the counts).
+std::vector<RecordArray> recordArraysAtMost(const Scene& scene, bool probe, std::uint32_t maxConePieces);
 // The same arrays with their packed records, exact.
 std::vector<RecordArray> recordArraysOf(const GpuSceneData& data, bool probe);
 
