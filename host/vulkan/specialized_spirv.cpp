@@ -13,7 +13,7 @@ namespace eclair {
 namespace {
 
 // Changes whenever the pass list below does, so older files are not taken for this one's output.
-constexpr std::uint32_t kPassListVersion = 1;
+constexpr std::uint32_t kPassListVersion = 2;
 // Marks a specialized-SPIR-V file's identity (the pipeline cache file format holds it).
 constexpr std::uint32_t kSpirvFileTag = 0x53505631;  // "SPV1"
 constexpr std::uint32_t kSpirvMagic = 0x07230203;
@@ -40,7 +40,12 @@ std::optional<std::vector<std::uint32_t>> specializeSpirv(std::span<const std::u
     });
     // Every constant_id its value, then plain constants; what is computed from them folded; the
     // calls inlined so that a branch on a feature is a branch on a constant; the code behind
-    // false ones dropped.
+    // false ones dropped; then what the constants make constant propagated and simplified, and
+    // what that leaves dead dropped (version 2: the kernels 20-25 % smaller, lavapipe's NIR passes
+    // on a warm start that much shorter; their instructions within 0.3 %). Not to SSA form
+    // (mem2reg): 5-6x smaller still and half the warm setup, but lavapipe then carries whole
+    // records through phis: the kernels executed 4-15 % more instructions (docs/performance.md,
+    // "Session 18").
     optimizer.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(defaults))
         .RegisterPass(spvtools::CreateFreezeSpecConstantValuePass())
         .RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass())
@@ -50,7 +55,13 @@ std::optional<std::vector<std::uint32_t>> specializeSpirv(std::span<const std::u
         .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass())
         .RegisterPass(spvtools::CreateDeadBranchElimPass())
         .RegisterPass(spvtools::CreateAggressiveDCEPass())
-        .RegisterPass(spvtools::CreateBlockMergePass());
+        .RegisterPass(spvtools::CreateBlockMergePass())
+        .RegisterPass(spvtools::CreateCCPPass())
+        .RegisterPass(spvtools::CreateSimplificationPass())
+        .RegisterPass(spvtools::CreateAggressiveDCEPass())
+        .RegisterPass(spvtools::CreateDeadBranchElimPass())
+        .RegisterPass(spvtools::CreateBlockMergePass())
+        .RegisterPass(spvtools::CreateAggressiveDCEPass());
     std::vector<std::uint32_t> out;
     spvtools::OptimizerOptions options;
     options.set_run_validator(false);  // glslang's output, validated by the tests' layer runs
