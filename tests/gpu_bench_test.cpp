@@ -55,5 +55,34 @@ TEST(KernelInstructionsScript, NamesWhatIsMissingAndExitsWithStatus2) {
     EXPECT_NE(missing.output.find("/nonexistent/eclair: not an executable"), std::string::npos) << missing.output;
 }
 
+TEST(WorkerTimelineScript, NamesWhatIsMissingAndExitsWithStatus2) {
+    const std::string script = std::string(ECLAIR_SOURCE_DIR) + "/scripts/worker-timeline.sh";
+    const test::RunResult usage = test::runBinary(script, "");
+    EXPECT_EQ(usage.exitCode, 2);
+    EXPECT_NE(usage.output.find("usage: worker-timeline.sh [--eclair PATH] SCENE"), std::string::npos) << usage.output;
+    const test::RunResult missing = test::runBinary(script, "--eclair /nonexistent/eclair scene.json");
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.output.find("/nonexistent/eclair: not an executable"), std::string::npos) << missing.output;
+}
+
+// Where perf can record here, the script finds lavapipe's two workers (ctest's LP_NUM_THREADS)
+// and a busy share within (0, 1] (to the rounding of the buckets).
+TEST(WorkerTimelineScript, FindsLavapipesWorkersAndTheirBusyShare) {
+    ECLAIR_REQUIRE_VULKAN_OR_SKIP();
+    if (!test::vulkanContext()->info().workerThreads) GTEST_SKIP() << "the Vulkan device is not lavapipe";
+    if (test::runBinary("perf", "record -q -e task-clock -o /dev/null true").exitCode != 0) GTEST_SKIP() << "perf cannot record here";
+    const std::string script = std::string(ECLAIR_SOURCE_DIR) + "/scripts/worker-timeline.sh";
+    const std::string scene = std::string(ECLAIR_SOURCE_DIR) + "/scenes/showcase.json";
+    const test::RunResult r = test::runBinary(script, "--eclair " + std::string(ECLAIR_BINARY) + " " + scene +
+                                                          " --width 64 --height 48 --aa none", "LP_NUM_THREADS=2");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find(", 2 worker threads busy "), std::string::npos) << r.output;
+    const std::size_t at = r.output.find("busy share ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const double share = std::stod(r.output.substr(at + 11));
+    EXPECT_GT(share, 0.0);
+    EXPECT_LE(share, 1.05);  // (a sample at a millisecond's edge may fall in the next)
+}
+
 }  // namespace
 }  // namespace eclair
