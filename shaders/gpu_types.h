@@ -254,7 +254,7 @@ ECLAIR_STRUCT(FrameUniforms) {
     uint recordChunkShift; // 156: chunked records (record_layout.h): 2^shift records per chunk
     uint loopCanary;      // 160: kLoopCanaryIterations, read at run time so that no compiler unrolls the canary
     uint aaStepDivisor;   // 164: adaptive: kStepDivisor, 0 without stepped refinement (render_limits.h)
-    uint aaThinFeatures;  // 168: adaptive: 1 when pixelLevels may hold kLevelThinFeature (thin_features.h)
+    uint aaThinFeatures;  // 168: adaptive: 1 when the frame lists thin-feature pixels, marked kLevelThinFeature in pixelLevels (thin_features.h)
     uint pad2;            // 172
 };
 ECLAIR_CHECK_SIZE(FrameUniforms, 176)

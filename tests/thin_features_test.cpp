@@ -56,7 +56,6 @@ TEST(ThinFeatures, AHandProjectedPoleListsTheTwoColumnsAroundIt) {
     const std::vector<PixelSpan> spans = thinFeaturePixels(s, wholeImage(100, 100), 2);
     ASSERT_EQ(spans.size(), 12u);
     for (int i = 0; i < 12; ++i) EXPECT_EQ(spans[std::size_t(i)], (PixelSpan{44 + i, 49, 51})) << "span " << i;
-    EXPECT_TRUE(hasThinFeatures(s, 2));
 }
 
 // Every point of a thin cone's or sphere's surface projects into a listed pixel: random thin
@@ -181,7 +180,6 @@ TEST(ThinFeatures, WidePrimitivesAndThoseNotInFrontOfTheEyeListNothing) {
     around.radius = 0.001;                                          // holds the eye
     s.spheres = {big, behind, around};
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
-    EXPECT_FALSE(hasThinFeatures(s, 2));
 }
 
 // A tiny sphere 10^300 to the side at depth 1, one with a NaN centre (scene validation refuses
@@ -198,7 +196,6 @@ TEST(ThinFeatures, FilmPositionsFarOffTheImageOrNotANumberListNothing) {
     s.spheres = {aside, undefined};
     s.cones.push_back(pole({1, 0, 1e-9}, {1, 0, 10}, 1e-15));
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
-    EXPECT_FALSE(hasThinFeatures(s, 2));
 }
 
 // A starfield: 200,000 tiny spheres over a 1024 x 1024 image make more spans than the Vulkan
@@ -239,8 +236,6 @@ TEST(ThinFeatures, ThinMeansNarrowerThanHalfTheBaseSamplesSpacing) {
     EXPECT_FALSE(thinFeaturePixels(s, wholeImage(100, 100), 1).empty());
     EXPECT_FALSE(thinFeaturePixels(s, wholeImage(100, 100), 2).empty());
     EXPECT_TRUE(thinFeaturePixels(s, wholeImage(100, 100), 4).empty());
-    EXPECT_TRUE(hasThinFeatures(s, 2));
-    EXPECT_FALSE(hasThinFeatures(s, 4));
 }
 
 // Two poles a pixel apart share their rows' spans; a region keeps the spans' pixels inside it.

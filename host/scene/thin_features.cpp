@@ -123,9 +123,8 @@ std::vector<PixelSpan> merged(std::vector<PixelSpan> spans) {
     return closedGaps(spans, 0);
 }
 
-// Calls visit(a, b, reach) for each thin primitive of the scene, its film segment a-b (a == b
-// for a sphere) and the distance from it within which a pixel's centre is listed, until visit
-// returns false.
+// Calls visit(a, b, reach) for each thin primitive of the scene: its film segment a-b (a == b
+// for a sphere) and the distance from it within which a pixel's centre is listed.
 template <typename Visit>
 void forEachThinPrimitive(const Scene& scene, int baseSpp, Visit&& visit) {
     if (baseSpp < 1) return;
@@ -135,11 +134,11 @@ void forEachThinPrimitive(const Scene& scene, int baseSpp, Visit&& visit) {
     // Film positions far outside the image (or not finite, for coordinates near the double
     // range) are left out (header).
     const double bound = 4.0 * double(std::max(scene.width, scene.height)) + 1e6;
-    auto thin = [&](const FilmPoint& a, const FilmPoint& b, double radius) {
+    auto visitIfThin = [&](const FilmPoint& a, const FilmPoint& b, double radius) {
         for (double v : {a.x, a.y, b.x, b.y}) {
-            if (!(std::abs(v) < bound)) return true;
+            if (!(std::abs(v) < bound)) return;
         }
-        return !(2.0 * radius < widest) || visit(a, b, radius + kHalfDiagonal);
+        if (2.0 * radius < widest) visit(a, b, radius + kHalfDiagonal);
     };
     for (const Cone& c : scene.cones) {
         const FilmPoint a = film.project(c.base), b = film.project(c.apex);
@@ -147,12 +146,11 @@ void forEachThinPrimitive(const Scene& scene, int baseSpp, Visit&& visit) {
         // Along the axis r(t) / (z(t) - r(t)) is a ratio of linear functions and the secant's
         // square 1 + |tangents|^2 is convex: each largest at an end.
         const double secant = std::max(a.secant, b.secant);
-        const double radius = std::max(film.radius(c.baseRadius, a.depth, secant), film.radius(c.apexRadius, b.depth, secant));
-        if (!thin(a, b, radius)) return;
+        visitIfThin(a, b, std::max(film.radius(c.baseRadius, a.depth, secant), film.radius(c.apexRadius, b.depth, secant)));
     }
     for (const Sphere& s : scene.spheres) {
         const FilmPoint centre = film.project(s.center);
-        if (centre.depth > 0.0 && !thin(centre, centre, film.radius(s.radius, centre.depth, centre.secant))) return;
+        if (centre.depth > 0.0) visitIfThin(centre, centre, film.radius(s.radius, centre.depth, centre.secant));
     }
 }
 
@@ -167,21 +165,10 @@ std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& 
     forEachThinPrimitive(scene, baseSpp, [&](const FilmPoint& a, const FilmPoint& b, double reach) {
         addCapsule(a, b, reach, region, spans);
         if (spans.size() > mergeAt) spans = merged(std::move(spans));
-        return true;
     });
     spans = merged(std::move(spans));
     for (int gap = 1; spans.size() > kMaxThinFeatureSpans; gap *= 2) spans = closedGaps(spans, gap);
     return spans;
-}
-
-bool hasThinFeatures(const Scene& scene, int baseSpp) {
-    bool found = false;
-    forEachThinPrimitive(scene, baseSpp, [&](const FilmPoint& a, const FilmPoint& b, double reach) {
-        found = std::max(a.x, b.x) + reach >= 0.0 && std::min(a.x, b.x) - reach <= double(scene.width) &&
-                std::max(a.y, b.y) + reach >= 0.0 && std::min(a.y, b.y) - reach <= double(scene.height);
-        return !found;
-    });
-    return found;
 }
 
 }  // namespace eclair

@@ -45,10 +45,4 @@ struct PixelSpan {
 inline constexpr std::size_t kMaxThinFeatureSpans = 1u << 16;
 std::vector<PixelSpan> thinFeaturePixels(const Scene& scene, const PixelWindow& region, int baseSpp);
 
-// Whether some thin primitive's pixels may lie in the image (its film rectangle, grown by the
-// listing distance, overlaps it): true wherever thinFeaturePixels of the whole image lists a
-// pixel (and perhaps where a rectangle holds no pixel centre near enough), decided at the first
-// such primitive without building spans.
-bool hasThinFeatures(const Scene& scene, int baseSpp);
-
 }  // namespace eclair

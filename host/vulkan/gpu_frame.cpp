@@ -36,12 +36,13 @@ struct RecordCopy {
 };
 
 // The scene's records in device buffers as the layout places them, uploaded: the frame
-// uniforms (with the layout's chunk shift), then each record array, whole or in chunks.
+// uniforms (with the layout's chunk shift and whether the plan lists thin-feature pixels), then each record array, whole or in chunks.
 void makeScene(const VulkanContext& context, CommandRunner& runner, const GpuSceneData& data, GpuFrame& f) {
     static constexpr std::array<std::byte, 128> zeros{};  // the one record of an empty array
     const std::vector<RecordArray> arrays = recordArraysOf(data, f.plan.probe || f.plan.recordTree);
     gpu::FrameUniforms uniforms = data.frame;
     uniforms.recordChunkShift = f.layout.chunkShift;
+    uniforms.aaThinFeatures = f.plan.thinPixels.empty() ? 0u : 1u;  // clearOutputs writes them into pixelLevels
     std::vector<std::vector<gpu::uvec2>> addresses(arrays.size());  // (low, high) of each chunk
     std::uint64_t chunkCount = 0;
     for (const RecordArray& a : arrays) chunkCount += f.layout.chunked && a.chunkable ? f.layout.chunksOf(a) : 0;

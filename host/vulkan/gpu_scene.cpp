@@ -10,7 +10,6 @@
 #include "scene/camera_basis.h"
 #include "scene/camera_relative.h"
 #include "scene/errors.h"
-#include "scene/thin_features.h"
 
 namespace eclair {
 namespace {
@@ -180,8 +179,7 @@ gpu::FrameUniforms frameUniformsFor(const Scene& scene, gpu::uint primitiveCount
             .sampleSeed = aa.seed,
             .aaThreshold = toFloat(aa.threshold),
             .loopCanary = gpu::kLoopCanaryIterations,
-            .aaStepDivisor = aa.steppedRefinement ? gpu::uint(gpu::kStepDivisor) : 0u,
-            .aaThinFeatures = aa.mode == AaMode::Adaptive && aa.thinFeatures && hasThinFeatures(scene, aa.baseSpp) ? 1u : 0u};
+            .aaStepDivisor = aa.steppedRefinement ? gpu::uint(gpu::kStepDivisor) : 0u};
 }
 
 Scene packedCoordinates(const Scene& scene, bool relative) { return relative ? cameraRelative(scene) : scene; }
