@@ -21,6 +21,13 @@ namespace {
 
 constexpr const char* kCacheLimitVariable = "ECLAIR_PIPELINE_CACHE_MAX_SIZE";
 
+// The folder's limit as the environment sets it: the default where the variable is unset, none
+// where it is malformed.
+std::optional<std::uint64_t> configuredLimit() {
+    const char* text = std::getenv(kCacheLimitVariable);
+    return text ? parseCacheSize(text) : std::optional<std::uint64_t>(kDefaultCacheFolderBytes);
+}
+
 // Larger files are not ours to read whole: treated as damaged.
 constexpr std::uintmax_t kMaxCacheFileBytes = std::uintmax_t(256) << 20;
 
@@ -73,9 +80,7 @@ std::string replaceCacheFile(const std::string& path, const std::vector<std::uin
         ::unlink(pattern.c_str());
         return "cannot write: " + reason;
     }
-    std::uint64_t limit = kDefaultCacheFolderBytes;
-    if (const char* text = std::getenv(kCacheLimitVariable)) limit = parseCacheSize(text).value_or(kDefaultCacheFolderBytes);
-    trimCacheFolder(fs::path(path).parent_path().string(), limit);
+    trimCacheFolder(fs::path(path).parent_path().string(), configuredLimit().value_or(kDefaultCacheFolderBytes));
     return "";
 }
 
@@ -98,14 +103,9 @@ std::optional<std::uint64_t> parseCacheSize(const std::string& text) {
 }
 
 std::uint64_t cacheFolderLimit() {
-    const char* text = std::getenv(kCacheLimitVariable);
-    if (text == nullptr) return kDefaultCacheFolderBytes;
-    const std::optional<std::uint64_t> limit = parseCacheSize(text);
-    if (!limit) {
-        throw SceneError(std::string(kCacheLimitVariable) + "=" + text +
-                         ": not a size (bytes, or a number with K, M or G, e.g. 512M)");
-    }
-    return *limit;
+    if (const std::optional<std::uint64_t> limit = configuredLimit()) return *limit;
+    throw SceneError(std::string(kCacheLimitVariable) + "=" + std::getenv(kCacheLimitVariable) +
+                     ": not a size (bytes, or a number with K, M or G, e.g. 512M)");
 }
 
 void trimCacheFolder(const std::string& folder, std::uint64_t limit) {
