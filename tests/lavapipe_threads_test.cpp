@@ -39,6 +39,13 @@ TEST(LavapipeThreads, AreReadAsLlvmpipeReadsThem) {
     EXPECT_EQ(lavapipeThreads("-1"), kLavapipeMaxThreads);
 }
 
+TEST(LavapipeThreads, UnsetAreOnePerHardwareThreadAsLlvmpipeTakesThem) {
+    EXPECT_EQ(lavapipeDefaultThreads(0), 0u);
+    EXPECT_EQ(lavapipeDefaultThreads(1), 0u);  // the dispatching thread alone
+    EXPECT_EQ(lavapipeDefaultThreads(2), 2u);
+    EXPECT_EQ(lavapipeDefaultThreads(64), kLavapipeMaxThreads);
+}
+
 using LavapipeThreadsCli = test::ScratchFolderTest;
 
 // The render's statistics name the workers lavapipe ran on: two per hardware thread where the

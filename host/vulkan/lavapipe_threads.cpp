@@ -21,6 +21,10 @@ void chooseLavapipeThreads() {
     });
 }
 
+unsigned lavapipeDefaultThreads(unsigned hardwareThreads) {
+    return hardwareThreads > 1 ? std::min(hardwareThreads, kLavapipeMaxThreads) : 0u;
+}
+
 std::optional<unsigned> lavapipeThreads(const char* value) {
     if (value == nullptr) return std::nullopt;
     // As Mesa's debug_get_num_option reads it: strtoll in base 0, the default where no digit was

@@ -31,6 +31,10 @@ std::optional<std::string> lavapipeThreadsToSet(const char* current, unsigned ha
 // (for other users of the library), so before llvmpipe reads the variable.
 void chooseLavapipeThreads();
 
+// The workers llvmpipe takes where LP_NUM_THREADS is unset: one per hardware thread (none, the
+// dispatching thread alone, on a machine of one), at most kLavapipeMaxThreads.
+unsigned lavapipeDefaultThreads(unsigned hardwareThreads);
+
 // The worker threads llvmpipe is given by LP_NUM_THREADS's `value` (null: unset), read as llvmpipe
 // reads it (strtoll in base 0, clamped to kLavapipeMaxThreads; 0: the dispatching thread runs
 // every workgroup itself); none where it is unset or starts with no number (llvmpipe then takes

@@ -85,13 +85,6 @@ bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
     }, "vkEnumerateDeviceExtensionProperties", name);
 }
 
-// The workers llvmpipe takes where LP_NUM_THREADS is unset: one per hardware thread (none, the
-// dispatching thread alone, on a machine of one), at most LP_MAX_THREADS.
-unsigned unsetLavapipeThreads() {
-    const unsigned hardware = std::thread::hardware_concurrency();
-    return hardware > 1 ? std::min(hardware, kLavapipeMaxThreads) : 0u;
-}
-
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
     VkPhysicalDeviceSubgroupSizeControlProperties sizeControl{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
@@ -132,7 +125,7 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
         if (driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) {
             info.workerThreads = lavapipeThreads(std::getenv("LP_NUM_THREADS"))
-                                     .value_or(unsetLavapipeThreads());
+                                     .value_or(lavapipeDefaultThreads(std::thread::hardware_concurrency()));
         }
         std::copy(std::begin(id.deviceUUID), std::end(id.deviceUUID), info.uuid.begin());
         const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
